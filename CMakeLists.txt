@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(md2tool VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(MD2_WERROR "Treat warnings as errors" OFF)
+option(MD2_BUILD_TESTS "Build the tests" ON)
+set(MD2_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(MD2_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MD2_SANITIZE)
+  add_compile_options(-fsanitize=${MD2_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MD2_SANITIZE})
+endif()
+
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+
+if(MD2_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

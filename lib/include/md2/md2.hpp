@@ -1,0 +1,269 @@
+// md2tool library: the one public header.
+//
+// The library is pure: it takes bytes and returns values, and writers return bytes. It opens
+// no file, prints nothing and reads no environment; tools/ owns all of that.
+//
+// Stages (one source file each): reader (bounded little-endian reads), diagnostics (the code
+// table), decode (header arithmetic, sections, semantic checks), engines (which engine would
+// load a file), encode (model -> bytes, glcmds, frame quantisation), normals (the 162-entry
+// table), clips (animation splitting), sample (the project's own demo model), pcx (skins).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace md2 {
+
+inline constexpr std::string_view kLibraryVersion = "0.1.0";
+
+// ---------------------------------------------------------------------------------------------
+// File layout constants (Quake 2 qfiles.h).
+inline constexpr int32_t kIdent = 0x32504449;  // "IDP2" read as a little-endian int32
+inline constexpr int32_t kVersion = 8;
+inline constexpr std::size_t kHeaderSize = 68;  // 17 little-endian int32
+inline constexpr std::size_t kSkinNameSize = 64;
+inline constexpr std::size_t kStSize = 4;         // int16 s, t
+inline constexpr std::size_t kTriangleSize = 12;  // uint16 xyz[3], st[3]
+inline constexpr std::size_t kFrameHeaderSize = 40;  // scale[3], translate[3], name[16]
+inline constexpr std::size_t kFrameNameSize = 16;
+inline constexpr std::size_t kVertexSize = 4;  // x, y, z, normal index
+inline constexpr int kNumNormals = 162;
+
+// Hard limits of this decoder, beyond which a file is refused whatever the engine. They are
+// set by the format itself (uint16 indices) or far above any engine so that no count from a
+// file can make us allocate without bound. Engine limits are reported separately (engines()).
+struct Limits {
+  int32_t max_skins = 256;
+  int32_t max_xyz = 65536;  // triangle xyz indices are uint16
+  int32_t max_st = 65536;   // triangle st indices are uint16
+  int32_t max_tris = 1 << 20;
+  int32_t max_frames = 1 << 16;
+  int32_t max_glcmds = 1 << 24;
+  int32_t max_skin_size = 16384;  // width and height
+};
+
+// ---------------------------------------------------------------------------------------------
+// Diagnostics are data: a stable code, a severity, exactly one byte offset, and arguments.
+enum class Severity : uint8_t { note, warning, error };
+std::string_view to_string(Severity);
+
+enum class Code : uint16_t {
+  // Structure: the file is refused.
+  MD2_TRUNCATED_HEADER,
+  MD2_BAD_IDENT,
+  MD2_BAD_VERSION,
+  MD2_NEGATIVE_COUNT,
+  MD2_COUNT_OVER_LIMIT,
+  MD2_EMPTY_SECTION,
+  MD2_BAD_SKIN_SIZE,
+  MD2_BAD_FRAMESIZE,
+  MD2_SECTION_INSIDE_HEADER,
+  MD2_SECTION_OUT_OF_BOUNDS,
+  MD2_OFS_END_OUT_OF_BOUNDS,
+  MD2_NO_USABLE_TRIANGLES,
+  MD2_FRAME_NOT_FINITE,
+  // Content: a warning with a defined repair.
+  MD2_TRIANGLE_INDEX_OUT_OF_RANGE,
+  MD2_NORMAL_INDEX_OUT_OF_RANGE,
+  MD2_SKIN_NAME_UNTERMINATED,
+  MD2_SKIN_NAME_NOT_PRINTABLE,
+  MD2_SKIN_NAME_EMPTY,
+  MD2_FRAME_NAME_NOT_PRINTABLE,
+  MD2_GLCMD_OVERRUN,
+  MD2_GLCMD_INDEX_OUT_OF_RANGE,
+  MD2_GLCMD_UNTERMINATED,
+  MD2_FRAMESIZE_PADDED,
+  MD2_TRAILING_BYTES,
+  // Oddities that engines accept: notes.
+  MD2_NO_GLCMDS,
+  MD2_DEGENERATE_TRIANGLE,
+  MD2_EMPTY_FRAME_NAME,
+  MD2_DUPLICATE_FRAME_NAME,
+  MD2_ST_OUTSIDE_SKIN,
+};
+
+struct CodeInfo {
+  Code code;
+  std::string_view name;     // the stable code, e.g. "MD2_SECTION_OUT_OF_BOUNDS"
+  Severity severity;         // default severity (--strict promotes warnings)
+  std::string_view message;  // template; {0}, {1}, ... are replaced by the arguments
+  std::string_view repair;   // what the decoder does about it
+};
+
+// Every code, in enum order. docs/diagnostics.md is generated from this table.
+std::span<const CodeInfo> diagnostic_table();
+const CodeInfo& code_info(Code code);
+std::string diagnostics_markdown();  // the text of docs/diagnostics.md
+
+struct Diagnostic {
+  Code code{};
+  Severity severity = Severity::error;
+  uint64_t offset = 0;  // byte offset in the file
+  std::vector<std::string> args;
+  bool operator==(const Diagnostic&) const = default;
+};
+std::string message(const Diagnostic& d);  // the table's template with the arguments filled in
+
+// ---------------------------------------------------------------------------------------------
+// The decoded model. Plain values linked by uint32 indices.
+struct Header {
+  int32_t ident = 0, version = 0, skinwidth = 0, skinheight = 0, framesize = 0;
+  int32_t num_skins = 0, num_xyz = 0, num_st = 0, num_tris = 0, num_glcmds = 0, num_frames = 0;
+  int32_t ofs_skins = 0, ofs_st = 0, ofs_tris = 0, ofs_frames = 0, ofs_glcmds = 0, ofs_end = 0;
+  bool operator==(const Header&) const = default;
+};
+// Byte offset of each header field, for diagnostics that point at the header.
+namespace field {
+inline constexpr uint64_t ident = 0, version = 4, skinwidth = 8, skinheight = 12, framesize = 16,
+                          num_skins = 20, num_xyz = 24, num_st = 28, num_tris = 32,
+                          num_glcmds = 36, num_frames = 40, ofs_skins = 44, ofs_st = 48,
+                          ofs_tris = 52, ofs_frames = 56, ofs_glcmds = 60, ofs_end = 64;
+}
+
+struct St {
+  int16_t s = 0, t = 0;  // texel coordinates, signed
+  bool operator==(const St&) const = default;
+};
+struct Triangle {
+  std::array<uint16_t, 3> xyz{}, st{};
+  bool operator==(const Triangle&) const = default;
+};
+struct Vertex {
+  std::array<uint8_t, 3> v{};  // packed position
+  uint8_t normal = 0;          // index into the 162-entry normal table
+  bool operator==(const Vertex&) const = default;
+};
+struct Frame {
+  glm::vec3 scale{1.0f}, translate{0.0f};
+  std::string name;  // at most 15 characters in a file (16 with no terminator)
+  std::vector<Vertex> verts;
+  bool operator==(const Frame&) const = default;
+};
+struct GlVertex {
+  float s = 0, t = 0;  // normalised texture coordinates
+  uint32_t xyz = 0;
+  bool operator==(const GlVertex&) const = default;
+};
+struct GlCmd {
+  bool fan = false;  // false: triangle strip
+  std::vector<GlVertex> verts;
+  bool operator==(const GlCmd&) const = default;
+};
+
+struct Model {
+  int32_t skinwidth = 0, skinheight = 0;
+  uint32_t num_xyz = 0;  // vertices per frame
+  std::vector<std::string> skins;
+  std::vector<St> st;
+  std::vector<Triangle> tris;
+  std::vector<Frame> frames;
+  std::vector<GlCmd> glcmds;
+  bool operator==(const Model&) const = default;
+};
+
+// Position = byte * scale + translate, in Quake units (Z up).
+glm::vec3 position(const Frame& frame, uint32_t vertex);
+// The unit normal for a table index; the zero vector for an index >= 162 (see the policy).
+glm::vec3 normal(uint8_t index);
+std::span<const glm::vec3> normal_table();
+// The table index whose normal is closest to n (largest dot product).
+uint8_t nearest_normal(glm::vec3 n);
+
+struct Bounds {
+  glm::vec3 min{0.0f}, max{0.0f};
+  bool operator==(const Bounds&) const = default;
+};
+Bounds frame_bounds(const Frame& frame);
+Bounds model_bounds(const Model& model);  // union over all frames
+
+// ---------------------------------------------------------------------------------------------
+// Engines: which engine would load the file as it is.
+struct EngineVerdict {
+  std::string_view engine;  // "quake2", "yamagi", "q2pro"
+  bool loads = false;
+  std::string reason;  // why not, or what it would do (e.g. drop triangles); empty when clean
+};
+
+// ---------------------------------------------------------------------------------------------
+// Decode.
+struct DecodeOptions {
+  bool strict = false;  // warnings become errors (and the model is refused)
+  Limits limits{};
+};
+
+struct DecodeResult {
+  bool header_read = false;  // false when the file is shorter than a header
+  Header header{};
+  std::optional<Model> model;  // set when no error was found
+  std::vector<Diagnostic> diagnostics;
+  std::vector<EngineVerdict> engines;
+  uint32_t dropped_triangles = 0;  // repaired away (see MD2_TRIANGLE_INDEX_OUT_OF_RANGE)
+  uint64_t file_size = 0;
+  bool ok() const { return model.has_value(); }
+  std::size_t count(Severity s) const;
+};
+
+DecodeResult decode(std::span<const std::byte> bytes, const DecodeOptions& options = {});
+
+// ---------------------------------------------------------------------------------------------
+// Encode: model -> bytes. decode(encode(m)).model == m for every model that decodes cleanly.
+std::vector<std::byte> encode(const Model& model);
+// Triangle-strip/fan commands for the GL renderers, built from the triangles.
+std::vector<GlCmd> make_glcmds(const Model& model);
+// Quantise one frame of float positions (Quake units) and normals to the packed format: the
+// frame's own bounds give scale and translate, so the error is at most scale / 2 per axis.
+Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
+                     std::span<const glm::vec3> normals);
+
+// ---------------------------------------------------------------------------------------------
+// Clips: frames grouped into animations.
+struct Clip {
+  std::string name;
+  uint32_t first = 0, last = 0;  // inclusive frame range
+  float fps = 10.0f;             // Quake 2 runs animations at 10 Hz (100 ms frames)
+  bool loop = true;              // a looping clip closes back onto its first frame
+  bool operator==(const Clip&) const = default;
+};
+
+enum class ClipMode { automatic, stem, q2player, none };
+
+// The frame name without its trailing digits: "stand01" -> "stand".
+std::string_view frame_stem(std::string_view name);
+// Consecutive frames with the same stem form a clip; a repeated stem gets a "_2" suffix.
+std::vector<Clip> clips_by_stem(const Model& model);
+// The Quake 2 player animations (198 frames).
+std::vector<Clip> q2player_clips();
+inline constexpr uint32_t kQ2PlayerFrames = 198;
+// automatic: the player preset for a 198-frame model, stem grouping otherwise.
+std::vector<Clip> make_clips(const Model& model, ClipMode mode);
+// Clips whose name starts with "death" (or "crdeath") play once; the rest loop.
+bool clip_loops_by_default(std::string_view name);
+
+// ---------------------------------------------------------------------------------------------
+// Images: 8-bit paletted images, the form of Quake 2 skins.
+struct IndexedImage {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;                   // width * height palette indices
+  std::array<std::array<uint8_t, 3>, 256> palette{};
+  bool operator==(const IndexedImage&) const = default;
+};
+std::vector<std::byte> encode_pcx(const IndexedImage& image);
+
+// ---------------------------------------------------------------------------------------------
+// The project's own animated sample: a small robot with stand, run, attack and death clips, a
+// skin made by the same code, glcmds, and limits every engine accepts.
+struct Sample {
+  Model model;
+  IndexedImage skin;
+};
+Sample make_sample();
+
+}  // namespace md2

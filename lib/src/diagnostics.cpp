@@ -1,0 +1,141 @@
+// The one table of diagnostic codes. docs/diagnostics.md is generated from it
+// (`make docs`), and a test fails when the checked-in page is stale.
+#include <cstddef>
+#include <string>
+
+#include "md2/md2.hpp"
+
+namespace md2 {
+namespace {
+
+using enum Severity;
+
+constexpr CodeInfo kTable[] = {
+    {Code::MD2_TRUNCATED_HEADER, "MD2_TRUNCATED_HEADER", error,
+     "file is {0} bytes, shorter than the 68-byte MD2 header", "refused"},
+    {Code::MD2_BAD_IDENT, "MD2_BAD_IDENT", error, "ident is {0}, not \"IDP2\"", "refused"},
+    {Code::MD2_BAD_VERSION, "MD2_BAD_VERSION", error, "version is {0}, not 8", "refused"},
+    {Code::MD2_NEGATIVE_COUNT, "MD2_NEGATIVE_COUNT", error, "{0} is negative ({1})", "refused"},
+    {Code::MD2_COUNT_OVER_LIMIT, "MD2_COUNT_OVER_LIMIT", error,
+     "{0} is {1}, over this decoder's limit of {2}", "refused"},
+    {Code::MD2_EMPTY_SECTION, "MD2_EMPTY_SECTION", error,
+     "{0} is 0: a model needs at least one", "refused (every engine refuses it too)"},
+    {Code::MD2_BAD_SKIN_SIZE, "MD2_BAD_SKIN_SIZE", error,
+     "skin size {0}x{1} is outside 1..{2}", "refused (texture coordinates divide by it)"},
+    {Code::MD2_BAD_FRAMESIZE, "MD2_BAD_FRAMESIZE", error,
+     "framesize {0} is less than 40 + 4 * num_xyz = {1}", "refused"},
+    {Code::MD2_SECTION_INSIDE_HEADER, "MD2_SECTION_INSIDE_HEADER", error,
+     "{0} section starts at {1}, before the end of the 68-byte header", "refused"},
+    {Code::MD2_SECTION_OUT_OF_BOUNDS, "MD2_SECTION_OUT_OF_BOUNDS", error,
+     "{0} section [{1}, {2}) ends past the end of the file ({3} bytes)", "refused"},
+    {Code::MD2_OFS_END_OUT_OF_BOUNDS, "MD2_OFS_END_OUT_OF_BOUNDS", error,
+     "ofs_end {0} is outside the file ({1} bytes); it may be truncated", "refused"},
+    {Code::MD2_NO_USABLE_TRIANGLES, "MD2_NO_USABLE_TRIANGLES", error,
+     "all {0} triangles were dropped for out-of-range indices", "refused"},
+    {Code::MD2_FRAME_NOT_FINITE, "MD2_FRAME_NOT_FINITE", error,
+     "frame {0} has a scale or translate that is not a finite number", "refused"},
+    {Code::MD2_TRIANGLE_INDEX_OUT_OF_RANGE, "MD2_TRIANGLE_INDEX_OUT_OF_RANGE", warning,
+     "{0} triangles index past num_xyz ({1}) or num_st ({2}); first is triangle {3}",
+     "each such triangle is dropped and counted (as q2pro does)"},
+    {Code::MD2_NORMAL_INDEX_OUT_OF_RANGE, "MD2_NORMAL_INDEX_OUT_OF_RANGE", warning,
+     "{0} vertices have a normal index >= 162; first is frame {1} vertex {2}", "that vertex gets a zero normal"},
+    {Code::MD2_SKIN_NAME_UNTERMINATED, "MD2_SKIN_NAME_UNTERMINATED", warning,
+     "skin {0} has no terminating NUL in its 64 bytes", "the skin name is ignored"},
+    {Code::MD2_SKIN_NAME_NOT_PRINTABLE, "MD2_SKIN_NAME_NOT_PRINTABLE", warning,
+     "skin {0} has a non-printable byte 0x{1} in its name", "the skin name is ignored"},
+    {Code::MD2_SKIN_NAME_EMPTY, "MD2_SKIN_NAME_EMPTY", warning, "skin {0} has an empty name",
+     "the skin name is ignored"},
+    {Code::MD2_FRAME_NAME_NOT_PRINTABLE, "MD2_FRAME_NAME_NOT_PRINTABLE", warning,
+     "frame {0} has a non-printable byte 0x{1} in its name",
+     "the name is cut at that byte (and the frame is named frameNNN if nothing is left)"},
+    {Code::MD2_GLCMD_OVERRUN, "MD2_GLCMD_OVERRUN", warning,
+     "glcmd with {0} vertices at int {1} runs past num_glcmds ({2})",
+     "all glcmds are discarded; triangles are used"},
+    {Code::MD2_GLCMD_INDEX_OUT_OF_RANGE, "MD2_GLCMD_INDEX_OUT_OF_RANGE", warning,
+     "glcmd vertex index {0} is past num_xyz ({1})",
+     "all glcmds are discarded; triangles are used"},
+    {Code::MD2_GLCMD_UNTERMINATED, "MD2_GLCMD_UNTERMINATED", warning,
+     "glcmd stream of {0} ints has no terminating 0", "all glcmds are discarded; triangles are used"},
+    {Code::MD2_FRAMESIZE_PADDED, "MD2_FRAMESIZE_PADDED", warning,
+     "framesize {0} is more than 40 + 4 * num_xyz = {1}",
+     "framesize is used as the stride; the padding is skipped"},
+    {Code::MD2_TRAILING_BYTES, "MD2_TRAILING_BYTES", warning,
+     "{0} bytes after ofs_end {1}", "accepted and ignored"},
+    {Code::MD2_NO_GLCMDS, "MD2_NO_GLCMDS", note,
+     "no glcmds: the original Quake 2 renderer draws nothing", "triangles are used"},
+    {Code::MD2_DEGENERATE_TRIANGLE, "MD2_DEGENERATE_TRIANGLE", note,
+     "{0} triangles repeat a vertex; first is triangle {1}", "kept (they draw nothing)"},
+    {Code::MD2_EMPTY_FRAME_NAME, "MD2_EMPTY_FRAME_NAME", note,
+     "{0} frames have an empty name; first is frame {1}", "named frameNNN for clips"},
+    {Code::MD2_DUPLICATE_FRAME_NAME, "MD2_DUPLICATE_FRAME_NAME", note,
+     "{0} frames repeat an earlier frame's name; first is frame {1} ({2})", "kept"},
+    {Code::MD2_ST_OUTSIDE_SKIN, "MD2_ST_OUTSIDE_SKIN", note,
+     "{0} texture coordinates lie outside the {1}x{2} skin; first is st {3} ({4}, {5})",
+     "kept (the texture repeats)"},
+};
+
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::MD2_ST_OUTSIDE_SKIN) + 1,
+              "every Code has one row, in enum order");
+
+constexpr bool table_in_enum_order() {
+  for (std::size_t i = 0; i < std::size(kTable); ++i)
+    if (static_cast<std::size_t>(kTable[i].code) != i) return false;
+  return true;
+}
+static_assert(table_in_enum_order());
+
+}  // namespace
+
+std::string_view to_string(Severity s) {
+  switch (s) {
+    case Severity::note: return "note";
+    case Severity::warning: return "warning";
+    case Severity::error: return "error";
+  }
+  return "error";
+}
+
+std::span<const CodeInfo> diagnostic_table() { return kTable; }
+
+const CodeInfo& code_info(Code code) { return kTable[static_cast<std::size_t>(code)]; }
+
+std::string message(const Diagnostic& d) {
+  const std::string_view t = code_info(d.code).message;
+  std::string out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] == '{' && i + 2 < t.size() && t[i + 2] == '}' && t[i + 1] >= '0' && t[i + 1] <= '9') {
+      const std::size_t k = static_cast<std::size_t>(t[i + 1] - '0');
+      out += k < d.args.size() ? d.args[k] : std::string("?");
+      i += 2;
+    } else {
+      out += t[i];
+    }
+  }
+  return out;
+}
+
+std::string diagnostics_markdown() {
+  std::string s =
+      "# Diagnostics\n\n"
+      "<!-- Generated from lib/src/diagnostics.cpp by `make docs`; do not edit by hand. -->\n\n"
+      "Every finding of `md2tool` is one of these codes, with a severity, one byte offset in the\n"
+      "file and arguments. The CLI prints it as `file.md2:@OFFSET: severity[CODE]: message`.\n"
+      "`error` refuses the file; `warning` applies the repair shown and goes on (`--strict`\n"
+      "makes warnings errors); `note` is an oddity that engines accept.\n\n"
+      "| code | severity | message | what md2tool does |\n"
+      "| --- | --- | --- | --- |\n";
+  for (const CodeInfo& c : kTable) {
+    s += "| `";
+    s += c.name;
+    s += "` | ";
+    s += to_string(c.severity);
+    s += " | ";
+    s += c.message;
+    s += " | ";
+    s += c.repair;
+    s += " |\n";
+  }
+  return s;
+}
+
+}  // namespace md2

@@ -1,0 +1,80 @@
+// Small builders for tests: MD2 bytes made in code, and byte patching.
+#pragma once
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "md2/md2.hpp"
+
+namespace md2test {
+
+using Bytes = std::vector<std::byte>;
+
+inline Bytes sample_bytes() { return md2::encode(md2::make_sample().model); }
+
+inline void put_i32(Bytes& b, std::size_t at, int32_t v) { std::memcpy(b.data() + at, &v, 4); }
+inline void put_f32(Bytes& b, std::size_t at, float v) { std::memcpy(b.data() + at, &v, 4); }
+inline void put_u16(Bytes& b, std::size_t at, uint16_t v) { std::memcpy(b.data() + at, &v, 2); }
+inline void put_i16(Bytes& b, std::size_t at, int16_t v) { std::memcpy(b.data() + at, &v, 2); }
+inline void put_u8(Bytes& b, std::size_t at, uint8_t v) { b[at] = std::byte{v}; }
+inline int32_t get_i32(const Bytes& b, std::size_t at) {
+  int32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+// A three-vertex, one-triangle, two-frame model: the smallest valid MD2.
+inline md2::Model tiny_model() {
+  md2::Model m;
+  m.skinwidth = 8;
+  m.skinheight = 8;
+  m.num_xyz = 3;
+  m.skins = {"tiny.pcx"};
+  m.st = {{0, 0}, {8, 0}, {0, 8}};
+  m.tris = {{{0, 2, 1}, {0, 2, 1}}};
+  for (int f = 0; f < 2; ++f) {
+    md2::Frame fr;
+    fr.name = "idle0" + std::to_string(f + 1);
+    fr.scale = {0.5f, 0.25f, 2.0f};
+    fr.translate = {-1.0f, 3.0f, float(f)};
+    fr.verts = {{{0, 0, 0}, 5}, {{255, 0, 10}, 6}, {{0, 128, 255}, 7}};
+    m.frames.push_back(fr);
+  }
+  m.glcmds = md2::make_glcmds(m);
+  return m;
+}
+
+inline const md2::Diagnostic* find(const md2::DecodeResult& r, md2::Code c) {
+  for (const md2::Diagnostic& d : r.diagnostics)
+    if (d.code == c) return &d;
+  return nullptr;
+}
+
+inline void write_bytes(const std::filesystem::path& p, const Bytes& b) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A fresh, empty folder under the test temp dir, named after the running test.
+inline std::filesystem::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : name)
+    if (c == '/') c = '_';
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "md2tool-tests" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace md2test

@@ -1,0 +1,153 @@
+// The real-world models in ../shared/corpus (see its MANIFEST.tsv). Skipped with a message
+// when the folder is absent; no file from it is part of this project.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "helpers.hpp"
+
+using namespace md2test;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Row {
+  std::string path;
+  int skinwidth, skinheight, frames, verts, st, tris, glcmds, skins;
+  std::string first_frame, last_frame, anomalies;
+};
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(line);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  if (!line.empty() && line.back() == sep) out.push_back("");
+  return out;
+}
+
+const fs::path kCorpus = MD2_CORPUS_DIR;
+
+std::vector<Row> manifest() {
+  std::vector<Row> rows;
+  std::ifstream in(kCorpus / "MANIFEST.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const auto c = split(line, '\t');
+    if (c.size() < 16) continue;
+    // sha256 bytes repo commit path skinwidth skinheight frames verts st tris glcmds skins first last ...
+    const std::string owner_repo = c[2];
+    std::string dir = owner_repo;
+    dir.replace(dir.find('/'), 1, "__");
+    rows.push_back({(kCorpus / dir / c[4]).string(), std::stoi(c[5]), std::stoi(c[6]), std::stoi(c[7]),
+                    std::stoi(c[8]), std::stoi(c[9]), std::stoi(c[10]), std::stoi(c[11]), std::stoi(c[12]),
+                    c[13], c[14], c.size() > 16 ? c[16] : ""});
+  }
+  return rows;
+}
+
+Bytes read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  Bytes b(s.size());
+  std::memcpy(b.data(), s.data(), s.size());
+  return b;
+}
+
+bool known_broken(const Row& r) {
+  return r.path.ends_with("malformed_zero_numvertices.md2") || r.path.ends_with("ratamahatta.md2");
+}
+
+#define SKIP_WITHOUT_CORPUS()                                                                 \
+  if (!fs::exists(kCorpus / "MANIFEST.tsv"))                                                  \
+  GTEST_SKIP() << "../shared/corpus is absent: real-world model tests skipped (" << kCorpus \
+               << ")"
+
+}  // namespace
+
+TEST(Corpus, ConsistentFilesDecodeWithTheManifestCounts) {
+  SKIP_WITHOUT_CORPUS();
+  const auto rows = manifest();
+  ASSERT_GE(rows.size(), 20u);
+  int checked = 0;
+  for (const Row& row : rows) {
+    if (known_broken(row)) continue;
+    SCOPED_TRACE(row.path);
+    const md2::DecodeResult r = md2::decode(read(row.path));
+    ASSERT_TRUE(r.ok()) << md2::message(r.diagnostics.front());
+    const md2::Model& m = *r.model;
+    EXPECT_EQ(m.skinwidth, row.skinwidth);
+    EXPECT_EQ(m.skinheight, row.skinheight);
+    EXPECT_EQ(m.frames.size(), std::size_t(row.frames));
+    EXPECT_EQ(m.num_xyz, uint32_t(row.verts));
+    EXPECT_EQ(m.st.size(), std::size_t(row.st));
+    EXPECT_EQ(m.tris.size() + r.dropped_triangles, std::size_t(row.tris));
+    EXPECT_EQ(r.header.num_glcmds, row.glcmds);
+    EXPECT_EQ(m.skins.size(), std::size_t(row.skins));
+    EXPECT_EQ(m.frames.front().name, row.first_frame);
+    EXPECT_EQ(m.frames.back().name, row.last_frame);
+    EXPECT_EQ(r.count(md2::Severity::error), 0u);
+    // Every position is byte * scale + translate and finite.
+    for (const md2::Frame& f : m.frames)
+      for (uint32_t v = 0; v < m.num_xyz; ++v) ASSERT_TRUE(std::isfinite(md2::position(f, v).x));
+    // Re-encoding what we decoded gives a file that decodes to the same model.
+    const md2::DecodeResult again = md2::decode(md2::encode(m));
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again.model->frames, m.frames);
+    EXPECT_EQ(again.model->tris, m.tris);
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(rows.size()) - 2);
+}
+
+TEST(Corpus, BrokenFilesAreRejectedWithACode) {
+  SKIP_WITHOUT_CORPUS();
+  int seen = 0;
+  for (const Row& row : manifest()) {
+    if (!known_broken(row)) continue;
+    ++seen;
+    const md2::DecodeResult r = md2::decode(read(row.path));
+    EXPECT_FALSE(r.ok()) << row.path;
+    ASSERT_FALSE(r.diagnostics.empty());
+    EXPECT_EQ(r.diagnostics.front().severity, md2::Severity::error);
+    if (row.path.ends_with("malformed_zero_numvertices.md2")) {
+      EXPECT_EQ(r.diagnostics.front().code, md2::Code::MD2_EMPTY_SECTION);
+      EXPECT_EQ(r.diagnostics.front().offset, md2::field::num_xyz);
+    } else {
+      EXPECT_NE(find(r, md2::Code::MD2_COUNT_OVER_LIMIT), nullptr);
+      EXPECT_NE(find(r, md2::Code::MD2_NEGATIVE_COUNT), nullptr);
+    }
+  }
+  EXPECT_EQ(seen, 2);
+}
+
+TEST(Corpus, TrailingByteLoadsWithAWarning) {
+  SKIP_WITHOUT_CORPUS();
+  for (const Row& row : manifest()) {
+    if (!row.path.ends_with("harry/weapon.md2")) continue;
+    const md2::DecodeResult r = md2::decode(read(row.path));
+    ASSERT_TRUE(r.ok());
+    const md2::Diagnostic* d = find(r, md2::Code::MD2_TRAILING_BYTES);
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->offset, 94556u);
+    EXPECT_EQ(d->args[0], "1");
+    EXPECT_FALSE(md2::decode(read(row.path), {.strict = true}).ok());
+    return;
+  }
+  FAIL() << "harry/weapon.md2 not in the manifest";
+}
+
+TEST(Corpus, PlayerModelsGetThePreset) {
+  SKIP_WITHOUT_CORPUS();
+  for (const Row& row : manifest()) {
+    if (row.frames != 198 || known_broken(row)) continue;
+    const md2::DecodeResult r = md2::decode(read(row.path));
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(md2::make_clips(*r.model, md2::ClipMode::automatic), md2::q2player_clips()) << row.path;
+  }
+}

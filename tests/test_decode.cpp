@@ -1,0 +1,190 @@
+// Decoding against the format as written down, not against our own encoder: the first test
+// builds its bytes field by field.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include <glm/geometric.hpp>
+
+#include "helpers.hpp"
+
+using namespace md2test;
+
+namespace {
+
+// Appends little-endian values, independently of the library's writer.
+struct Raw {
+  Bytes b;
+  template <typename T>
+  void put(T v) {
+    const auto* p = reinterpret_cast<const std::byte*>(&v);
+    b.insert(b.end(), p, p + sizeof v);
+  }
+  void name(const char* s, std::size_t width) {
+    for (std::size_t i = 0; i < width; ++i) b.push_back(std::byte(i < std::strlen(s) ? s[i] : 0));
+  }
+};
+
+// Two frames of four vertices, two triangles, one skin, signed st, one strip glcmd.
+Bytes hand_made() {
+  Raw r;
+  const int32_t num_xyz = 4, num_st = 4, num_tris = 2, num_frames = 2, num_skins = 1;
+  const int32_t framesize = 40 + 4 * num_xyz;
+  const int32_t num_glcmds = 1 + 3 * 4 + 1;
+  const int32_t ofs_skins = 68, ofs_st = ofs_skins + 64, ofs_tris = ofs_st + 4 * num_st,
+                ofs_frames = ofs_tris + 12 * num_tris, ofs_glcmds = ofs_frames + framesize * num_frames,
+                ofs_end = ofs_glcmds + 4 * num_glcmds;
+  for (int32_t v : {0x32504449, 8, 64, 32, framesize, num_skins, num_xyz, num_st, num_tris, num_glcmds,
+                    num_frames, ofs_skins, ofs_st, ofs_tris, ofs_frames, ofs_glcmds, ofs_end})
+    r.put(v);
+  r.name("models/hand/skin.pcx", 64);
+  for (int16_t v : {int16_t(-3), int16_t(0), int16_t(64), int16_t(0), int16_t(64), int16_t(32), int16_t(0), int16_t(32)})
+    r.put(v);
+  for (int v : {0, 2, 1, 0, 2, 1, 0, 3, 2, 0, 3, 2}) r.put(static_cast<uint16_t>(v));
+  for (int f = 0; f < num_frames; ++f) {
+    for (float v : {0.5f, 0.25f, 2.0f}) r.put(v);
+    for (float v : {-10.0f, 5.5f, float(f) - 24.0f}) r.put(v);
+    r.name(f == 0 ? "wave01" : "wave02", 16);
+    const uint8_t verts[4][4] = {{0, 0, 0, 5}, {255, 0, 10, 84}, {255, 255, 20, 161}, {0, 255, uint8_t(30 + f), 0}};
+    for (const auto& v : verts)
+      for (uint8_t x : v) r.put(x);
+  }
+  r.put(int32_t(4));
+  for (int k : {1, 0, 2, 3}) {
+    r.put(float(k) / 4);
+    r.put(float(k) / 8);
+    r.put(int32_t(k));
+  }
+  r.put(int32_t(0));
+  return r.b;
+}
+
+}  // namespace
+
+TEST(Decode, HandMadeFileMatchesTheFormula) {
+  const Bytes b = hand_made();
+  const md2::DecodeResult r = md2::decode(b);
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  const md2::Model& m = *r.model;
+  EXPECT_EQ(r.header.ident, md2::kIdent);
+  EXPECT_EQ(r.header.ofs_end, static_cast<int32_t>(b.size()));
+  EXPECT_EQ(m.skinwidth, 64);
+  EXPECT_EQ(m.skinheight, 32);
+  ASSERT_EQ(m.skins.size(), 1u);
+  EXPECT_EQ(m.skins[0], "models/hand/skin.pcx");
+  ASSERT_EQ(m.st.size(), 4u);
+  EXPECT_EQ(m.st[0].s, -3);  // st is signed
+  EXPECT_EQ(m.st[2].t, 32);
+  ASSERT_EQ(m.tris.size(), 2u);
+  EXPECT_EQ(m.tris[1].xyz, (std::array<uint16_t, 3>{0, 3, 2}));
+  ASSERT_EQ(m.frames.size(), 2u);
+  EXPECT_EQ(m.frames[1].name, "wave02");
+  // Position = byte * scale + translate, every vertex of every frame.
+  const uint8_t bytes[4][3] = {{0, 0, 0}, {255, 0, 10}, {255, 255, 20}, {0, 255, 30}};
+  for (int f = 0; f < 2; ++f) {
+    for (uint32_t v = 0; v < 4; ++v) {
+      const glm::vec3 p = md2::position(m.frames[f], v);
+      const float z_byte = v == 3 ? float(30 + f) : float(bytes[v][2]);
+      EXPECT_FLOAT_EQ(p.x, bytes[v][0] * 0.5f - 10.0f);
+      EXPECT_FLOAT_EQ(p.y, bytes[v][1] * 0.25f + 5.5f);
+      EXPECT_FLOAT_EQ(p.z, z_byte * 2.0f + float(f) - 24.0f);
+    }
+  }
+  EXPECT_EQ(m.frames[0].verts[2].normal, 161);
+  // glcmds: a strip of four vertices.
+  ASSERT_EQ(m.glcmds.size(), 1u);
+  EXPECT_FALSE(m.glcmds[0].fan);
+  ASSERT_EQ(m.glcmds[0].verts.size(), 4u);
+  EXPECT_EQ(m.glcmds[0].verts[0].xyz, 1u);
+  EXPECT_FLOAT_EQ(m.glcmds[0].verts[3].s, 0.75f);
+  // st -3 lies outside the skin: a note, not a failure.
+  const md2::Diagnostic* d = find(r, md2::Code::MD2_ST_OUTSIDE_SKIN);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->offset, 68u + 64u);
+}
+
+TEST(Decode, NormalTable) {
+  const auto table = md2::normal_table();
+  ASSERT_EQ(table.size(), 162u);
+  for (const glm::vec3& n : table) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  EXPECT_FLOAT_EQ(md2::normal(5).z, 1.0f);  // table entry 5 is straight up
+  EXPECT_EQ(md2::normal(162), glm::vec3(0.0f));
+  EXPECT_EQ(md2::normal(255), glm::vec3(0.0f));
+  for (uint8_t i = 0; i < 162; ++i) EXPECT_EQ(md2::nearest_normal(md2::normal(i)), i);
+}
+
+TEST(Decode, SampleDecodesWithExpectedCounts) {
+  const md2::DecodeResult r = md2::decode(sample_bytes());
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty()) << md2::message(r.diagnostics.front());
+  EXPECT_EQ(r.model->num_xyz, 48u);
+  EXPECT_EQ(r.model->tris.size(), 72u);
+  EXPECT_EQ(r.model->frames.size(), 19u);
+  EXPECT_FALSE(r.model->glcmds.empty());
+  for (const md2::EngineVerdict& e : r.engines) EXPECT_TRUE(e.loads) << e.engine << ": " << e.reason;
+}
+
+TEST(Decode, SampleIsAQuake2PlayerSizedFigure) {
+  const md2::Model m = md2::make_sample().model;
+  const md2::Bounds b = md2::frame_bounds(m.frames[0]);
+  EXPECT_NEAR(b.min.z, -24.0f, 0.2f);
+  EXPECT_NEAR(b.max.z, 32.0f, 0.2f);
+}
+
+TEST(Decode, TruncationSweepFailsCleanlyAtEveryPrefix) {
+  const Bytes full = sample_bytes();
+  for (std::size_t n = 0; n < full.size(); ++n) {
+    const Bytes prefix(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n));
+    const md2::DecodeResult r = md2::decode(prefix);
+    ASSERT_FALSE(r.ok()) << "prefix of " << n << " bytes decoded";
+    ASSERT_GT(r.count(md2::Severity::error), 0u) << n;
+    for (const md2::Diagnostic& d : r.diagnostics) ASSERT_LE(d.offset, full.size()) << n;
+  }
+}
+
+TEST(Decode, HeaderClaimingHugeCountsFailsWithoutAllocating) {
+  Bytes b = sample_bytes();
+  put_i32(b, md2::field::num_frames, 0x7FFFFFFF);
+  put_i32(b, md2::field::num_xyz, 0x7FFFFFFF);
+  const md2::DecodeResult r = md2::decode(b);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(find(r, md2::Code::MD2_COUNT_OVER_LIMIT), nullptr);
+}
+
+TEST(Decode, StrictMakesWarningsErrors) {
+  Bytes b = sample_bytes();
+  b.push_back(std::byte{0});  // a trailing byte: a warning
+  EXPECT_TRUE(md2::decode(b).ok());
+  const md2::DecodeResult strict = md2::decode(b, {.strict = true});
+  EXPECT_FALSE(strict.ok());
+  ASSERT_EQ(strict.diagnostics.size(), 1u);
+  EXPECT_EQ(strict.diagnostics[0].severity, md2::Severity::error);
+}
+
+TEST(Decode, EngineVerdictsFollowTheirLimits) {
+  md2::Model m = tiny_model();
+  m.skinheight = 512;  // over the original renderer's 480, and q2pro's 480
+  const md2::DecodeResult r = md2::decode(md2::encode(m));
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.engines.size(), 3u);
+  EXPECT_FALSE(r.engines[0].loads);
+  EXPECT_NE(r.engines[0].reason.find("480"), std::string::npos);
+  EXPECT_FALSE(r.engines[2].loads);
+
+  md2::Model big = tiny_model();
+  big.num_xyz = 2100;  // fine for our decoder, over every engine's 2048
+  for (md2::Frame& f : big.frames) f.verts.resize(2100);
+  const md2::DecodeResult rb = md2::decode(md2::encode(big));
+  ASSERT_TRUE(rb.ok());
+  for (const md2::EngineVerdict& e : rb.engines) EXPECT_FALSE(e.loads) << e.engine;
+
+  // q2pro drops bad triangles and still loads; the original renderer does not check them.
+  md2::Model bad = tiny_model();
+  bad.tris.push_back({{0, 1, 9}, {0, 1, 2}});
+  const md2::DecodeResult rd = md2::decode(md2::encode(bad));
+  ASSERT_TRUE(rd.ok());
+  EXPECT_EQ(rd.dropped_triangles, 1u);
+  EXPECT_FALSE(rd.engines[0].loads);
+  EXPECT_TRUE(rd.engines[2].loads);
+  EXPECT_NE(rd.engines[2].reason.find("dropping 1"), std::string::npos);
+}

@@ -1,0 +1,18 @@
+# The command line: everything that touches files, flags, stdout/stderr and exit codes.
+add_library(md2cli STATIC
+  md2tool/cli.cpp
+  md2tool/io.cpp
+  md2tool/cmd_info.cpp
+  md2tool/cmd_sample.cpp
+
+)
+target_include_directories(md2cli PUBLIC md2tool)
+target_link_libraries(md2cli PUBLIC md2core PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(md2cli PRIVATE MD2TOOL_VERSION="${PROJECT_VERSION}")
+
+add_executable(md2tool md2tool/main.cpp)
+target_link_libraries(md2tool PRIVATE md2cli)
+
+# Writes docs/diagnostics.md from the library's code table (`make docs`).
+add_executable(md2-gen-docs gen_docs.cpp)
+target_link_libraries(md2-gen-docs PRIVATE md2core)

@@ -1,0 +1,74 @@
+#include "cli.hpp"
+
+#include <algorithm>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+namespace md2tool {
+
+void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
+  for (const md2::Diagnostic& d : diags)
+    os << file << ":@" << d.offset << ": " << md2::to_string(d.severity) << '['
+       << md2::code_info(d.code).name << "]: " << md2::message(d) << '\n';
+}
+
+const char* clip_mode_name(md2::ClipMode m) {
+  switch (m) {
+    case md2::ClipMode::automatic: return "auto";
+    case md2::ClipMode::stem: return "stem";
+    case md2::ClipMode::q2player: return "q2player";
+    case md2::ClipMode::none: return "none";
+  }
+  return "auto";
+}
+
+std::vector<std::string> clip_mode_names() { return {"auto", "stem", "q2player", "none"}; }
+
+md2::ClipMode parse_clip_mode(const std::string& name) {
+  for (md2::ClipMode m : {md2::ClipMode::automatic, md2::ClipMode::stem, md2::ClipMode::q2player, md2::ClipMode::none})
+    if (name == clip_mode_name(m)) return m;
+  return md2::ClipMode::automatic;
+}
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"md2tool: inspect and convert Quake 2 MD2 models", "md2tool"};
+  app.set_version_flag("--version", std::string("md2tool ") + MD2TOOL_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();  // -v and -q are accepted before or after the subcommand
+  int verbose = 0;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "Say more (repeatable)");
+  app.add_flag("-q,--quiet", quiet, "Print errors only");
+
+  InfoOptions info;
+  SampleOptions sample;
+  CLI::App* info_cmd = register_info(app, info);
+  CLI::App* sample_cmd = register_sample(app, sample);
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();  // the help of the subcommand named, if one was
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return kExitOk;
+  } catch (const CLI::CallForVersion& e) {
+    out << e.what() << '\n';
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    err << "md2tool: " << e.what() << '\n';
+    err << "Run 'md2tool --help' or 'md2tool COMMAND --help' for usage.\n";
+    return kExitUsage;
+  }
+  Context ctx{out, err, quiet ? -1 : verbose};
+  if (info_cmd->parsed()) return run_info(info, ctx);
+  if (sample_cmd->parsed()) return run_sample(sample, ctx);
+  return kExitUsage;
+}
+
+}  // namespace md2tool

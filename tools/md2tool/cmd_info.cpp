@@ -1,0 +1,184 @@
+// md2tool info: header, counts, skins, clips, bounds, diagnostics and engine verdicts.
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "io.hpp"
+
+namespace md2tool {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json vec_json(glm::vec3 v) { return ordered_json::array({v.x, v.y, v.z}); }
+
+std::string vec_text(glm::vec3 v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << '(' << v.x << ", " << v.y << ", " << v.z << ')';
+  return s.str();
+}
+
+ordered_json header_json(const md2::Header& h) {
+  return ordered_json{{"ident", h.ident},           {"version", h.version},
+                      {"skinwidth", h.skinwidth},   {"skinheight", h.skinheight},
+                      {"framesize", h.framesize},   {"num_skins", h.num_skins},
+                      {"num_xyz", h.num_xyz},       {"num_st", h.num_st},
+                      {"num_tris", h.num_tris},     {"num_glcmds", h.num_glcmds},
+                      {"num_frames", h.num_frames}, {"ofs_skins", h.ofs_skins},
+                      {"ofs_st", h.ofs_st},         {"ofs_tris", h.ofs_tris},
+                      {"ofs_frames", h.ofs_frames}, {"ofs_glcmds", h.ofs_glcmds},
+                      {"ofs_end", h.ofs_end}};
+}
+
+ordered_json report_json(const std::string& file, const md2::DecodeResult& r, const InfoOptions& o,
+                         const std::string& read_error) {
+  ordered_json j;
+  j["schema"] = "md2tool.info/1";
+  j["file"] = file;
+  j["ok"] = r.ok();
+  if (!read_error.empty()) {
+    j["read_error"] = read_error;
+    return j;
+  }
+  j["bytes"] = r.file_size;
+  if (r.header_read) j["header"] = header_json(r.header);
+  if (r.model) {
+    const md2::Model& m = *r.model;
+    j["skins"] = m.skins;
+    j["triangles_used"] = m.tris.size();
+    j["dropped_triangles"] = r.dropped_triangles;
+    ordered_json clips = ordered_json::array();
+    const md2::ClipMode mode = parse_clip_mode(o.clips);
+    for (const md2::Clip& c : md2::make_clips(m, mode))
+      clips.push_back({{"name", c.name}, {"first", c.first}, {"last", c.last},
+                       {"frames", c.last - c.first + 1}, {"fps", c.fps}, {"loop", c.loop}});
+    j["clip_mode"] = clip_mode_name(mode == md2::ClipMode::automatic
+                                        ? (m.frames.size() == md2::kQ2PlayerFrames ? md2::ClipMode::q2player
+                                                                                   : md2::ClipMode::stem)
+                                        : mode);
+    j["clips"] = clips;
+    const md2::Bounds b = md2::model_bounds(m);
+    j["bounds"] = {{"min", vec_json(b.min)}, {"max", vec_json(b.max)}};
+    if (o.frames) {
+      ordered_json frames = ordered_json::array();
+      for (std::size_t i = 0; i < m.frames.size(); ++i) {
+        const md2::Bounds fb = md2::frame_bounds(m.frames[i]);
+        frames.push_back({{"index", i}, {"name", m.frames[i].name}, {"min", vec_json(fb.min)},
+                          {"max", vec_json(fb.max)}});
+      }
+      j["frames"] = frames;
+    }
+  }
+  ordered_json diags = ordered_json::array();
+  for (const md2::Diagnostic& d : r.diagnostics)
+    diags.push_back({{"code", md2::code_info(d.code).name}, {"severity", md2::to_string(d.severity)},
+                     {"offset", d.offset}, {"message", md2::message(d)}, {"args", d.args}});
+  j["diagnostics"] = diags;
+  ordered_json engines = ordered_json::array();
+  for (const md2::EngineVerdict& e : r.engines)
+    engines.push_back({{"engine", e.engine}, {"loads", e.loads}, {"reason", e.reason}});
+  j["engines"] = engines;
+  return j;
+}
+
+void report_text(std::ostream& os, const std::string& file, const md2::DecodeResult& r, const InfoOptions& o) {
+  os << file << ": " << r.file_size << " bytes";
+  if (!r.header_read) {
+    os << ", not an MD2 (too short for a header)\n";
+    return;
+  }
+  const md2::Header& h = r.header;
+  os << (r.ok() ? ", MD2 version " : ", invalid MD2 (version ") << h.version << (r.ok() ? "" : ")") << '\n';
+  os << "  skin size " << h.skinwidth << "x" << h.skinheight << ", framesize " << h.framesize << '\n';
+  os << "  counts: skins " << h.num_skins << ", xyz " << h.num_xyz << ", st " << h.num_st << ", tris "
+     << h.num_tris << ", glcmds " << h.num_glcmds << ", frames " << h.num_frames << '\n';
+  os << "  offsets: skins " << h.ofs_skins << ", st " << h.ofs_st << ", tris " << h.ofs_tris << ", frames "
+     << h.ofs_frames << ", glcmds " << h.ofs_glcmds << ", end " << h.ofs_end << '\n';
+  if (r.model) {
+    const md2::Model& m = *r.model;
+    if (m.skins.empty()) os << "  skins: none named\n";
+    for (std::size_t i = 0; i < m.skins.size(); ++i)
+      os << "  skin " << i << ": " << (m.skins[i].empty() ? "(ignored)" : m.skins[i]) << '\n';
+    if (r.dropped_triangles > 0)
+      os << "  triangles: " << m.tris.size() << " used, " << r.dropped_triangles << " dropped\n";
+    const auto clips = md2::make_clips(m, parse_clip_mode(o.clips));
+    os << "  clips (" << clips.size() << "):\n";
+    for (const md2::Clip& c : clips)
+      os << "    " << std::left << std::setw(12) << c.name << std::right << std::setw(4) << c.first << " - "
+         << std::setw(4) << c.last << "  " << std::setw(3) << (c.last - c.first + 1) << " frames  "
+         << (c.loop ? "loop" : "once") << '\n';
+    const md2::Bounds b = md2::model_bounds(m);
+    os << "  bounds: " << vec_text(b.min) << " to " << vec_text(b.max) << '\n';
+    if (o.frames) {
+      for (std::size_t i = 0; i < m.frames.size(); ++i) {
+        const md2::Bounds fb = md2::frame_bounds(m.frames[i]);
+        os << "    frame " << std::setw(4) << i << " " << std::left << std::setw(16) << m.frames[i].name
+           << std::right << vec_text(fb.min) << " to " << vec_text(fb.max) << '\n';
+      }
+    }
+  }
+  os << "  engines:";
+  for (const md2::EngineVerdict& e : r.engines) {
+    os << ' ' << e.engine << ' ' << (e.loads ? "loads" : "refuses");
+    if (!e.reason.empty()) os << " (" << e.reason << ')';
+    os << (&e == &r.engines.back() ? "" : ";");
+  }
+  os << '\n';
+}
+
+}  // namespace
+
+CLI::App* register_info(CLI::App& app, InfoOptions& o) {
+  CLI::App* c = app.add_subcommand("info", "Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines");
+  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_flag("--json", o.json, "One JSON object per file (one document for one file, one per line for many)");
+  c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  c->add_flag("--frames", o.frames, "Also list every frame with its bounds");
+  c->add_option("--clips", o.clips,
+                "How frames are grouped into clips: auto (q2player for 198 frames, else stem), stem, q2player, none")
+      ->check(CLI::IsMember(clip_mode_names()))
+      ->capture_default_str();
+  return c;
+}
+
+int run_info(const InfoOptions& o, Context& ctx) {
+  int status = kExitOk;
+  std::vector<std::string> failed;
+  for (const std::string& file : o.files) {
+    ReadResult in = read_file(file);
+    md2::DecodeResult r;
+    if (in.error.empty()) r = md2::decode(in.bytes, {.strict = o.strict});
+    const bool ok = in.error.empty() && r.ok();
+    if (!ok) {
+      status = kExitBadInput;
+      failed.push_back(file);
+    }
+    if (o.json) {
+      ctx.out << report_json(file, r, o, in.error).dump(o.files.size() == 1 ? 2 : -1) << '\n';
+      continue;
+    }
+    if (!in.error.empty()) {
+      ctx.err << file << ": error[IO_READ]: " << in.error << '\n';
+      continue;
+    }
+    if (ctx.verbosity >= 0) report_text(ctx.out, file, r, o);
+    std::vector<md2::Diagnostic> shown;
+    for (const md2::Diagnostic& d : r.diagnostics)
+      if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
+    print_diagnostics(ctx.err, file, shown);
+  }
+  if (o.files.size() > 1 && !failed.empty() && !o.json) {
+    std::sort(failed.begin(), failed.end());
+    ctx.err << failed.size() << " of " << o.files.size() << " files failed:\n";
+    for (const std::string& f : failed) ctx.err << "  " << f << '\n';
+  }
+  return status;
+}
+
+}  // namespace md2tool

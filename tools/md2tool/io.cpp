@@ -1,0 +1,75 @@
+#include "io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <system_error>
+
+namespace md2tool {
+
+namespace fs = std::filesystem;
+
+ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
+  ReadResult r;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) {
+    r.error = "cannot open: no such file";
+    return r;
+  }
+  if (!fs::is_regular_file(status)) {
+    r.error = "cannot open: not a regular file";
+    return r;
+  }
+  const uint64_t size = fs::file_size(path, ec);
+  if (ec) {
+    r.error = "cannot read size: " + ec.message();
+    return r;
+  }
+  if (size > max_bytes) {
+    r.error = "file is " + std::to_string(size) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
+    return r;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    r.error = std::string("cannot open: ") + std::strerror(errno);
+    return r;
+  }
+  r.bytes.resize(size);
+  in.read(reinterpret_cast<char*>(r.bytes.data()), static_cast<std::streamsize>(size));
+  if (static_cast<uint64_t>(in.gcount()) != size) {
+    r.bytes.clear();
+    r.error = "read failed";
+  }
+  return r;
+}
+
+std::string write_file_atomic(const fs::path& path, std::span<const std::byte> bytes) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::random_device rd;
+  const fs::path tmp = dir / (".md2tool-" + path.filename().string() + "." + std::to_string(rd()) + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot create " + tmp.string() + ": " + std::strerror(errno);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      return "cannot write " + tmp.string();
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    return "cannot rename into " + path.string() + ": " + ec.message();
+  }
+  return {};
+}
+
+}  // namespace md2tool

@@ -1,0 +1,24 @@
+// File access for the command line: whole-file reads and all-or-nothing writes.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace md2tool {
+
+struct ReadResult {
+  std::vector<std::byte> bytes;
+  std::string error;  // empty on success
+};
+// Reads a whole regular file, refusing anything over max_bytes.
+ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uint64_t{1} << 30);
+
+// Writes to a temporary name in the destination folder, then renames it into place: a failure
+// leaves no partial file, and an existing file is replaced only whole. Returns an error message
+// or an empty string.
+std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
+
+}  // namespace md2tool
