@@ -1,13 +1,24 @@
-# The core (decode, validate, encode, clips, sample) needs the standard library and GLM alone.
+# The core (decode, validate, encode, expand, clips, sample) needs the standard library and
+# GLM alone. image.cpp is the one file that uses stb; gltf.cpp the one that uses tinygltf.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
 add_library(md2core STATIC
   src/clips.cpp
   src/decode.cpp
   src/diagnostics.cpp
   src/encode.cpp
   src/engines.cpp
+  src/expand.cpp
+  src/gltf.cpp
+  src/image.cpp
   src/normals.cpp
   src/pcx.cpp
   src/sample.cpp
 )
 target_include_directories(md2core PUBLIC include PRIVATE src)
-target_link_libraries(md2core PUBLIC glm::glm)
+target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+# tinygltf is compiled into gltf.cpp (writer only, image code off) rather than linked from
+# libtinygltf.so, so no other library's copy of its symbols (libdraco exports one) can be
+# picked up at link time.
+set_source_files_properties(src/gltf.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")

@@ -4,6 +4,8 @@ add_library(md2cli STATIC
   md2tool/io.cpp
   md2tool/cmd_info.cpp
   md2tool/cmd_sample.cpp
+  md2tool/cmd_convert.cpp
+  md2tool/skins.cpp
 
 )
 target_include_directories(md2cli PUBLIC md2tool)

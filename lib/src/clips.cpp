@@ -1,7 +1,9 @@
 // Clips: frames grouped into animations. Frame names in real files are unreliable (pain1..pain12
 // covering three animations, death101..death308 covering three), so 198-frame player models
 // use the Quake 2 player table, which is what the game code itself plays (p_client.c, m_player.h).
+#include <charconv>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "md2/md2.hpp"
@@ -88,6 +90,64 @@ std::vector<Clip> make_clips(const Model& model, ClipMode mode) {
   all.first = 0;
   all.last = frames - 1;
   return {all};
+}
+
+ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames) {
+  ClipsFileResult out;
+  std::size_t line_start = 0;
+  int line_no = 0;
+  const auto parse_uint = [](const std::string& s, uint32_t& v) {
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && p == s.data() + s.size();
+  };
+  while (line_start < text.size()) {
+    std::size_t end = text.find('\n', line_start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string line(text.substr(line_start, end - line_start));
+    const uint64_t at = line_start;
+    line_start = end + 1;
+    ++line_no;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream in(line);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    if (words.empty()) continue;
+    const auto syntax = [&] {
+      std::string shown = line.substr(0, 60);
+      while (!shown.empty() && (shown.back() == '\r' || shown.back() == ' ')) shown.pop_back();
+      out.diagnostics.push_back({Code::CLIPS_SYNTAX, Severity::error, at, {std::to_string(line_no), shown}});
+    };
+    Clip c;
+    c.name = words[0];
+    if (words.size() < 3 || words.size() > 5 || !parse_uint(words[1], c.first) || !parse_uint(words[2], c.last)) {
+      syntax();
+      continue;
+    }
+    c.loop = clip_loops_by_default(c.name);
+    bool ok = true;
+    for (std::size_t i = 3; i < words.size(); ++i) {
+      if (words[i] == "loop") c.loop = true;
+      else if (words[i] == "once") c.loop = false;
+      else {
+        float fps = 0;
+        const auto [p, ec] = std::from_chars(words[i].data(), words[i].data() + words[i].size(), fps);
+        if (ec != std::errc() || p != words[i].data() + words[i].size() || !(fps > 0.0f && fps <= 1000.0f) || i != 3) ok = false;
+        else c.fps = fps;
+      }
+    }
+    if (!ok) {
+      syntax();
+      continue;
+    }
+    if (c.first > c.last || c.last >= num_frames) {
+      out.diagnostics.push_back({Code::CLIPS_RANGE, Severity::error, at,
+                                 {std::to_string(line_no), c.name, std::to_string(c.first), std::to_string(c.last),
+                                  std::to_string(num_frames == 0 ? 0 : num_frames - 1)}});
+      continue;
+    }
+    out.clips.push_back(std::move(c));
+  }
+  return out;
 }
 
 }  // namespace md2

@@ -72,9 +72,31 @@ constexpr CodeInfo kTable[] = {
     {Code::MD2_ST_OUTSIDE_SKIN, "MD2_ST_OUTSIDE_SKIN", note,
      "{0} texture coordinates lie outside the {1}x{2} skin; first is st {3} ({4}, {5})",
      "kept (the texture repeats)"},
+    {Code::SKIN_NOT_FOUND, "SKIN_NOT_FOUND", warning,
+     "skin {0} ({1}) was not found in the model's folder or the game folder",
+     "that skin is left out"},
+    {Code::SKIN_PATH_REFUSED, "SKIN_PATH_REFUSED", warning,
+     "skin {0} ({1}) leaves the allowed folders (absolute, '..', or a link outside)",
+     "never read; that skin is left out"},
+    {Code::SKIN_GUESSED, "SKIN_GUESSED", note,
+     "no named skin was found; using {0} beside the model", "used as the first skin"},
+    {Code::SKIN_NONE, "SKIN_NONE", warning, "no skin image was found for this model",
+     "the material has no texture (never a dummy URI)"},
+    {Code::IMAGE_PCX_BAD_HEADER, "IMAGE_PCX_BAD_HEADER", warning,
+     "not an 8-bit single-plane RLE PCX ({0})", "the image is not used"},
+    {Code::IMAGE_PCX_TRUNCATED, "IMAGE_PCX_TRUNCATED", warning,
+     "PCX pixel data ends early at row {0}", "the image is not used"},
+    {Code::IMAGE_PCX_NO_PALETTE, "IMAGE_PCX_NO_PALETTE", warning,
+     "PCX has no 256-colour palette at its end", "the image is not used"},
+    {Code::IMAGE_UNSUPPORTED, "IMAGE_UNSUPPORTED", warning,
+     "image could not be decoded: {0}", "the image is not used"},
+    {Code::CLIPS_SYNTAX, "CLIPS_SYNTAX", error,
+     "line {0}: expected `name first last [fps] [loop|once]`, got `{1}`", "refused"},
+    {Code::CLIPS_RANGE, "CLIPS_RANGE", error,
+     "line {0}: clip {1} frames {2}-{3} are outside 0-{4} or reversed", "refused"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::MD2_ST_OUTSIDE_SKIN) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::CLIPS_RANGE) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {
@@ -119,20 +141,27 @@ std::string diagnostics_markdown() {
       "# Diagnostics\n\n"
       "<!-- Generated from lib/src/diagnostics.cpp by `make docs`; do not edit by hand. -->\n\n"
       "Every finding of `md2tool` is one of these codes, with a severity, one byte offset in the\n"
-      "file and arguments. The CLI prints it as `file.md2:@OFFSET: severity[CODE]: message`.\n"
+      "file it is about (the MD2, a skin image or a clips file) and arguments. The CLI prints it\n"
+      "as `file:@OFFSET: severity[CODE]: message`.\n"
       "`error` refuses the file; `warning` applies the repair shown and goes on (`--strict`\n"
       "makes warnings errors); `note` is an oddity that engines accept.\n\n"
       "| code | severity | message | what md2tool does |\n"
       "| --- | --- | --- | --- |\n";
+  const auto cell = [&](std::string_view text) {
+    for (char ch : text) {
+      if (ch == '|') s += '\\';  // a pipe would end the table cell
+      s += ch;
+    }
+  };
   for (const CodeInfo& c : kTable) {
     s += "| `";
     s += c.name;
     s += "` | ";
     s += to_string(c.severity);
     s += " | ";
-    s += c.message;
+    cell(c.message);
     s += " | ";
-    s += c.repair;
+    cell(c.repair);
     s += " |\n";
   }
   return s;

@@ -76,19 +76,21 @@ std::array<Pose, 19> poses_and_names(std::array<std::string, 19>& names) {
   };
   for (int i = 0; i < 4; ++i) {
     Pose p;
+    // Bob and swing a quarter cycle apart, so no two frames of the sample are equal.
     const float phase = static_cast<float>(i) * std::numbers::pi_v<float> / 2;
-    p.bob = 0.6f * std::sin(phase);
+    p.bob = 0.6f * (std::cos(phase) - 1.0f);  // frame 0 stands at full height
     p.swing[kArmL] = p.swing[kArmR] = 4.0f * std::sin(phase);
     add("stand0" + std::to_string(i + 1), p);
   }
   for (int i = 0; i < 6; ++i) {
-    const float s = std::sin(static_cast<float>(i) * 2 * std::numbers::pi_v<float> / 6);
+    const float phase = static_cast<float>(i) * 2 * std::numbers::pi_v<float> / 6;
+    const float s = std::sin(phase);
     Pose p;
     p.swing[kLegL] = 35 * s;
     p.swing[kLegR] = -35 * s;
     p.swing[kArmL] = -30 * s;
     p.swing[kArmR] = 30 * s;
-    p.bob = std::abs(s);
+    p.bob = 1.0f + 0.5f * std::cos(phase);
     add("run0" + std::to_string(i + 1), p);
   }
   for (int i = 0; i < 4; ++i) {
@@ -99,7 +101,7 @@ std::array<Pose, 19> poses_and_names(std::array<std::string, 19>& names) {
   }
   for (int i = 0; i < 5; ++i) {
     Pose p;
-    const float t = static_cast<float>(i) / 4;
+    const float t = static_cast<float>(i + 1) / 5;
     p.fall = 90.0f * t;
     p.swing[kArmL] = p.swing[kArmR] = 40.0f * t;
     add("death0" + std::to_string(i + 1), p);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "io.hpp"
 
 namespace md2tool {
 
@@ -13,6 +14,35 @@ void print_diagnostics(std::ostream& os, const std::string& file, const std::vec
   for (const md2::Diagnostic& d : diags)
     os << file << ":@" << d.offset << ": " << md2::to_string(d.severity) << '['
        << md2::code_info(d.code).name << "]: " << md2::message(d) << '\n';
+}
+
+Loaded load_md2(const std::string& file, bool strict) {
+  Loaded l;
+  ReadResult in = read_file(file);
+  if (!in.error.empty()) {
+    l.read_error = in.error;
+    return l;
+  }
+  l.result = md2::decode(in.bytes, {.strict = strict});
+  return l;
+}
+
+void report_load(const Context& ctx, const std::string& file, const Loaded& l) {
+  if (!l.read_error.empty()) {
+    ctx.err << file << ": error[IO_READ]: " << l.read_error << '\n';
+    return;
+  }
+  std::vector<md2::Diagnostic> shown;
+  for (const md2::Diagnostic& d : l.result.diagnostics)
+    if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
+  print_diagnostics(ctx.err, file, shown);
+}
+
+void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total) {
+  if (total < 2 || failed.empty()) return;
+  std::sort(failed.begin(), failed.end());
+  err << failed.size() << " of " << total << " files failed:\n";
+  for (const std::string& f : failed) err << "  " << f << '\n';
 }
 
 const char* clip_mode_name(md2::ClipMode m) {
@@ -45,7 +75,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   InfoOptions info;
   SampleOptions sample;
+  ConvertOptions convert;
   CLI::App* info_cmd = register_info(app, info);
+  CLI::App* convert_cmd = register_convert(app, convert);
   CLI::App* sample_cmd = register_sample(app, sample);
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
@@ -68,6 +100,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   Context ctx{out, err, quiet ? -1 : verbose};
   if (info_cmd->parsed()) return run_info(info, ctx);
   if (sample_cmd->parsed()) return run_sample(sample, ctx);
+  if (convert_cmd->parsed()) return run_convert(convert, ctx);
   return kExitUsage;
 }
 

@@ -151,33 +151,19 @@ int run_info(const InfoOptions& o, Context& ctx) {
   int status = kExitOk;
   std::vector<std::string> failed;
   for (const std::string& file : o.files) {
-    ReadResult in = read_file(file);
-    md2::DecodeResult r;
-    if (in.error.empty()) r = md2::decode(in.bytes, {.strict = o.strict});
-    const bool ok = in.error.empty() && r.ok();
-    if (!ok) {
+    const Loaded l = load_md2(file, o.strict);
+    if (!l.ok()) {
       status = kExitBadInput;
       failed.push_back(file);
     }
     if (o.json) {
-      ctx.out << report_json(file, r, o, in.error).dump(o.files.size() == 1 ? 2 : -1) << '\n';
+      ctx.out << report_json(file, l.result, o, l.read_error).dump(o.files.size() == 1 ? 2 : -1) << '\n';
       continue;
     }
-    if (!in.error.empty()) {
-      ctx.err << file << ": error[IO_READ]: " << in.error << '\n';
-      continue;
-    }
-    if (ctx.verbosity >= 0) report_text(ctx.out, file, r, o);
-    std::vector<md2::Diagnostic> shown;
-    for (const md2::Diagnostic& d : r.diagnostics)
-      if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
-    print_diagnostics(ctx.err, file, shown);
+    if (l.read_error.empty() && ctx.verbosity >= 0) report_text(ctx.out, file, l.result, o);
+    report_load(ctx, file, l);
   }
-  if (o.files.size() > 1 && !failed.empty() && !o.json) {
-    std::sort(failed.begin(), failed.end());
-    ctx.err << failed.size() << " of " << o.files.size() << " files failed:\n";
-    for (const std::string& f : failed) ctx.err << "  " << f << '\n';
-  }
+  if (!o.json) print_failures(ctx.err, failed, o.files.size());
   return status;
 }
 

@@ -28,6 +28,18 @@ const char* clip_mode_name(md2::ClipMode m);
 std::vector<std::string> clip_mode_names();
 md2::ClipMode parse_clip_mode(const std::string& name);  // name is one of clip_mode_names()
 
+// Reads and decodes one MD2 file.
+struct Loaded {
+  md2::DecodeResult result;
+  std::string read_error;  // set when the file could not be read
+  bool ok() const { return read_error.empty() && result.ok(); }
+};
+Loaded load_md2(const std::string& file, bool strict);
+// Prints a read error or the decode diagnostics (errors only when quiet).
+void report_load(const Context& ctx, const std::string& file, const Loaded& loaded);
+// The closing list of a batch: "N of M files failed:" and the sorted names.
+void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total);
+
 // ---- md2tool info
 struct InfoOptions {
   std::vector<std::string> files;
@@ -38,6 +50,26 @@ struct InfoOptions {
 };
 CLI::App* register_info(CLI::App& app, InfoOptions& o);
 int run_info(const InfoOptions& o, Context& ctx);
+
+// ---- md2tool convert
+struct ConvertOptions {
+  std::vector<std::string> files;
+  std::string output;   // -o: one input only; .glb or .gltf
+  std::string out_dir;  // --out-dir: <stem>.<format> for each input
+  std::string format = "glb";
+  std::string clips = "auto";  // a clip mode or a clips file
+  float fps = 10.0f;
+  std::string interpolation = "linear";
+  uint32_t base_frame = 0;
+  std::string uv = "skin";
+  float scale = 1.0f / 32.0f;
+  std::string game_dir;
+  std::vector<std::string> skins;
+  std::string weights = "sparse";
+  bool strict = false;
+};
+CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
+int run_convert(const ConvertOptions& o, Context& ctx);
 
 // ---- md2tool make-sample
 struct SampleOptions {

@@ -88,6 +88,18 @@ enum class Code : uint16_t {
   MD2_EMPTY_FRAME_NAME,
   MD2_DUPLICATE_FRAME_NAME,
   MD2_ST_OUTSIDE_SKIN,
+  // Skins (convert): the offset is the skin name's in the MD2, or 0 in an image file.
+  SKIN_NOT_FOUND,
+  SKIN_PATH_REFUSED,
+  SKIN_GUESSED,
+  SKIN_NONE,
+  IMAGE_PCX_BAD_HEADER,
+  IMAGE_PCX_TRUNCATED,
+  IMAGE_PCX_NO_PALETTE,
+  IMAGE_UNSUPPORTED,
+  // Clips files (--clips FILE): the offset is the byte offset of the line.
+  CLIPS_SYNTAX,
+  CLIPS_RANGE,
 };
 
 struct CodeInfo {
@@ -224,6 +236,18 @@ Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
                      std::span<const glm::vec3> normals);
 
 // ---------------------------------------------------------------------------------------------
+// Expand: MD2 indexes positions (xyz) and texture coordinates (st) separately per triangle
+// corner; glTF needs one index. One output vertex per distinct (xyz, st) pair, in order of
+// first use.
+struct ExpandedMesh {
+  std::vector<uint32_t> xyz;      // per output vertex: its MD2 vertex
+  std::vector<uint16_t> st;       // per output vertex: its st index
+  std::vector<uint32_t> indices;  // three per triangle, in the MD2's winding
+  uint32_t degenerate_dropped = 0;  // triangles that repeat an xyz index (they draw nothing)
+};
+ExpandedMesh expand(const Model& model);
+
+// ---------------------------------------------------------------------------------------------
 // Clips: frames grouped into animations.
 struct Clip {
   std::string name;
@@ -247,6 +271,14 @@ std::vector<Clip> make_clips(const Model& model, ClipMode mode);
 // Clips whose name starts with "death" (or "crdeath") play once; the rest loop.
 bool clip_loops_by_default(std::string_view name);
 
+// Clips from a text file: one clip a line, `name first last [fps] [loop|once]`; '#' starts a
+// comment. Ranges are checked against num_frames.
+struct ClipsFileResult {
+  std::vector<Clip> clips;
+  std::vector<Diagnostic> diagnostics;  // errors: the file is refused when any is present
+};
+ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames);
+
 // ---------------------------------------------------------------------------------------------
 // Images: 8-bit paletted images, the form of Quake 2 skins.
 struct IndexedImage {
@@ -256,6 +288,69 @@ struct IndexedImage {
   bool operator==(const IndexedImage&) const = default;
 };
 std::vector<std::byte> encode_pcx(const IndexedImage& image);
+
+struct RgbaImage {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // width * height * 4, rows top to bottom
+  bool operator==(const RgbaImage&) const = default;
+};
+RgbaImage to_rgba(const IndexedImage& image);
+
+struct ImageResult {
+  std::optional<RgbaImage> image;
+  std::optional<Diagnostic> error;  // set when image is not
+};
+inline constexpr uint32_t kMaxImageSize = 16384;  // width and height
+// Quake 2 PCX: 8 bits, one plane, RLE, 256-colour palette after a 0x0C byte.
+ImageResult decode_pcx(std::span<const std::byte> bytes);
+// PCX by its header, else PNG, TGA, JPEG, BMP (stb_image).
+ImageResult decode_image(std::span<const std::byte> bytes);
+std::vector<std::byte> encode_png(const RgbaImage& image);
+
+// ---------------------------------------------------------------------------------------------
+// glTF 2.0 writer (tinygltf lives behind this one stage). Quake is Z-up with +X forward; glTF
+// is Y-up with +Z forward and +X left, so glTF (x, y, z) = scale * Quake (y, z, x): a rotation,
+// so the winding is kept, and Quake's clockwise front faces become counter-clockwise.
+enum class UvMode { skin, engine };  // st / size, or (st + 0.5) / size as the GL renderers draw
+enum class Interpolation { linear, step };
+enum class WeightsLayout { sparse, dense };
+
+struct GltfOptions {
+  float scale = 1.0f / 32.0f;  // metres per Quake unit: a 56-unit player is 1.75 m
+  uint32_t base_frame = 0;
+  UvMode uv = UvMode::skin;
+  Interpolation interpolation = Interpolation::linear;
+  WeightsLayout weights = WeightsLayout::sparse;
+  bool binary = true;           // .glb; false: .gltf JSON with bin_uri and image_uris
+  std::string name = "model";   // node and mesh name
+  std::string bin_uri;          // .gltf only: the buffer's file name
+  std::vector<std::string> image_uris;  // .gltf only: one per skin
+  std::string generator = "md2tool";
+};
+
+struct GltfSkin {
+  std::string name;              // the variant name
+  std::vector<std::byte> png;    // encoded image
+};
+
+struct GltfStats {
+  uint32_t vertices_in = 0, vertices_out = 0, triangles = 0, targets = 0, clips = 0, skins = 0;
+  uint32_t zero_targets_dropped = 0, degenerate_dropped = 0, normals_repaired = 0;
+  uint64_t weights_bytes = 0;  // animation output data as written
+};
+
+struct GltfOutput {
+  std::vector<std::byte> glb;   // binary: the whole .glb
+  std::string json;             // not binary: the .gltf text
+  std::vector<std::byte> bin;   // not binary: the .bin content
+  GltfStats stats;
+};
+
+GltfOutput write_gltf(const Model& model, std::span<const Clip> clips, std::span<const GltfSkin> skins,
+                      const GltfOptions& options);
+// The glTF position of a vertex of a frame, as write_gltf places it.
+glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);
+glm::vec3 gltf_direction(glm::vec3 quake);
 
 // ---------------------------------------------------------------------------------------------
 // The project's own animated sample: a small robot with stand, run, attack and death clips, a

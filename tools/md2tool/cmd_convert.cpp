@@ -1,0 +1,238 @@
+// md2tool convert: MD2 -> animated glTF 2.0 (.glb, or .gltf + .bin + PNG skins).
+#include <filesystem>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "io.hpp"
+#include "skins.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr uint64_t kMaxImageFile = uint64_t{64} << 20;
+
+bool is_clip_mode(const std::string& s) {
+  for (const std::string& m : clip_mode_names())
+    if (s == m) return true;
+  return false;
+}
+
+void promote(std::vector<md2::Diagnostic>& diags, bool strict) {
+  if (!strict) return;
+  for (md2::Diagnostic& d : diags)
+    if (d.severity == md2::Severity::warning) d.severity = md2::Severity::error;
+}
+
+bool has_error(const std::vector<md2::Diagnostic>& diags) {
+  for (const md2::Diagnostic& d : diags)
+    if (d.severity == md2::Severity::error) return true;
+  return false;
+}
+
+void print(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
+  std::vector<md2::Diagnostic> shown;
+  for (const md2::Diagnostic& d : diags)
+    if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
+  print_diagnostics(ctx.err, file, shown);
+}
+
+
+// Converts one file; returns its exit status.
+int convert_one(const ConvertOptions& o, const std::string& file, const fs::path& out_path, Context& ctx) {
+  const Loaded l = load_md2(file, o.strict);
+  report_load(ctx, file, l);
+  if (!l.ok()) return kExitBadInput;
+  const md2::Model& m = *l.result.model;
+
+  if (o.base_frame >= m.frames.size()) {
+    ctx.err << file << ": error[USAGE]: --base-frame " << o.base_frame << " is past the last frame ("
+            << m.frames.size() - 1 << ")\n";
+    return kExitUsage;
+  }
+
+  // Clips: a mode, or a clips file.
+  std::vector<md2::Clip> clips;
+  if (is_clip_mode(o.clips)) {
+    clips = md2::make_clips(m, parse_clip_mode(o.clips));
+    for (md2::Clip& c : clips) c.fps = o.fps;
+  } else {
+    ReadResult in = read_file(o.clips, uint64_t{1} << 20);
+    if (!in.error.empty()) {
+      ctx.err << o.clips << ": error[IO_READ]: " << in.error << '\n';
+      return kExitBadInput;
+    }
+    const std::string text(reinterpret_cast<const char*>(in.bytes.data()), in.bytes.size());
+    md2::ClipsFileResult parsed = md2::parse_clips_file(text, static_cast<uint32_t>(m.frames.size()));
+    print(ctx, o.clips, parsed.diagnostics);
+    if (has_error(parsed.diagnostics)) return kExitBadInput;
+    clips = std::move(parsed.clips);
+  }
+
+  // Skins: --skin files as given, else the lookup.
+  std::vector<FoundSkin> found;
+  std::vector<md2::Diagnostic> skin_diags;
+  if (!o.skins.empty()) {
+    for (const std::string& s : o.skins) found.push_back({s, fs::path(s).stem().string()});
+  } else {
+    SkinLookup lookup = find_skins(m, l.result.header, {file, o.game_dir});
+    found = std::move(lookup.skins);
+    skin_diags = std::move(lookup.diagnostics);
+  }
+  std::vector<md2::GltfSkin> skins;
+  std::vector<std::pair<std::string, md2::Diagnostic>> image_diags;
+  for (const FoundSkin& f : found) {
+    ReadResult in = read_file(f.path, kMaxImageFile);
+    if (!in.error.empty()) {
+      ctx.err << f.path.string() << ": " << (o.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
+      if (o.strict) return kExitBadInput;
+      continue;
+    }
+    md2::ImageResult img = md2::decode_image(in.bytes);
+    if (!img.image) {
+      std::vector<md2::Diagnostic> d = {*img.error};
+      promote(d, o.strict);
+      print(ctx, f.path.string(), d);
+      if (has_error(d)) return kExitBadInput;
+      continue;
+    }
+    skins.push_back({f.name, md2::encode_png(*img.image)});
+    if (ctx.verbosity > 0)
+      ctx.err << file << ": skin " << f.path.string() << " (" << img.image->width << "x" << img.image->height << ")\n";
+  }
+  if (skins.empty())
+    skin_diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
+  promote(skin_diags, o.strict);
+  print(ctx, file, skin_diags);
+  if (has_error(skin_diags)) return kExitBadInput;
+
+  md2::GltfOptions g;
+  g.scale = o.scale;
+  g.base_frame = o.base_frame;
+  g.uv = o.uv == "engine" ? md2::UvMode::engine : md2::UvMode::skin;
+  g.interpolation = o.interpolation == "step" ? md2::Interpolation::step : md2::Interpolation::linear;
+  g.weights = o.weights == "dense" ? md2::WeightsLayout::dense : md2::WeightsLayout::sparse;
+  g.binary = out_path.extension() != ".gltf";
+  g.name = fs::path(file).stem().string();
+  g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
+  const std::string stem = out_path.stem().string();
+  if (!g.binary) {
+    g.bin_uri = stem + ".bin";
+    for (std::size_t i = 0; i < skins.size(); ++i) g.image_uris.push_back(stem + "_skin" + std::to_string(i) + ".png");
+  }
+  const md2::GltfOutput out = md2::write_gltf(m, clips, skins, g);
+
+  // Write: side files first, the .gltf/.glb last; on failure remove what this call wrote.
+  std::vector<std::pair<fs::path, std::span<const std::byte>>> files;
+  const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
+  if (g.binary) {
+    files.push_back({out_path, out.glb});
+  } else {
+    files.push_back({dir / g.bin_uri, out.bin});
+    for (std::size_t i = 0; i < skins.size(); ++i) files.push_back({dir / g.image_uris[i], skins[i].png});
+    files.push_back({out_path, std::as_bytes(std::span(out.json))});
+  }
+  std::vector<fs::path> written;
+  for (const auto& [path, bytes] : files) {
+    if (std::string e = write_file_atomic(path, bytes); !e.empty()) {
+      ctx.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
+      std::error_code ignored;
+      for (const fs::path& w : written) fs::remove(w, ignored);
+      return kExitCannotWrite;
+    }
+    written.push_back(path);
+  }
+  if (ctx.verbosity > 0) {
+    const md2::GltfStats& s = out.stats;
+    uint64_t bytes = 0;
+    for (const auto& f : files) bytes += f.second.size();
+    ctx.err << file << " -> " << out_path.string() << ": vertices " << s.vertices_in << " in, " << s.vertices_out
+            << " out; " << s.triangles << " triangles; " << s.targets << " morph targets";
+    if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";
+    ctx.err << "; " << s.clips << " clips; " << s.skins << " skins; weights " << s.weights_bytes << " bytes; "
+            << bytes << " bytes written\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
+  CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)");
+  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_option("-o,--output", o.output, "Output file for one input: .glb or .gltf (default: <stem>.glb here)");
+  c->add_option("--out-dir", o.out_dir, "Output folder for the inputs: <stem>.<format> each (created if missing)");
+  c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf"}))->capture_default_str();
+  c->add_option("--clips", o.clips,
+                "auto (q2player for 198 frames, else stem), stem, q2player, none, or a clips file of "
+                "`name first last [fps] [loop|once]` lines")
+      ->capture_default_str();
+  c->add_option("--fps", o.fps, "Keyframe rate of the clips (Quake 2 plays 10)")->check(CLI::Range(0.1f, 1000.0f))->capture_default_str();
+  c->add_option("--interpolation", o.interpolation, "Weights sampler: linear (the engine's lerp) or step")
+      ->check(CLI::IsMember({"linear", "step"}))
+      ->capture_default_str();
+  c->add_option("--base-frame", o.base_frame, "Frame used as the base mesh")->capture_default_str();
+  c->add_option("--uv", o.uv, "Texture coordinates: skin (st / size) or engine ((st + 0.5) / size)")
+      ->check(CLI::IsMember({"skin", "engine"}))
+      ->capture_default_str();
+  c->add_option("--scale", o.scale, "Metres per Quake unit (default 1/32: a 56-unit player is 1.75 m)")
+      ->check(CLI::Range(1e-6f, 1e6f));
+  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
+  c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable; the first is the default)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
+      ->check(CLI::IsMember({"sparse", "dense"}))
+      ->capture_default_str();
+  c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  return c;
+}
+
+int run_convert(const ConvertOptions& o, Context& ctx) {
+  if (!o.output.empty() && o.files.size() > 1) {
+    ctx.err << "md2tool: -o names one output; use --out-dir for " << o.files.size() << " inputs\n";
+    return kExitUsage;
+  }
+  if (!o.output.empty() && !o.out_dir.empty()) {
+    ctx.err << "md2tool: -o and --out-dir cannot be used together\n";
+    return kExitUsage;
+  }
+  if (!o.output.empty()) {
+    const std::string ext = fs::path(o.output).extension().string();
+    if (ext != ".glb" && ext != ".gltf") {
+      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb or .gltf\n";
+      return kExitUsage;
+    }
+  }
+  if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
+    ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
+    return kExitUsage;
+  }
+  if (!o.out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    if (ec) {
+      ctx.err << o.out_dir << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
+      return kExitCannotWrite;
+    }
+  }
+  int status = kExitOk;
+  std::vector<std::string> failed;
+  for (const std::string& file : o.files) {
+    fs::path out_path;
+    if (!o.output.empty()) out_path = o.output;
+    else out_path = fs::path(o.out_dir.empty() ? "." : o.out_dir) / (fs::path(file).stem().string() + "." + o.format);
+    const int s = convert_one(o, file, out_path, ctx);
+    if (s != kExitOk) {
+      failed.push_back(file);
+      if (status == kExitOk) status = s;
+    }
+  }
+  print_failures(ctx.err, failed, o.files.size());
+  return status;
+}
+
+}  // namespace md2tool
