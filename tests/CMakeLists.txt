@@ -9,6 +9,7 @@ add_executable(md2_tests
   test_cli.cpp
   test_corpus.cpp
   test_gltf.cpp
+  test_convert.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
