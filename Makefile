@@ -8,9 +8,12 @@ WERROR ?= 0
 CMAKE_FLAGS ?=
 CMAKE_ARGS = -S . -B $(BUILD) -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS)
 MD2TOOL = $(BUILD)/tools/md2tool
+# npm packages used only by tests, kept inside the build tree.
+NPM_DIR = $(BUILD)/npm
+NPM_STAMP = $(NPM_DIR)/node_modules/.md2tool-installed
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps deps-test configure build demo test docs clean
+.PHONY: all deps deps-test configure build demo test docs clean npm
 
 all: build
 
@@ -31,7 +34,16 @@ demo: build
 	@$(MD2TOOL) make-sample -o $(DEMO)
 	@$(MD2TOOL) info $(DEMO)/sample.md2
 
+npm: $(NPM_STAMP)
+
+$(NPM_STAMP): tests/clients/package.json
+	@mkdir -p $(NPM_DIR)
+	@cp tests/clients/package.json $(NPM_DIR)/package.json
+	@cd $(NPM_DIR) && npm install --no-audit --no-fund --loglevel=error >/dev/null
+	@touch $@
+
 test: deps-test configure
+	@$(MAKE) --no-print-directory npm
 	@cmake --build $(BUILD) -j $(JOBS)
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 

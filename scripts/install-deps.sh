@@ -7,7 +7,7 @@ profile="${1:-build}"
 
 build_pkgs=(cmake make g++ pkg-config libglm-dev libcli11-dev nlohmann-json3-dev
             libtinygltf-dev libstb-dev)
-test_pkgs=(libgtest-dev nodejs npm)
+test_pkgs=(libgtest-dev nodejs npm blender python3-numpy)
 
 pkgs=("${build_pkgs[@]}")
 case "$profile" in

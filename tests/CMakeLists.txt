@@ -17,3 +17,30 @@ target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
 gtest_discover_tests(md2_tests DISCOVERY_TIMEOUT 60)
+
+# Real clients over real outputs: make_outputs.sh writes them (a fixture), then the Khronos
+# glTF-Validator (every output: 0 errors, 0 warnings), three.js's GLTFLoader and Blender's
+# importer (the sample outputs: one morph target per non-base frame, one animation per clip,
+# the skin). The npm packages are installed by `make test` into ${CMAKE_BINARY_DIR}/npm.
+set(MD2_CLIENT_OUT ${CMAKE_BINARY_DIR}/client-out)
+set(MD2_NODE_MODULES ${CMAKE_BINARY_DIR}/npm/node_modules)
+set(MD2_CLIENTS ${CMAKE_CURRENT_SOURCE_DIR}/clients)
+add_test(NAME clients.make_outputs
+  COMMAND bash ${MD2_CLIENTS}/make_outputs.sh $<TARGET_FILE:md2tool> ${MD2_CLIENT_OUT} ${PROJECT_SOURCE_DIR}/../shared/corpus)
+set_tests_properties(clients.make_outputs PROPERTIES FIXTURES_SETUP client_outputs)
+set(MD2_SAMPLE_SPECS
+  ${MD2_CLIENT_OUT}/sample/sample.glb:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample.gltf:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_step.glb:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_dense.glb:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_variants.glb:18:4:2
+  ${MD2_CLIENT_OUT}/sample/sample_none.glb:18:1:1)
+add_test(NAME clients.validator.sample COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/sample)
+add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
+add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS})
+add_test(NAME clients.blender
+  COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py -- ${MD2_SAMPLE_SPECS})
+set_tests_properties(clients.validator.sample clients.validator.corpus clients.threejs clients.blender
+  PROPERTIES FIXTURES_REQUIRED client_outputs)
+# Without ../shared/corpus the corpus folder is empty: skip rather than fail.
+set_tests_properties(clients.validator.corpus PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Writes the files the client tests read: the sample in every output form, and every valid
+# model of ../shared/corpus when it is there. Usage: make_outputs.sh MD2TOOL OUT_DIR CORPUS_DIR
+set -euo pipefail
+md2tool=$1 out=$2 corpus=$3
+rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus"
+"$md2tool" make-sample -q -o "$out/src"
+s="$out/src/sample.md2"
+"$md2tool" convert -q "$s" -o "$out/sample/sample.glb"
+"$md2tool" convert -q "$s" -o "$out/sample/sample.gltf"
+"$md2tool" convert -q "$s" -o "$out/sample/sample_step.glb" --interpolation step --fps 30
+"$md2tool" convert -q "$s" -o "$out/sample/sample_dense.glb" --weights dense --uv engine
+"$md2tool" convert -q "$s" -o "$out/sample/sample_variants.glb" --skin "$out/src/skin.pcx" --skin "$out/src/skin.pcx"
+"$md2tool" convert -q "$s" -o "$out/sample/sample_none.glb" --clips none
+if [ -f "$corpus/MANIFEST.tsv" ]; then
+  n=0
+  while IFS=$'\t' read -r _ _ repo _ path _; do
+    case "$path" in *malformed_zero_numvertices.md2|*ratamahatta.md2) continue ;; esac
+    f="$corpus/${repo/\//__}/$path"
+    name=$(echo "${repo}_${path}" | tr '/' '_' | sed 's/\.[mM][dD]2$//')
+    "$md2tool" convert -q "$f" -o "$out/corpus/$name.glb" 2>/dev/null
+    n=$((n + 1))
+  done < <(tail -n +2 "$corpus/MANIFEST.tsv")
+  echo "converted the sample 6 ways and $n corpus models into $out"
+else
+  echo "converted the sample 6 ways into $out; ../shared/corpus is absent, so no corpus models"
+fi
