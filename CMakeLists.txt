@@ -28,6 +28,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 if(MD2_BUILD_TESTS)
   enable_testing()

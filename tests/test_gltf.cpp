@@ -25,7 +25,7 @@ Written write_sample(md2::GltfOptions o = {}, int skins = 1) {
   for (int i = 0; i < skins; ++i) sk.push_back({"skin" + std::to_string(i), md2::encode_png(md2::to_rgba(s.skin))});
   Written w{s.model, md2::clips_by_stem(s.model), {}};
   const md2::GltfOutput out = md2::write_gltf(w.model, w.clips, sk, o);
-  w.g = Gltf::from_glb(out.glb);
+  w.g = Gltf::from_glb(out.glb());
   return w;
 }
 
@@ -170,7 +170,7 @@ TEST(Gltf, StepInterpolationAndFps) {
   const md2::Sample s = md2::make_sample();
   auto clips = md2::clips_by_stem(s.model);
   for (auto& c : clips) c.fps = 30;
-  const Gltf g = Gltf::from_glb(md2::write_gltf(s.model, clips, {}, o).glb);
+  const Gltf g = Gltf::from_glb(md2::write_gltf(s.model, clips, {}, o).glb());
   EXPECT_EQ(g.j["animations"][0]["samplers"][0]["interpolation"], "STEP");
   EXPECT_NEAR(g.read(g.j["animations"][0]["samplers"][0]["input"])[1], 1.0 / 30, 1e-6);
 }
@@ -207,7 +207,7 @@ TEST(Gltf, SeparateFilesNameTheirBinAndImages) {
   const md2::Sample s = md2::make_sample();
   const std::vector<md2::GltfSkin> sk = {{"skin", md2::encode_png(md2::to_rgba(s.skin))}};
   const md2::GltfOutput out = md2::write_gltf(s.model, md2::clips_by_stem(s.model), sk, o);
-  EXPECT_TRUE(out.glb.empty());
+  EXPECT_TRUE(out.glb_head.empty());
   const auto j = nlohmann::json::parse(out.json);
   EXPECT_EQ(j["buffers"][0]["uri"], "robot.bin");
   EXPECT_EQ(j["buffers"][0]["byteLength"], out.bin.size());
@@ -221,7 +221,7 @@ TEST(Gltf, FramesEqualToTheBaseGetNoTarget) {
   const md2::GltfOutput out = md2::write_gltf(m, md2::clips_by_stem(m), {}, {});
   EXPECT_EQ(out.stats.targets, 1u);
   EXPECT_EQ(out.stats.zero_targets_dropped, 1u);
-  const Gltf g = Gltf::from_glb(out.glb);
+  const Gltf g = Gltf::from_glb(out.glb());
   const auto weights = g.read(g.j["animations"][0]["samplers"][0]["output"]);
   ASSERT_EQ(weights.size(), 4u);  // keys: frame 0, 1, 2, back to 0; one target
   EXPECT_EQ(weights, (std::vector<double>{0, 1, 0, 0}));
@@ -232,7 +232,7 @@ TEST(Gltf, BadNormalIndexGetsAFaceNormalNotZero) {
   for (auto& v : m.frames[0].verts) v.normal = 200;
   const md2::GltfOutput out = md2::write_gltf(m, {}, {}, {});
   EXPECT_EQ(out.stats.normals_repaired, 3u);
-  const Gltf g = Gltf::from_glb(out.glb);
+  const Gltf g = Gltf::from_glb(out.glb());
   const auto n = g.read(primitive(g)["attributes"]["NORMAL"]);
   for (std::size_t v = 0; v < n.size() / 3; ++v) EXPECT_NEAR(glm::length(at(n, v)), 1.0f, 1e-5f);
 }

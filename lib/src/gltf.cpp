@@ -14,6 +14,11 @@
 #include <cstring>
 #include <sstream>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -32,9 +37,28 @@ namespace {
 
 constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 
+// Touching a fresh multi-megabyte buffer page by page costs one fault per 4 KiB page, which in
+// a virtual machine outweighs the encoding itself (faerie.md2: ~600 faults of ~1300 in the
+// whole process). Asking the kernel to populate the range takes one call instead. A hint only:
+// on kernels without MADV_POPULATE_WRITE (< 5.14) it fails and nothing changes.
+void prefault(void* p, std::size_t n) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
 class Builder {
  public:
-  explicit Builder(tinygltf::Model& g) : g_(g) {}
+  Builder(tinygltf::Model& g, std::size_t expected_bytes) : g_(g) {
+    bin_.reserve(expected_bytes);
+    prefault(bin_.data(), expected_bytes);
+  }
 
   int view(const void* data, std::size_t size, int target) {
     while (bin_.size() % 4) bin_.push_back(std::byte{0});
@@ -50,12 +74,12 @@ class Builder {
   }
 
   // A float accessor of VEC3/VEC2/SCALAR; min and max when asked (POSITION and animation input).
-  int floats(const std::vector<float>& v, int type, int components, int target, bool minmax) {
+  int floats(std::span<const float> v, int type, int components, int target, bool minmax) {
     tinygltf::Accessor a;
     a.bufferView = view(v.data(), v.size() * sizeof(float), target);
     a.componentType = kFloat;
     a.type = type;
-    a.count = v.size() / components;
+    a.count = v.size() / static_cast<std::size_t>(components);
     if (minmax) {
       a.minValues.assign(components, 0.0);
       a.maxValues.assign(components, 0.0);
@@ -126,11 +150,9 @@ class Builder {
   std::vector<std::byte> bin_;
 };
 
-std::vector<float> flatten(const std::vector<glm::vec3>& v) {
-  std::vector<float> out;
-  out.reserve(v.size() * 3);
-  for (const glm::vec3& x : v) out.insert(out.end(), {x.x, x.y, x.z});
-  return out;
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "vec3 arrays are read as packed floats");
+std::span<const float> flatten(const std::vector<glm::vec3>& v) {
+  return {reinterpret_cast<const float*>(v.data()), v.size() * 3};
 }
 
 // Per-frame vertex normals in glTF axes; an index >= 162 (decoded as a zero normal) is
@@ -176,9 +198,16 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   GltfOutput out;
   GltfStats& st = out.stats;
   tinygltf::Model g;
-  Builder b(g);
   const ExpandedMesh e = expand(m);
   const uint32_t nv = static_cast<uint32_t>(e.xyz.size());
+  // Reserve the buffer once: reallocating a megabyte buffer as it grows costs more page
+  // faults than the encoding itself (measured on faerie.md2).
+  std::size_t expected = 64 * 1024 + std::size_t{nv} * 32 + e.indices.size() * 4 + m.frames.size() * std::size_t{nv} * 24;
+  for (const GltfSkin& s : skins) expected += s.png.size() + 4;
+  for (const Clip& c : clips) expected += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * m.frames.size() : 12);
+  Builder b(g, expected);
+  g.accessors.reserve(8 + 2 * m.frames.size() + 2 * clips.size());
+  g.bufferViews.reserve(8 + 2 * m.frames.size() + 3 * clips.size() + skins.size());
   st.vertices_in = m.num_xyz;
   st.vertices_out = nv;
   st.degenerate_dropped = e.degenerate_dropped;
@@ -209,15 +238,15 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.attributes["POSITION"] = b.floats(flatten(base_pos), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   prim.attributes["NORMAL"] = b.floats(flatten(base_nrm), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  prim.attributes["TEXCOORD_0"] = b.floats(uv, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["TEXCOORD_0"] = b.floats(std::span<const float>(uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   prim.indices = b.indices(idx, nv);
 
   // One morph target per frame other than the base, unless it equals the base exactly.
   std::vector<int> target_of_frame(m.frames.size(), -1);
   std::vector<tinygltf::Value> target_names;
+  std::vector<glm::vec3> dp(nv), dn(nv);
   for (uint32_t f = 0; f < m.frames.size(); ++f) {
     if (f == base) continue;
-    std::vector<glm::vec3> dp(nv), dn(nv);
     const std::vector<glm::vec3> nrm = frame_normals(m, m.frames[f], e, o.scale, st.normals_repaired);
     bool nonzero = false;
     for (uint32_t v = 0; v < nv; ++v) {
@@ -320,7 +349,7 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
       }
       if (times.size() < 2) times.push_back(1.0f / c.fps), key_target.push_back(key_target[0]);  // hold a 1-frame clip
       tinygltf::AnimationSampler s;
-      s.input = b.floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+      s.input = b.floats(std::span<const float>(times), TINYGLTF_TYPE_SCALAR, 1, 0, true);
       s.output = b.weights(key_target, targets, o.weights, st.weights_bytes);
       s.interpolation = o.interpolation == Interpolation::step ? "STEP" : "LINEAR";
       tinygltf::AnimationChannel ch;
@@ -345,30 +374,44 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   std::ostringstream text;
   tinygltf::TinyGLTF writer;
   writer.WriteGltfSceneToStream(&g, text, !o.binary, false);
-  nlohmann::json j = nlohmann::json::parse(text.str());
+  // Replace the empty data-URI buffer tinygltf wrote with the real one.
+  std::string json = text.str();
   nlohmann::json buffer = {{"byteLength", bin.size()}};
   if (!o.binary) buffer["uri"] = o.bin_uri;
-  j["buffers"] = nlohmann::json::array({buffer});
-  std::string json = j.dump(o.binary ? -1 : 1);
-
-  if (!o.binary) {
-    out.json = std::move(json);
-    out.bin = std::move(bin);
-    return out;
+  const std::string written = R"("buffers":[{"byteLength":0,"uri":"data:application/octet-stream;base64,"}])";
+  if (const std::size_t at = json.find(written); o.binary && at != std::string::npos) {
+    json.replace(at, written.size(), "\"buffers\":[" + buffer.dump() + "]");
+  } else {  // pretty-printed (.gltf), or another tinygltf layout: edit it as JSON
+    nlohmann::json j = nlohmann::json::parse(json);
+    j["buffers"] = nlohmann::json::array({buffer});
+    json = j.dump(o.binary ? -1 : 1);
   }
-  while (json.size() % 4) json.push_back(' ');
-  detail::Writer w;
-  w.put(uint32_t{0x46546C67});  // "glTF"
-  w.put(uint32_t{2});
-  w.put(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  w.put(static_cast<uint32_t>(json.size()));
-  w.put(uint32_t{0x4E4F534A});  // "JSON"
-  w.put_bytes(std::as_bytes(std::span(json)));
-  w.put(static_cast<uint32_t>(bin.size()));
-  w.put(uint32_t{0x004E4942});  // "BIN\0"
-  w.put_bytes(bin);
-  out.glb = w.take();
+
+  if (o.binary) {
+    while (json.size() % 4) json.push_back(' ');  // the JSON chunk is padded with spaces
+    detail::Writer w;
+    w.put(uint32_t{0x46546C67});  // "glTF"
+    w.put(uint32_t{2});
+    w.put(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    w.put(static_cast<uint32_t>(json.size()));
+    w.put(uint32_t{0x4E4F534A});  // "JSON"
+    w.put_bytes(std::as_bytes(std::span(json)));
+    w.put(static_cast<uint32_t>(bin.size()));
+    w.put(uint32_t{0x004E4942});  // "BIN\0"
+    out.glb_head = w.take();
+  } else {
+    out.json = std::move(json);
+  }
+  out.bin = std::move(bin);
   return out;
+}
+
+std::vector<std::byte> GltfOutput::glb() const {
+  std::vector<std::byte> all;
+  all.reserve(glb_head.size() + bin.size());
+  all.insert(all.end(), glb_head.begin(), glb_head.end());
+  all.insert(all.end(), bin.begin(), bin.end());
+  return all;
 }
 
 }  // namespace md2

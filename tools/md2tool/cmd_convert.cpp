@@ -127,18 +127,19 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   const md2::GltfOutput out = md2::write_gltf(m, clips, skins, g);
 
   // Write: side files first, the .gltf/.glb last; on failure remove what this call wrote.
-  std::vector<std::pair<fs::path, std::span<const std::byte>>> files;
+  using Pieces = std::vector<std::span<const std::byte>>;
+  std::vector<std::pair<fs::path, Pieces>> files;
   const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
   if (g.binary) {
-    files.push_back({out_path, out.glb});
+    files.push_back({out_path, {out.glb_head, out.bin}});
   } else {
-    files.push_back({dir / g.bin_uri, out.bin});
-    for (std::size_t i = 0; i < skins.size(); ++i) files.push_back({dir / g.image_uris[i], skins[i].png});
-    files.push_back({out_path, std::as_bytes(std::span(out.json))});
+    files.push_back({dir / g.bin_uri, {out.bin}});
+    for (std::size_t i = 0; i < skins.size(); ++i) files.push_back({dir / g.image_uris[i], {skins[i].png}});
+    files.push_back({out_path, {std::as_bytes(std::span(out.json))}});
   }
   std::vector<fs::path> written;
-  for (const auto& [path, bytes] : files) {
-    if (std::string e = write_file_atomic(path, bytes); !e.empty()) {
+  for (const auto& [path, pieces] : files) {
+    if (std::string e = write_file_atomic(path, pieces); !e.empty()) {
       ctx.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
       std::error_code ignored;
       for (const fs::path& w : written) fs::remove(w, ignored);
@@ -149,7 +150,8 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   if (ctx.verbosity > 0) {
     const md2::GltfStats& s = out.stats;
     uint64_t bytes = 0;
-    for (const auto& f : files) bytes += f.second.size();
+    for (const auto& f : files)
+      for (const auto& piece : f.second) bytes += piece.size();
     ctx.err << file << " -> " << out_path.string() << ": vertices " << s.vertices_in << " in, " << s.vertices_out
             << " out; " << s.triangles << " triangles; " << s.targets << " morph targets";
     if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";

@@ -47,13 +47,19 @@ ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
 }
 
 std::string write_file_atomic(const fs::path& path, std::span<const std::byte> bytes) {
+  const std::span<const std::byte> one[] = {bytes};
+  return write_file_atomic(path, one);
+}
+
+std::string write_file_atomic(const fs::path& path, std::span<const std::span<const std::byte>> pieces) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   const fs::path tmp = dir / (".md2tool-" + path.filename().string() + "." + std::to_string(rd()) + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return "cannot create " + tmp.string() + ": " + std::strerror(errno);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    for (const auto& bytes : pieces)
+      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) {
       out.close();

@@ -20,5 +20,7 @@ ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uin
 // leaves no partial file, and an existing file is replaced only whole. Returns an error message
 // or an empty string.
 std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
+// The same for a file made of several pieces, written one after another.
+std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::span<const std::byte>> pieces);
 
 }  // namespace md2tool

@@ -340,10 +340,13 @@ struct GltfStats {
 };
 
 struct GltfOutput {
-  std::vector<std::byte> glb;   // binary: the whole .glb
-  std::string json;             // not binary: the .gltf text
-  std::vector<std::byte> bin;   // not binary: the .bin content
+  // binary: the .glb is glb_head followed by bin (kept apart so the buffer is never copied);
+  // not binary: json is the .gltf text and bin the .bin file.
+  std::vector<std::byte> glb_head;  // GLB header, JSON chunk, BIN chunk header
+  std::string json;
+  std::vector<std::byte> bin;
   GltfStats stats;
+  std::vector<std::byte> glb() const;  // the whole .glb in one piece
 };
 
 GltfOutput write_gltf(const Model& model, std::span<const Clip> clips, std::span<const GltfSkin> skins,
