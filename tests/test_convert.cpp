@@ -88,7 +88,9 @@ TEST(Convert, SkinFoundUnderGameDirAndByOtherExtension) {
   write_bytes(dir / "model" / "tris.md2", md2::encode(model_with_skins({"players/robot/red.pcx", "players/robot/blue.pcx"})));
   write_bytes(dir / "game" / "players" / "robot" / "red.pcx", md2::encode_pcx(s.skin));
   // blue.pcx exists only beside the model, as BLUE.PNG.
-  write_bytes(dir / "model" / "BLUE.PNG", md2::encode_png(md2::to_rgba(s.skin)));
+  md2::IndexedImage blue = s.skin;
+  blue.palette[1] = {20, 20, 230};
+  write_bytes(dir / "model" / "BLUE.PNG", md2::encode_png(md2::to_rgba(blue)));
   const Result r = run({"convert", (dir / "model" / "tris.md2").string(), "--game-dir", (dir / "game").string(), "-o",
                         (dir / "t.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;

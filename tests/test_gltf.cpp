@@ -19,10 +19,15 @@ struct Written {
   Gltf g;
 };
 
-Written write_sample(md2::GltfOptions o = {}, int skins = 1) {
+// skins copies of the sample skin; distinct: each copy recoloured so no two images are equal.
+Written write_sample(md2::GltfOptions o = {}, int skins = 1, bool distinct = false) {
   const md2::Sample s = md2::make_sample();
   std::vector<md2::GltfSkin> sk;
-  for (int i = 0; i < skins; ++i) sk.push_back({"skin" + std::to_string(i), md2::encode_png(md2::to_rgba(s.skin))});
+  for (int i = 0; i < skins; ++i) {
+    md2::IndexedImage img = s.skin;
+    if (distinct) img.palette[2][0] = static_cast<uint8_t>(40 + i);
+    sk.push_back({"skin" + std::to_string(i), md2::encode_png(md2::to_rgba(img))});
+  }
   Written w{s.model, md2::clips_by_stem(s.model), {}};
   const md2::GltfOutput out = md2::write_gltf(w.model, w.clips, sk, o);
   w.g = Gltf::from_glb(out.glb());
@@ -183,7 +188,7 @@ TEST(Gltf, NoSkinMeansAnUntexturedMaterialAndNoDummyImage) {
 }
 
 TEST(Gltf, SeveralSkinsBecomeMaterialVariants) {
-  const Written w = write_sample({}, 2);
+  const Written w = write_sample({}, 2, true);
   EXPECT_EQ(w.g.j["images"].size(), 2u);
   EXPECT_EQ(w.g.j["images"][0]["mimeType"], "image/png");
   EXPECT_EQ(w.g.j["extensions"]["KHR_materials_variants"]["variants"].size(), 2u);
@@ -197,6 +202,14 @@ TEST(Gltf, SeveralSkinsBecomeMaterialVariants) {
   const auto& view = w.g.j["bufferViews"][w.g.j["images"][0]["bufferView"].get<int>()];
   const std::byte* png = w.g.bin.data() + view.value("byteOffset", 0);
   EXPECT_EQ(std::memcmp(png + 1, "PNG", 3), 0);
+}
+
+TEST(Gltf, EqualSkinImagesAreWrittenOnce) {
+  const Written w = write_sample({}, 3);  // three variants of one image
+  EXPECT_EQ(w.g.j["images"].size(), 1u);
+  EXPECT_EQ(w.g.j["textures"].size(), 1u);
+  EXPECT_EQ(w.g.j["materials"].size(), 3u);
+  EXPECT_EQ(w.g.j["materials"][2]["pbrMetallicRoughness"]["baseColorTexture"]["index"], 0);
 }
 
 TEST(Gltf, SeparateFilesNameTheirBinAndImages) {

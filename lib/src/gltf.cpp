@@ -283,22 +283,30 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
     sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
     g.samplers.push_back(sampler);
     for (std::size_t i = 0; i < skins.size(); ++i) {
-      tinygltf::Image img;
-      img.name = skins[i].name;
-      if (o.binary) {
-        img.bufferView = b.view(skins[i].png.data(), skins[i].png.size(), 0);
-        img.mimeType = "image/png";
-      } else {
-        img.uri = i < o.image_uris.size() ? o.image_uris[i] : "skin" + std::to_string(i) + ".png";
+      // Several skin names often resolve to one image (gekk: three names, one gekk.pcx):
+      // the image and its texture are written once and shared by the materials.
+      int texture = -1;
+      for (std::size_t k = 0; k < i && texture < 0; ++k)
+        if (skins[k].png == skins[i].png) texture = g.materials[k].pbrMetallicRoughness.baseColorTexture.index;
+      if (texture < 0) {
+        tinygltf::Image img;
+        img.name = skins[i].name;
+        if (o.binary) {
+          img.bufferView = b.view(skins[i].png.data(), skins[i].png.size(), 0);
+          img.mimeType = "image/png";
+        } else {
+          img.uri = i < o.image_uris.size() ? o.image_uris[i] : "skin" + std::to_string(i) + ".png";
+        }
+        g.images.push_back(img);
+        tinygltf::Texture tex;
+        tex.sampler = 0;
+        tex.source = static_cast<int>(g.images.size() - 1);
+        g.textures.push_back(tex);
+        texture = static_cast<int>(g.textures.size() - 1);
       }
-      g.images.push_back(img);
-      tinygltf::Texture tex;
-      tex.sampler = 0;
-      tex.source = static_cast<int>(i);
-      g.textures.push_back(tex);
       tinygltf::Material mat;
       mat.name = skins[i].name;
-      mat.pbrMetallicRoughness.baseColorTexture.index = static_cast<int>(i);
+      mat.pbrMetallicRoughness.baseColorTexture.index = texture;
       mat.pbrMetallicRoughness.metallicFactor = 0.0;
       mat.pbrMetallicRoughness.roughnessFactor = 1.0;
       g.materials.push_back(mat);

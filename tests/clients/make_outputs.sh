@@ -10,7 +10,11 @@ s="$out/src/sample.md2"
 "$md2tool" convert -q "$s" -o "$out/sample/sample.gltf"
 "$md2tool" convert -q "$s" -o "$out/sample/sample_step.glb" --interpolation step --fps 30
 "$md2tool" convert -q "$s" -o "$out/sample/sample_dense.glb" --weights dense --uv engine
-"$md2tool" convert -q "$s" -o "$out/sample/sample_variants.glb" --skin "$out/src/skin.pcx" --skin "$out/src/skin.pcx"
+# A second skin: the same PCX with palette entry 2 (the body's blue) turned red.
+cp "$out/src/skin.pcx" "$out/src/red.pcx"
+size=$(stat -c %s "$out/src/red.pcx")
+printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) conv=notrunc status=none
+"$md2tool" convert -q "$s" -o "$out/sample/sample_variants.glb" --skin "$out/src/skin.pcx" --skin "$out/src/red.pcx"
 "$md2tool" convert -q "$s" -o "$out/sample/sample_none.glb" --clips none
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   n=0

@@ -84,8 +84,17 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
     skin_diags = std::move(lookup.diagnostics);
   }
   std::vector<md2::GltfSkin> skins;
-  std::vector<std::pair<std::string, md2::Diagnostic>> image_diags;
+  std::vector<fs::path> found_paths;  // beside skins: where each came from
   for (const FoundSkin& f : found) {
+    // The same file named twice is decoded once (the writer then shares the image).
+    bool again = false;
+    for (std::size_t k = 0; k < skins.size() && !again; ++k)
+      if (found_paths[k] == f.path) {
+        skins.push_back({f.name, skins[k].png});
+        found_paths.push_back(f.path);
+        again = true;
+      }
+    if (again) continue;
     ReadResult in = read_file(f.path, kMaxImageFile);
     if (!in.error.empty()) {
       ctx.err << f.path.string() << ": " << (o.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
@@ -101,6 +110,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
       continue;
     }
     skins.push_back({f.name, md2::encode_png(*img.image)});
+    found_paths.push_back(f.path);
     if (ctx.verbosity > 0)
       ctx.err << file << ": skin " << f.path.string() << " (" << img.image->width << "x" << img.image->height << ")\n";
   }
@@ -134,7 +144,11 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
     files.push_back({out_path, {out.glb_head, out.bin}});
   } else {
     files.push_back({dir / g.bin_uri, {out.bin}});
-    for (std::size_t i = 0; i < skins.size(); ++i) files.push_back({dir / g.image_uris[i], {skins[i].png}});
+    for (std::size_t i = 0; i < skins.size(); ++i) {
+      bool shared = false;  // the writer references the first of equal images only
+      for (std::size_t k = 0; k < i; ++k) shared |= skins[k].png == skins[i].png;
+      if (!shared) files.push_back({dir / g.image_uris[i], {skins[i].png}});
+    }
     files.push_back({out_path, {std::as_bytes(std::span(out.json))}});
   }
   std::vector<fs::path> written;
