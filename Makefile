@@ -33,6 +33,7 @@ build: deps configure
 demo: build
 	@$(MD2TOOL) make-sample -o $(DEMO)
 	@$(MD2TOOL) info $(DEMO)/sample.md2
+	@$(MD2TOOL) convert -v $(DEMO)/sample.md2 -o $(DEMO)/sample.glb
 
 npm: $(NPM_STAMP)
 

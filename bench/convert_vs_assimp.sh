@@ -30,18 +30,20 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-measure() {  # prints: median_seconds peak_kib
-  local times=() peak=0
+measure() {  # prints: median_milliseconds peak_kib
+  local times=() peak=0 start end kib
   for _ in $(seq "$RUNS"); do
-    /usr/bin/time -f '%e %M' -o "$out/t" "$@" >/dev/null 2>&1 || { echo "failed: $*" >&2; return 1; }
-    read -r s kib <"$out/t"
-    times+=("$s")
-    [ "$kib" -gt "$peak" ] && peak=$kib
+    start=$(date +%s%N)
+    "$@" >/dev/null 2>&1 || { echo "failed: $*" >&2; return 1; }
+    end=$(date +%s%N)
+    times+=("$(( (end - start) / 1000 ))")
   done
-  printf '%s %s\n' "$(printf '%s\n' "${times[@]}" | median)" "$peak"
+  /usr/bin/time -f '%M' -o "$out/t" "$@" >/dev/null 2>&1
+  kib=$(tail -1 "$out/t")
+  printf '%s %s\n' "$(printf '%s\n' "${times[@]}" | median | awk '{printf "%.1f", $1 / 1000}')" "$kib"
 }
 
-printf '%-28s %10s %10s %12s %10s %10s %12s %8s %8s\n' model md2tool_s assimp_s time_ratio md2tool_MB assimp_MB mem_ratio md2_KB glb_KB
+printf '%-28s %10s %10s %12s %10s %10s %12s %8s %8s\n' model md2tool_ms assimp_ms time_ratio md2tool_MB assimp_MB mem_ratio md2_KB glb_KB
 for f in "${files[@]}"; do
   read -r mt mm < <(measure "$md2tool" convert -q "$f" -o "$out/m.glb")
   read -r at am < <(measure assimp export "$f" "$out/a.glb")
