@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(md2_tests
+  helpers.cpp
   test_decode.cpp
   test_diagnostics.cpp
   test_encode.cpp

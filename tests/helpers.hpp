@@ -77,4 +77,11 @@ inline std::filesystem::path temp_dir() {
   return dir;
 }
 
+// md2tool's command line, in-process.
+struct CliResult {
+  int code;
+  std::string out, err;
+};
+CliResult run_cli(const std::vector<std::string>& args);
+
 }  // namespace md2test

@@ -10,15 +10,8 @@
 using namespace md2test;
 
 namespace {
-struct Result {
-  int code;
-  std::string out, err;
-};
-Result run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int code = md2tool::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = CliResult;
+Result run(const std::vector<std::string>& args) { return run_cli(args); }
 }  // namespace
 
 TEST(Cli, VersionAndHelp) {

@@ -12,15 +12,8 @@ using namespace md2test;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out, err;
-};
-Result run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int code = md2tool::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using Result = CliResult;
+Result run(const std::vector<std::string>& args) { return run_cli(args); }
 Bytes read_bytes(const fs::path& p) {
   const std::string s = read_text(p);
   Bytes b(s.size());

@@ -32,8 +32,12 @@ void report_load(const Context& ctx, const std::string& file, const Loaded& l) {
     ctx.err << file << ": error[IO_READ]: " << l.read_error << '\n';
     return;
   }
+  report_diagnostics(ctx, file, l.result.diagnostics);
+}
+
+void report_diagnostics(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
   std::vector<md2::Diagnostic> shown;
-  for (const md2::Diagnostic& d : l.result.diagnostics)
+  for (const md2::Diagnostic& d : diags)
     if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
   print_diagnostics(ctx.err, file, shown);
 }

@@ -34,13 +34,6 @@ bool has_error(const std::vector<md2::Diagnostic>& diags) {
   return false;
 }
 
-void print(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
-  std::vector<md2::Diagnostic> shown;
-  for (const md2::Diagnostic& d : diags)
-    if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
-  print_diagnostics(ctx.err, file, shown);
-}
-
 
 // Converts one file; returns its exit status.
 int convert_one(const ConvertOptions& o, const std::string& file, const fs::path& out_path, Context& ctx) {
@@ -68,7 +61,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
     }
     const std::string text(reinterpret_cast<const char*>(in.bytes.data()), in.bytes.size());
     md2::ClipsFileResult parsed = md2::parse_clips_file(text, static_cast<uint32_t>(m.frames.size()));
-    print(ctx, o.clips, parsed.diagnostics);
+    report_diagnostics(ctx, o.clips, parsed.diagnostics);
     if (has_error(parsed.diagnostics)) return kExitBadInput;
     clips = std::move(parsed.clips);
   }
@@ -105,7 +98,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
     if (!img.image) {
       std::vector<md2::Diagnostic> d = {*img.error};
       promote(d, o.strict);
-      print(ctx, f.path.string(), d);
+      report_diagnostics(ctx, f.path.string(), d);
       if (has_error(d)) return kExitBadInput;
       continue;
     }
@@ -117,7 +110,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   if (skins.empty())
     skin_diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
   promote(skin_diags, o.strict);
-  print(ctx, file, skin_diags);
+  report_diagnostics(ctx, file, skin_diags);
   if (has_error(skin_diags)) return kExitBadInput;
 
   md2::GltfOptions g;

@@ -23,6 +23,8 @@ struct Context {
 // ---- shared helpers (common.cpp)
 // file:@offset: severity[CODE]: message, one line each.
 void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags);
+// The same to ctx.err, errors only under -q.
+void report_diagnostics(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags);
 const char* clip_mode_name(md2::ClipMode m);
 // The --clips values: auto, stem, q2player, none.
 std::vector<std::string> clip_mode_names();
