@@ -34,6 +34,7 @@ demo: build
 	@$(MD2TOOL) make-sample -o $(DEMO)
 	@$(MD2TOOL) info $(DEMO)/sample.md2
 	@$(MD2TOOL) convert -v $(DEMO)/sample.md2 -o $(DEMO)/sample.glb
+	@$(MD2TOOL) bake-frames -v $(DEMO)/sample.md2 --rate 30 --out-dir $(DEMO)/obj
 
 npm: $(NPM_STAMP)
 

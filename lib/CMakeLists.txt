@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(md2core STATIC
+  src/bake.cpp
   src/clips.cpp
   src/decode.cpp
   src/diagnostics.cpp
@@ -13,6 +14,7 @@ add_library(md2core STATIC
   src/gltf.cpp
   src/image.cpp
   src/normals.cpp
+  src/obj.cpp
   src/pcx.cpp
   src/sample.cpp
 )

@@ -11,6 +11,7 @@ add_executable(md2_tests
   test_corpus.cpp
   test_gltf.cpp
   test_convert.cpp
+  test_bake.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -35,7 +36,9 @@ set(MD2_SAMPLE_SPECS
   ${MD2_CLIENT_OUT}/sample/sample_step.glb:18:4:1
   ${MD2_CLIENT_OUT}/sample/sample_dense.glb:18:4:1
   ${MD2_CLIENT_OUT}/sample/sample_variants.glb:18:4:2
-  ${MD2_CLIENT_OUT}/sample/sample_none.glb:18:1:1)
+  ${MD2_CLIENT_OUT}/sample/sample_none.glb:18:1:1
+  ${MD2_CLIENT_OUT}/sample/sample_flipbook.glb:54:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_flipbook.gltf:54:4:1)
 add_test(NAME clients.validator.sample COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/sample)
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
 add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS})

@@ -207,7 +207,7 @@ TEST(Convert, UsageErrors) {
   write_sample(dir);
   const std::string in = (dir / "sample.md2").string();
   EXPECT_EQ(run({"convert", in, in, "-o", (dir / "x.glb").string()}).code, md2tool::kExitUsage);
-  EXPECT_EQ(run({"convert", in, "-o", (dir / "x.obj").string()}).code, md2tool::kExitUsage);
+  EXPECT_EQ(run({"convert", in, "-o", (dir / "x.fbx").string()}).code, md2tool::kExitUsage);
   EXPECT_EQ(run({"convert", in, "--fps", "0", "-o", (dir / "x.glb").string()}).code, md2tool::kExitUsage);
   EXPECT_EQ(run({"convert", in, "--interpolation", "cubic"}).code, md2tool::kExitUsage);
   EXPECT_EQ(run({"convert", in, "--clips", "nonsense"}).code, md2tool::kExitUsage);

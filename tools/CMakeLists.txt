@@ -6,6 +6,9 @@ add_library(md2cli STATIC
   md2tool/cmd_sample.cpp
   md2tool/cmd_convert.cpp
   md2tool/skins.cpp
+  md2tool/resolve.cpp
+  md2tool/cmd_bake.cpp
+  md2tool/obj_out.cpp
 
 )
 target_include_directories(md2cli PUBLIC md2tool)

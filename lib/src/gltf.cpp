@@ -155,28 +155,29 @@ std::span<const float> flatten(const std::vector<glm::vec3>& v) {
   return {reinterpret_cast<const float*>(v.data()), v.size() * 3};
 }
 
-// Per-frame vertex normals in glTF axes; an index >= 162 (decoded as a zero normal) is
-// replaced by the area-weighted normal of the faces around that vertex in that frame.
-std::vector<glm::vec3> frame_normals(const Model& m, const Frame& f, const ExpandedMesh& e, float scale,
-                                     uint32_t& repaired) {
-  std::vector<glm::vec3> xyz_normals(m.num_xyz);
-  bool any_bad = false;
-  for (uint32_t i = 0; i < m.num_xyz; ++i) {
-    xyz_normals[i] = gltf_direction(normal(f.verts[i].normal));
-    any_bad |= f.verts[i].normal >= kNumNormals;
+// Per-frame vertex normals in glTF axes, per output vertex. A zero normal (an index >= 162
+// in the file) is replaced by the area-weighted normal of the faces around that vertex.
+std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
+  const std::size_t n = f.positions.size();
+  std::vector<glm::vec3> xyz_normals(n);
+  bool any_zero = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    xyz_normals[i] = gltf_direction(f.normals[i]);
+    any_zero |= f.normals[i] == glm::vec3(0.0f);
   }
-  if (any_bad) {
-    std::vector<glm::vec3> face(m.num_xyz, glm::vec3(0.0f));
+  if (any_zero) {
+    std::vector<glm::vec3> face(n, glm::vec3(0.0f));
     for (std::size_t t = 0; t + 2 < e.indices.size(); t += 3) {
       const uint32_t a = e.xyz[e.indices[t]], b = e.xyz[e.indices[t + 1]], c = e.xyz[e.indices[t + 2]];
-      const glm::vec3 pa = gltf_position(f, a, scale), pb = gltf_position(f, b, scale), pc = gltf_position(f, c, scale);
-      const glm::vec3 n = glm::cross(pc - pa, pb - pa);  // MD2 is clockwise from outside
-      face[a] += n;
-      face[b] += n;
-      face[c] += n;
+      const glm::vec3 pa = gltf_direction(f.positions[a]), pb = gltf_direction(f.positions[b]),
+                      pc = gltf_direction(f.positions[c]);
+      const glm::vec3 nn = glm::cross(pc - pa, pb - pa);  // MD2 is clockwise from outside
+      face[a] += nn;
+      face[b] += nn;
+      face[c] += nn;
     }
-    for (uint32_t i = 0; i < m.num_xyz; ++i) {
-      if (f.verts[i].normal < kNumNormals) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (f.normals[i] != glm::vec3(0.0f)) continue;
       ++repaired;
       const float len = glm::length(face[i]);
       xyz_normals[i] = len > 0.0f ? face[i] / len : glm::vec3(0.0f, 1.0f, 0.0f);
@@ -193,8 +194,28 @@ tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygl
 
 }  // namespace
 
+FloatFrame decode_frame(const Frame& f) {
+  FloatFrame out;
+  out.name = f.name;
+  out.positions.resize(f.verts.size());
+  out.normals.resize(f.verts.size());
+  for (uint32_t i = 0; i < f.verts.size(); ++i) {
+    out.positions[i] = position(f, i);
+    out.normals[i] = normal(f.verts[i].normal);
+  }
+  return out;
+}
+
 GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<const GltfSkin> skins,
                       const GltfOptions& o) {
+  std::vector<FloatFrame> frames;
+  frames.reserve(frames.size());
+  for (const Frame& f : m.frames) frames.push_back(decode_frame(f));
+  return write_gltf_frames(m, frames, clips, skins, o);
+}
+
+GltfOutput write_gltf_frames(const Model& m, std::span<const FloatFrame> frames, std::span<const Clip> clips,
+                             std::span<const GltfSkin> skins, const GltfOptions& o) {
   GltfOutput out;
   GltfStats& st = out.stats;
   tinygltf::Model g;
@@ -202,22 +223,22 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   const uint32_t nv = static_cast<uint32_t>(e.xyz.size());
   // Reserve the buffer once: reallocating a megabyte buffer as it grows costs more page
   // faults than the encoding itself (measured on faerie.md2).
-  std::size_t expected = 64 * 1024 + std::size_t{nv} * 32 + e.indices.size() * 4 + m.frames.size() * std::size_t{nv} * 24;
+  std::size_t expected = 64 * 1024 + std::size_t{nv} * 32 + e.indices.size() * 4 + frames.size() * std::size_t{nv} * 24;
   for (const GltfSkin& s : skins) expected += s.png.size() + 4;
-  for (const Clip& c : clips) expected += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * m.frames.size() : 12);
+  for (const Clip& c : clips) expected += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames.size() : 12);
   Builder b(g, expected);
-  g.accessors.reserve(8 + 2 * m.frames.size() + 2 * clips.size());
-  g.bufferViews.reserve(8 + 2 * m.frames.size() + 3 * clips.size() + skins.size());
+  g.accessors.reserve(8 + 2 * frames.size() + 2 * clips.size());
+  g.bufferViews.reserve(8 + 2 * frames.size() + 3 * clips.size() + skins.size());
   st.vertices_in = m.num_xyz;
   st.vertices_out = nv;
   st.degenerate_dropped = e.degenerate_dropped;
-  const uint32_t base = o.base_frame < m.frames.size() ? o.base_frame : 0;
-  const Frame& bf = m.frames[base];
+  const uint32_t base = o.base_frame < frames.size() ? o.base_frame : 0;
+  const FloatFrame& bf = frames[base];
 
   // Base attributes.
   std::vector<glm::vec3> base_pos(nv);
-  for (uint32_t v = 0; v < nv; ++v) base_pos[v] = gltf_position(bf, e.xyz[v], o.scale);
-  const std::vector<glm::vec3> base_nrm = frame_normals(m, bf, e, o.scale, st.normals_repaired);
+  for (uint32_t v = 0; v < nv; ++v) base_pos[v] = gltf_direction(bf.positions[e.xyz[v]]) * o.scale;
+  const std::vector<glm::vec3> base_nrm = frame_normals(bf, e, st.normals_repaired);
   std::vector<float> uv(2 * static_cast<std::size_t>(nv));
   const float off = o.uv == UvMode::engine ? 0.5f : 0.0f;
   for (uint32_t v = 0; v < nv; ++v) {
@@ -242,15 +263,15 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   prim.indices = b.indices(idx, nv);
 
   // One morph target per frame other than the base, unless it equals the base exactly.
-  std::vector<int> target_of_frame(m.frames.size(), -1);
+  std::vector<int> target_of_frame(frames.size(), -1);
   std::vector<tinygltf::Value> target_names;
   std::vector<glm::vec3> dp(nv), dn(nv);
-  for (uint32_t f = 0; f < m.frames.size(); ++f) {
+  for (uint32_t f = 0; f < frames.size(); ++f) {
     if (f == base) continue;
-    const std::vector<glm::vec3> nrm = frame_normals(m, m.frames[f], e, o.scale, st.normals_repaired);
+    const std::vector<glm::vec3> nrm = frame_normals(frames[f], e, st.normals_repaired);
     bool nonzero = false;
     for (uint32_t v = 0; v < nv; ++v) {
-      dp[v] = gltf_position(m.frames[f], e.xyz[v], o.scale) - base_pos[v];
+      dp[v] = gltf_direction(frames[f].positions[e.xyz[v]]) * o.scale - base_pos[v];
       dn[v] = nrm[v] - base_nrm[v];
       nonzero |= dp[v] != glm::vec3(0.0f) || dn[v] != glm::vec3(0.0f);
     }
@@ -263,7 +284,7 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
     target["NORMAL"] = b.floats(flatten(dn), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     target_of_frame[f] = static_cast<int>(prim.targets.size());
     prim.targets.push_back(std::move(target));
-    target_names.emplace_back(m.frames[f].name.empty() ? "frame" + std::to_string(f) : m.frames[f].name);
+    target_names.emplace_back(frames[f].name.empty() ? "frame" + std::to_string(f) : frames[f].name);
   }
   const std::size_t targets = prim.targets.size();
   st.targets = static_cast<uint32_t>(targets);
@@ -347,7 +368,7 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
   // One animation per clip: keys at the clip's rate; a looping clip closes on its first frame.
   if (targets > 0) {
     for (const Clip& c : clips) {
-      if (c.first > c.last || c.last >= m.frames.size()) continue;
+      if (c.first > c.last || c.last >= frames.size()) continue;
       std::vector<float> times;
       std::vector<int> key_target;
       const uint32_t n = c.last - c.first + 1;

@@ -16,6 +16,8 @@ size=$(stat -c %s "$out/src/red.pcx")
 printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) conv=notrunc status=none
 "$md2tool" convert -q "$s" -o "$out/sample/sample_variants.glb" --skin "$out/src/skin.pcx" --skin "$out/src/red.pcx"
 "$md2tool" convert -q "$s" -o "$out/sample/sample_none.glb" --clips none
+"$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.glb"
+"$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.gltf"
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   n=0
   while IFS=$'\t' read -r _ _ repo _ path _; do
@@ -25,7 +27,7 @@ if [ -f "$corpus/MANIFEST.tsv" ]; then
     "$md2tool" convert -q "$f" -o "$out/corpus/$name.glb" 2>/dev/null
     n=$((n + 1))
   done < <(tail -n +2 "$corpus/MANIFEST.tsv")
-  echo "converted the sample 6 ways and $n corpus models into $out"
+  echo "converted the sample 8 ways and $n corpus models into $out"
 else
-  echo "converted the sample 6 ways into $out; ../shared/corpus is absent, so no corpus models"
+  echo "converted the sample 8 ways into $out; ../shared/corpus is absent, so no corpus models"
 fi

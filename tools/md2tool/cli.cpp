@@ -80,7 +80,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   InfoOptions info;
   SampleOptions sample;
   ConvertOptions convert;
+  BakeOptions bake;
   CLI::App* info_cmd = register_info(app, info);
+  CLI::App* bake_cmd = register_bake(app, bake);
   CLI::App* convert_cmd = register_convert(app, convert);
   CLI::App* sample_cmd = register_sample(app, sample);
 
@@ -105,6 +107,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (info_cmd->parsed()) return run_info(info, ctx);
   if (sample_cmd->parsed()) return run_sample(sample, ctx);
   if (convert_cmd->parsed()) return run_convert(convert, ctx);
+  if (bake_cmd->parsed()) return run_bake(bake, ctx);
   return kExitUsage;
 }
 

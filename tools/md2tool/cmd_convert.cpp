@@ -1,4 +1,5 @@
 // md2tool convert: MD2 -> animated glTF 2.0 (.glb, or .gltf + .bin + PNG skins).
+#include <cstdio>
 #include <filesystem>
 #include <ostream>
 
@@ -7,32 +8,12 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "io.hpp"
-#include "skins.hpp"
+#include "obj_out.hpp"
 
 namespace md2tool {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr uint64_t kMaxImageFile = uint64_t{64} << 20;
-
-bool is_clip_mode(const std::string& s) {
-  for (const std::string& m : clip_mode_names())
-    if (s == m) return true;
-  return false;
-}
-
-void promote(std::vector<md2::Diagnostic>& diags, bool strict) {
-  if (!strict) return;
-  for (md2::Diagnostic& d : diags)
-    if (d.severity == md2::Severity::warning) d.severity = md2::Severity::error;
-}
-
-bool has_error(const std::vector<md2::Diagnostic>& diags) {
-  for (const md2::Diagnostic& d : diags)
-    if (d.severity == md2::Severity::error) return true;
-  return false;
-}
 
 
 // Converts one file; returns its exit status.
@@ -48,70 +29,37 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
     return kExitUsage;
   }
 
-  // Clips: a mode, or a clips file.
   std::vector<md2::Clip> clips;
-  if (is_clip_mode(o.clips)) {
-    clips = md2::make_clips(m, parse_clip_mode(o.clips));
-    for (md2::Clip& c : clips) c.fps = o.fps;
-  } else {
-    ReadResult in = read_file(o.clips, uint64_t{1} << 20);
-    if (!in.error.empty()) {
-      ctx.err << o.clips << ": error[IO_READ]: " << in.error << '\n';
-      return kExitBadInput;
-    }
-    const std::string text(reinterpret_cast<const char*>(in.bytes.data()), in.bytes.size());
-    md2::ClipsFileResult parsed = md2::parse_clips_file(text, static_cast<uint32_t>(m.frames.size()));
-    report_diagnostics(ctx, o.clips, parsed.diagnostics);
-    if (has_error(parsed.diagnostics)) return kExitBadInput;
-    clips = std::move(parsed.clips);
-  }
-
-  // Skins: --skin files as given, else the lookup.
-  std::vector<FoundSkin> found;
-  std::vector<md2::Diagnostic> skin_diags;
-  if (!o.skins.empty()) {
-    for (const std::string& s : o.skins) found.push_back({s, fs::path(s).stem().string()});
-  } else {
-    SkinLookup lookup = find_skins(m, l.result.header, {file, o.game_dir});
-    found = std::move(lookup.skins);
-    skin_diags = std::move(lookup.diagnostics);
-  }
+  if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
   std::vector<md2::GltfSkin> skins;
-  std::vector<fs::path> found_paths;  // beside skins: where each came from
-  for (const FoundSkin& f : found) {
-    // The same file named twice is decoded once (the writer then shares the image).
-    bool again = false;
-    for (std::size_t k = 0; k < skins.size() && !again; ++k)
-      if (found_paths[k] == f.path) {
-        skins.push_back({f.name, skins[k].png});
-        found_paths.push_back(f.path);
-        again = true;
+  if (!resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) return kExitBadInput;
+
+  if (out_path.extension() == ".obj") {
+    // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
+    if (o.frame >= m.frames.size()) {
+      ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+      return kExitUsage;
+    }
+    const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
+    const std::string stem = out_path.stem().string();
+    std::vector<std::string> names;
+    std::vector<uint32_t> frames;
+    if (o.all_frames) {
+      for (uint32_t f = 0; f < m.frames.size(); ++f) {
+        char n[24];
+        std::snprintf(n, sizeof n, "_%04u.obj", f);
+        names.push_back(stem + n);
+        frames.push_back(f);
       }
-    if (again) continue;
-    ReadResult in = read_file(f.path, kMaxImageFile);
-    if (!in.error.empty()) {
-      ctx.err << f.path.string() << ": " << (o.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
-      if (o.strict) return kExitBadInput;
-      continue;
+    } else {
+      names.push_back(out_path.filename().string());
+      frames.push_back(o.frame);
     }
-    md2::ImageResult img = md2::decode_image(in.bytes);
-    if (!img.image) {
-      std::vector<md2::Diagnostic> d = {*img.error};
-      promote(d, o.strict);
-      report_diagnostics(ctx, f.path.string(), d);
-      if (has_error(d)) return kExitBadInput;
-      continue;
-    }
-    skins.push_back({f.name, md2::encode_png(*img.image)});
-    found_paths.push_back(f.path);
-    if (ctx.verbosity > 0)
-      ctx.err << file << ": skin " << f.path.string() << " (" << img.image->width << "x" << img.image->height << ")\n";
+    const int s = write_obj_sequence({dir, stem, o.scale}, m, skins, names,
+                                     [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); }, ctx);
+    if (s == kExitOk && ctx.verbosity > 0) ctx.err << file << " -> " << names.size() << " OBJ files in " << dir.string() << '\n';
+    return s;
   }
-  if (skins.empty())
-    skin_diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
-  promote(skin_diags, o.strict);
-  report_diagnostics(ctx, file, skin_diags);
-  if (has_error(skin_diags)) return kExitBadInput;
 
   md2::GltfOptions g;
   g.scale = o.scale;
@@ -173,9 +121,9 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)");
   c->add_option("files", o.files, "MD2 files")->required();
-  c->add_option("-o,--output", o.output, "Output file for one input: .glb or .gltf (default: <stem>.glb here)");
+  c->add_option("-o,--output", o.output, "Output file for one input: .glb, .gltf or .obj (default: <stem>.glb here)");
   c->add_option("--out-dir", o.out_dir, "Output folder for the inputs: <stem>.<format> each (created if missing)");
-  c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf"}))->capture_default_str();
+  c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf", "obj"}))->capture_default_str();
   c->add_option("--clips", o.clips,
                 "auto (q2player for 198 frames, else stem), stem, q2player, none, or a clips file of "
                 "`name first last [fps] [loop|once]` lines")
@@ -197,6 +145,8 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
       ->check(CLI::IsMember({"sparse", "dense"}))
       ->capture_default_str();
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  c->add_option("--frame", o.frame, "OBJ: the frame to write")->capture_default_str();
+  c->add_flag("--all-frames", o.all_frames, "OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)");
   return c;
 }
 
@@ -211,8 +161,8 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
   }
   if (!o.output.empty()) {
     const std::string ext = fs::path(o.output).extension().string();
-    if (ext != ".glb" && ext != ".gltf") {
-      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb or .gltf\n";
+    if (ext != ".glb" && ext != ".gltf" && ext != ".obj") {
+      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb, .gltf or .obj\n";
       return kExitUsage;
     }
   }

@@ -42,6 +42,21 @@ void report_load(const Context& ctx, const std::string& file, const Loaded& load
 // The closing list of a batch: "N of M files failed:" and the sorted names.
 void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total);
 
+// Clips for a model from --clips (a mode or a clips file) at `fps`; false when a clips file
+// cannot be read or has errors (printed).
+bool is_clip_mode(const std::string& s);
+bool resolve_clips(const std::string& clips, float fps, const md2::Model& m, const Context& ctx,
+                   std::vector<md2::Clip>& out);
+// Skin images as PNG: --skin files, else the lookup beside the model and in --game-dir.
+// Warnings are printed; false when --strict turned one into an error.
+struct SkinArgs {
+  const std::vector<std::string>& files;
+  const std::string& game_dir;
+  bool strict;
+};
+bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md2::DecodeResult& decoded,
+                   const Context& ctx, std::vector<md2::GltfSkin>& out);
+
 // ---- md2tool info
 struct InfoOptions {
   std::vector<std::string> files;
@@ -69,9 +84,32 @@ struct ConvertOptions {
   std::vector<std::string> skins;
   std::string weights = "sparse";
   bool strict = false;
+  uint32_t frame = 0;       // OBJ: the frame written
+  bool all_frames = false;  // OBJ: every keyframe, unbaked
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
 int run_convert(const ConvertOptions& o, Context& ctx);
+
+// ---- md2tool bake-frames
+struct BakeOptions {
+  std::vector<std::string> files;
+  std::string format = "obj";  // obj (a sequence), gltf (a flipbook .glb/.gltf), md2
+  std::string output;          // -o for gltf/md2 with one input
+  std::string out_dir = ".";
+  double rate = 0;             // output frames per second; 0: from --frame-time
+  std::string frame_time;      // e.g. 33ms, 0.033s; default 1/30 s
+  std::string anim_time = "100ms";  // time between keyframes (clips files: 1000 / fps)
+  std::string clips = "auto";
+  std::vector<std::string> only;  // --clip NAME
+  bool q2pro = false;
+  bool json = false;
+  bool strict = false;
+  float scale = 1.0f / 32.0f;
+  std::string game_dir;
+  std::vector<std::string> skins;
+};
+CLI::App* register_bake(CLI::App& app, BakeOptions& o);
+int run_bake(const BakeOptions& o, Context& ctx);
 
 // ---- md2tool make-sample
 struct SampleOptions {

@@ -280,6 +280,50 @@ struct ClipsFileResult {
 ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames);
 
 // ---------------------------------------------------------------------------------------------
+// A frame as float positions and normals in Quake units, one per MD2 vertex: a decoded keyframe
+// or a baked in-between. A zero normal means unknown (an index >= 162).
+struct FloatFrame {
+  std::string name;
+  std::vector<glm::vec3> positions, normals;
+};
+FloatFrame decode_frame(const Frame& frame);
+
+// ---------------------------------------------------------------------------------------------
+// Bake: in-between frames at a chosen rate, interpolated like the engine (positions lerped,
+// normals lerped and renormalised).
+// Output frames per keyframe interval = anim_time / frame_time, rounded to the nearest whole
+// number, at least 1: 500 ms / 33 ms = 15.15 -> 15; 100 ms at 30 fps (33.3 ms) -> 3.
+uint32_t steps_per_interval(double anim_time_ms, double frame_time_ms);
+
+struct BakeSample {
+  uint32_t a = 0, b = 0;  // keyframes (MD2 frame indices)
+  float t = 0;            // 0: frame a; towards 1: frame b
+};
+struct BakedClip {
+  std::string name;
+  uint32_t keyframes = 0, steps = 1;  // steps: output frames per interval
+  bool loop = true;
+  std::vector<BakeSample> samples;  // the clip's output frames in order
+};
+// A looping clip's last interval runs back to its first frame (n keyframes -> n * steps frames);
+// a once clip ends on its last keyframe ((n - 1) * steps + 1 frames).
+BakedClip bake_clip(const Clip& clip, uint32_t steps);
+FloatFrame bake_frame(const Model& model, const BakeSample& s);
+
+// ---------------------------------------------------------------------------------------------
+// OBJ: one frame as text. OBJ indexes positions and texcoords separately, so the MD2's own
+// xyz/st indexing is written (`f v/vt/vn`); t is flipped for OBJ's bottom-left origin; axes and
+// scale as the glTF writer (Y up, 1/32 m), faces counter-clockwise.
+struct ObjOptions {
+  float scale = 1.0f / 32.0f;
+  std::string mtl_file;  // mtllib, empty: none
+  std::string material = "skin";
+};
+std::string write_obj(const Model& model, const FloatFrame& frame, const ObjOptions& options);
+// One material; texture empty: no map_Kd.
+std::string write_mtl(const std::string& material, const std::string& texture);
+
+// ---------------------------------------------------------------------------------------------
 // Images: 8-bit paletted images, the form of Quake 2 skins.
 struct IndexedImage {
   uint32_t width = 0, height = 0;
@@ -351,6 +395,10 @@ struct GltfOutput {
 
 GltfOutput write_gltf(const Model& model, std::span<const Clip> clips, std::span<const GltfSkin> skins,
                       const GltfOptions& options);
+// The same over float frames (baked in-betweens): the model gives st, triangles and skin size;
+// clips index into frames.
+GltfOutput write_gltf_frames(const Model& model, std::span<const FloatFrame> frames, std::span<const Clip> clips,
+                             std::span<const GltfSkin> skins, const GltfOptions& options);
 // The glTF position of a vertex of a frame, as write_gltf places it.
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);
 glm::vec3 gltf_direction(glm::vec3 quake);

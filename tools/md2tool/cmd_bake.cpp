@@ -1,0 +1,276 @@
+// md2tool bake-frames: in-between frames at a chosen rate, as an OBJ sequence, a glTF flipbook
+// (morph targets with STEP weights at the output rate) or a new MD2.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "io.hpp"
+#include "obj_out.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+// "33ms", "0.5s", "33" (milliseconds) -> milliseconds; < 0 when not a duration.
+double parse_ms(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (...) {
+    return -1;
+  }
+  const std::string unit = text.substr(used);
+  if (unit.empty() || unit == "ms") return v;
+  if (unit == "s") return v * 1000.0;
+  return -1;
+}
+
+constexpr uint32_t kQuake2MaxFrames = 512, kQ2proMaxFrames = 1024;
+
+std::string frame_name(const std::string& clip, std::size_t k) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%03zu", k);
+  const std::string d = digits;
+  // MD2 frame names hold 16 characters; the stem (the clip name) is what clips regroup by.
+  return clip.substr(0, md2::kFrameNameSize - d.size()) + d;
+}
+
+int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, double anim_ms, Context& ctx) {
+  const Loaded l = load_md2(file, o.strict);
+  report_load(ctx, file, l);
+  if (!l.ok()) return kExitBadInput;
+  const md2::Model& m = *l.result.model;
+  const bool from_file = !is_clip_mode(o.clips);
+  std::vector<md2::Clip> clips;
+  if (!resolve_clips(o.clips, static_cast<float>(1000.0 / anim_ms), m, ctx, clips)) return kExitBadInput;
+  if (!o.only.empty()) {
+    std::vector<md2::Clip> kept;
+    for (const std::string& name : o.only) {
+      bool found = false;
+      for (const md2::Clip& c : clips)
+        if (c.name == name) kept.push_back(c), found = true;
+      if (!found) {
+        ctx.err << file << ": error[USAGE]: no clip named " << name << " (clips:";
+        for (const md2::Clip& c : clips) ctx.err << ' ' << c.name;
+        ctx.err << ")\n";
+        return kExitUsage;
+      }
+    }
+    clips = std::move(kept);
+  }
+  std::vector<md2::BakedClip> baked;
+  std::size_t total = 0;
+  for (const md2::Clip& c : clips) {
+    const double clip_anim_ms = from_file ? 1000.0 / c.fps : anim_ms;
+    baked.push_back(md2::bake_clip(c, md2::steps_per_interval(clip_anim_ms, frame_ms)));
+    total += baked.back().samples.size();
+  }
+  const std::string stem = fs::path(file).stem().string();
+  std::vector<fs::path> outputs;
+
+  if (o.format == "md2") {
+    const uint32_t limit = o.q2pro ? kQ2proMaxFrames : kQuake2MaxFrames;
+    if (total > limit) {
+      ctx.err << file << ": error[BAKE_TOO_MANY_FRAMES]: " << total << " baked frames are over the "
+              << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
+              << "; bake fewer clips (--clip) or at a lower rate\n";
+      return kExitUsage;
+    }
+  }
+  std::vector<md2::GltfSkin> skins;
+  if (o.format != "md2" && !resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) return kExitBadInput;
+
+  if (o.format == "obj") {
+    std::vector<std::string> names;
+    std::vector<const md2::BakeSample*> samples;
+    for (const md2::BakedClip& b : baked)
+      for (std::size_t k = 0; k < b.samples.size(); ++k) {
+        char n[24];
+        std::snprintf(n, sizeof n, "%04zu", k);
+        names.push_back(stem + "_" + b.name + "_" + n + ".obj");
+        samples.push_back(&b.samples[k]);
+      }
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    const int s = write_obj_sequence({o.out_dir, stem, o.scale}, m, skins, names,
+                                     [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
+    if (s != kExitOk) return s;
+  } else {
+    std::vector<md2::FloatFrame> frames;
+    std::vector<md2::Clip> flip;
+    frames.reserve(total);
+    for (const md2::BakedClip& b : baked) {
+      md2::Clip c;
+      c.name = b.name;
+      c.first = static_cast<uint32_t>(frames.size());
+      for (std::size_t k = 0; k < b.samples.size(); ++k) {
+        frames.push_back(md2::bake_frame(m, b.samples[k]));
+        frames.back().name = frame_name(b.name, k);
+      }
+      c.last = static_cast<uint32_t>(frames.size() - 1);
+      c.fps = static_cast<float>(1000.0 / frame_ms);
+      c.loop = b.loop;
+      flip.push_back(c);
+    }
+    fs::path out = o.output.empty() ? fs::path(o.out_dir) / (stem + "_baked." + (o.format == "md2" ? "md2" : "glb"))
+                                    : fs::path(o.output);
+    std::error_code ec;
+    if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+    std::vector<std::span<const std::byte>> pieces;
+    std::vector<std::byte> md2_bytes;
+    md2::GltfOutput g;
+    if (o.format == "md2") {
+      md2::Model baked_model = m;  // skins, st, triangles and glcmds kept
+      baked_model.frames.clear();
+      for (const md2::FloatFrame& f : frames) baked_model.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
+      md2_bytes = md2::encode(baked_model);
+      pieces = {md2_bytes};
+    } else {
+      md2::GltfOptions go;
+      go.scale = o.scale;
+      go.interpolation = md2::Interpolation::step;  // a flipbook: every frame is real geometry
+      go.name = stem;
+      go.generator = std::string("md2tool ") + MD2TOOL_VERSION;
+      go.binary = out.extension() != ".gltf";
+      if (!go.binary) {
+        go.bin_uri = out.stem().string() + ".bin";
+        for (std::size_t i = 0; i < skins.size(); ++i) go.image_uris.push_back(out.stem().string() + "_skin" + std::to_string(i) + ".png");
+      }
+      g = md2::write_gltf_frames(m, frames, flip, skins, go);
+      if (!go.binary) {
+        for (std::size_t i = 0; i < skins.size(); ++i) {
+          const fs::path p = out.parent_path() / go.image_uris[i];
+          if (std::string e = write_file_atomic(p, skins[i].png); !e.empty()) {
+            ctx.err << p.string() << ": error[IO_WRITE]: " << e << '\n';
+            return kExitCannotWrite;
+          }
+          outputs.push_back(p);
+        }
+        const fs::path bin = out.parent_path() / go.bin_uri;
+        if (std::string e = write_file_atomic(bin, g.bin); !e.empty()) {
+          ctx.err << bin.string() << ": error[IO_WRITE]: " << e << '\n';
+          return kExitCannotWrite;
+        }
+        outputs.push_back(bin);
+        pieces = {std::as_bytes(std::span(g.json))};
+      } else {
+        pieces = {g.glb_head, g.bin};
+      }
+    }
+    if (std::string e = write_file_atomic(out, pieces); !e.empty()) {
+      ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
+      std::error_code ignored;
+      for (const fs::path& p : outputs) fs::remove(p, ignored);
+      return kExitCannotWrite;
+    }
+    outputs.push_back(out);
+  }
+
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["schema"] = "md2tool.bake/1";
+    j["file"] = file;
+    j["format"] = o.format;
+    j["frame_time_ms"] = frame_ms;
+    nlohmann::ordered_json cj = nlohmann::ordered_json::array();
+    for (const md2::BakedClip& b : baked)
+      cj.push_back({{"name", b.name}, {"keyframes", b.keyframes}, {"steps", b.steps}, {"frames", b.samples.size()},
+                    {"loop", b.loop}});
+    j["clips"] = cj;
+    j["frames"] = total;
+    nlohmann::ordered_json outs = nlohmann::ordered_json::array();
+    for (const fs::path& p : outputs) outs.push_back(p.string());
+    j["outputs"] = outs;
+    ctx.out << j.dump(o.files.size() == 1 ? 2 : -1) << '\n';
+  }
+  if (ctx.verbosity > 0) {
+    for (const md2::BakedClip& b : baked)
+      ctx.err << file << ": " << b.name << ": " << b.keyframes << " keyframes -> " << b.samples.size() << " frames ("
+              << b.steps << " per interval, " << (b.loop ? "loop" : "once") << ")\n";
+    ctx.err << file << ": " << total << " frames, " << outputs.size() << " files written\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
+  CLI::App* c = app.add_subcommand("bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook or MD2");
+  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_option("--format", o.format, "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2")
+      ->check(CLI::IsMember({"obj", "gltf", "md2"}))
+      ->capture_default_str();
+  c->add_option("-o,--output", o.output, "Output file for gltf (.glb/.gltf) or md2, one input only");
+  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing)")->capture_default_str();
+  auto* rate = c->add_option("--rate", o.rate, "Output frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
+  c->add_option("--frame-time", o.frame_time, "Output frame time, e.g. 33ms or 0.033s")->excludes(rate);
+  c->add_option("--anim-time", o.anim_time, "Time between keyframes (a clips file's fps gives each clip's)")->capture_default_str();
+  c->add_option("--clips", o.clips, "auto, stem, q2player, none, or a clips file (as for convert)")->capture_default_str();
+  c->add_option("--clip", o.only, "Bake only this clip (repeatable)");
+  c->add_flag("--q2pro", o.q2pro, "md2: allow q2pro's 1024 frames instead of the original 512");
+  c->add_flag("--json", o.json, "Print a JSON report: frames per clip and the files written");
+  c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  c->add_option("--scale", o.scale, "Metres per Quake unit for obj/gltf (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
+  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
+  c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
+  return c;
+}
+
+int run_bake(const BakeOptions& o, Context& ctx) {
+  if (!o.output.empty() && o.files.size() > 1) {
+    ctx.err << "md2tool: -o names one output; use --out-dir for " << o.files.size() << " inputs\n";
+    return kExitUsage;
+  }
+  if (!o.output.empty() && o.format == "obj") {
+    ctx.err << "md2tool: an OBJ sequence is many files: use --out-dir, not -o\n";
+    return kExitUsage;
+  }
+  if (!o.output.empty()) {
+    const std::string ext = fs::path(o.output).extension().string();
+    const bool ok = o.format == "md2" ? ext == ".md2" : (ext == ".glb" || ext == ".gltf");
+    if (!ok) {
+      ctx.err << "md2tool: -o " << o.output << ": a " << o.format << " output must end in "
+              << (o.format == "md2" ? ".md2" : ".glb or .gltf") << '\n';
+      return kExitUsage;
+    }
+  }
+  double frame_ms = 1000.0 / 30.0;
+  if (o.rate > 0) frame_ms = 1000.0 / o.rate;
+  if (!o.frame_time.empty()) {
+    frame_ms = parse_ms(o.frame_time);
+    if (!(frame_ms > 0.0) || frame_ms > 60000.0) {
+      ctx.err << "md2tool: --frame-time " << o.frame_time << ": expected a duration such as 33ms or 0.033s\n";
+      return kExitUsage;
+    }
+  }
+  const double anim_ms = parse_ms(o.anim_time);
+  if (!(anim_ms > 0.0) || anim_ms > 60000.0) {
+    ctx.err << "md2tool: --anim-time " << o.anim_time << ": expected a duration such as 100ms or 0.5s\n";
+    return kExitUsage;
+  }
+  if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
+    ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
+    return kExitUsage;
+  }
+  int status = kExitOk;
+  std::vector<std::string> failed;
+  for (const std::string& file : o.files) {
+    const int s = bake_one(o, file, frame_ms, anim_ms, ctx);
+    if (s != kExitOk) {
+      failed.push_back(file);
+      if (status == kExitOk) status = s;
+    }
+  }
+  print_failures(ctx.err, failed, o.files.size());
+  return status;
+}
+
+}  // namespace md2tool
