@@ -1,7 +1,9 @@
 # The core (decode, validate, encode, expand, clips, sample) needs the standard library and
-# GLM alone. image.cpp is the one file that uses stb; gltf.cpp the one that uses tinygltf.
+# GLM alone. image.cpp is the one file that uses stb; gltf.cpp the one that uses tinygltf;
+# render.cpp the one that uses EGL and GL (through libepoxy, which loads libEGL only when used).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_library(md2core STATIC
   src/bake.cpp
@@ -16,10 +18,11 @@ add_library(md2core STATIC
   src/normals.cpp
   src/obj.cpp
   src/pcx.cpp
+  src/render.cpp
   src/sample.cpp
 )
 target_include_directories(md2core PUBLIC include PRIVATE src)
-target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 # tinygltf is compiled into gltf.cpp (writer only, image code off) rather than linked from
 # libtinygltf.so, so no other library's copy of its symbols (libdraco exports one) can be
 # picked up at link time.

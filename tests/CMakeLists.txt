@@ -12,6 +12,7 @@ add_executable(md2_tests
   test_gltf.cpp
   test_convert.cpp
   test_bake.cpp
+  test_render.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -48,3 +49,9 @@ set_tests_properties(clients.validator.sample clients.validator.corpus clients.t
   PROPERTIES FIXTURES_REQUIRED client_outputs)
 # Without ../shared/corpus the corpus folder is empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
+
+# Without a usable EGL vendor, render-thumbnail says what is missing, exits 3 and writes nothing.
+add_test(NAME render.without_gl
+  COMMAND sh -c "rm -rf nogl && mkdir nogl && \"$1\" make-sample -q -o nogl && __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json \"$1\" render-thumbnail nogl/sample.md2 -o nogl/t.png 2>nogl/err; code=$?; cat nogl/err; test $code -eq 3 && grep -q 'error\\[GL_UNAVAILABLE\\]' nogl/err && test ! -e nogl/t.png"
+    sh $<TARGET_FILE:md2tool>
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

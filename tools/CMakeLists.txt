@@ -8,6 +8,7 @@ add_library(md2cli STATIC
   md2tool/skins.cpp
   md2tool/resolve.cpp
   md2tool/cmd_bake.cpp
+  md2tool/cmd_render.cpp
   md2tool/obj_out.cpp
 
 )

@@ -81,7 +81,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   SampleOptions sample;
   ConvertOptions convert;
   BakeOptions bake;
+  RenderCmdOptions render;
   CLI::App* info_cmd = register_info(app, info);
+  CLI::App* render_cmd = register_render(app, render);
   CLI::App* bake_cmd = register_bake(app, bake);
   CLI::App* convert_cmd = register_convert(app, convert);
   CLI::App* sample_cmd = register_sample(app, sample);
@@ -108,6 +110,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (sample_cmd->parsed()) return run_sample(sample, ctx);
   if (convert_cmd->parsed()) return run_convert(convert, ctx);
   if (bake_cmd->parsed()) return run_bake(bake, ctx);
+  if (render_cmd->parsed()) return run_render(render, ctx);
   return kExitUsage;
 }
 

@@ -111,6 +111,30 @@ struct BakeOptions {
 CLI::App* register_bake(CLI::App& app, BakeOptions& o);
 int run_bake(const BakeOptions& o, Context& ctx);
 
+// ---- md2tool render-thumbnail
+struct RenderCmdOptions {
+  std::vector<std::string> files;
+  std::string output;        // -o: one input only, .png
+  std::string out_dir = ".";
+  std::string size = "256x256";
+  std::string background = "#3b4049";  // or "transparent"
+  float yaw = md2::RenderOptions{}.yaw;
+  float pitch = md2::RenderOptions{}.pitch;
+  bool ortho = false;
+  bool no_texture = false;
+  uint32_t frame = 0;
+  std::string clip;   // --clip NAME: with --time, or --sheet
+  double time = 0;    // seconds into the clip
+  bool sheet = false;
+  uint32_t columns = 0;  // 0: about square
+  std::string clips = "auto";
+  std::string game_dir;
+  std::vector<std::string> skins;
+  bool strict = false;
+};
+CLI::App* register_render(CLI::App& app, RenderCmdOptions& o);
+int run_render(const RenderCmdOptions& o, Context& ctx);
+
 // ---- md2tool make-sample
 struct SampleOptions {
   std::string out_dir = "sample";

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -402,6 +403,45 @@ GltfOutput write_gltf_frames(const Model& model, std::span<const FloatFrame> fra
 // The glTF position of a vertex of a frame, as write_gltf places it.
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);
 glm::vec3 gltf_direction(glm::vec3 quake);
+
+// ---------------------------------------------------------------------------------------------
+// Render: offscreen OpenGL through EGL with no display (surfaceless Mesa, llvmpipe without a
+// GPU), a 4x multisampled framebuffer with depth, textured and lit with the model's normals.
+// GL and EGL are used only in render.cpp.
+struct RenderOptions {
+  uint32_t width = 256, height = 256;
+  float yaw = 35.0f;    // degrees around the vertical axis; 0 looks at the model's face (+Z)
+  float pitch = 20.0f;  // degrees above the horizon
+  bool ortho = false;
+  bool textured = true;                               // false: shaded grey
+  std::array<float, 4> background{0.23f, 0.25f, 0.29f, 1.0f};  // alpha 0: transparent
+  float margin = 1.08f;  // the fitted bounds' sphere times this fills the view
+};
+
+class Renderer {
+ public:
+  // A GL context, or nullptr with `error` saying what was missing (no EGL, no surfaceless or
+  // device platform, no OpenGL 3.3 context).
+  static std::unique_ptr<Renderer> create(std::string& error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  std::string description() const;  // e.g. "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe ..."
+  // Draws one frame; the camera fits `fit` (Quake units, e.g. a clip's union of bounds).
+  RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
+                   const RenderOptions& options);
+
+  struct State;
+
+ private:
+  explicit Renderer(std::unique_ptr<State> s);
+  std::unique_ptr<State> s_;
+};
+
+Bounds float_frame_bounds(const FloatFrame& frame);
+// Cells laid out in rows of `columns`, each labelled with its number in the top-left corner.
+RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const uint32_t> labels,
+                        std::array<uint8_t, 4> background);
 
 // ---------------------------------------------------------------------------------------------
 // The project's own animated sample: a small robot with stand, run, attack and death clips, a

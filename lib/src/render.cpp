@@ -1,0 +1,299 @@
+// Offscreen rendering with OpenGL 3.3 core through EGL, no window system: EGL_MESA_platform_
+// surfaceless (Mesa; llvmpipe on a machine without a GPU) or an EGL device. libepoxy loads GL;
+// it aborts the process when no EGL vendor offers EGL_EXT_platform_base, so the client
+// extensions are checked first.
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "md2/md2.hpp"
+
+namespace md2 {
+
+struct Renderer::State {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+  GLuint program = 0;
+  std::string description;
+};
+
+namespace {
+
+constexpr const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+uniform mat4 mvp;
+out vec3 v_normal;
+out vec2 v_uv;
+void main() {
+  v_normal = normal;
+  v_uv = uv;
+  gl_Position = mvp * vec4(position, 1.0);
+})";
+
+constexpr const char* kFragment = R"(#version 330 core
+in vec3 v_normal;
+in vec2 v_uv;
+uniform sampler2D skin;
+uniform int textured;
+uniform vec3 light;
+out vec4 color;
+void main() {
+  vec3 base = textured != 0 ? texture(skin, v_uv).rgb : vec3(0.72);
+  float n = length(v_normal) > 0.0 ? max(dot(normalize(v_normal), light), 0.0) : 0.5;
+  color = vec4(base * (0.38 + 0.62 * n), 1.0);
+})";
+
+bool has_extension(const char* list, const char* name) {
+  if (!list) return false;
+  const std::size_t n = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)); p += n)
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+  return false;
+}
+
+GLuint compile(GLenum type, const char* src, std::string& error) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    error = std::string("shader: ") + log;
+  }
+  return s;
+}
+
+EGLDisplay open_display(std::string& error) {
+  const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!has_extension(client, "EGL_EXT_platform_base")) {
+    error = "no EGL with EGL_EXT_platform_base (install libegl1 and libegl-mesa0)";
+    return EGL_NO_DISPLAY;
+  }
+  EGLDisplay d = EGL_NO_DISPLAY;
+  if (has_extension(client, "EGL_MESA_platform_surfaceless"))
+    d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (d == EGL_NO_DISPLAY && has_extension(client, "EGL_EXT_platform_device")) {
+    EGLDeviceEXT devices[8];
+    EGLint n = 0;
+    if (eglQueryDevicesEXT(8, devices, &n) && n > 0)
+      d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
+  }
+  if (d == EGL_NO_DISPLAY) error = "no surfaceless or device EGL platform";
+  return d;
+}
+
+}  // namespace
+
+Renderer::Renderer(std::unique_ptr<State> s) : s_(std::move(s)) {}
+
+Renderer::~Renderer() {
+  if (!s_) return;
+  if (s_->context != EGL_NO_CONTEXT) {
+    eglMakeCurrent(s_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(s_->display, s_->context);
+  }
+  if (s_->display != EGL_NO_DISPLAY) eglTerminate(s_->display);
+}
+
+std::string Renderer::description() const { return s_->description; }
+
+std::unique_ptr<Renderer> Renderer::create(std::string& error) {
+  auto s = std::make_unique<State>();
+  s->display = open_display(error);
+  if (s->display == EGL_NO_DISPLAY) return nullptr;
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(s->display, &major, &minor)) {
+    error = "eglInitialize failed (no usable driver)";
+    return nullptr;
+  }
+  auto r = std::unique_ptr<Renderer>(new Renderer(std::move(s)));
+  State& st = *r->s_;
+  if (!eglBindAPI(EGL_OPENGL_API)) {
+    error = "EGL cannot bind OpenGL";
+    return nullptr;
+  }
+  const EGLint config_attrs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint configs = 0;
+  eglChooseConfig(st.display, config_attrs, &config, 1, &configs);
+  const EGLint context_attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  st.context = eglCreateContext(st.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attrs);
+  if (st.context == EGL_NO_CONTEXT || !eglMakeCurrent(st.display, EGL_NO_SURFACE, EGL_NO_SURFACE, st.context)) {
+    error = "no OpenGL 3.3 core context without a surface";
+    return nullptr;
+  }
+  st.description = std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))) + ", " +
+                   reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertex, error);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragment, error);
+  if (!error.empty()) return nullptr;
+  st.program = glCreateProgram();
+  glAttachShader(st.program, vs);
+  glAttachShader(st.program, fs);
+  glLinkProgram(st.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(st.program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    error = "shader program did not link";
+    return nullptr;
+  }
+  return r;
+}
+
+Bounds float_frame_bounds(const FloatFrame& f) {
+  Bounds b;
+  for (std::size_t i = 0; i < f.positions.size(); ++i) {
+    b.min = i == 0 ? f.positions[i] : glm::min(b.min, f.positions[i]);
+    b.max = i == 0 ? f.positions[i] : glm::max(b.max, f.positions[i]);
+  }
+  return b;
+}
+
+RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
+                           const RenderOptions& o) {
+  const ExpandedMesh e = expand(m);
+  // Interleaved position, normal, uv in glTF axes (Y up, facing +Z); faces counter-clockwise.
+  std::vector<float> vb;
+  vb.reserve(e.xyz.size() * 8);
+  for (std::size_t v = 0; v < e.xyz.size(); ++v) {
+    const glm::vec3 p = gltf_direction(frame.positions[e.xyz[v]]);
+    const glm::vec3 n = gltf_direction(frame.normals[e.xyz[v]]);
+    const St& st = m.st[e.st[v]];
+    vb.insert(vb.end(), {p.x, p.y, p.z, n.x, n.y, n.z, static_cast<float>(st.s) / static_cast<float>(m.skinwidth),
+                         static_cast<float>(st.t) / static_cast<float>(m.skinheight)});
+  }
+  std::vector<uint32_t> ib(e.indices.size());
+  for (std::size_t t = 0; t + 2 < e.indices.size(); t += 3) {
+    ib[t] = e.indices[t];
+    ib[t + 1] = e.indices[t + 2];
+    ib[t + 2] = e.indices[t + 1];
+  }
+  // Some tools wrote normals pointing inwards (gekk, the Mission64 crate): when most vertex
+  // normals disagree with their faces, light the model with them reversed so it is not black.
+  std::size_t agree = 0, total = 0;
+  for (std::size_t t = 0; t + 2 < ib.size(); t += 3) {
+    const auto p = [&](std::size_t k) { return glm::vec3(vb[ib[t + k] * 8], vb[ib[t + k] * 8 + 1], vb[ib[t + k] * 8 + 2]); };
+    const auto n = [&](std::size_t k) { return glm::vec3(vb[ib[t + k] * 8 + 3], vb[ib[t + k] * 8 + 4], vb[ib[t + k] * 8 + 5]); };
+    const glm::vec3 face = glm::cross(p(1) - p(0), p(2) - p(0));
+    agree += glm::dot(face, n(0) + n(1) + n(2)) > 0.0f;
+    ++total;
+  }
+  if (total > 0 && agree * 2 < total)
+    for (std::size_t v = 0; v < e.xyz.size(); ++v)
+      for (std::size_t k = 3; k < 6; ++k) vb[v * 8 + k] = -vb[v * 8 + k];
+
+  const auto w = static_cast<GLsizei>(o.width), h = static_cast<GLsizei>(o.height);
+  GLuint fbo[2], rb[3];
+  glGenFramebuffers(2, fbo);
+  glGenRenderbuffers(3, rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb[2]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[2]);
+
+  GLuint vao, buffers[2], tex = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(2, buffers);
+  glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vb.size() * 4), vb.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(ib.size() * 4), ib.data(), GL_STATIC_DRAW);
+  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(0));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(12));
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(24));
+  const bool textured = o.textured && skin && skin->width > 0;
+  if (textured) {
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(skin->width), static_cast<GLsizei>(skin->height), 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, skin->pixels.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  }
+
+  // Camera: orbit the centre of the fitted bounds so their bounding sphere fills the view.
+  const glm::vec3 lo = gltf_direction(fit.min), hi = gltf_direction(fit.max);
+  const glm::vec3 centre = (lo + hi) * 0.5f;
+  const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f) * o.margin;
+  const float yaw = glm::radians(o.yaw), pitch = glm::radians(o.pitch);
+  const glm::vec3 dir(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const float fov = glm::radians(30.0f);
+  const float dist = radius / std::sin(fov / 2);
+  const glm::mat4 view = glm::lookAt(centre + dir * dist, centre, glm::vec3(0, 1, 0));
+  const float sx = aspect >= 1 ? aspect : 1, sy = aspect >= 1 ? 1 : 1 / aspect;
+  const glm::mat4 proj = o.ortho ? glm::ortho(-radius * sx, radius * sx, -radius * sy, radius * sy, dist - radius * 2, dist + radius * 2)
+                                 : glm::perspective(aspect >= 1 ? fov : 2 * std::atan(std::tan(fov / 2) / aspect), aspect,
+                                                    std::max(dist - radius * 2, dist * 0.01f), dist + radius * 2);
+  const glm::mat4 mvp = proj * view;
+  const glm::vec3 light = glm::normalize(dir + glm::vec3(0.3f, 0.6f, 0.0f));
+
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  glViewport(0, 0, w, h);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);  // back faces are not drawn, as in the engine
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glEnable(GL_MULTISAMPLE);
+  glClearColor(o.background[0], o.background[1], o.background[2], o.background[3]);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(s_->program);
+  glUniformMatrix4fv(glGetUniformLocation(s_->program, "mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
+  glUniform3fv(glGetUniformLocation(s_->program, "light"), 1, glm::value_ptr(light));
+  glUniform1i(glGetUniformLocation(s_->program, "textured"), textured ? 1 : 0);
+  glUniform1i(glGetUniformLocation(s_->program, "skin"), 0);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(ib.size()), GL_UNSIGNED_INT, nullptr);
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
+  RgbaImage img;
+  img.width = o.width;
+  img.height = o.height;
+  img.pixels.resize(static_cast<std::size_t>(w) * h * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+  // GL's rows run bottom to top; images run top to bottom.
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (std::size_t y = 0; y < static_cast<std::size_t>(h) / 2; ++y)
+    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(h) - 1 - y) * row));
+
+  if (tex) glDeleteTextures(1, &tex);
+  glDeleteBuffers(2, buffers);
+  glDeleteVertexArrays(1, &vao);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(2, fbo);
+  glDeleteRenderbuffers(3, rb);
+  return img;
+}
+
+}  // namespace md2
