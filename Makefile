@@ -13,7 +13,15 @@ NPM_DIR = $(BUILD)/npm
 NPM_STAMP = $(NPM_DIR)/node_modules/.md2tool-installed
 DEMO = $(BUILD)/demo
 
-.PHONY: all deps deps-test configure build demo test docs clean npm
+# The sanitizer build of the test suite and the fuzz targets (both part of `make test`).
+ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+SMOKE_SECONDS ?= 20
+LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
+
+.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm
 
 all: build
 
@@ -46,10 +54,41 @@ $(NPM_STAMP): tests/clients/package.json
 	@cd $(NPM_DIR) && npm install --no-audit --no-fund --loglevel=error >/dev/null
 	@touch $@
 
-test: deps-test configure
+# Everything CI runs: the suite, the suite again under ASan + UBSan, and a fuzz smoke.
+test: test-unit test-asan fuzz-smoke
+
+test-unit: deps-test configure
 	@$(MAKE) --no-print-directory npm
 	@cmake --build $(BUILD) -j $(JOBS)
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer. Leak checking
+# is on everywhere except the render tests: Mesa's llvmpipe leaks at exit from code it compiled
+# at run time, which no suppression by library can name (tests/lsan.supp covers the rest).
+test-asan: deps-test
+	@cmake -S . -B $(ASAN_BUILD) -DMD2_SANITIZE=address,undefined -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS) >$(ASAN_BUILD).configure.log 2>&1 || { cat $(ASAN_BUILD).configure.log; exit 1; }
+	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target md2_tests md2tool
+	@cd $(ASAN_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-Render*'
+	@cd $(ASAN_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='Render*' 
+
+fuzz-build: deps-test
+	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DMD2_BUILD_TESTS=OFF $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips md2-fuzz-seeds
+	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
+
+# Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600); a crash, leak or
+# sanitizer report fails it and leaves the input as $(FUZZ_BUILD)/crash-*.
+fuzz: fuzz-build
+	@for t in md2 image clips; do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
+	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
+	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
+	     -print_final_stats=1 corpus/$$t seeds/$$t >fuzz_$$t.log 2>&1) || { tail -40 $(FUZZ_BUILD)/fuzz_$$t.log; exit 1; }; \
+	  grep -E "stat::number_of_executed_units|cov:" $(FUZZ_BUILD)/fuzz_$$t.log | tail -2; \
+	done
+
+fuzz-smoke:
+	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(SMOKE_SECONDS)
 
 # Regenerates the generated documentation (a test fails when it is stale).
 docs: build
@@ -57,4 +96,4 @@ docs: build
 	@echo "wrote docs/diagnostics.md"
 
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) *.configure.log

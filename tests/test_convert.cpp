@@ -214,3 +214,12 @@ TEST(Convert, UsageErrors) {
   EXPECT_EQ(run({"convert", in, "--base-frame", "99", "-o", (dir / "x.glb").string()}).code, md2tool::kExitUsage);
   EXPECT_FALSE(fs::exists(dir / "x.glb"));
 }
+
+TEST(Convert, OutputOverTheCapIsRefusedBeforeWriting) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  const Result r = run({"--max-output", "1000", "convert", (dir / "sample.md2").string(), "-o", (dir / "big.glb").string()});
+  EXPECT_EQ(r.code, md2tool::kExitCannotWrite);
+  EXPECT_NE(r.err.find("over the --max-output cap of 1000"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir), (std::vector<std::string>{"sample.md2", "skin.pcx"}));
+}

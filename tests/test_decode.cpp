@@ -2,7 +2,9 @@
 // builds its bytes field by field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -187,4 +189,26 @@ TEST(Decode, EngineVerdictsFollowTheirLimits) {
   EXPECT_FALSE(rd.engines[0].loads);
   EXPECT_TRUE(rd.engines[2].loads);
   EXPECT_NE(rd.engines[2].reason.find("dropping 1"), std::string::npos);
+}
+
+// Found by fuzz_md2: a finite but huge scale made positions overflow to infinity, and a later
+// stage (quantize_frame) converted NaN to a byte.
+TEST(Decode, HugeFiniteScaleIsRefusedBeforeItOverflows) {
+  Bytes b = sample_bytes();
+  const md2::DecodeResult ok = md2::decode(b);
+  const std::size_t frame1 = static_cast<std::size_t>(ok.header.ofs_frames + ok.header.framesize);
+  put_f32(b, frame1 + 4, 1e36f);
+  const md2::DecodeResult r = md2::decode(b);
+  EXPECT_FALSE(r.ok());
+  const md2::Diagnostic* d = find(r, md2::Code::MD2_FRAME_NOT_FINITE);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->offset, frame1);
+}
+
+TEST(Encode, QuantiseTakesNonFiniteInputWithoutUndefinedBehaviour) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<glm::vec3> pos = {{nan, 0, 0}, {inf, 1, 2}, {-inf, 3, 4}};
+  const md2::Frame f = md2::quantize_frame("x", pos, {});
+  ASSERT_EQ(f.verts.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(f.scale[k]));
 }

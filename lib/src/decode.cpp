@@ -18,6 +18,8 @@ namespace {
 
 using detail::Reader;
 
+constexpr double kMaxCoordinate = 1e30;
+
 std::string str(int64_t v) { return std::to_string(v); }
 std::string hex2(unsigned v) {
   char buf[4];
@@ -284,7 +286,10 @@ class Decoder {
       for (int k = 0; k < 3; ++k) {
         f.scale[k] = r_.at<float>(at + 4 * k);
         f.translate[k] = r_.at<float>(at + 12 + 4 * k);
-        if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k])) finite = false;
+        // Positions reach 255 * scale + translate; keep them (and differences between frames)
+        // far inside float range so no later stage overflows to infinity (found by fuzzing).
+        const double reach = 255.0 * std::fabs(static_cast<double>(f.scale[k])) + std::fabs(static_cast<double>(f.translate[k]));
+        if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k]) || !(reach <= kMaxCoordinate)) finite = false;
       }
       if (!finite) {
         add(Code::MD2_FRAME_NOT_FINITE, at, {str(static_cast<int64_t>(i))});

@@ -150,10 +150,12 @@ Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
   f.translate = lo;
   f.scale = (hi - lo) / 255.0f;
   for (int k = 0; k < 3; ++k)
-    if (f.scale[k] <= 0.0f) f.scale[k] = 1.0f;  // a flat axis: every byte is 0
+    if (!(f.scale[k] > 0.0f) || !std::isfinite(f.scale[k])) f.scale[k] = 1.0f;  // a flat axis: every byte is 0
   f.verts.resize(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    const glm::vec3 q = glm::round((positions[i] - lo) / f.scale);
+    glm::vec3 q = glm::round((positions[i] - lo) / f.scale);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(q[k])) q[k] = 0.0f;  // only a non-finite input gets here; no UB for it
     const glm::vec3 c = glm::clamp(q, glm::vec3(0.0f), glm::vec3(255.0f));
     f.verts[i].v = {static_cast<uint8_t>(c.x), static_cast<uint8_t>(c.y), static_cast<uint8_t>(c.z)};
     f.verts[i].normal = i < normals.size() ? nearest_normal(normals[i]) : 0;

@@ -76,6 +76,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "Say more (repeatable)");
   app.add_flag("-q,--quiet", quiet, "Print errors only");
+  uint64_t max_output = kDefaultMaxOutput;
+  app.add_option("--max-output", max_output, "Largest output file in bytes; a larger one is refused before writing")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
+      ->capture_default_str();
 
   InfoOptions info;
   SampleOptions sample;
@@ -105,7 +109,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     err << "Run 'md2tool --help' or 'md2tool COMMAND --help' for usage.\n";
     return kExitUsage;
   }
-  Context ctx{out, err, quiet ? -1 : verbose};
+  Context ctx{out, err, quiet ? -1 : verbose, max_output};
   if (info_cmd->parsed()) return run_info(info, ctx);
   if (sample_cmd->parsed()) return run_sample(sample, ctx);
   if (convert_cmd->parsed()) return run_convert(convert, ctx);

@@ -148,14 +148,14 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
       if (!go.binary) {
         for (std::size_t i = 0; i < skins.size(); ++i) {
           const fs::path p = out.parent_path() / go.image_uris[i];
-          if (std::string e = write_file_atomic(p, skins[i].png); !e.empty()) {
+          if (std::string e = write_file_atomic(p, skins[i].png, ctx.max_output); !e.empty()) {
             ctx.err << p.string() << ": error[IO_WRITE]: " << e << '\n';
             return kExitCannotWrite;
           }
           outputs.push_back(p);
         }
         const fs::path bin = out.parent_path() / go.bin_uri;
-        if (std::string e = write_file_atomic(bin, g.bin); !e.empty()) {
+        if (std::string e = write_file_atomic(bin, g.bin, ctx.max_output); !e.empty()) {
           ctx.err << bin.string() << ": error[IO_WRITE]: " << e << '\n';
           return kExitCannotWrite;
         }
@@ -165,7 +165,7 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
         pieces = {g.glb_head, g.bin};
       }
     }
-    if (std::string e = write_file_atomic(out, pieces); !e.empty()) {
+    if (std::string e = write_file_atomic(out, pieces, ctx.max_output); !e.empty()) {
       ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
       std::error_code ignored;
       for (const fs::path& p : outputs) fs::remove(p, ignored);

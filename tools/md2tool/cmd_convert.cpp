@@ -94,7 +94,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   }
   std::vector<fs::path> written;
   for (const auto& [path, pieces] : files) {
-    if (std::string e = write_file_atomic(path, pieces); !e.empty()) {
+    if (std::string e = write_file_atomic(path, pieces, ctx.max_output); !e.empty()) {
       ctx.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
       std::error_code ignored;
       for (const fs::path& w : written) fs::remove(w, ignored);

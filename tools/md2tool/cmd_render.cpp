@@ -202,7 +202,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
                                            : fs::path(o.out_dir) / (fs::path(file).stem().string() + (o.sheet ? "_sheet.png" : ".png"));
     std::error_code ec;
     if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-    if (std::string e = write_file_atomic(out, md2::encode_png(image)); !e.empty()) {
+    if (std::string e = write_file_atomic(out, md2::encode_png(image), ctx.max_output); !e.empty()) {
       ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
       fail(file, kExitCannotWrite);
       continue;

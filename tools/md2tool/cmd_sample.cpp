@@ -29,7 +29,7 @@ int run_sample(const SampleOptions& o, Context& ctx) {
   // The model names its skin the Quake way (models/sample/skin.pcx); the file sits beside it.
   const fs::path skin_path = fs::path(o.out_dir) / "skin.pcx";
   for (const auto& [path, bytes] : {std::pair{model_path, md2::encode(s.model)}, std::pair{skin_path, md2::encode_pcx(s.skin)}}) {
-    if (std::string e = write_file_atomic(path, bytes); !e.empty()) {
+    if (std::string e = write_file_atomic(path, bytes, ctx.max_output); !e.empty()) {
       ctx.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
       return kExitCannotWrite;
     }

@@ -18,6 +18,7 @@ struct Context {
   std::ostream& out;
   std::ostream& err;
   int verbosity = 0;  // -q: -1, -v: 1
+  uint64_t max_output = uint64_t{1} << 30;  // --max-output: the largest file md2tool writes
 };
 
 // ---- shared helpers (common.cpp)

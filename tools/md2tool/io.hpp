@@ -19,8 +19,12 @@ ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uin
 // Writes to a temporary name in the destination folder, then renames it into place: a failure
 // leaves no partial file, and an existing file is replaced only whole. Returns an error message
 // or an empty string.
-std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
+// A file larger than max_bytes is refused before anything is written (--max-output).
+inline constexpr uint64_t kDefaultMaxOutput = uint64_t{1} << 30;
+std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes,
+                              uint64_t max_bytes = kDefaultMaxOutput);
 // The same for a file made of several pieces, written one after another.
-std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::span<const std::byte>> pieces);
+std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::span<const std::byte>> pieces,
+                              uint64_t max_bytes = kDefaultMaxOutput);
 
 }  // namespace md2tool

@@ -19,7 +19,7 @@ int write_obj_sequence(const ObjSequence& seq, const md2::Model& m, const std::v
     return kExitCannotWrite;
   };
   const auto put = [&](const fs::path& p, std::span<const std::byte> bytes) {
-    std::string e = write_file_atomic(p, bytes);
+    std::string e = write_file_atomic(p, bytes, ctx.max_output);
     if (e.empty()) written.push_back(p);
     return e;
   };

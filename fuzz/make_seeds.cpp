@@ -1,0 +1,40 @@
+// Writes the fuzzers' seed corpora, made by the project's own encoder:
+//   md2-fuzz-seeds OUT_DIR   ->  OUT_DIR/md2/*, OUT_DIR/image/*, OUT_DIR/clips/*
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "md2/md2.hpp"
+
+namespace fs = std::filesystem;
+
+static void put(const fs::path& p, std::span<const std::byte> b) {
+  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 1;
+  const fs::path out = argv[1];
+  for (const char* d : {"md2", "image", "clips"}) fs::create_directories(out / d);
+  const md2::Sample s = md2::make_sample();
+  put(out / "md2" / "sample.md2", md2::encode(s.model));
+  md2::Model tiny;
+  tiny.skinwidth = tiny.skinheight = 8;
+  tiny.num_xyz = 3;
+  tiny.st = {{0, 0}, {8, 0}, {0, 8}};
+  tiny.tris = {{{0, 2, 1}, {0, 2, 1}}};
+  tiny.skins = {"s.pcx"};
+  for (int f = 0; f < 3; ++f) {
+    md2::Frame fr;
+    fr.name = "idle" + std::to_string(f);
+    fr.verts = {{{0, 0, 0}, 5}, {{255, 0, 9}, 6}, {{0, 128, 255}, 7}};
+    tiny.frames.push_back(fr);
+  }
+  tiny.glcmds = md2::make_glcmds(tiny);
+  put(out / "md2" / "tiny.md2", md2::encode(tiny));
+  put(out / "image" / "skin.pcx", md2::encode_pcx(s.skin));
+  put(out / "image" / "skin.png", md2::encode_png(md2::to_rgba(s.skin)));
+  const std::string clips = "\x13# name first last [fps] [loop|once]\nstand 0 3\nrun 4 9 15 loop\ndeath 14 18 once\n";
+  put(out / "clips" / "clips.txt", std::as_bytes(std::span(clips)));
+  return 0;
+}
