@@ -54,8 +54,9 @@ $(NPM_STAMP): tests/clients/package.json
 	@cd $(NPM_DIR) && npm install --no-audit --no-fund --loglevel=error >/dev/null
 	@touch $@
 
-# Everything CI runs: the suite, the suite again under ASan + UBSan, and a fuzz smoke.
-test: test-unit test-asan fuzz-smoke
+# Everything CI runs: a fuzz smoke, the suite under ASan + UBSan, then the suite and the real
+# clients (last, so the run ends on ctest's summary).
+test: fuzz-smoke test-asan test-unit
 
 test-unit: deps-test configure
 	@$(MAKE) --no-print-directory npm
