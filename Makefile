@@ -21,7 +21,7 @@ SMOKE_SECONDS ?= 20
 LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
 
-.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm
+.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm bench
 
 all: build
 
@@ -90,6 +90,10 @@ fuzz: fuzz-build
 
 fuzz-smoke:
 	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(SMOKE_SECONDS)
+
+# Benchmarks against the peers, written to docs/performance.md (not part of make test).
+bench: build
+	@bench/run.sh
 
 # Regenerates the generated documentation (a test fails when it is stale).
 docs: build

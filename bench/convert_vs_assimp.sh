@@ -33,10 +33,10 @@ median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 measure() {  # prints: median_milliseconds peak_kib
   local times=() peak=0 start end kib
   for _ in $(seq "$RUNS"); do
-    start=$(date +%s%N)
+    start=${EPOCHREALTIME/[.,]/}
     "$@" >/dev/null 2>&1 || { echo "failed: $*" >&2; return 1; }
-    end=$(date +%s%N)
-    times+=("$(( (end - start) / 1000 ))")
+    end=${EPOCHREALTIME/[.,]/}
+    times+=("$(( end - start ))")
   done
   /usr/bin/time -f '%M' -o "$out/t" "$@" >/dev/null 2>&1
   kib=$(tail -1 "$out/t")

@@ -1,53 +1,96 @@
-// Benchmark (not a test): time each library stage on one MD2 file, in-process.
-//   build/bench/md2-bench-stages FILE.md2 [runs]
-// Prints the median wall time of each stage over the runs.
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
+// Micro-benchmarks (Google Benchmark) of each library stage, in-process, on the project's
+// sample and, when MD2_BENCH_FILE names one, on that MD2 file too.
+//   build/bench/md2-bench-stages [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "md2/md2.hpp"
 
 namespace {
-double median_ms(int runs, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+
+struct Input {
+  std::string name;
+  std::vector<std::byte> bytes;
+  md2::Model model;
+  std::vector<md2::Clip> clips;
+};
+
+std::vector<Input>& inputs() {
+  static std::vector<Input> all = [] {
+    std::vector<Input> v;
+    const md2::Sample s = md2::make_sample();
+    v.push_back({"sample", md2::encode(s.model), s.model, md2::make_clips(s.model, md2::ClipMode::automatic)});
+    if (const char* path = std::getenv("MD2_BENCH_FILE")) {
+      std::ifstream in(path, std::ios::binary);
+      std::string text((std::istreambuf_iterator<char>(in)), {});
+      std::vector<std::byte> b(text.size());
+      std::copy(text.begin(), text.end(), reinterpret_cast<char*>(b.data()));
+      md2::DecodeResult r = md2::decode(b);
+      if (r.ok()) v.push_back({"file", std::move(b), *r.model, md2::make_clips(*r.model, md2::ClipMode::automatic)});
+    }
+    return v;
+  }();
+  return all;
 }
+
+void register_all() {
+  const md2::RgbaImage skin = md2::to_rgba(md2::make_sample().skin);
+  const std::vector<std::byte> skin_pcx = md2::encode_pcx(md2::make_sample().skin);
+  const std::vector<std::byte> skin_png = md2::encode_png(skin);
+  for (std::size_t i = 0; i < inputs().size(); ++i) {
+    const std::string n = inputs()[i].name;
+    benchmark::RegisterBenchmark(("decode/" + n).c_str(), [i](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::decode(inputs()[i].bytes));
+      st.SetBytesProcessed(static_cast<int64_t>(st.iterations() * inputs()[i].bytes.size()));
+    });
+    benchmark::RegisterBenchmark(("expand/" + n).c_str(), [i](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::expand(inputs()[i].model));
+    });
+    benchmark::RegisterBenchmark(("bake_frame/" + n).c_str(), [i](benchmark::State& st) {
+      const md2::Model& m = inputs()[i].model;
+      const uint32_t b = m.frames.size() > 1 ? 1 : 0;
+      for (auto _ : st) benchmark::DoNotOptimize(md2::bake_frame(m, {0, b, 0.5f}));
+    });
+    benchmark::RegisterBenchmark(("write_gltf/" + n).c_str(), [i](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::write_gltf(inputs()[i].model, inputs()[i].clips, {}, {}));
+    });
+    benchmark::RegisterBenchmark(("encode_md2/" + n).c_str(), [i](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::encode(inputs()[i].model));
+    });
+  }
+  benchmark::RegisterBenchmark("decode_pcx/sample_skin", [skin_pcx](benchmark::State& st) {
+    for (auto _ : st) benchmark::DoNotOptimize(md2::decode_image(skin_pcx));
+  });
+  benchmark::RegisterBenchmark("decode_png/sample_skin", [skin_png](benchmark::State& st) {
+    for (auto _ : st) benchmark::DoNotOptimize(md2::decode_image(skin_png));
+  });
+  benchmark::RegisterBenchmark("encode_png/sample_skin", [skin](benchmark::State& st) {
+    for (auto _ : st) benchmark::DoNotOptimize(md2::encode_png(skin));
+  });
+  benchmark::RegisterBenchmark("render/sample_256", [skin](benchmark::State& st) {
+    std::string why;
+    auto r = md2::Renderer::create(why);
+    if (!r) {
+      st.SkipWithError(("no GL: " + why).c_str());
+      return;
+    }
+    const md2::Model& m = inputs()[0].model;
+    const md2::FloatFrame f = md2::decode_frame(m.frames[0]);
+    const md2::Bounds b = md2::frame_bounds(m.frames[0]);
+    for (auto _ : st) benchmark::DoNotOptimize(r->render(m, f, b, &skin, {}));
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s FILE.md2 [runs]\n", argv[0]);
-    return 1;
-  }
-  const int runs = argc > 2 ? std::stoi(argv[2]) : 21;
-  std::ifstream in(argv[1], std::ios::binary);
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  std::vector<std::byte> bytes(s.size());
-  std::copy(s.begin(), s.end(), reinterpret_cast<char*>(bytes.data()));
-  md2::DecodeResult r = md2::decode(bytes);
-  if (!r.ok()) {
-    std::fprintf(stderr, "%s does not decode\n", argv[1]);
-    return 2;
-  }
-  const md2::Model& m = *r.model;
-  const auto clips = md2::make_clips(m, md2::ClipMode::automatic);
-  std::size_t sink = 0;
-  std::printf("%s: %zu bytes, %zu frames, %u xyz, %zu tris\n", argv[1], bytes.size(), m.frames.size(), m.num_xyz, m.tris.size());
-  std::printf("  decode      %8.3f ms\n", median_ms(runs, [&] { sink += md2::decode(bytes).diagnostics.size(); }));
-  std::printf("  expand      %8.3f ms\n", median_ms(runs, [&] { sink += md2::expand(m).xyz.size(); }));
-  std::printf("  write_gltf  %8.3f ms\n", median_ms(runs, [&] { sink += md2::write_gltf(m, clips, {}, {}).bin.size(); }));
-  std::printf("  encode      %8.3f ms\n", median_ms(runs, [&] { sink += md2::encode(m).size(); }));
-  const md2::RgbaImage img = md2::to_rgba(md2::make_sample().skin);
-  std::printf("  encode_png  %8.3f ms (128x64 sample skin)\n", median_ms(runs, [&] { sink += md2::encode_png(img).size(); }));
-  return sink == 0 ? 3 : 0;
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }

@@ -1,5 +1,8 @@
 #include "io.hpp"
 
+#include <csignal>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +13,35 @@
 namespace md2tool {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The temporary file being written, for the signal handler: a fixed buffer and a flag, since
+// a handler may only touch such state (and call unlink, which is async-signal-safe).
+char g_tmp_path[4096];
+volatile std::sig_atomic_t g_tmp_active = 0;
+
+extern "C" void remove_tmp_and_die(int sig) {
+  if (g_tmp_active) unlink(g_tmp_path);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+struct TmpGuard {
+  explicit TmpGuard(const fs::path& p) {
+    const std::string s = p.string();
+    if (s.size() < sizeof g_tmp_path) {
+      std::memcpy(g_tmp_path, s.c_str(), s.size() + 1);
+      g_tmp_active = 1;
+    }
+  }
+  ~TmpGuard() { g_tmp_active = 0; }
+};
+}  // namespace
+
+void install_interrupt_cleanup() {
+  std::signal(SIGINT, remove_tmp_and_die);
+  std::signal(SIGTERM, remove_tmp_and_die);
+}
 
 ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
   ReadResult r;
@@ -59,6 +91,7 @@ std::string write_file_atomic(const fs::path& path, std::span<const std::span<co
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   const fs::path tmp = dir / (".md2tool-" + path.filename().string() + "." + std::to_string(rd()) + ".tmp");
+  const TmpGuard guard(tmp);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return "cannot create " + tmp.string() + ": " + std::strerror(errno);

@@ -19,6 +19,10 @@ ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uin
 // Writes to a temporary name in the destination folder, then renames it into place: a failure
 // leaves no partial file, and an existing file is replaced only whole. Returns an error message
 // or an empty string.
+// Installs SIGINT/SIGTERM handlers that remove the temporary file being written (if any)
+// before the process dies, so Ctrl-C leaves no half-written file. main() calls it once.
+void install_interrupt_cleanup();
+
 // A file larger than max_bytes is refused before anything is written (--max-output).
 inline constexpr uint64_t kDefaultMaxOutput = uint64_t{1} << 30;
 std::string write_file_atomic(const std::filesystem::path& path, std::span<const std::byte> bytes,

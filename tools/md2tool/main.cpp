@@ -3,8 +3,10 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "io.hpp"
 
 int main(int argc, char** argv) {
+  md2tool::install_interrupt_cleanup();
   std::vector<std::string> args(argv + 1, argv + argc);
   return md2tool::run(args, std::cout, std::cerr);
 }

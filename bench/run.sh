@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# make bench: md2tool and the tools users would pick instead, side by side on the same inputs
+# in one run, written to docs/performance.md. Not part of make test.
+#   md2tool convert | assimp export (frame 0 only) | three.js MD2Loader + GLTFExporter |
+#   glTF-Transform optimize --compress meshopt on the three.js output (size only)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${BUILD:-build}
+RUNS=${RUNS:-5}
+md2tool=$BUILD/tools/md2tool
+nm=$BUILD/bench-npm/node_modules
+need=()
+command -v assimp >/dev/null || need+=(assimp-utils)
+[ -x /usr/bin/time ] || need+=(time)
+if [ ${#need[@]} -gt 0 ]; then DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null; fi
+if [ ! -f "$nm/.installed" ] || [ bench/package.json -nt "$nm/.installed" ]; then
+  mkdir -p "$BUILD/bench-npm" && cp bench/package.json "$BUILD/bench-npm/"
+  (cd "$BUILD/bench-npm" && npm install --no-audit --no-fund --loglevel=error >/dev/null)
+  touch "$nm/.installed"
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$md2tool" make-sample -q -o "$work/sample"
+inputs=("$work/sample/sample.md2")
+c=../shared/corpus
+for f in "$c/assimp__assimp/test/models/MD2/faerie.md2" "$c/assimp__assimp/test/models/MD2/sydney.md2" \
+         "$c/adickin__Md2-Viewer/models-3/gekk/tris.md2" "$c/Aidan-OConnor__ICT397GroupProject/ICT397GroupProject/MD2Models/Boss1/Boss1.md2"; do
+  [ -f "$f" ] && inputs+=("$f")
+done
+
+median_ms() {  # command...: the median wall time of RUNS runs, in milliseconds
+  local t=() s e
+  for _ in $(seq "$RUNS"); do
+    # $EPOCHREALTIME (bash 5) costs no process of its own, unlike date.
+    s=${EPOCHREALTIME/[.,]/}; "$@" >/dev/null 2>&1; e=${EPOCHREALTIME/[.,]/}
+    t+=("$(( e - s ))")
+  done
+  printf '%s\n' "${t[@]}" | sort -n | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)] / 1000}'
+}
+peak_mb() { /usr/bin/time -f '%M' -o "$work/t" "$@" >/dev/null 2>&1 || true; tail -1 "$work/t" | awk '{printf "%.1f", $1 / 1024}'; }
+
+# Every valid corpus model, for the batch figures.
+corpus=()
+if [ -f "$c/MANIFEST.tsv" ]; then
+  while IFS=$'\t' read -r _ _ repo _ path _; do
+    case "$path" in *malformed_zero_numvertices.md2|*ratamahatta.md2) continue ;; esac
+    corpus+=("$c/${repo/\//__}/$path")
+  done < <(tail -n +2 "$c/MANIFEST.tsv")
+fi
+rows=()
+for f in "${inputs[@]}"; do
+  name=$(basename "$(dirname "$f")")/$(basename "$f")
+  [ "$f" = "$work/sample/sample.md2" ] && name="sample (project's own)"
+  kb=$(( $(stat -c %s "$f") / 1024 ))
+  declare -A ms mb size frames errs
+  run_tool() {  # tool output command...
+    local tool=$1 out=$2; shift 2
+    ms[$tool]=$(median_ms "$@"); mb[$tool]=$(peak_mb "$@")
+    if [ -f "$out" ]; then
+      size[$tool]=$(( $(stat -c %s "$out") / 1024 ))
+      read -r frames[$tool] errs[$tool] < <(node bench/glb_stats.mjs "$nm" "$out")
+    else size[$tool]=-; frames[$tool]=-; errs[$tool]=failed; fi
+  }
+  run_tool md2tool "$work/m.glb" "$md2tool" convert -q "$f" -o "$work/m.glb"
+  run_tool assimp "$work/a.glb" assimp export "$f" "$work/a.glb"
+  run_tool three "$work/t.glb" node bench/three_md2_to_glb.mjs "$nm" "$f" "$work/t.glb"
+  if [ -f "$work/t.glb" ]; then
+    run_tool gltf-transform "$work/g.glb" node "$nm/@gltf-transform/cli/bin/cli.js" optimize "$work/t.glb" "$work/g.glb" --compress meshopt
+  fi
+  for tool in md2tool assimp three gltf-transform; do
+    [ -n "${ms[$tool]:-}" ] || continue
+    ratio=$(awk -v a="${ms[md2tool]}" -v b="${ms[$tool]}" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }')
+    rows+=("| $name | $kb | $tool | ${ms[$tool]} | ${mb[$tool]} | ${size[$tool]} | ${frames[$tool]} | ${errs[$tool]} | $ratio |")
+  done
+  unset ms mb size frames errs
+done
+
+{
+  echo "# Performance"
+  echo
+  echo "<!-- Written by \`make bench\` (bench/run.sh); do not edit by hand. -->"
+  echo
+  echo "One run of \`make bench\` on $(date -u +%Y-%m-%d), on this machine: $(nproc) cores"
+  echo "($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo),"
+  echo "Debian $(cat /etc/debian_version). Wall time is the median of $RUNS runs of the whole process;"
+  echo "peak memory is the maximum resident set (\`/usr/bin/time -v\`); frames are morph targets + 1;"
+  echo "validator errors are the Khronos glTF-Validator's (three.js stores every frame as a target, so its count is one higher). The machine is shared and noisy: compare"
+  echo "the ratios within a row group (md2tool time / peer time), not absolute times across runs."
+  echo
+  echo "assimp exports frame 0 only. three.js's exporter writes every frame unindexed and without"
+  echo "the skin. glTF-Transform's \`optimize --compress meshopt\` runs on the three.js output (its"
+  echo "time is its own step only)."
+  echo
+  echo "| input | MD2 KB | tool | wall ms | peak MB | output KB | frames | validator errors | md2tool time ratio |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  printf '%s\n' "${rows[@]}"
+  echo
+  echo "## md2tool alone (whole processes)"
+  echo
+  echo "| what | wall ms |"
+  echo "| --- | --- |"
+  echo "| process start: \`info\` on the sample | $(median_ms "$md2tool" info -q "$work/sample/sample.md2") |"
+  echo "| \`render-thumbnail\` of the sample, 256×256 (context creation included) | $(median_ms "$md2tool" render-thumbnail -q "$work/sample/sample.md2" -o "$work/r.png") |"
+  if [ ${#corpus[@]} -gt 0 ]; then
+    echo "| \`convert\` of ${#corpus[@]} corpus models in one process | $(median_ms "$md2tool" convert -q "${corpus[@]}" --out-dir "$work/all") |"
+    echo "| \`render-thumbnail\` of ${#corpus[@]} corpus models in one process (one GL context) | $(median_ms "$md2tool" render-thumbnail -q "${corpus[@]}" --out-dir "$work/thumbs") |"
+  fi
+  echo
+  echo "Parallel batches (\`-j\`) do not exist yet (issue #7)."
+  if [ -x "$BUILD/bench/md2-bench-stages" ]; then
+    echo
+    echo "## Library stages (in-process, Google Benchmark)"
+    echo
+    echo "On the sample, and on faerie.md2 (\`file\`) when the corpus is there. \`render\` is one 256×256"
+    echo "frame on the context made once (llvmpipe here)."
+    echo
+    echo '```'
+    MD2_BENCH_FILE="$c/assimp__assimp/test/models/MD2/faerie.md2" "$BUILD/bench/md2-bench-stages" --benchmark_min_time=0.5 2>/dev/null \
+      | grep -E '^(Benchmark|-|[a-z_0-9]+/)' 
+    echo '```'
+  fi
+} > docs/performance.md
+cat docs/performance.md
