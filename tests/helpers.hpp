@@ -65,6 +65,20 @@ inline std::string read_text(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+inline Bytes read_bytes(const std::filesystem::path& p) {
+  const std::string s = read_text(p);
+  Bytes b(s.size());
+  std::memcpy(b.data(), s.data(), s.size());
+  return b;
+}
+
+// The sample model and its PCX skin, as md2tool make-sample writes them.
+inline void write_sample(const std::filesystem::path& dir) {
+  const md2::Sample s = md2::make_sample();
+  write_bytes(dir / "sample.md2", md2::encode(s.model));
+  write_bytes(dir / "skin.pcx", md2::encode_pcx(s.skin));
+}
+
 // A fresh, empty folder under the test temp dir, named after the running test.
 inline std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -15,17 +15,6 @@ using namespace md2test;
 namespace fs = std::filesystem;
 
 namespace {
-Bytes read_bytes(const fs::path& p) {
-  const std::string s = read_text(p);
-  Bytes b(s.size());
-  std::memcpy(b.data(), s.data(), s.size());
-  return b;
-}
-void write_sample(const fs::path& dir) {
-  const md2::Sample s = md2::make_sample();
-  write_bytes(dir / "sample.md2", md2::encode(s.model));
-  write_bytes(dir / "skin.pcx", md2::encode_pcx(s.skin));
-}
 std::size_t count_files(const fs::path& dir, const std::string& ext) {
   std::size_t n = 0;
   for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ext;

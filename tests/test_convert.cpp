@@ -14,18 +14,6 @@ namespace fs = std::filesystem;
 namespace {
 using Result = CliResult;
 Result run(const std::vector<std::string>& args) { return run_cli(args); }
-Bytes read_bytes(const fs::path& p) {
-  const std::string s = read_text(p);
-  Bytes b(s.size());
-  std::memcpy(b.data(), s.data(), s.size());
-  return b;
-}
-// The sample model and its PCX skin in dir.
-void write_sample(const fs::path& dir) {
-  const md2::Sample s = md2::make_sample();
-  write_bytes(dir / "sample.md2", md2::encode(s.model));
-  write_bytes(dir / "skin.pcx", md2::encode_pcx(s.skin));
-}
 std::vector<std::string> files_in(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());

@@ -115,15 +115,10 @@ TEST(Render, ContactSheetLaysOutCellsWithNumbers) {
 TEST(RenderCli, ThumbnailSheetAndFailureCodes) {
   NEED_GL();
   const auto dir = temp_dir();
-  const md2::Sample s = md2::make_sample();
-  write_bytes(dir / "sample.md2", md2::encode(s.model));
-  write_bytes(dir / "skin.pcx", md2::encode_pcx(s.skin));
+  write_sample(dir);
   CliResult r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64x48", "-o", (dir / "t.png").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string png = read_text(dir / "t.png");
-  Bytes bytes(png.size());
-  std::memcpy(bytes.data(), png.data(), png.size());
-  const md2::ImageResult img = md2::decode_image(bytes);
+  const md2::ImageResult img = md2::decode_image(read_bytes(dir / "t.png"));
   ASSERT_TRUE(img.image.has_value());
   EXPECT_EQ(img.image->width, 64u);
   EXPECT_EQ(img.image->height, 48u);
@@ -131,10 +126,7 @@ TEST(RenderCli, ThumbnailSheetAndFailureCodes) {
   r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--sheet", "--size", "32", "--out-dir",
                (dir / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string sheet = read_text(dir / "o" / "sample_sheet.png");
-  Bytes sb(sheet.size());
-  std::memcpy(sb.data(), sheet.data(), sheet.size());
-  const md2::ImageResult si = md2::decode_image(sb);
+  const md2::ImageResult si = md2::decode_image(read_bytes(dir / "o" / "sample_sheet.png"));
   ASSERT_TRUE(si.image.has_value());
   EXPECT_EQ(si.image->width, 3u * 32u);  // 6 run frames: 3 columns, 2 rows
   EXPECT_EQ(si.image->height, 2u * 32u);

@@ -49,6 +49,27 @@ void print_failures(std::ostream& err, std::vector<std::string> failed, std::siz
   for (const std::string& f : failed) err << "  " << f << '\n';
 }
 
+int for_each_input(const std::vector<std::string>& files, const Context& ctx,
+                   const std::function<int(const std::string&)>& one, bool list_failures) {
+  int status = kExitOk;
+  std::vector<std::string> failed;
+  for (const std::string& file : files) {
+    const int s = one(file);
+    if (s == kExitOk) continue;
+    failed.push_back(file);
+    if (status == kExitOk) status = s;
+    if (s == kExitUnavailable) return s;
+  }
+  if (list_failures) print_failures(ctx.err, failed, files.size());
+  return status;
+}
+
+bool one_output(const std::string& output, std::size_t inputs, const Context& ctx) {
+  if (output.empty() || inputs <= 1) return true;
+  ctx.err << "md2tool: -o names one output; use --out-dir for " << inputs << " inputs\n";
+  return false;
+}
+
 const char* clip_mode_name(md2::ClipMode m) {
   switch (m) {
     case md2::ClipMode::automatic: return "auto";

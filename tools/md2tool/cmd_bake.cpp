@@ -225,10 +225,7 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
 }
 
 int run_bake(const BakeOptions& o, Context& ctx) {
-  if (!o.output.empty() && o.files.size() > 1) {
-    ctx.err << "md2tool: -o names one output; use --out-dir for " << o.files.size() << " inputs\n";
-    return kExitUsage;
-  }
+  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && o.format == "obj") {
     ctx.err << "md2tool: an OBJ sequence is many files: use --out-dir, not -o\n";
     return kExitUsage;
@@ -260,17 +257,7 @@ int run_bake(const BakeOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
-  int status = kExitOk;
-  std::vector<std::string> failed;
-  for (const std::string& file : o.files) {
-    const int s = bake_one(o, file, frame_ms, anim_ms, ctx);
-    if (s != kExitOk) {
-      failed.push_back(file);
-      if (status == kExitOk) status = s;
-    }
-  }
-  print_failures(ctx.err, failed, o.files.size());
-  return status;
+  return for_each_input(o.files, ctx, [&](const std::string& file) { return bake_one(o, file, frame_ms, anim_ms, ctx); });
 }
 
 }  // namespace md2tool

@@ -151,10 +151,7 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
 }
 
 int run_convert(const ConvertOptions& o, Context& ctx) {
-  if (!o.output.empty() && o.files.size() > 1) {
-    ctx.err << "md2tool: -o names one output; use --out-dir for " << o.files.size() << " inputs\n";
-    return kExitUsage;
-  }
+  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && !o.out_dir.empty()) {
     ctx.err << "md2tool: -o and --out-dir cannot be used together\n";
     return kExitUsage;
@@ -178,20 +175,12 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
       return kExitCannotWrite;
     }
   }
-  int status = kExitOk;
-  std::vector<std::string> failed;
-  for (const std::string& file : o.files) {
-    fs::path out_path;
-    if (!o.output.empty()) out_path = o.output;
-    else out_path = fs::path(o.out_dir.empty() ? "." : o.out_dir) / (fs::path(file).stem().string() + "." + o.format);
-    const int s = convert_one(o, file, out_path, ctx);
-    if (s != kExitOk) {
-      failed.push_back(file);
-      if (status == kExitOk) status = s;
-    }
-  }
-  print_failures(ctx.err, failed, o.files.size());
-  return status;
+  return for_each_input(o.files, ctx, [&](const std::string& file) {
+    const fs::path out_path = !o.output.empty() ? fs::path(o.output)
+                                                : fs::path(o.out_dir.empty() ? "." : o.out_dir) /
+                                                      (fs::path(file).stem().string() + "." + o.format);
+    return convert_one(o, file, out_path, ctx);
+  });
 }
 
 }  // namespace md2tool

@@ -148,23 +148,17 @@ CLI::App* register_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, Context& ctx) {
-  int status = kExitOk;
-  std::vector<std::string> failed;
-  for (const std::string& file : o.files) {
+  const auto one = [&](const std::string& file) {
     const Loaded l = load_md2(file, o.strict);
-    if (!l.ok()) {
-      status = kExitBadInput;
-      failed.push_back(file);
-    }
     if (o.json) {
       ctx.out << report_json(file, l.result, o, l.read_error).dump(o.files.size() == 1 ? 2 : -1) << '\n';
-      continue;
+    } else {
+      if (l.read_error.empty() && ctx.verbosity >= 0) report_text(ctx.out, file, l.result, o);
+      report_load(ctx, file, l);
     }
-    if (l.read_error.empty() && ctx.verbosity >= 0) report_text(ctx.out, file, l.result, o);
-    report_load(ctx, file, l);
-  }
-  if (!o.json) print_failures(ctx.err, failed, o.files.size());
-  return status;
+    return l.ok() ? kExitOk : kExitBadInput;
+  };
+  return for_each_input(o.files, ctx, one, !o.json);  // in JSON each object says ok or not
 }
 
 }  // namespace md2tool

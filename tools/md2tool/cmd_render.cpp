@@ -98,10 +98,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
     ctx.err << "md2tool: --background " << o.background << ": expected #rrggbb, black, white or transparent\n";
     return kExitUsage;
   }
-  if (!o.output.empty() && o.files.size() > 1) {
-    ctx.err << "md2tool: -o names one output; use --out-dir for " << o.files.size() << " inputs\n";
-    return kExitUsage;
-  }
+  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && fs::path(o.output).extension() != ".png") {
     ctx.err << "md2tool: -o " << o.output << ": the output must end in .png\n";
     return kExitUsage;
@@ -116,42 +113,31 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
   ro.textured = !o.no_texture;
 
   std::unique_ptr<md2::Renderer> renderer;  // one context for every input
-  int status = kExitOk;
-  std::vector<std::string> failed;
-  const auto fail = [&](const std::string& file, int code) {
-    failed.push_back(file);
-    if (status == kExitOk) status = code;
-  };
-  for (const std::string& file : o.files) {
+  return for_each_input(o.files, ctx, [&](const std::string& file) {
     const Loaded l = load_md2(file, o.strict);
     report_load(ctx, file, l);
     if (!l.ok()) {
-      fail(file, kExitBadInput);
-      continue;
+      return kExitBadInput;
     }
     const md2::Model& m = *l.result.model;
     std::vector<md2::Clip> clips;
     if (!resolve_clips(o.clips, 10.0f, m, ctx, clips)) {
-      fail(file, kExitBadInput);
-      continue;
+      return kExitBadInput;
     }
     const md2::Clip* clip = nullptr;
     for (const md2::Clip& c : clips)
       if (c.name == o.clip) clip = &c;
     if (!o.clip.empty() && !clip) {
       ctx.err << file << ": error[USAGE]: no clip named " << o.clip << '\n';
-      fail(file, kExitUsage);
-      continue;
+      return kExitUsage;
     }
     if (o.frame >= m.frames.size()) {
       ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
-      fail(file, kExitUsage);
-      continue;
+      return kExitUsage;
     }
     std::vector<md2::GltfSkin> skins;
     if (ro.textured && !resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) {
-      fail(file, kExitBadInput);
-      continue;
+      return kExitBadInput;
     }
     std::optional<md2::RgbaImage> skin;
     if (!skins.empty()) skin = md2::decode_image(skins[0].png).image;
@@ -161,7 +147,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
       renderer = md2::Renderer::create(why);
       if (!renderer) {
         ctx.err << "md2tool: error[GL_UNAVAILABLE]: cannot render: " << why << '\n';
-        return kExitUnavailable;  // nothing was written
+        return kExitUnavailable;  // nothing was written, and no later input can be
       }
       if (ctx.verbosity > 0) ctx.err << "md2tool: rendering with " << renderer->description() << '\n';
     }
@@ -204,13 +190,11 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
     if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
     if (std::string e = write_file_atomic(out, md2::encode_png(image), ctx.max_output); !e.empty()) {
       ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
-      fail(file, kExitCannotWrite);
-      continue;
+      return kExitCannotWrite;
     }
     if (ctx.verbosity > 0) ctx.err << file << " -> " << out.string() << " (" << image.width << "x" << image.height << ")\n";
-  }
-  print_failures(ctx.err, failed, o.files.size());
-  return status;
+    return kExitOk;
+  });
 }
 
 }  // namespace md2tool

@@ -2,6 +2,7 @@
 // read the same values), a register function that declares its flags, and a run function.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -42,6 +43,13 @@ Loaded load_md2(const std::string& file, bool strict);
 void report_load(const Context& ctx, const std::string& file, const Loaded& loaded);
 // The closing list of a batch: "N of M files failed:" and the sorted names.
 void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total);
+// Runs `one` on every input, keeps going after a failure, ends with the sorted failures, and
+// returns the first failure's exit code. kExitUnavailable stops the batch: no later input
+// could succeed either.
+int for_each_input(const std::vector<std::string>& files, const Context& ctx,
+                   const std::function<int(const std::string&)>& one, bool list_failures = true);
+// -o names one output file: false (and a usage message) when it is given with several inputs.
+bool one_output(const std::string& output, std::size_t inputs, const Context& ctx);
 
 // Clips for a model from --clips (a mode or a clips file) at `fps`; false when a clips file
 // cannot be read or has errors (printed).
