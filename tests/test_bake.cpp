@@ -234,3 +234,14 @@ TEST(ConvertObj, OneFrameOrEveryKeyframe) {
   EXPECT_TRUE(fs::exists(dir / "all" / "robot_0018.obj"));
   EXPECT_EQ(run_cli({"convert", (dir / "sample.md2").string(), "--frame", "99", "-o", (dir / "x.obj").string()}).code, 1);
 }
+
+TEST(BakeCli, GltfFlipbookFilesAreAllOrNothing) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  fs::create_directories(dir / "o" / "flip.gltf");  // the last file cannot be renamed into place
+  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "gltf", "-o", (dir / "o" / "flip.gltf").string()});
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("error[IO_WRITE]"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "o" / "flip.bin"));  // the side files it wrote are gone again
+  EXPECT_FALSE(fs::exists(dir / "o" / "flip_skin0.png"));
+}

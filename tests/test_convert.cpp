@@ -211,3 +211,12 @@ TEST(Convert, OutputOverTheCapIsRefusedBeforeWriting) {
   EXPECT_NE(r.err.find("over the --max-output cap of 1000"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{"sample.md2", "skin.pcx"}));
 }
+
+TEST(Convert, GltfSideFilesAreRemovedWhenTheGltfCannotBeWritten) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  fs::create_directories(dir / "o" / "robot.gltf");  // a folder where the file should go
+  const Result r = run({"convert", (dir / "sample.md2").string(), "-o", (dir / "o" / "robot.gltf").string()});
+  EXPECT_EQ(r.code, md2tool::kExitCannotWrite);
+  EXPECT_EQ(files_in(dir / "o"), (std::vector<std::string>{"robot.gltf"}));  // only the folder we made
+}

@@ -124,54 +124,24 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
                                     : fs::path(o.output);
     std::error_code ec;
     if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-    std::vector<std::span<const std::byte>> pieces;
-    std::vector<std::byte> md2_bytes;
-    md2::GltfOutput g;
+    OutputSet set(ctx);
     if (o.format == "md2") {
       md2::Model baked_model = m;  // skins, st, triangles and glcmds kept
       baked_model.frames.clear();
       for (const md2::FloatFrame& f : frames) baked_model.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
-      md2_bytes = md2::encode(baked_model);
-      pieces = {md2_bytes};
+      if (!set.put(out, md2::encode(baked_model))) return kExitCannotWrite;
     } else {
       md2::GltfOptions go;
       go.scale = o.scale;
       go.interpolation = md2::Interpolation::step;  // a flipbook: every frame is real geometry
       go.name = stem;
       go.generator = std::string("md2tool ") + MD2TOOL_VERSION;
-      go.binary = out.extension() != ".gltf";
-      if (!go.binary) {
-        go.bin_uri = out.stem().string() + ".bin";
-        for (std::size_t i = 0; i < skins.size(); ++i) go.image_uris.push_back(out.stem().string() + "_skin" + std::to_string(i) + ".png");
-      }
-      g = md2::write_gltf_frames(m, frames, flip, skins, go);
-      if (!go.binary) {
-        for (std::size_t i = 0; i < skins.size(); ++i) {
-          const fs::path p = out.parent_path() / go.image_uris[i];
-          if (std::string e = write_file_atomic(p, skins[i].png, ctx.max_output); !e.empty()) {
-            ctx.err << p.string() << ": error[IO_WRITE]: " << e << '\n';
-            return kExitCannotWrite;
-          }
-          outputs.push_back(p);
-        }
-        const fs::path bin = out.parent_path() / go.bin_uri;
-        if (std::string e = write_file_atomic(bin, g.bin, ctx.max_output); !e.empty()) {
-          ctx.err << bin.string() << ": error[IO_WRITE]: " << e << '\n';
-          return kExitCannotWrite;
-        }
-        outputs.push_back(bin);
-        pieces = {std::as_bytes(std::span(g.json))};
-      } else {
-        pieces = {g.glb_head, g.bin};
-      }
+      name_gltf_files(out, skins.size(), go);
+      const md2::GltfOutput g = md2::write_gltf_frames(m, frames, flip, skins, go);
+      for (const OutFile& f : gltf_files(out, go, g, skins))
+        if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
     }
-    if (std::string e = write_file_atomic(out, pieces, ctx.max_output); !e.empty()) {
-      ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
-      std::error_code ignored;
-      for (const fs::path& p : outputs) fs::remove(p, ignored);
-      return kExitCannotWrite;
-    }
-    outputs.push_back(out);
+    outputs = set.written();
   }
 
   if (o.json) {

@@ -67,46 +67,19 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   g.uv = o.uv == "engine" ? md2::UvMode::engine : md2::UvMode::skin;
   g.interpolation = o.interpolation == "step" ? md2::Interpolation::step : md2::Interpolation::linear;
   g.weights = o.weights == "dense" ? md2::WeightsLayout::dense : md2::WeightsLayout::sparse;
-  g.binary = out_path.extension() != ".gltf";
   g.name = fs::path(file).stem().string();
   g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
-  const std::string stem = out_path.stem().string();
-  if (!g.binary) {
-    g.bin_uri = stem + ".bin";
-    for (std::size_t i = 0; i < skins.size(); ++i) g.image_uris.push_back(stem + "_skin" + std::to_string(i) + ".png");
-  }
+  name_gltf_files(out_path, skins.size(), g);
   const md2::GltfOutput out = md2::write_gltf(m, clips, skins, g);
-
-  // Write: side files first, the .gltf/.glb last; on failure remove what this call wrote.
-  using Pieces = std::vector<std::span<const std::byte>>;
-  std::vector<std::pair<fs::path, Pieces>> files;
-  const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
-  if (g.binary) {
-    files.push_back({out_path, {out.glb_head, out.bin}});
-  } else {
-    files.push_back({dir / g.bin_uri, {out.bin}});
-    for (std::size_t i = 0; i < skins.size(); ++i) {
-      bool shared = false;  // the writer references the first of equal images only
-      for (std::size_t k = 0; k < i; ++k) shared |= skins[k].png == skins[i].png;
-      if (!shared) files.push_back({dir / g.image_uris[i], {skins[i].png}});
-    }
-    files.push_back({out_path, {std::as_bytes(std::span(out.json))}});
-  }
-  std::vector<fs::path> written;
-  for (const auto& [path, pieces] : files) {
-    if (std::string e = write_file_atomic(path, pieces, ctx.max_output); !e.empty()) {
-      ctx.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
-      std::error_code ignored;
-      for (const fs::path& w : written) fs::remove(w, ignored);
-      return kExitCannotWrite;
-    }
-    written.push_back(path);
-  }
+  const std::vector<OutFile> files = gltf_files(out_path, g, out, skins);
+  OutputSet set(ctx);
+  for (const OutFile& f : files)
+    if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
   if (ctx.verbosity > 0) {
     const md2::GltfStats& s = out.stats;
     uint64_t bytes = 0;
-    for (const auto& f : files)
-      for (const auto& piece : f.second) bytes += piece.size();
+    for (const OutFile& f : files)
+      for (const auto& piece : f.pieces) bytes += piece.size();
     ctx.err << file << " -> " << out_path.string() << ": vertices " << s.vertices_in << " in, " << s.vertices_out
             << " out; " << s.triangles << " triangles; " << s.targets << " morph targets";
     if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";

@@ -2,7 +2,10 @@
 // read the same values), a register function that declares its flags, and a run function.
 #pragma once
 
+#include <cstddef>
+#include <filesystem>
 #include <functional>
+#include <span>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -65,6 +68,31 @@ struct SkinArgs {
 };
 bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md2::DecodeResult& decoded,
                    const Context& ctx, std::vector<md2::GltfSkin>& out);
+
+// Writes several files all or nothing: each one atomically; when one fails, those already
+// written by this set are removed (an OBJ sequence, a .gltf with its .bin and PNGs).
+class OutputSet {
+ public:
+  explicit OutputSet(const Context& ctx) : ctx_(ctx) {}
+  // False after printing error[IO_WRITE] and removing what the set wrote.
+  bool put(const std::filesystem::path& path, std::span<const std::span<const std::byte>> pieces);
+  bool put(const std::filesystem::path& path, std::span<const std::byte> bytes);
+  const std::vector<std::filesystem::path>& written() const { return written_; }
+
+ private:
+  const Context& ctx_;
+  std::vector<std::filesystem::path> written_;
+};
+
+// glTF outputs: names the .bin and the PNGs beside a .gltf (nothing for a .glb), and lists the
+// files to write, side files first: images that the writer shares are listed once.
+void name_gltf_files(const std::filesystem::path& out, std::size_t skins, md2::GltfOptions& g);
+struct OutFile {
+  std::filesystem::path path;
+  std::vector<std::span<const std::byte>> pieces;
+};
+std::vector<OutFile> gltf_files(const std::filesystem::path& out, const md2::GltfOptions& g, const md2::GltfOutput& written,
+                                const std::vector<md2::GltfSkin>& skins);
 
 // ---- md2tool info
 struct InfoOptions {

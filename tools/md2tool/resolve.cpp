@@ -103,4 +103,43 @@ bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md
   return !has_error(skin_diags);
 }
 
+bool OutputSet::put(const fs::path& path, std::span<const std::span<const std::byte>> pieces) {
+  if (std::string e = write_file_atomic(path, pieces, ctx_.max_output); !e.empty()) {
+    ctx_.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
+    std::error_code ignored;
+    for (const fs::path& w : written_) fs::remove(w, ignored);
+    written_.clear();
+    return false;
+  }
+  written_.push_back(path);
+  return true;
+}
+
+bool OutputSet::put(const fs::path& path, std::span<const std::byte> bytes) {
+  const std::span<const std::byte> one[] = {bytes};
+  return put(path, one);
+}
+
+void name_gltf_files(const fs::path& out, std::size_t skins, md2::GltfOptions& g) {
+  g.binary = out.extension() != ".gltf";
+  if (g.binary) return;
+  const std::string stem = out.stem().string();
+  g.bin_uri = stem + ".bin";
+  for (std::size_t i = 0; i < skins; ++i) g.image_uris.push_back(stem + "_skin" + std::to_string(i) + ".png");
+}
+
+std::vector<OutFile> gltf_files(const fs::path& out, const md2::GltfOptions& g, const md2::GltfOutput& w,
+                                const std::vector<md2::GltfSkin>& skins) {
+  if (g.binary) return {{out, {w.glb_head, w.bin}}};
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::vector<OutFile> files = {{dir / g.bin_uri, {w.bin}}};
+  for (std::size_t i = 0; i < skins.size(); ++i) {
+    bool shared = false;  // the writer references the first of equal images only
+    for (std::size_t k = 0; k < i; ++k) shared |= skins[k].png == skins[i].png;
+    if (!shared) files.push_back({dir / g.image_uris[i], {skins[i].png}});
+  }
+  files.push_back({out, {std::as_bytes(std::span(w.json))}});
+  return files;
+}
+
 }  // namespace md2tool
