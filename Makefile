@@ -17,7 +17,7 @@ DEMO = $(BUILD)/demo
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-SMOKE_SECONDS ?= 20
+SMOKE_RUNS ?= 6000
 LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
 
@@ -77,19 +77,32 @@ fuzz-build: deps-test
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
-# Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600); a crash, leak or
-# sanitizer report fails it and leaves the input as $(FUZZ_BUILD)/crash-*.
+# Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600) from a random seed,
+# keeping what it finds in $(FUZZ_BUILD)/corpus; a crash, leak or sanitizer report fails it and
+# leaves the input as $(FUZZ_BUILD)/crash-* (and prints it in base64 when it is small, so a CI
+# log carries it). Copy such an input into fuzz/regressions/<target>/ once it is fixed.
+FUZZ_REPORT = { tail -40 $(FUZZ_BUILD)/fuzz_$$t.log; for c in $(FUZZ_BUILD)/crash-* $(FUZZ_BUILD)/leak-*; do \
+	  [ -f "$$c" ] && [ $$(stat -c %s "$$c") -le 8192 ] && { echo "$$c (base64):"; base64 -w 100 "$$c"; }; done; exit 1; }
 fuzz: fuzz-build
 	@for t in md2 image clips; do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
-	     -print_final_stats=1 corpus/$$t seeds/$$t >fuzz_$$t.log 2>&1) || { tail -40 $(FUZZ_BUILD)/fuzz_$$t.log; exit 1; }; \
+	     -print_final_stats=1 corpus/$$t seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
 	  grep -E "stat::number_of_executed_units|cov:" $(FUZZ_BUILD)/fuzz_$$t.log | tail -2; \
 	done
 
-fuzz-smoke:
-	@$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(SMOKE_SECONDS)
+# The smoke run in make test is deterministic: it replays every input in fuzz/regressions (past
+# finds) and the seeds, then runs SMOKE_RUNS mutations from a fixed seed into an empty corpus, so
+# the same commit gives the same verdict on every machine. Exploration belongs to make fuzz.
+fuzz-smoke: fuzz-build
+	@for t in md2 image clips; do \
+	  rm -rf $(FUZZ_BUILD)/smoke/$$t; mkdir -p $(FUZZ_BUILD)/smoke/$$t; \
+	  echo "fuzz_$$t: regressions, seeds and $(SMOKE_RUNS) runs from seed 1"; \
+	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -seed=1 -runs=$(SMOKE_RUNS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
+	     -print_final_stats=1 smoke/$$t seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
+	  grep -E "stat::number_of_executed_units" $(FUZZ_BUILD)/fuzz_$$t.log | tail -1; \
+	done
 
 # Benchmarks against the peers, written to docs/performance.md (not part of make test).
 bench: build

@@ -32,6 +32,14 @@ int main(int argc, char** argv) {
   }
   tiny.glcmds = md2::make_glcmds(tiny);
   put(out / "md2" / "tiny.md2", md2::encode(tiny));
+  // Frames at the edge of the coordinate bound, negative scales included (a CI fuzz find:
+  // re-quantising such a frame once produced one the decoder refused).
+  md2::Model edge = tiny;
+  for (md2::Frame& f : edge.frames) {
+    f.scale = {-8e29f / 255.0f, 0.25f, -4e29f / 255.0f};
+    f.translate = {1e29f, 3.0f, 4e29f};
+  }
+  put(out / "md2" / "edge.md2", md2::encode(edge));
   put(out / "image" / "skin.pcx", md2::encode_pcx(s.skin));
   put(out / "image" / "skin.png", md2::encode_png(md2::to_rgba(s.skin)));
   const std::string clips = "\x13# name first last [fps] [loop|once]\nstand 0 3\nrun 4 9 15 loop\ndeath 14 18 once\n";

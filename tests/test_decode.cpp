@@ -210,5 +210,48 @@ TEST(Encode, QuantiseTakesNonFiniteInputWithoutUndefinedBehaviour) {
   const std::vector<glm::vec3> pos = {{nan, 0, 0}, {inf, 1, 2}, {-inf, 3, 4}};
   const md2::Frame f = md2::quantize_frame("x", pos, {});
   ASSERT_EQ(f.verts.size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(f.scale[k]));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(f.scale[k]) && std::isfinite(f.translate[k])) << k;
+}
+
+// What quantize_frame writes decodes again, even for positions at or past the decoder's bound.
+TEST(Encode, QuantisedFramesAtTheBoundDecodeAgain) {
+  const float big = 1e30f, huge = 3e38f;
+  md2::Model m = tiny_model();
+  const std::vector<glm::vec3> sets[] = {
+      {{big, -big, 0}, {-big, big, 1}, {0, 0, big}},
+      {{huge, -huge, 0}, {-huge, huge, 1}, {0, 0, -huge}},
+      {{std::nextafter(big, 0.0f), 0, 0}, {-std::nextafter(big, 0.0f), 1, 1}, {0, 2, 2}},
+  };
+  for (const auto& pos : sets) {
+    for (md2::Frame& f : m.frames) f = md2::quantize_frame(f.name, pos, {});
+    const md2::DecodeResult r = md2::decode(md2::encode(m));
+    EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  }
+}
+
+// Found by fuzz_md2 in CI: the bound was on 255*|scale| + |translate|, which re-quantising does
+// not preserve (a negative scale with a positive translate keeps every position inside 1e30, but
+// its re-quantised frame's translate is the minimum and its reach the whole extent). The bound
+// is now on the positions themselves, which interpolation and quantize_frame keep.
+TEST(Decode, ReQuantisedEdgeFrameDecodesAgain) {
+  md2::Model m = tiny_model();
+  for (md2::Frame& f : m.frames) {
+    f.scale = {-8e29f / 255.0f, 0.25f, -4e29f / 255.0f};
+    f.translate = {1e29f, 3.0f, 4e29f};
+  }
+  const md2::DecodeResult r = md2::decode(md2::encode(m));
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  md2::Model again = *r.model;
+  for (md2::Frame& f : again.frames) {
+    const md2::FloatFrame ff = md2::decode_frame(f);
+    f = md2::quantize_frame(f.name, ff.positions, ff.normals);
+  }
+  const md2::DecodeResult r2 = md2::decode(md2::encode(again));
+  EXPECT_TRUE(r2.ok()) << (r2.diagnostics.empty() ? "" : md2::message(r2.diagnostics[0]));
+
+  // Positions past 1e30 are still refused.
+  md2::Model far = tiny_model();
+  far.frames[1].translate[0] = 2e30f;
+  far.frames[1].scale[0] = -1e28f;
+  EXPECT_NE(find(md2::decode(md2::encode(far)), md2::Code::MD2_FRAME_NOT_FINITE), nullptr);
 }

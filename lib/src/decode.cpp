@@ -16,9 +16,8 @@
 namespace md2 {
 namespace {
 
+using detail::kMaxCoordinate;
 using detail::Reader;
-
-constexpr double kMaxCoordinate = 1e30;
 
 std::string str(int64_t v) { return std::to_string(v); }
 std::string hex2(unsigned v) {
@@ -286,10 +285,14 @@ class Decoder {
       for (int k = 0; k < 3; ++k) {
         f.scale[k] = r_.at<float>(at + 4 * k);
         f.translate[k] = r_.at<float>(at + 12 + 4 * k);
-        // Positions reach 255 * scale + translate; keep them (and differences between frames)
-        // far inside float range so no later stage overflows to infinity (found by fuzzing).
-        const double reach = 255.0 * std::fabs(static_cast<double>(f.scale[k])) + std::fabs(static_cast<double>(f.translate[k]));
-        if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k]) || !(reach <= kMaxCoordinate)) finite = false;
+        // Positions run from translate to 255 * scale + translate. Keep both ends (and so the
+        // differences between frames) far inside float range so no later stage overflows to
+        // infinity (found by fuzzing). The bound is on positions, not on |scale| and
+        // |translate|, because interpolating and re-quantising keep positions inside it.
+        const double t = f.translate[k], end = t + 255.0 * static_cast<double>(f.scale[k]);
+        if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k]) ||
+            !(std::fabs(t) <= kMaxCoordinate && std::fabs(end) <= kMaxCoordinate))
+          finite = false;
       }
       if (!finite) {
         add(Code::MD2_FRAME_NOT_FINITE, at, {str(static_cast<int64_t>(i))});

@@ -33,7 +33,7 @@ constexpr CodeInfo kTable[] = {
     {Code::MD2_NO_USABLE_TRIANGLES, "MD2_NO_USABLE_TRIANGLES", error,
      "all {0} triangles were dropped for out-of-range indices", "refused"},
     {Code::MD2_FRAME_NOT_FINITE, "MD2_FRAME_NOT_FINITE", error,
-     "frame {0} has a scale or translate that is not finite or reaches beyond 1e30", "refused"},
+     "frame {0} has a scale or translate that is not finite or puts a position beyond 1e30", "refused"},
     {Code::MD2_TRIANGLE_INDEX_OUT_OF_RANGE, "MD2_TRIANGLE_INDEX_OUT_OF_RANGE", warning,
      "{0} triangles index past num_xyz ({1}) or num_st ({2}); first is triangle {3}",
      "each such triangle is dropped and counted (as q2pro does)"},

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "md2/md2.hpp"
+#include "internal.hpp"
 #include "reader.hpp"
 
 namespace md2 {
@@ -147,10 +148,25 @@ Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
     lo = i == 0 ? positions[i] : glm::min(lo, positions[i]);
     hi = i == 0 ? positions[i] : glm::max(hi, positions[i]);
   }
+  // Positions past the decoder's bound are clamped to it, and the scale is rounded down until
+  // 255 * scale + translate stays at or below the highest position: what this writes always
+  // decodes again, even at the edge of float range.
+  float bound = static_cast<float>(detail::kMaxCoordinate);
+  if (static_cast<double>(bound) > detail::kMaxCoordinate) bound = std::nextafter(bound, 0.0f);
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::isfinite(lo[k]) ? std::clamp(lo[k], -bound, bound) : 0.0f;
+    hi[k] = std::isfinite(hi[k]) ? std::clamp(hi[k], -bound, bound) : 0.0f;
+  }
   f.translate = lo;
   f.scale = (hi - lo) / 255.0f;
-  for (int k = 0; k < 3; ++k)
-    if (!(f.scale[k] > 0.0f) || !std::isfinite(f.scale[k])) f.scale[k] = 1.0f;  // a flat axis: every byte is 0
+  for (int k = 0; k < 3; ++k) {
+    if (!(f.scale[k] > 0.0f) || !std::isfinite(f.scale[k])) {
+      f.scale[k] = 1.0f;  // a flat axis (or a non-finite one): every byte is 0
+      continue;
+    }
+    while (static_cast<double>(lo[k]) + 255.0 * static_cast<double>(f.scale[k]) > static_cast<double>(hi[k]))
+      f.scale[k] = std::nextafter(f.scale[k], 0.0f);
+  }
   f.verts.resize(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
     glm::vec3 q = glm::round((positions[i] - lo) / f.scale);
