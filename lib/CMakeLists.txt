@@ -17,6 +17,7 @@ add_library(md2core STATIC
   src/image.cpp
   src/normals.cpp
   src/obj.cpp
+  src/pak.cpp
   src/pcx.cpp
   src/render.cpp
   src/sample.cpp

@@ -116,7 +116,11 @@ TEST(Cli, JsonForManyFilesIsOneObjectPerLine) {
   std::string line;
   std::vector<nlohmann::json> docs;
   while (std::getline(lines, line)) docs.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(docs.size(), 2u);
+  ASSERT_EQ(docs.size(), 3u);  // one per file, then the batch summary
+  EXPECT_EQ(docs[2]["summary"]["inputs"], 2);
+  EXPECT_EQ(docs[2]["summary"]["ok"], 1);
+  EXPECT_EQ(docs[2]["summary"]["failed"], 1);
+  EXPECT_EQ(docs[2]["summary"]["failures"][0]["file"], (dir / "b.md2").string());
   EXPECT_EQ(docs[0]["ok"], true);
   EXPECT_EQ(docs[1]["ok"], false);
   EXPECT_EQ(docs[1]["diagnostics"][0]["code"], "MD2_TRUNCATED_HEADER");

@@ -1,6 +1,8 @@
 # The command line: everything that touches files, flags, stdout/stderr and exit codes.
 add_library(md2cli STATIC
   md2tool/cli.cpp
+  md2tool/batch.cpp
+  md2tool/inputs.cpp
   md2tool/io.cpp
   md2tool/cmd_info.cpp
   md2tool/cmd_sample.cpp
@@ -13,7 +15,8 @@ add_library(md2cli STATIC
 
 )
 target_include_directories(md2cli PUBLIC md2tool)
-target_link_libraries(md2cli PUBLIC md2core PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(md2cli PUBLIC md2core Threads::Threads PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(md2cli PRIVATE MD2TOOL_VERSION="${PROJECT_VERSION}")
 
 add_executable(md2tool md2tool/main.cpp)

@@ -94,9 +94,21 @@ constexpr CodeInfo kTable[] = {
      "line {0}: expected `name first last [fps] [loop|once]`, got `{1}`", "refused"},
     {Code::CLIPS_RANGE, "CLIPS_RANGE", error,
      "line {0}: clip {1} frames {2}-{3} are outside 0-{4} or reversed", "refused"},
+    {Code::PAK_TRUNCATED_HEADER, "PAK_TRUNCATED_HEADER", error,
+     "file is {0} bytes, shorter than the 12-byte PAK header", "refused"},
+    {Code::PAK_BAD_IDENT, "PAK_BAD_IDENT", error, "ident is {0}, not \"PACK\"", "refused"},
+    {Code::PAK_DIRECTORY_OUT_OF_RANGE, "PAK_DIRECTORY_OUT_OF_RANGE", error,
+     "directory [{0}, +{1}) is not a whole number of 64-byte entries inside the {2}-byte file", "refused"},
+    {Code::PAK_ENTRY_NAME_REFUSED, "PAK_ENTRY_NAME_REFUSED", warning,
+     "entry {0} name `{1}` is refused: {2}", "the entry is never read or written"},
+    {Code::PAK_ENTRY_OUT_OF_RANGE, "PAK_ENTRY_OUT_OF_RANGE", warning,
+     "entry {0} ({1}) [{2}, +{3}) lies outside the {4}-byte file", "the entry is never read"},
+    {Code::PAK_ENTRY_DUPLICATE, "PAK_ENTRY_DUPLICATE", warning,
+     "entry {0} ({1}) repeats the name of entry {2}", "the first is used, as Quake 2 does"},
+    {Code::PAK_ENTRY_NOT_FOUND, "PAK_ENTRY_NOT_FOUND", error, "no usable entry named {0}", "nothing is read"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::CLIPS_RANGE) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::PAK_ENTRY_NOT_FOUND) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

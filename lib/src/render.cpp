@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -19,6 +20,7 @@
 namespace md2 {
 
 struct Renderer::State {
+  std::mutex mu;  // one thread draws at a time; the context is current only while it does
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   GLuint program = 0;
@@ -152,6 +154,7 @@ std::unique_ptr<Renderer> Renderer::create(std::string& error) {
     error = "shader program did not link";
     return nullptr;
   }
+  eglMakeCurrent(st.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);  // render() binds it
   return r;
 }
 
@@ -197,6 +200,14 @@ RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds
     for (std::size_t v = 0; v < e.xyz.size(); ++v)
       for (std::size_t k = 3; k < 6; ++k) vb[v * 8 + k] = -vb[v * 8 + k];
 
+  // The context is made current on the calling thread for this draw only, so one Renderer
+  // serves every worker thread of a batch (the mesh work above runs in parallel).
+  std::lock_guard lock(s_->mu);
+  eglMakeCurrent(s_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, s_->context);
+  struct Release {
+    EGLDisplay d;
+    ~Release() { eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+  } release{s_->display};
   const auto w = static_cast<GLsizei>(o.width), h = static_cast<GLsizei>(o.height);
   GLuint fbo[2], rb[3];
   glGenFramebuffers(2, fbo);

@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include "io.hpp"
 
 namespace md2tool {
+namespace fs = std::filesystem;
 
 void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
   for (const md2::Diagnostic& d : diags)
@@ -16,13 +18,14 @@ void print_diagnostics(std::ostream& os, const std::string& file, const std::vec
        << md2::code_info(d.code).name << "]: " << md2::message(d) << '\n';
 }
 
-Loaded load_md2(const std::string& file, bool strict) {
+Loaded load_md2(const Input& input, bool strict, const Context& ctx) {
   Loaded l;
-  ReadResult in = read_file(file);
+  ReadResult in = read_input(input, uint64_t{1} << 30);
   if (!in.error.empty()) {
     l.read_error = in.error;
     return l;
   }
+  if (ctx.stats) ctx.stats->bytes_in += in.bytes.size();
   l.result = md2::decode(in.bytes, {.strict = strict});
   return l;
 }
@@ -37,37 +40,28 @@ void report_load(const Context& ctx, const std::string& file, const Loaded& l) {
 
 void report_diagnostics(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
   std::vector<md2::Diagnostic> shown;
-  for (const md2::Diagnostic& d : diags)
+  for (const md2::Diagnostic& d : diags) {
+    if (ctx.stats && d.severity == md2::Severity::warning) ++ctx.stats->warnings;
     if (ctx.verbosity >= 0 || d.severity == md2::Severity::error) shown.push_back(d);
-  print_diagnostics(ctx.err, file, shown);
-}
-
-void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total) {
-  if (total < 2 || failed.empty()) return;
-  std::sort(failed.begin(), failed.end());
-  err << failed.size() << " of " << total << " files failed:\n";
-  for (const std::string& f : failed) err << "  " << f << '\n';
-}
-
-int for_each_input(const std::vector<std::string>& files, const Context& ctx,
-                   const std::function<int(const std::string&)>& one, bool list_failures) {
-  int status = kExitOk;
-  std::vector<std::string> failed;
-  for (const std::string& file : files) {
-    const int s = one(file);
-    if (s == kExitOk) continue;
-    failed.push_back(file);
-    if (status == kExitOk) status = s;
-    if (s == kExitUnavailable) return s;
   }
-  if (list_failures) print_failures(ctx.err, failed, files.size());
-  return status;
+  print_diagnostics(ctx.err, file, shown);
 }
 
 bool one_output(const std::string& output, std::size_t inputs, const Context& ctx) {
   if (output.empty() || inputs <= 1) return true;
   ctx.err << "md2tool: -o names one output; use --out-dir for " << inputs << " inputs\n";
   return false;
+}
+
+fs::path output_base(const std::string& out_dir, const Input& in, const Context& ctx) {
+  const fs::path base = fs::path(out_dir.empty() ? "." : out_dir) / in.rel;
+  std::error_code ec;
+  if (base.has_parent_path()) fs::create_directories(base.parent_path(), ec);
+  if (ec) {
+    ctx.err << base.parent_path().string() << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
+    return {};
+  }
+  return base;
 }
 
 const char* clip_mode_name(md2::ClipMode m) {
@@ -88,7 +82,7 @@ md2::ClipMode parse_clip_mode(const std::string& name) {
   return md2::ClipMode::automatic;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal) {
   CLI::App app{"md2tool: inspect and convert Quake 2 MD2 models", "md2tool"};
   app.set_version_flag("--version", std::string("md2tool ") + MD2TOOL_VERSION);
   app.require_subcommand(1);
@@ -130,7 +124,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     err << "Run 'md2tool --help' or 'md2tool COMMAND --help' for usage.\n";
     return kExitUsage;
   }
-  Context ctx{out, err, quiet ? -1 : verbose, max_output};
+  Context ctx{out, err, quiet ? -1 : verbose, max_output, nullptr, err_is_terminal};
   if (info_cmd->parsed()) return run_info(info, ctx);
   if (sample_cmd->parsed()) return run_sample(sample, ctx);
   if (convert_cmd->parsed()) return run_convert(convert, ctx);

@@ -16,7 +16,7 @@ enum Exit : int {
   kExitCannotWrite = 4,  // an output could not be written
 };
 
-// args excludes the program name.
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// args excludes the program name; err_is_terminal allows a batch's progress bar on err.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal = false);
 
 }  // namespace md2tool

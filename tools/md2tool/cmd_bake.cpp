@@ -43,8 +43,9 @@ std::string frame_name(const std::string& clip, std::size_t k) {
   return clip.substr(0, md2::kFrameNameSize - d.size()) + d;
 }
 
-int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, double anim_ms, Context& ctx) {
-  const Loaded l = load_md2(file, o.strict);
+int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_ms, double anim_ms, Context& ctx) {
+  const std::string& file = input.name;
+  const Loaded l = load_md2(input, o.strict, ctx);
   report_load(ctx, file, l);
   if (!l.ok()) return kExitBadInput;
   const md2::Model& m = *l.result.model;
@@ -73,7 +74,11 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
     baked.push_back(md2::bake_clip(c, md2::steps_per_interval(clip_anim_ms, frame_ms)));
     total += baked.back().samples.size();
   }
-  const std::string stem = fs::path(file).stem().string();
+  // Outputs go to --out-dir / the input's mirrored path (or -o).
+  const fs::path base = o.output.empty() ? output_base(o.out_dir, input, ctx) : fs::path(o.output);
+  if (base.empty()) return kExitCannotWrite;
+  const fs::path out_dir = base.has_parent_path() ? base.parent_path() : fs::path(".");
+  const std::string stem = input.rel.filename().string();
   std::vector<fs::path> outputs;
 
   if (o.format == "md2") {
@@ -86,7 +91,7 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
     }
   }
   std::vector<md2::GltfSkin> skins;
-  if (o.format != "md2" && !resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) return kExitBadInput;
+  if (o.format != "md2" && !resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, ctx, skins)) return kExitBadInput;
 
   if (o.format == "obj") {
     std::vector<std::string> names;
@@ -98,9 +103,7 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
         names.push_back(stem + "_" + b.name + "_" + n + ".obj");
         samples.push_back(&b.samples[k]);
       }
-    std::error_code ec;
-    fs::create_directories(o.out_dir, ec);
-    const int s = write_obj_sequence({o.out_dir, stem, o.scale}, m, skins, names,
+    const int s = write_obj_sequence({out_dir, stem, o.scale}, m, skins, names,
                                      [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
     if (s != kExitOk) return s;
   } else {
@@ -120,8 +123,7 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
       c.loop = b.loop;
       flip.push_back(c);
     }
-    fs::path out = o.output.empty() ? fs::path(o.out_dir) / (stem + "_baked." + (o.format == "md2" ? "md2" : "glb"))
-                                    : fs::path(o.output);
+    fs::path out = o.output.empty() ? out_dir / (stem + "_baked." + (o.format == "md2" ? "md2" : "glb")) : fs::path(o.output);
     std::error_code ec;
     if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
     OutputSet set(ctx);
@@ -159,7 +161,7 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
     nlohmann::ordered_json outs = nlohmann::ordered_json::array();
     for (const fs::path& p : outputs) outs.push_back(p.string());
     j["outputs"] = outs;
-    ctx.out << j.dump(o.files.size() == 1 ? 2 : -1) << '\n';
+    ctx.out << j.dump(batch ? -1 : 2) << '\n';
   }
   if (ctx.verbosity > 0) {
     for (const md2::BakedClip& b : baked)
@@ -174,20 +176,22 @@ int bake_one(const BakeOptions& o, const std::string& file, double frame_ms, dou
 
 CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   CLI::App* c = app.add_subcommand("bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook or MD2");
-  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
   c->add_option("--format", o.format, "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2")
       ->check(CLI::IsMember({"obj", "gltf", "md2"}))
       ->capture_default_str();
   c->add_option("-o,--output", o.output, "Output file for gltf (.glb/.gltf) or md2, one input only");
-  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing)")->capture_default_str();
+  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
+      ->capture_default_str();
   auto* rate = c->add_option("--rate", o.rate, "Output frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
   c->add_option("--frame-time", o.frame_time, "Output frame time, e.g. 33ms or 0.033s")->excludes(rate);
   c->add_option("--anim-time", o.anim_time, "Time between keyframes (a clips file's fps gives each clip's)")->capture_default_str();
   c->add_option("--clips", o.clips, "auto, stem, q2player, none, or a clips file (as for convert)")->capture_default_str();
   c->add_option("--clip", o.only, "Bake only this clip (repeatable)");
   c->add_flag("--q2pro", o.q2pro, "md2: allow q2pro's 1024 frames instead of the original 512");
-  c->add_flag("--json", o.json, "Print a JSON report: frames per clip and the files written");
+  c->add_flag("--json", o.json, "Print a JSON report per input (frames per clip, files written); a batch ends with a summary object");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  add_batch_flags(c, o.batch, false);
   c->add_option("--scale", o.scale, "Metres per Quake unit for obj/gltf (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
@@ -195,7 +199,6 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
 }
 
 int run_bake(const BakeOptions& o, Context& ctx) {
-  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && o.format == "obj") {
     ctx.err << "md2tool: an OBJ sequence is many files: use --out-dir, not -o\n";
     return kExitUsage;
@@ -227,7 +230,12 @@ int run_bake(const BakeOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
-  return for_each_input(o.files, ctx, [&](const std::string& file) { return bake_one(o, file, frame_ms, anim_ms, ctx); });
+  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  BatchOptions b = o.batch;
+  b.json = o.json;
+  return run_batch(inputs, b, {.writes = true}, ctx,
+                   [&](const Input& in, Context& job) { return bake_one(o, in, inputs.batch, frame_ms, anim_ms, job); });
 }
 
 }  // namespace md2tool

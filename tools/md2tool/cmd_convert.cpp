@@ -17,8 +17,9 @@ namespace {
 
 
 // Converts one file; returns its exit status.
-int convert_one(const ConvertOptions& o, const std::string& file, const fs::path& out_path, Context& ctx) {
-  const Loaded l = load_md2(file, o.strict);
+int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out_path, Context& ctx) {
+  const std::string& file = input.name;
+  const Loaded l = load_md2(input, o.strict, ctx);
   report_load(ctx, file, l);
   if (!l.ok()) return kExitBadInput;
   const md2::Model& m = *l.result.model;
@@ -32,7 +33,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   std::vector<md2::Clip> clips;
   if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
   std::vector<md2::GltfSkin> skins;
-  if (!resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) return kExitBadInput;
+  if (!resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, ctx, skins)) return kExitBadInput;
 
   if (out_path.extension() == ".obj") {
     // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
@@ -67,7 +68,7 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
   g.uv = o.uv == "engine" ? md2::UvMode::engine : md2::UvMode::skin;
   g.interpolation = o.interpolation == "step" ? md2::Interpolation::step : md2::Interpolation::linear;
   g.weights = o.weights == "dense" ? md2::WeightsLayout::dense : md2::WeightsLayout::sparse;
-  g.name = fs::path(file).stem().string();
+  g.name = input.rel.filename().string();
   g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
   name_gltf_files(out_path, skins.size(), g);
   const md2::GltfOutput out = md2::write_gltf(m, clips, skins, g);
@@ -93,9 +94,10 @@ int convert_one(const ConvertOptions& o, const std::string& file, const fs::path
 
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)");
-  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
   c->add_option("-o,--output", o.output, "Output file for one input: .glb, .gltf or .obj (default: <stem>.glb here)");
-  c->add_option("--out-dir", o.out_dir, "Output folder for the inputs: <stem>.<format> each (created if missing)");
+  c->add_option("--out-dir", o.out_dir,
+                "Output folder (created if missing); folder and PAK inputs keep their structure below it");
   c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf", "obj"}))->capture_default_str();
   c->add_option("--clips", o.clips,
                 "auto (q2player for 198 frames, else stem), stem, q2player, none, or a clips file of "
@@ -120,11 +122,11 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   c->add_option("--frame", o.frame, "OBJ: the frame to write")->capture_default_str();
   c->add_flag("--all-frames", o.all_frames, "OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)");
+  add_batch_flags(c, o.batch, true);
   return c;
 }
 
 int run_convert(const ConvertOptions& o, Context& ctx) {
-  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && !o.out_dir.empty()) {
     ctx.err << "md2tool: -o and --out-dir cannot be used together\n";
     return kExitUsage;
@@ -140,19 +142,13 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
-  if (!o.out_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(o.out_dir, ec);
-    if (ec) {
-      ctx.err << o.out_dir << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
-      return kExitCannotWrite;
-    }
-  }
-  return for_each_input(o.files, ctx, [&](const std::string& file) {
-    const fs::path out_path = !o.output.empty() ? fs::path(o.output)
-                                                : fs::path(o.out_dir.empty() ? "." : o.out_dir) /
-                                                      (fs::path(file).stem().string() + "." + o.format);
-    return convert_one(o, file, out_path, ctx);
+  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {
+    if (!o.output.empty()) return convert_one(o, in, o.output, job);
+    const fs::path base = output_base(o.out_dir, in, job);
+    if (base.empty()) return static_cast<int>(kExitCannotWrite);
+    return convert_one(o, in, fs::path(base) += "." + o.format, job);
   });
 }
 

@@ -136,29 +136,50 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
 
 CLI::App* register_info(CLI::App& app, InfoOptions& o) {
   CLI::App* c = app.add_subcommand("info", "Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines");
-  c->add_option("files", o.files, "MD2 files")->required();
-  c->add_flag("--json", o.json, "One JSON object per file (one document for one file, one per line for many)");
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives (every model inside), or ARCHIVE.pak:ENTRY")->required();
+  c->add_flag("--json", o.json,
+              "One JSON object per file (one document for one file; for a batch one per line, then a summary object)");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   c->add_flag("--frames", o.frames, "Also list every frame with its bounds");
   c->add_option("--clips", o.clips,
                 "How frames are grouped into clips: auto (q2player for 198 frames, else stem), stem, q2player, none")
       ->check(CLI::IsMember(clip_mode_names()))
       ->capture_default_str();
+  add_batch_flags(c, o.batch, false);
   return c;
 }
 
 int run_info(const InfoOptions& o, Context& ctx) {
-  const auto one = [&](const std::string& file) {
-    const Loaded l = load_md2(file, o.strict);
+  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  // An archive is listed once, before its first model: entries, models, refused entries.
+  std::map<const PakArchive*, std::size_t> models;
+  std::map<const Input*, const PakArchive*> first_of;
+  for (const Input& in : inputs.inputs)
+    if (in.pak && models[in.pak.get()]++ == 0) first_of[&in] = in.pak.get();
+  BatchOptions b = o.batch;
+  b.json = o.json;
+  return run_batch(inputs, b, {}, ctx, [&](const Input& in, Context& job) {
+    const Loaded l = load_md2(in, o.strict, job);
     if (o.json) {
-      ctx.out << report_json(file, l.result, o, l.read_error).dump(o.files.size() == 1 ? 2 : -1) << '\n';
+      ordered_json j = report_json(in.name, l.result, o, l.read_error);
+      if (in.pak) {
+        j["archive"] = in.pak->shown;
+        j["entry"] = in.entry->name;
+      }
+      job.out << j.dump(inputs.batch ? -1 : 2) << '\n';
     } else {
-      if (l.read_error.empty() && ctx.verbosity >= 0) report_text(ctx.out, file, l.result, o);
-      report_load(ctx, file, l);
+      if (const auto it = first_of.find(&in); it != first_of.end() && job.verbosity >= 0) {
+        const PakArchive& p = *it->second;
+        job.out << p.shown << ": PAK archive, " << p.size << " bytes, " << p.index.entries.size() << " usable entries, "
+                << models[&p] << " models";
+        if (!p.index.diagnostics.empty()) job.out << ", " << p.index.diagnostics.size() << " entries refused";
+        job.out << '\n';
+      }
+      if (l.read_error.empty() && job.verbosity >= 0) report_text(job.out, in.name, l.result, o);
+      report_load(job, in.name, l);
     }
     return l.ok() ? kExitOk : kExitBadInput;
-  };
-  return for_each_input(o.files, ctx, one, !o.json);  // in JSON each object says ok or not
+  });
 }
 
 }  // namespace md2tool

@@ -14,6 +14,8 @@
 #include "commands.hpp"
 #include "io.hpp"
 
+#include <mutex>
+
 namespace md2tool {
 namespace fs = std::filesystem;
 
@@ -67,7 +69,7 @@ md2::Bounds union_bounds(const md2::Model& m, uint32_t first, uint32_t last) {
 
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   CLI::App* c = app.add_subcommand("render-thumbnail", "Render PNG previews offscreen with OpenGL (EGL; llvmpipe without a GPU)");
-  c->add_option("files", o.files, "MD2 files")->required();
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
   c->add_option("-o,--output", o.output, "Output PNG for one input (default: <stem>.png, <stem>_sheet.png with --sheet)");
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing)")->capture_default_str();
   c->add_option("--size", o.size, "Image (or sheet cell) size WxH, or one number for a square")->capture_default_str();
@@ -85,6 +87,7 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's")->check(CLI::ExistingFile);
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
+  add_batch_flags(c, o.batch, true);
   return c;
 }
 
@@ -98,7 +101,6 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
     ctx.err << "md2tool: --background " << o.background << ": expected #rrggbb, black, white or transparent\n";
     return kExitUsage;
   }
-  if (!one_output(o.output, o.files.size(), ctx)) return kExitUsage;
   if (!o.output.empty() && fs::path(o.output).extension() != ".png") {
     ctx.err << "md2tool: -o " << o.output << ": the output must end in .png\n";
     return kExitUsage;
@@ -112,44 +114,59 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
   ro.ortho = o.ortho;
   ro.textured = !o.no_texture;
 
-  std::unique_ptr<md2::Renderer> renderer;  // one context for every input
-  return for_each_input(o.files, ctx, [&](const std::string& file) {
-    const Loaded l = load_md2(file, o.strict);
-    report_load(ctx, file, l);
+  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  // One GL context for the batch, made on the first input that gets that far; the worker
+  // threads share it (md2::Renderer serialises draws).
+  std::mutex create_mu;
+  std::unique_ptr<md2::Renderer> shared;
+  bool gl_failed = false;  // said once
+  return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& input, Context& job) {
+    const std::string& file = input.name;
+    const Loaded l = load_md2(input, o.strict, job);
+    report_load(job, file, l);
     if (!l.ok()) {
       return kExitBadInput;
     }
     const md2::Model& m = *l.result.model;
     std::vector<md2::Clip> clips;
-    if (!resolve_clips(o.clips, 10.0f, m, ctx, clips)) {
+    if (!resolve_clips(o.clips, 10.0f, m, job, clips)) {
       return kExitBadInput;
     }
     const md2::Clip* clip = nullptr;
     for (const md2::Clip& c : clips)
       if (c.name == o.clip) clip = &c;
     if (!o.clip.empty() && !clip) {
-      ctx.err << file << ": error[USAGE]: no clip named " << o.clip << '\n';
+      job.err << file << ": error[USAGE]: no clip named " << o.clip << '\n';
       return kExitUsage;
     }
     if (o.frame >= m.frames.size()) {
-      ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+      job.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
       return kExitUsage;
     }
     std::vector<md2::GltfSkin> skins;
-    if (ro.textured && !resolve_skins({o.skins, o.game_dir, o.strict}, file, l.result, ctx, skins)) {
+    if (ro.textured && !resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, job, skins)) {
       return kExitBadInput;
     }
     std::optional<md2::RgbaImage> skin;
     if (!skins.empty()) skin = md2::decode_image(skins[0].png).image;
 
-    if (!renderer) {
-      std::string why;
-      renderer = md2::Renderer::create(why);
-      if (!renderer) {
-        ctx.err << "md2tool: error[GL_UNAVAILABLE]: cannot render: " << why << '\n';
-        return kExitUnavailable;  // nothing was written, and no later input can be
+    md2::Renderer* renderer = nullptr;
+    {
+      std::lock_guard lock(create_mu);
+      std::unique_ptr<md2::Renderer>& mine = shared;
+      if (gl_failed) return kExitUnavailable;
+      if (!mine) {
+        std::string why;
+        mine = md2::Renderer::create(why);
+        if (!mine) {
+          gl_failed = true;
+          job.err << "md2tool: error[GL_UNAVAILABLE]: cannot render: " << why << '\n';
+          return kExitUnavailable;  // nothing was written, and no later input can be
+        }
+        if (job.verbosity > 0) job.err << "md2tool: rendering with " << mine->description() << '\n';
       }
-      if (ctx.verbosity > 0) ctx.err << "md2tool: rendering with " << renderer->description() << '\n';
+      renderer = mine.get();
     }
 
     md2::RgbaImage image;
@@ -184,15 +201,17 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
       }
       image = renderer->render(m, frame, fit, skin ? &*skin : nullptr, ro);
     }
-    const fs::path out = !o.output.empty() ? fs::path(o.output)
-                                           : fs::path(o.out_dir) / (fs::path(file).stem().string() + (o.sheet ? "_sheet.png" : ".png"));
+    fs::path out = o.output;
+    if (out.empty()) {
+      const fs::path base = output_base(o.out_dir, input, job);
+      if (base.empty()) return kExitCannotWrite;
+      out = fs::path(base) += o.sheet ? "_sheet.png" : ".png";
+    }
     std::error_code ec;
     if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-    if (std::string e = write_file_atomic(out, md2::encode_png(image), ctx.max_output); !e.empty()) {
-      ctx.err << out.string() << ": error[IO_WRITE]: " << e << '\n';
-      return kExitCannotWrite;
-    }
-    if (ctx.verbosity > 0) ctx.err << file << " -> " << out.string() << " (" << image.width << "x" << image.height << ")\n";
+    OutputSet set(job);
+    if (!set.put(out, md2::encode_png(image))) return kExitCannotWrite;
+    if (job.verbosity > 0) job.err << file << " -> " << out.string() << " (" << image.width << "x" << image.height << ")\n";
     return kExitOk;
   });
 }

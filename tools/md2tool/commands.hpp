@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "batch.hpp"
+#include "inputs.hpp"
 #include "md2/md2.hpp"
 
 namespace CLI {
@@ -18,11 +20,20 @@ class App;
 
 namespace md2tool {
 
+// What one input's job read and wrote, for the batch summary.
+struct JobStats {
+  uint64_t bytes_in = 0, bytes_out = 0;
+  uint32_t warnings = 0;
+  std::vector<std::string> outputs;
+};
+
 struct Context {
   std::ostream& out;
   std::ostream& err;
   int verbosity = 0;  // -q: -1, -v: 1
   uint64_t max_output = uint64_t{1} << 30;  // --max-output: the largest file md2tool writes
+  JobStats* stats = nullptr;  // set for a batch job
+  bool progress = false;      // stderr is a terminal: a batch may draw a progress bar
 };
 
 // ---- shared helpers (common.cpp)
@@ -41,18 +52,14 @@ struct Loaded {
   std::string read_error;  // set when the file could not be read
   bool ok() const { return read_error.empty() && result.ok(); }
 };
-Loaded load_md2(const std::string& file, bool strict);
+Loaded load_md2(const Input& in, bool strict, const Context& ctx);
 // Prints a read error or the decode diagnostics (errors only when quiet).
 void report_load(const Context& ctx, const std::string& file, const Loaded& loaded);
-// The closing list of a batch: "N of M files failed:" and the sorted names.
-void print_failures(std::ostream& err, std::vector<std::string> failed, std::size_t total);
-// Runs `one` on every input, keeps going after a failure, ends with the sorted failures, and
-// returns the first failure's exit code. kExitUnavailable stops the batch: no later input
-// could succeed either.
-int for_each_input(const std::vector<std::string>& files, const Context& ctx,
-                   const std::function<int(const std::string&)>& one, bool list_failures = true);
 // -o names one output file: false (and a usage message) when it is given with several inputs.
 bool one_output(const std::string& output, std::size_t inputs, const Context& ctx);
+// Where an input's outputs go: --out-dir (or ".") / its mirrored path, the folders created;
+// "" after printing error[IO_WRITE] when a folder cannot be made.
+std::filesystem::path output_base(const std::string& out_dir, const Input& in, const Context& ctx);
 
 // Clips for a model from --clips (a mode or a clips file) at `fps`; false when a clips file
 // cannot be read or has errors (printed).
@@ -66,7 +73,8 @@ struct SkinArgs {
   const std::string& game_dir;
   bool strict;
 };
-bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md2::DecodeResult& decoded,
+// A model inside a PAK finds its skins inside that PAK (it acts as the game folder).
+bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
                    const Context& ctx, std::vector<md2::GltfSkin>& out);
 
 // Writes several files all or nothing: each one atomically; when one fails, those already
@@ -96,6 +104,7 @@ std::vector<OutFile> gltf_files(const std::filesystem::path& out, const md2::Glt
 
 // ---- md2tool info
 struct InfoOptions {
+  BatchOptions batch;
   std::vector<std::string> files;
   bool json = false;
   bool strict = false;
@@ -107,6 +116,7 @@ int run_info(const InfoOptions& o, Context& ctx);
 
 // ---- md2tool convert
 struct ConvertOptions {
+  BatchOptions batch;
   std::vector<std::string> files;
   std::string output;   // -o: one input only; .glb or .gltf
   std::string out_dir;  // --out-dir: <stem>.<format> for each input
@@ -129,6 +139,7 @@ int run_convert(const ConvertOptions& o, Context& ctx);
 
 // ---- md2tool bake-frames
 struct BakeOptions {
+  BatchOptions batch;
   std::vector<std::string> files;
   std::string format = "obj";  // obj (a sequence), gltf (a flipbook .glb/.gltf), md2
   std::string output;          // -o for gltf/md2 with one input
@@ -150,6 +161,7 @@ int run_bake(const BakeOptions& o, Context& ctx);
 
 // ---- md2tool render-thumbnail
 struct RenderCmdOptions {
+  BatchOptions batch;
   std::vector<std::string> files;
   std::string output;        // -o: one input only, .png
   std::string out_dir = ".";

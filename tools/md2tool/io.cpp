@@ -3,6 +3,7 @@
 #include <csignal>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -15,13 +16,17 @@ namespace md2tool {
 namespace fs = std::filesystem;
 
 namespace {
-// The temporary file being written, for the signal handler: a fixed buffer and a flag, since
-// a handler may only touch such state (and call unlink, which is async-signal-safe).
-char g_tmp_path[4096];
-volatile std::sig_atomic_t g_tmp_active = 0;
+// The temporary files being written (one per worker thread), for the signal handler: fixed
+// buffers and lock-free flags, since a handler may only touch such state (and call unlink,
+// which is async-signal-safe). A slot is 0 free, 1 being filled, 2 active.
+constexpr int kSlots = 64;
+char g_tmp_path[kSlots][4096];
+std::atomic<int> g_tmp_state[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free);
 
 extern "C" void remove_tmp_and_die(int sig) {
-  if (g_tmp_active) unlink(g_tmp_path);
+  for (int i = 0; i < kSlots; ++i)
+    if (g_tmp_state[i].load() == 2) unlink(g_tmp_path[i]);
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -29,12 +34,24 @@ extern "C" void remove_tmp_and_die(int sig) {
 struct TmpGuard {
   explicit TmpGuard(const fs::path& p) {
     const std::string s = p.string();
-    if (s.size() < sizeof g_tmp_path) {
-      std::memcpy(g_tmp_path, s.c_str(), s.size() + 1);
-      g_tmp_active = 1;
+    if (s.size() >= sizeof g_tmp_path[0]) return;
+    for (int i = 0; i < kSlots; ++i) {
+      int free = 0;
+      if (!g_tmp_state[i].compare_exchange_strong(free, 1)) continue;
+      std::memcpy(g_tmp_path[i], s.c_str(), s.size() + 1);
+      g_tmp_state[i].store(2);
+      slot_ = i;
+      return;
     }
   }
-  ~TmpGuard() { g_tmp_active = 0; }
+  ~TmpGuard() {
+    if (slot_ >= 0) g_tmp_state[slot_].store(0);
+  }
+  TmpGuard(const TmpGuard&) = delete;
+  TmpGuard& operator=(const TmpGuard&) = delete;
+
+ private:
+  int slot_ = -1;
 };
 }  // namespace
 
@@ -74,6 +91,27 @@ ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
   if (static_cast<uint64_t>(in.gcount()) != size) {
     r.bytes.clear();
     r.error = "read failed";
+  }
+  return r;
+}
+
+ReadResult read_range(const fs::path& path, uint64_t offset, uint64_t length, uint64_t max_bytes) {
+  ReadResult r;
+  if (length > max_bytes) {
+    r.error = "entry is " + std::to_string(length) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
+    return r;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    r.error = std::string("cannot open: ") + std::strerror(errno);
+    return r;
+  }
+  in.seekg(static_cast<std::streamoff>(offset));
+  r.bytes.resize(length);
+  in.read(reinterpret_cast<char*>(r.bytes.data()), static_cast<std::streamsize>(length));
+  if (!in || static_cast<uint64_t>(in.gcount()) != length) {
+    r.bytes.clear();
+    r.error = "read failed: the file is shorter than its directory says (did it change?)";
   }
   return r;
 }

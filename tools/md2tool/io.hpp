@@ -15,6 +15,9 @@ struct ReadResult {
 };
 // Reads a whole regular file, refusing anything over max_bytes.
 ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uint64_t{1} << 30);
+// Reads `length` bytes at `offset` (a PAK entry), refusing a length over max_bytes.
+ReadResult read_range(const std::filesystem::path& path, uint64_t offset, uint64_t length,
+                      uint64_t max_bytes = uint64_t{1} << 30);
 
 // Writes to a temporary name in the destination folder, then renames it into place: a failure
 // leaves no partial file, and an existing file is replaced only whole. Returns an error message

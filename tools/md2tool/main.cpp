@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -8,5 +10,5 @@
 int main(int argc, char** argv) {
   md2tool::install_interrupt_cleanup();
   std::vector<std::string> args(argv + 1, argv + argc);
-  return md2tool::run(args, std::cout, std::cerr);
+  return md2tool::run(args, std::cout, std::cerr, isatty(STDERR_FILENO) == 1);
 }

@@ -55,31 +55,35 @@ bool resolve_clips(const std::string& clips, float fps, const md2::Model& m, con
   return true;
 }
 
-bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md2::DecodeResult& decoded,
+bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
                    const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+  const std::string& model_file = model.name;
   std::vector<FoundSkin> found;
   std::vector<md2::Diagnostic> skin_diags;
   if (!args.files.empty()) {
     for (const std::string& s : args.files) found.push_back({s, fs::path(s).stem().string()});
   } else {
-    SkinLookup lookup = find_skins(*decoded.model, decoded.header, {model_file, args.game_dir});
+    SkinLookup lookup = model.pak ? find_skins_in_pak(*decoded.model, decoded.header, model.pak->index, model.entry->name, model.file)
+                                  : find_skins(*decoded.model, decoded.header, {model.file, args.game_dir});
     found = std::move(lookup.skins);
     skin_diags = std::move(lookup.diagnostics);
   }
-  std::vector<fs::path> found_paths;  // beside skins: where each came from
+  std::vector<std::string> found_paths;  // beside skins: where each came from
   for (const FoundSkin& f : found) {
+    const std::string where = f.entry ? model.pak->shown + ":" + f.entry->name : f.path.string();
     // The same file named twice is decoded once (the writer then shares the image).
     bool again = false;
     for (std::size_t k = 0; k < skins.size() && !again; ++k)
-      if (found_paths[k] == f.path) {
+      if (found_paths[k] == where) {
         skins.push_back({f.name, skins[k].png});
-        found_paths.push_back(f.path);
+        found_paths.push_back(where);
         again = true;
       }
     if (again) continue;
-    ReadResult in = read_file(f.path, kMaxImageFile);
+    ReadResult in = f.entry ? read_range(f.path, f.entry->offset, f.entry->length, kMaxImageFile) : read_file(f.path, kMaxImageFile);
     if (!in.error.empty()) {
-      ctx.err << f.path.string() << ": " << (args.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
+      ctx.err << where << ": " << (args.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
+      if (ctx.stats && !args.strict) ++ctx.stats->warnings;
       if (args.strict) return false;
       continue;
     }
@@ -87,14 +91,14 @@ bool resolve_skins(const SkinArgs& args, const std::string& model_file, const md
     if (!img.image) {
       std::vector<md2::Diagnostic> d = {*img.error};
       promote(d, args.strict);
-      report_diagnostics(ctx, f.path.string(), d);
+      report_diagnostics(ctx, where, d);
       if (has_error(d)) return false;
       continue;
     }
     skins.push_back({f.name, md2::encode_png(*img.image)});
-    found_paths.push_back(f.path);
+    found_paths.push_back(where);
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << f.path.string() << " (" << img.image->width << "x" << img.image->height << ")\n";
+      ctx.err << model_file << ": skin " << where << " (" << img.image->width << "x" << img.image->height << ")\n";
   }
   if (skins.empty())
     skin_diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
@@ -112,6 +116,10 @@ bool OutputSet::put(const fs::path& path, std::span<const std::span<const std::b
     return false;
   }
   written_.push_back(path);
+  if (ctx_.stats) {
+    for (const auto& piece : pieces) ctx_.stats->bytes_out += piece.size();
+    ctx_.stats->outputs.push_back(path.generic_string());
+  }
   return true;
 }
 

@@ -28,13 +28,7 @@ bool inside(const fs::path& root, const fs::path& p) {
   return r == real_root.end();
 }
 
-bool unsafe_name(const std::string& name) {
-  if (name.empty() || name[0] == '/' || name[0] == '\\' || (name.size() > 1 && name[1] == ':')) return true;
-  for (const auto& part : fs::path(name)) {
-    if (part == "..") return true;
-  }
-  return name.find("\\..") != std::string::npos || name.find("..\\") != std::string::npos;
-}
+bool unsafe_name(const std::string& name) { return !md2::unsafe_path_reason(name).empty(); }
 
 // A file in `dir` whose stem equals `stem` and whose extension is an image's, ignoring case.
 fs::path find_by_stem(const fs::path& dir, const std::string& stem) {
@@ -61,7 +55,51 @@ fs::path find_by_stem(const fs::path& dir, const std::string& stem) {
   return hits.front();
 }
 
+md2::Diagnostic skin_diag(md2::Code c, uint64_t at, std::vector<std::string> args) {
+  return {c, md2::code_info(c).severity, at, std::move(args)};
+}
+
 }  // namespace
+
+SkinLookup find_skins_in_pak(const md2::Model& m, const md2::Header& h, const md2::PakIndex& pak,
+                             const std::string& model_entry, const fs::path& archive) {
+  SkinLookup out;
+  const std::string dir = fs::path(model_entry).parent_path().generic_string();
+  const auto beside = [&](const std::string& file) { return dir.empty() ? file : dir + "/" + file; };
+  // An image entry beside the model with this stem, in the order of kExtensions.
+  const auto by_stem = [&](const std::string& stem) -> const md2::PakEntry* {
+    for (const char* e : kExtensions)
+      if (const md2::PakEntry* hit = pak.find(beside(stem + "." + e))) return hit;
+    return nullptr;
+  };
+  for (std::size_t i = 0; i < m.skins.size(); ++i) {
+    const std::string& name = m.skins[i];
+    if (name.empty()) continue;
+    const uint64_t at = static_cast<uint64_t>(h.ofs_skins) + md2::kSkinNameSize * i;
+    if (unsafe_name(name)) {
+      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_PATH_REFUSED, at, {std::to_string(i), name}));
+      continue;
+    }
+    const md2::PakEntry* e = pak.find(name);
+    if (!e) e = pak.find(beside(fs::path(name).filename().string()));
+    if (!e) e = by_stem(fs::path(name).stem().string());
+    if (!e) {
+      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
+      continue;
+    }
+    out.skins.push_back({archive, fs::path(name).stem().string(), e});
+  }
+  if (out.skins.empty()) {
+    for (const std::string& stem : {fs::path(model_entry).stem().string(), std::string("skin")}) {
+      if (const md2::PakEntry* e = by_stem(stem)) {
+        out.diagnostics.push_back(skin_diag(md2::Code::SKIN_GUESSED, md2::field::num_skins, {e->name}));
+        out.skins.push_back({archive, fs::path(e->name).stem().string(), e});
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const SkinSearch& s) {
   SkinLookup out;

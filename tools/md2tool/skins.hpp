@@ -17,8 +17,9 @@ struct SkinSearch {
 };
 
 struct FoundSkin {
-  std::filesystem::path path;  // the image file to read
+  std::filesystem::path path;  // the image file to read (the archive, for an entry)
   std::string name;            // the variant name
+  const md2::PakEntry* entry = nullptr;  // set when the image is an entry of a PAK
 };
 
 struct SkinLookup {
@@ -30,5 +31,11 @@ struct SkinLookup {
 // with another extension (pcx, png, tga, jpg, jpeg, bmp; any letter case) beside the model;
 // when no name resolves, <model stem>.* or skin.* beside the model (a note says so).
 SkinLookup find_skins(const md2::Model& model, const md2::Header& header, const SkinSearch& search);
+
+// The same lookup inside a PAK for the model at `model_entry`: each name as a path in the
+// archive, then beside the model, then its stem with another image extension beside the
+// model; then <model stem>.* or skin.* beside the model. Unsafe names are refused.
+SkinLookup find_skins_in_pak(const md2::Model& model, const md2::Header& header, const md2::PakIndex& pak,
+                             const std::string& model_entry, const std::filesystem::path& archive);
 
 }  // namespace md2tool

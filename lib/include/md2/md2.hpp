@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <span>
 #include <string>
 #include <string_view>
@@ -101,6 +102,14 @@ enum class Code : uint16_t {
   // Clips files (--clips FILE): the offset is the byte offset of the line.
   CLIPS_SYNTAX,
   CLIPS_RANGE,
+  // Quake 2 PAK archives: the offset is in the PAK (an entry's is its directory record's).
+  PAK_TRUNCATED_HEADER,
+  PAK_BAD_IDENT,
+  PAK_DIRECTORY_OUT_OF_RANGE,
+  PAK_ENTRY_NAME_REFUSED,
+  PAK_ENTRY_OUT_OF_RANGE,
+  PAK_ENTRY_DUPLICATE,
+  PAK_ENTRY_NOT_FOUND,
 };
 
 struct CodeInfo {
@@ -281,6 +290,43 @@ struct ClipsFileResult {
 ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames);
 
 // ---------------------------------------------------------------------------------------------
+// Quake 2 PAK archives: "PACK", then the directory's offset and length (int32 LE); the
+// directory holds 64-byte records (56-byte NUL-terminated name, int32 offset, int32 length).
+// Pure, like the rest: the caller reads the header and the directory bytes and hands them in.
+inline constexpr std::size_t kPakHeaderSize = 12, kPakRecordSize = 64, kPakNameSize = 56;
+struct PakDirectory {
+  uint64_t offset = 0, length = 0;
+};
+struct PakHeaderResult {
+  std::optional<PakDirectory> directory;  // set when the header is usable
+  std::optional<Diagnostic> error;        // PAK_TRUNCATED_HEADER, PAK_BAD_IDENT, PAK_DIRECTORY_OUT_OF_RANGE
+};
+// Checks the 12-byte header (`head` may be longer) and the directory's place in the file.
+PakHeaderResult parse_pak_header(std::span<const std::byte> head, uint64_t file_size);
+
+struct PakEntry {
+  std::string name;          // as stored
+  uint64_t offset = 0, length = 0;
+  uint64_t record = 0;       // the directory record's offset in the PAK (for diagnostics)
+};
+struct PakIndex {
+  // Usable entries in directory order. A refused entry (unsafe name, outside the file, a
+  // repeated name) is left out with a warning, so nothing can read or write through it.
+  std::vector<PakEntry> entries;
+  std::vector<Diagnostic> diagnostics;
+  // The entry named `name`, ASCII case-insensitively as Quake 2 looks files up; null if none.
+  const PakEntry* find(std::string_view name) const;
+
+  std::vector<std::pair<std::string, std::size_t>> by_name;  // lower-cased name -> entry, sorted
+};
+PakIndex parse_pak_directory(std::span<const std::byte> directory, const PakDirectory& where, uint64_t file_size);
+
+// Why `name` is unsafe as a relative path inside a chosen folder, or "" when it is safe:
+// empty, absolute ('/' or '\\' first, or a drive letter), a control character, or a '..'
+// component ('/' and '\\' both separate). Used for PAK entries and MD2 skin names alike.
+std::string_view unsafe_path_reason(std::string_view name);
+
+// ---------------------------------------------------------------------------------------------
 // A frame as float positions and normals in Quake units, one per MD2 vertex: a decoded keyframe
 // or a baked in-between. A zero normal means unknown (an index >= 162).
 struct FloatFrame {
@@ -428,6 +474,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   std::string description() const;  // e.g. "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe ..."
   // Draws one frame; the camera fits `fit` (Quake units, e.g. a clip's union of bounds).
+  // Safe to call from several threads: draws are serialised and bind the context meanwhile.
   RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
                    const RenderOptions& options);
 

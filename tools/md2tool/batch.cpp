@@ -1,0 +1,249 @@
+#include "batch.hpp"
+
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Done {
+  int status = kExitOk;
+  std::string out, err;
+  JobStats stats;
+  bool ran = false;
+};
+
+// The first error line a job printed: what the closing list shows for it.
+std::string first_error(const std::string& err) {
+  std::istringstream lines(err);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.find("error[") != std::string::npos) return line;
+  return {};
+}
+
+std::string megabytes(uint64_t b) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(b) / 1e6);
+  return buf;
+}
+
+int terminal_width() {
+  winsize w{};
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 20) return w.ws_col;
+  return 80;
+}
+
+// done/total, a bar, the rate, the time left and the file being worked on, on one line.
+std::string progress_line(std::size_t done, std::size_t total, double seconds, const std::string& current) {
+  const int width = terminal_width();
+  constexpr int kBar = 24;
+  const int filled = total ? static_cast<int>(kBar * done / total) : kBar;
+  std::string bar = "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(kBar - filled), '.') + "]";
+  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0.0;
+  char tail[96];
+  if (rate > 0) {
+    const auto left = static_cast<long>(static_cast<double>(total - done) / rate + 0.5);
+    std::snprintf(tail, sizeof tail, " %zu/%zu %.1f/s ETA %ld:%02ld ", done, total, rate, left / 60, left % 60);
+  } else {
+    std::snprintf(tail, sizeof tail, " %zu/%zu ", done, total);
+  }
+  std::string line = bar + tail;
+  const auto room = static_cast<std::size_t>(std::max(0, width - 1 - static_cast<int>(line.size())));
+  line += current.size() <= room ? current : (room > 3 ? "..." + current.substr(current.size() - (room - 3)) : "");
+  return line;
+}
+
+}  // namespace
+
+void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
+  c->add_flag("-r,--recursive", o.recursive, "Folders: take every subfolder's models too");
+  c->add_option("-j,--jobs", o.jobs, "Worker threads (default: the number of cores); output does not depend on it")
+      ->check(CLI::Range(1u, 256u));
+  c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
+  if (generic_json) c->add_flag("--json", o.json, "One JSON object per input, then a summary object, on stdout");
+}
+
+int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx,
+              const std::function<int(const Input&, Context&)>& job) {
+  const auto start = Clock::now();
+  const std::size_t n = list.inputs.size();
+  std::vector<Done> done(n);
+  std::vector<char> ready(n, 0);
+
+  // Two inputs that would write the same files: the later ones fail before anything runs.
+  std::vector<std::optional<std::string>> collision(n);
+  if (spec.writes) {
+    std::map<std::string, std::size_t> first;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto [it, fresh] = first.emplace(list.inputs[i].rel.generic_string(), i);
+      if (!fresh)
+        collision[i] = list.inputs[i].name + ": error[OUTPUT_COLLISION]: its output (" + list.inputs[i].rel.generic_string() +
+                       ".*) is also " + list.inputs[it->second].name + "'s; convert them in separate runs or folders\n";
+    }
+  }
+
+  std::mutex mu;
+  std::condition_variable cv;
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::atomic<bool> stop{false};
+  std::string current;  // the latest input started, for the progress bar
+  unsigned workers_left = 0;
+
+  const auto work = [&] {
+    for (;;) {
+      if (stop.load()) break;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= n) break;
+      Done d;
+      d.ran = true;
+      if (collision[i]) {
+        d.status = kExitUsage;
+        d.err = *collision[i];
+      } else {
+        {
+          std::lock_guard lock(mu);
+          current = list.inputs[i].name;
+        }
+        std::ostringstream out, err;
+        Context job_ctx{out, err, ctx.verbosity, ctx.max_output, &d.stats, false};
+        d.status = job(list.inputs[i], job_ctx);
+        d.out = std::move(out).str();
+        d.err = std::move(err).str();
+      }
+      if (d.status == kExitUnavailable || (o.fail_fast && d.status != kExitOk)) stop.store(true);
+      {
+        std::lock_guard lock(mu);
+        done[i] = std::move(d);
+        ready[i] = 1;
+        finished.fetch_add(1);
+      }
+      cv.notify_all();
+    }
+    std::lock_guard lock(mu);
+    --workers_left;
+    cv.notify_all();
+  };
+
+  unsigned threads = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+  std::vector<std::thread> pool;
+  workers_left = threads;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+
+  const bool bar = ctx.progress && ctx.verbosity >= 0 && n > 1;
+  bool bar_shown = false;
+  const auto clear_bar = [&] {
+    if (bar_shown) ctx.err << "\r\033[K" << std::flush;
+    bar_shown = false;
+  };
+
+  int status = list.status;
+  std::vector<std::pair<std::string, std::string>> failures;  // name, first error
+  for (const std::string& f : list.failed) failures.emplace_back(f, std::string());
+  std::size_t ok = 0, warned = 0, not_run = 0;
+  uint64_t bytes_in = 0, bytes_out = 0;
+  const bool json_each = o.json && spec.generic_json;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    std::unique_lock lock(mu);
+    while (!ready[i] && !(workers_left == 0)) {
+      if (bar) {
+        const std::string line = progress_line(finished.load(), n, std::chrono::duration<double>(Clock::now() - start).count(), current);
+        lock.unlock();
+        ctx.err << '\r' << line << "\033[K" << std::flush;
+        bar_shown = true;
+        lock.lock();
+      }
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+    }
+    if (!ready[i]) {  // stopped before it started
+      ++not_run;
+      continue;
+    }
+    Done d = std::move(done[i]);
+    lock.unlock();
+    clear_bar();
+    ctx.out << d.out;
+    ctx.err << d.err;
+    bytes_in += d.stats.bytes_in;
+    bytes_out += d.stats.bytes_out;
+    if (d.status == kExitOk) {
+      ++ok;
+      if (d.stats.warnings) ++warned;
+    } else {
+      failures.emplace_back(list.inputs[i].name, first_error(d.err));
+      if (status == kExitOk) status = d.status;
+    }
+    if (json_each) {
+      nlohmann::json j = {{"file", list.inputs[i].name}, {"ok", d.status == kExitOk}, {"exit", d.status},
+                          {"outputs", d.stats.outputs},   {"bytes_in", d.stats.bytes_in}, {"bytes_out", d.stats.bytes_out},
+                          {"warnings", d.stats.warnings}};
+      const std::string e = first_error(d.err);
+      j["error"] = e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e);
+      ctx.out << j.dump() << '\n';
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  clear_bar();
+  // An unavailable feature (no OpenGL) is the batch's verdict, whatever failed before it.
+  for (std::size_t i = 0; i < n; ++i)
+    if (done[i].status == kExitUnavailable) status = kExitUnavailable;
+
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  std::sort(failures.begin(), failures.end());
+  const std::size_t total = n + list.failed.size();
+  if (o.json && list.batch) {
+    nlohmann::json f = nlohmann::json::array();
+    for (const auto& [name, e] : failures) f.push_back({{"file", name}, {"error", e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e)}});
+    ctx.out << nlohmann::json{{"summary",
+                               {{"inputs", total}, {"ok", ok}, {"with_warnings", warned}, {"failed", failures.size()},
+                                {"not_run", not_run}, {"bytes_in", bytes_in}, {"bytes_out", bytes_out},
+                                {"seconds", std::round(seconds * 1000) / 1000}, {"failures", f}}}}
+                   .dump()
+            << '\n';
+  } else if (list.batch) {
+    if (ctx.verbosity >= 0) {
+      ctx.err << "md2tool: " << total << " inputs: " << ok << " ok";
+      if (warned) ctx.err << " (" << warned << " with warnings)";
+      ctx.err << ", " << failures.size() << " failed";
+      if (not_run) ctx.err << ", " << not_run << " not run (stopped)";
+      char t[32];
+      std::snprintf(t, sizeof t, "%.2f s", seconds);
+      ctx.err << "; " << megabytes(bytes_in) << " in, " << megabytes(bytes_out) << " out; " << t << '\n';
+    }
+    if (!failures.empty()) {
+      ctx.err << failures.size() << " of " << total << " files failed:\n";
+      for (const auto& [name, e] : failures) {
+        ctx.err << "  " << name;
+        if (!e.empty()) ctx.err << (e.rfind(name, 0) == 0 ? e.substr(name.size()) : ": " + e);
+        ctx.err << '\n';
+      }
+    }
+  }
+  return status;
+}
+
+}  // namespace md2tool

@@ -1,0 +1,39 @@
+// Running a command over many inputs: worker threads, output in input order whatever the
+// thread count, a progress bar on a terminal, and a closing summary (text or JSON).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "inputs.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace md2tool {
+
+struct Context;
+
+struct BatchOptions {
+  bool recursive = false;
+  unsigned jobs = 0;  // 0: the number of cores
+  bool fail_fast = false;
+  bool json = false;  // one JSON object per input (the command's own, or a generic one), then a summary
+};
+// -r, -j, --fail-fast (and --json when the command has no JSON of its own).
+void add_batch_flags(CLI::App* command, BatchOptions& o, bool generic_json);
+
+struct BatchSpec {
+  bool writes = false;        // two inputs may not share an output (error[OUTPUT_COLLISION])
+  bool generic_json = false;  // the runner writes each input's JSON object (convert, render)
+};
+
+// Runs `job` on every input (each gets its own Context whose streams are buffered and printed
+// in input order), then prints the summary. Returns the first failure's exit code in input
+// order (the collection's failures first); kExitUnavailable stops the batch, as does any
+// failure with --fail-fast.
+int run_batch(const InputList& inputs, const BatchOptions& o, const BatchSpec& spec, Context& ctx,
+              const std::function<int(const Input&, Context&)>& job);
+
+}  // namespace md2tool

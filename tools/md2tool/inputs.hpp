@@ -1,0 +1,52 @@
+// What a command works on: the arguments expanded into models. An argument is an MD2 file, a
+// folder (its files; with -r every subfolder too; models are found by content, "IDP2", or by
+// a .md2 name), a Quake 2 PAK archive (every model inside), or ARCHIVE.pak:ENTRY (one model).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "md2/md2.hpp"
+
+namespace md2tool {
+
+struct Context;
+struct ReadResult;
+
+// An opened PAK: its directory, read and checked once, shared by the models inside.
+struct PakArchive {
+  std::filesystem::path path;
+  std::string shown;  // as messages name it
+  uint64_t size = 0;
+  md2::PakIndex index;
+};
+
+struct Input {
+  std::string name;            // in messages: the path, or archive:entry
+  std::filesystem::path file;  // the file on disk (the archive, for an entry)
+  std::shared_ptr<const PakArchive> pak;  // null for a plain file
+  const md2::PakEntry* entry = nullptr;   // the entry in pak
+  // Where its outputs go under --out-dir, without an extension: the file's stem for a file
+  // argument, its path below the folder for a folder's, the entry's path for a PAK's
+  // (models/monsters/tank/tris).
+  std::filesystem::path rel;
+};
+
+struct InputList {
+  std::vector<Input> inputs;
+  std::vector<std::string> failed;  // arguments that could not be expanded (errors printed)
+  int status = 0;                   // the first such failure's exit code
+  bool batch = false;               // several inputs, or a folder or archive argument
+};
+
+// Expands the arguments in order (a folder's files sorted by path). Problems are printed to
+// ctx.err: an unreadable argument or a broken archive is a failure; an archive's refused
+// entries are warnings (errors with strict), and such an entry is never read.
+InputList collect_inputs(const std::vector<std::string>& args, bool recursive, bool strict, const Context& ctx);
+
+// The input's bytes: the file, or the entry inside its archive.
+ReadResult read_input(const Input& in, uint64_t max_bytes);
+
+}  // namespace md2tool
