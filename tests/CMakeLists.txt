@@ -8,6 +8,7 @@ add_executable(md2_tests
   test_encode.cpp
   test_clips.cpp
   test_cli.cpp
+  test_batch.cpp
   test_corpus.cpp
   test_gltf.cpp
   test_convert.cpp

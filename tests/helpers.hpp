@@ -1,6 +1,7 @@
 // Small builders for tests: MD2 bytes made in code, and byte patching.
 #pragma once
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,38 @@ inline void write_sample(const std::filesystem::path& dir) {
   const md2::Sample s = md2::make_sample();
   write_bytes(dir / "sample.md2", md2::encode(s.model));
   write_bytes(dir / "skin.pcx", md2::encode_pcx(s.skin));
+}
+
+// A Quake 2 PAK built in code: header, the files' bytes, then the directory. `records` are
+// written as given after the files' own (for names and ranges that no real file has); a
+// name of 56 characters or more fills the field with no terminator.
+struct PakFile {
+  std::string name;
+  Bytes data;
+};
+struct PakRecord {
+  std::string name;
+  int32_t offset, length;
+};
+inline Bytes make_pak(const std::vector<PakFile>& files, const std::vector<PakRecord>& records = {}) {
+  Bytes b(12);
+  std::memcpy(b.data(), "PACK", 4);
+  std::vector<PakRecord> dir;
+  for (const PakFile& f : files) {
+    dir.push_back({f.name, static_cast<int32_t>(b.size()), static_cast<int32_t>(f.data.size())});
+    b.insert(b.end(), f.data.begin(), f.data.end());
+  }
+  dir.insert(dir.end(), records.begin(), records.end());
+  put_i32(b, 4, static_cast<int32_t>(b.size()));
+  put_i32(b, 8, static_cast<int32_t>(dir.size() * 64));
+  for (const PakRecord& r : dir) {
+    Bytes rec(64);
+    std::memcpy(rec.data(), r.name.data(), std::min<std::size_t>(r.name.size(), 56));
+    put_i32(rec, 56, r.offset);
+    put_i32(rec, 60, r.length);
+    b.insert(b.end(), rec.begin(), rec.end());
+  }
+  return b;
 }
 
 // A fresh, empty folder under the test temp dir, named after the running test.

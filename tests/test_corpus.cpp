@@ -2,6 +2,7 @@
 // when the folder is absent; no file from it is part of this project.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -149,5 +150,34 @@ TEST(Corpus, PlayerModelsGetThePreset) {
     const md2::DecodeResult r = md2::decode(read(row.path));
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(md2::make_clips(*r.model, md2::ClipMode::automatic), md2::q2player_clips()) << row.path;
+  }
+}
+
+// The whole corpus as one batch: every valid model converted, the two broken ones listed as
+// failed, a non-zero exit, and the same bytes with one worker thread or two.
+TEST(Corpus, BatchConvertsEveryValidModelWhateverTheThreadCount) {
+  SKIP_WITHOUT_CORPUS();
+  const auto rows = manifest();
+  const auto dir = temp_dir();
+  std::vector<CliResult> runs;
+  for (const char* jobs : {"1", "2"})
+    runs.push_back(run_cli({"-q", "convert", "-r", kCorpus.string(), "-j", jobs, "--out-dir", (dir / jobs).string()}));
+  std::vector<std::string> outputs;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "1"))
+    if (e.is_regular_file()) outputs.push_back(e.path().lexically_relative(dir / "1").generic_string());
+  std::sort(outputs.begin(), outputs.end());
+  EXPECT_EQ(outputs.size(), rows.size() - 2);
+  for (const Row& row : rows) {
+    if (known_broken(row)) continue;
+    const fs::path rel = fs::path(row.path).lexically_relative(kCorpus).replace_extension(".glb");
+    EXPECT_TRUE(std::binary_search(outputs.begin(), outputs.end(), rel.generic_string())) << rel;
+  }
+  for (const std::string& f : outputs) EXPECT_EQ(read_bytes(dir / "1" / f), read_bytes(dir / "2" / f)) << f;
+  for (const CliResult& r : runs) {
+    EXPECT_EQ(r.code, 2);
+    const auto list = r.err.find("2 of " + std::to_string(rows.size()) + " files failed:");
+    ASSERT_NE(list, std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("malformed_zero_numvertices.md2:@24: error[MD2_EMPTY_SECTION]", list), std::string::npos);
+    EXPECT_NE(r.err.find("ratamahatta.md2:@24: error[MD2_COUNT_OVER_LIMIT]", list), std::string::npos);
   }
 }

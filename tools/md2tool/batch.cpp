@@ -167,16 +167,19 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
   uint64_t bytes_in = 0, bytes_out = 0;
   const bool json_each = o.json && spec.generic_json;
 
+  const auto draw_bar = [&](std::unique_lock<std::mutex>& lock) {
+    if (!bar) return;
+    const std::string line = progress_line(finished.load(), n, std::chrono::duration<double>(Clock::now() - start).count(), current);
+    lock.unlock();
+    ctx.err << '\r' << line << "\033[K" << std::flush;
+    bar_shown = true;
+    lock.lock();
+  };
   for (std::size_t i = 0; i < n; ++i) {
     std::unique_lock lock(mu);
+    if (i == 0) draw_bar(lock);
     while (!ready[i] && !(workers_left == 0)) {
-      if (bar) {
-        const std::string line = progress_line(finished.load(), n, std::chrono::duration<double>(Clock::now() - start).count(), current);
-        lock.unlock();
-        ctx.err << '\r' << line << "\033[K" << std::flush;
-        bar_shown = true;
-        lock.lock();
-      }
+      draw_bar(lock);
       cv.wait_for(lock, std::chrono::milliseconds(200));
     }
     if (!ready[i]) {  // stopped before it started
