@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "md2/md2.hpp"
 
@@ -15,7 +16,7 @@ static void put(const fs::path& p, std::span<const std::byte> b) {
 int main(int argc, char** argv) {
   if (argc != 2) return 1;
   const fs::path out = argv[1];
-  for (const char* d : {"md2", "image", "clips"}) fs::create_directories(out / d);
+  for (const char* d : {"md2", "image", "clips", "pak"}) fs::create_directories(out / d);
   const md2::Sample s = md2::make_sample();
   put(out / "md2" / "sample.md2", md2::encode(s.model));
   md2::Model tiny;
@@ -41,6 +42,34 @@ int main(int argc, char** argv) {
   }
   put(out / "md2" / "edge.md2", md2::encode(edge));
   put(out / "image" / "skin.pcx", md2::encode_pcx(s.skin));
+  // A small archive: two models and a skin, then a traversal name and a record past the end.
+  {
+    std::vector<std::byte> pak(12);
+    std::vector<std::pair<std::string, std::vector<std::byte>>> files = {
+        {"models/sample/tris.md2", md2::encode(s.model)}, {"models/sample/skin.pcx", md2::encode_pcx(s.skin)},
+        {"models/tiny/tris.md2", md2::encode(tiny)}, {"../escape.md2", md2::encode(tiny)}};
+    std::vector<std::byte> dir;
+    const auto le32 = [](std::vector<std::byte>& v, uint32_t x) {
+      for (int i = 0; i < 4; ++i) v.push_back(static_cast<std::byte>(x >> (8 * i)));
+    };
+    const auto record = [&](const std::string& name, uint32_t at, uint32_t len) {
+      for (std::size_t i = 0; i < 56; ++i) dir.push_back(static_cast<std::byte>(i < name.size() ? name[i] : '\0'));
+      le32(dir, at);
+      le32(dir, len);
+    };
+    for (const auto& [name, data] : files) {
+      record(name, static_cast<uint32_t>(pak.size()), static_cast<uint32_t>(data.size()));
+      pak.insert(pak.end(), data.begin(), data.end());
+    }
+    record("models/far/tris.md2", 1u << 24, 64);
+    std::vector<std::byte> head;
+    for (char c : std::string("PACK")) head.push_back(static_cast<std::byte>(c));
+    le32(head, static_cast<uint32_t>(pak.size()));
+    le32(head, static_cast<uint32_t>(dir.size()));
+    std::copy(head.begin(), head.end(), pak.begin());
+    pak.insert(pak.end(), dir.begin(), dir.end());
+    put(out / "pak" / "game.pak", pak);
+  }
   put(out / "image" / "skin.png", md2::encode_png(md2::to_rgba(s.skin)));
   const std::string clips = "\x13# name first last [fps] [loop|once]\nstand 0 3\nrun 4 9 15 loop\ndeath 14 18 once\n";
   put(out / "clips" / "clips.txt", std::as_bytes(std::span(clips)));
