@@ -101,12 +101,25 @@ done
   echo "| --- | --- |"
   echo "| process start: \`info\` on the sample | $(median_ms "$md2tool" info -q "$work/sample/sample.md2") |"
   echo "| \`render-thumbnail\` of the sample, 256×256 (context creation included) | $(median_ms "$md2tool" render-thumbnail -q "$work/sample/sample.md2" -o "$work/r.png") |"
-  if [ ${#corpus[@]} -gt 0 ]; then
-    echo "| \`convert\` of ${#corpus[@]} corpus models in one process | $(median_ms "$md2tool" convert -q "${corpus[@]}" --out-dir "$work/all") |"
-    echo "| \`render-thumbnail\` of ${#corpus[@]} corpus models in one process (one GL context) | $(median_ms "$md2tool" render-thumbnail -q "${corpus[@]}" --out-dir "$work/thumbs") |"
-  fi
   echo
-  echo "Parallel batches (\`-j\`) do not exist yet (issue #7)."
+  if [ ${#corpus[@]} -gt 0 ]; then
+    echo "## Batches over the corpus (\`-r ../shared/corpus\`, ${#corpus[@]} valid models and 2 broken ones)"
+    echo
+    echo "Whole processes, median of $RUNS runs; models per second counts the ${#corpus[@]} valid models."
+    echo "Outputs are byte-identical for every \`-j\` (a test checks it)."
+    echo
+    echo "| command | -j 1 ms | -j 1 models/s | -j 2 ms | -j 2 models/s | speed-up |"
+    echo "| --- | --- | --- | --- | --- | --- |"
+    for cmd in "info" "convert --out-dir $work/all" "render-thumbnail --out-dir $work/thumbs" "bake-frames --format gltf --out-dir $work/baked"; do
+      # shellcheck disable=SC2086
+      one=$(median_ms "$md2tool" -q $cmd -r "$c" -j 1); two=$(median_ms "$md2tool" -q $cmd -r "$c" -j 2)
+      awk -v c="${cmd%% *}" -v a="$one" -v b="$two" -v n="${#corpus[@]}" \
+        'BEGIN { printf "| `%s` | %s | %.0f | %s | %.0f | %.2f× |\n", c, a, n * 1000 / a, b, n * 1000 / b, a / b }'
+    done
+    echo
+    echo "render-thumbnail shares one GL context between the threads (draws are serialised; loading,"
+    echo "skins and PNG encoding run in parallel), and llvmpipe already rasterises on every core."
+  fi
   if [ -x "$BUILD/bench/md2-bench-stages" ]; then
     echo
     echo "## Library stages (in-process, Google Benchmark)"
