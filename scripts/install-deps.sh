@@ -6,7 +6,8 @@ set -euo pipefail
 profile="${1:-build}"
 
 build_pkgs=(cmake make g++ pkg-config libglm-dev libcli11-dev nlohmann-json3-dev
-            libtinygltf-dev libstb-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri)
+            libtinygltf-dev libstb-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+            libmeshoptimizer-dev libdraco-dev)
 test_pkgs=(libgtest-dev nodejs npm blender python3-numpy clang libclang-rt-14-dev)
 
 pkgs=("${build_pkgs[@]}")

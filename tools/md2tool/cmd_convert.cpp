@@ -68,6 +68,11 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   g.uv = o.uv == "engine" ? md2::UvMode::engine : md2::UvMode::skin;
   g.interpolation = o.interpolation == "step" ? md2::Interpolation::step : md2::Interpolation::linear;
   g.weights = o.weights == "dense" ? md2::WeightsLayout::dense : md2::WeightsLayout::sparse;
+  g.quantize = o.quantize;
+  g.target_normals = o.target_normals == "keep";
+  g.compression = o.compress == "meshopt" ? md2::GltfCompression::meshopt
+                  : o.compress == "draco" ? md2::GltfCompression::draco
+                                          : md2::GltfCompression::none;
   g.name = input.rel.filename().string();
   g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
   name_gltf_files(out_path, skins.size(), g);
@@ -86,6 +91,17 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
     if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";
     ctx.err << "; " << s.clips << " clips; " << s.skins << " skins; weights " << s.weights_bytes << " bytes; "
             << bytes << " bytes written\n";
+    if (o.quantize || o.compress != "none") {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s: max position error %.4g Quake units (%.1f%% of the MD2's half step, %llu axis values over it)",
+                    file.c_str(), s.max_error, 100.0 * s.max_error_ratio, static_cast<unsigned long long>(s.over_budget));
+      ctx.err << line;
+      if (s.normal_components_clamped) ctx.err << "; " << s.normal_components_clamped << " normal-delta components clamped";
+      if (s.float_texcoords) ctx.err << "; texcoords kept float (some outside [0, 1])";
+      if (s.uncompressed_bytes) ctx.err << "; buffer data " << s.uncompressed_bytes << " bytes before compression";
+      ctx.err << '\n';
+    }
   }
   return kExitOk;
 }
@@ -118,6 +134,18 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
       ->check(CLI::ExistingFile);
   c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
       ->check(CLI::IsMember({"sparse", "dense"}))
+      ->capture_default_str();
+  c->add_flag("--quantize", o.quantize,
+              "KHR_mesh_quantization: int16 positions and deltas, int8 normals, uint16 texcoords (about half the size)");
+  c->add_option("--compress", o.compress,
+                "meshopt: EXT_meshopt_compression on quantised data (implies --quantize; smallest animated output); "
+                "draco: KHR_draco_mesh_compression of a static mesh (glTF only; not applied when morph targets are present)")
+      ->check(CLI::IsMember({"none", "meshopt", "draco"}))
+      ->capture_default_str();
+  c->add_option("--target-normals", o.target_normals,
+                "keep: each frame's normals animate too; drop: morph targets hold positions only, lit with the base "
+                "frame's normals (about 40% smaller with meshopt)")
+      ->check(CLI::IsMember({"keep", "drop"}))
       ->capture_default_str();
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   c->add_option("--frame", o.frame, "OBJ: the frame to write")->capture_default_str();

@@ -130,6 +130,9 @@ struct ConvertOptions {
   std::string game_dir;
   std::vector<std::string> skins;
   std::string weights = "sparse";
+  bool quantize = false;            // KHR_mesh_quantization
+  std::string compress = "none";    // none, meshopt (EXT_meshopt_compression), draco (static output)
+  std::string target_normals = "keep";  // keep, drop
   bool strict = false;
   uint32_t frame = 0;       // OBJ: the frame written
   bool all_frames = false;  // OBJ: every keyframe, unbaked

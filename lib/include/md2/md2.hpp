@@ -406,8 +406,23 @@ enum class UvMode { skin, engine };  // st / size, or (st + 0.5) / size as the G
 enum class Interpolation { linear, step };
 enum class WeightsLayout { sparse, dense };
 
+// Compact output. quantize: KHR_mesh_quantization — positions and position deltas int16 (one
+// uniform dequantisation scale and the offset in the node transform), normals and normal
+// deltas int8 normalised, texcoords uint16 normalised (float when a coordinate lies outside
+// [0, 1]). meshopt (implies quantize): EXT_meshopt_compression on every buffer view but the
+// images, vertex order optimised first, the base normals octahedral-filtered; required, with an
+// empty fallback buffer. draco: KHR_draco_mesh_compression of the base primitive, for output
+// without morph targets only (the extension cannot hold them); with targets it is not applied
+// and GltfStats::draco_skipped says so.
+enum class GltfCompression : uint8_t { none, meshopt, draco };
+
 struct GltfOptions {
   float scale = 1.0f / 32.0f;  // metres per Quake unit: a 56-unit player is 1.75 m
+  bool quantize = false;
+  GltfCompression compression = GltfCompression::none;
+  // false: morph targets carry positions only and the animation is lit with the base frame's
+  // normals (about 40% smaller compressed; the MD2's own normals are a 162-entry table).
+  bool target_normals = true;
   uint32_t base_frame = 0;
   UvMode uv = UvMode::skin;
   Interpolation interpolation = Interpolation::linear;
@@ -428,6 +443,18 @@ struct GltfStats {
   uint32_t vertices_in = 0, vertices_out = 0, triangles = 0, targets = 0, clips = 0, skins = 0;
   uint32_t zero_targets_dropped = 0, degenerate_dropped = 0, normals_repaired = 0;
   uint64_t weights_bytes = 0;  // animation output data as written
+  // Quantised output: the largest per-axis distance between a decoded position (base plus
+  // delta, dequantised) and the MD2's own, in Quake units, over every frame and vertex; the
+  // same as a fraction of that frame's budget (scale / 2 per axis; write_gltf only, 0 for
+  // float frames); and how many vertex-frame axes exceed the budget.
+  double max_error = 0, max_error_ratio = 0;
+  uint64_t over_budget = 0;
+  // Normal-delta components outside int8's [-1, 1] (a normal turning more than ~90 degrees),
+  // clamped; the renderer's renormalisation keeps the direction approximate.
+  uint64_t normal_components_clamped = 0;
+  bool float_texcoords = false;  // quantised output kept float texcoords (some outside [0, 1])
+  uint64_t uncompressed_bytes = 0;  // meshopt/draco: the buffer data before compression
+  bool draco_skipped = false;       // draco asked for, but the output has morph targets
 };
 
 struct GltfOutput {
