@@ -29,6 +29,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)

@@ -23,7 +23,6 @@ add_library(md2core STATIC
   src/sample.cpp
 )
 target_include_directories(md2core PUBLIC include PRIVATE src)
-find_package(meshoptimizer REQUIRED)
 target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 # tinygltf is compiled into gltf.cpp (writer only, image code off) rather than linked from
 # libtinygltf.so, so no other library's copy of its symbols (libdraco exports one) can be

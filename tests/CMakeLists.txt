@@ -9,13 +9,14 @@ add_executable(md2_tests
   test_clips.cpp
   test_cli.cpp
   test_batch.cpp
+  test_compact.cpp
   test_corpus.cpp
   test_gltf.cpp
   test_convert.cpp
   test_bake.cpp
   test_render.cpp
 )
-target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

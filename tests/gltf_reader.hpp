@@ -2,6 +2,7 @@
 // (sparse included) read as floats or indices.
 #pragma once
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -43,16 +44,21 @@ struct Gltf {
     return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
   }
 
-  static double read_component(const std::byte* p, int type) {
+  // One component; a normalised integer as glTF defines it (signed: max(c / MAX, -1)).
+  static double read_component(const std::byte* p, int type, bool normalized = false) {
     switch (type) {
       case 5126: { float f; std::memcpy(&f, p, 4); return f; }
       case 5125: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-      case 5123: { uint16_t v; std::memcpy(&v, p, 2); return v; }
-      case 5121: return static_cast<double>(std::to_integer<uint8_t>(*p));
+      case 5123: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+      case 5122: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+      case 5121: { const auto v = std::to_integer<uint8_t>(*p); return normalized ? v / 255.0 : v; }
+      case 5120: { const auto v = static_cast<int8_t>(std::to_integer<uint8_t>(*p)); return normalized ? std::max(v / 127.0, -1.0) : v; }
     }
     throw std::runtime_error("unexpected component type");
   }
-  static std::size_t component_size(int type) { return type == 5126 || type == 5125 ? 4 : type == 5123 ? 2 : 1; }
+  static std::size_t component_size(int type) {
+    return type == 5126 || type == 5125 ? 4 : type == 5123 || type == 5122 ? 2 : 1;
+  }
 
   // Every component of an accessor, sparse substitutions applied.
   std::vector<double> read(int index) const {
@@ -60,10 +66,13 @@ struct Gltf {
     const std::size_t n = a["count"].get<std::size_t>() * components(a["type"]);
     const int ct = a["componentType"];
     std::vector<double> out(n, 0.0);
+    const bool normalized = a.value("normalized", false);
     if (a.contains("bufferView")) {
-      const std::size_t cs = component_size(ct);
+      const std::size_t cs = component_size(ct), comps = components(a["type"]);
+      const auto& bv = j["bufferViews"][a["bufferView"].get<std::size_t>()];
+      const std::size_t stride = bv.value("byteStride", cs * comps);  // elements may be padded
       const std::byte* p = view_data(a["bufferView"], a.value("byteOffset", std::size_t{0}));
-      for (std::size_t i = 0; i < n; ++i) out[i] = read_component(p + i * cs, ct);
+      for (std::size_t i = 0; i < n; ++i) out[i] = read_component(p + (i / comps) * stride + (i % comps) * cs, ct, normalized);
     }
     if (a.contains("sparse")) {
       const auto& s = a["sparse"];
