@@ -41,16 +41,24 @@ set(MD2_SAMPLE_SPECS
   ${MD2_CLIENT_OUT}/sample/sample_variants.glb:18:4:2
   ${MD2_CLIENT_OUT}/sample/sample_none.glb:18:1:1
   ${MD2_CLIENT_OUT}/sample/sample_flipbook.glb:54:4:1
-  ${MD2_CLIENT_OUT}/sample/sample_flipbook.gltf:54:4:1)
+  ${MD2_CLIENT_OUT}/sample/sample_flipbook.gltf:54:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_quantized.glb:18:4:1)
+# EXT_meshopt_compression: three.js decodes it with its MeshoptDecoder; Debian's Blender 3.4
+# importer has no meshopt support, so it is not given these.
+set(MD2_MESHOPT_SPECS
+  ${MD2_CLIENT_OUT}/sample/sample_meshopt.glb:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_meshopt.gltf:18:4:1
+  ${MD2_CLIENT_OUT}/sample/sample_meshopt_posonly.glb:18:4:1)
 add_test(NAME clients.validator.sample COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/sample)
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
-add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS})
+add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus_meshopt)
+add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS})
 add_test(NAME clients.blender
   COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py -- ${MD2_SAMPLE_SPECS})
-set_tests_properties(clients.validator.sample clients.validator.corpus clients.threejs clients.blender
-  PROPERTIES FIXTURES_REQUIRED client_outputs)
-# Without ../shared/corpus the corpus folder is empty: skip rather than fail.
-set_tests_properties(clients.validator.corpus PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
+set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
+  clients.blender PROPERTIES FIXTURES_REQUIRED client_outputs)
+# Without ../shared/corpus the corpus folders are empty: skip rather than fail.
+set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 
 # Without a usable EGL vendor, render-thumbnail says what is missing, exits 3 and writes nothing.
 add_test(NAME render.without_gl

@@ -3,7 +3,7 @@
 # model of ../shared/corpus when it is there. Usage: make_outputs.sh MD2TOOL OUT_DIR CORPUS_DIR
 set -euo pipefail
 md2tool=$1 out=$2 corpus=$3
-rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus"
+rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus" "$out/corpus_meshopt"
 "$md2tool" make-sample -q -o "$out/src"
 s="$out/src/sample.md2"
 "$md2tool" convert -q "$s" -o "$out/sample/sample.glb"
@@ -18,6 +18,11 @@ printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) c
 "$md2tool" convert -q "$s" -o "$out/sample/sample_none.glb" --clips none
 "$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.glb"
 "$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.gltf"
+# Compact forms: KHR_mesh_quantization, and EXT_meshopt_compression on top of it.
+"$md2tool" convert -q "$s" -o "$out/sample/sample_quantized.glb" --quantize
+"$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.glb" --compress meshopt
+"$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.gltf" --compress meshopt
+"$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt_posonly.glb" --compress meshopt --target-normals drop
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   n=0
   while IFS=$'\t' read -r _ _ repo _ path _; do
@@ -25,9 +30,10 @@ if [ -f "$corpus/MANIFEST.tsv" ]; then
     f="$corpus/${repo/\//__}/$path"
     name=$(echo "${repo}_${path}" | tr '/' '_' | sed 's/\.[mM][dD]2$//')
     "$md2tool" convert -q "$f" -o "$out/corpus/$name.glb" 2>/dev/null
+    "$md2tool" convert -q "$f" -o "$out/corpus_meshopt/$name.glb" --compress meshopt 2>/dev/null
     n=$((n + 1))
   done < <(tail -n +2 "$corpus/MANIFEST.tsv")
-  echo "converted the sample 8 ways and $n corpus models into $out"
+  echo "converted the sample 12 ways and $n corpus models (float and meshopt) into $out"
 else
-  echo "converted the sample 8 ways into $out; ../shared/corpus is absent, so no corpus models"
+  echo "converted the sample 12 ways into $out; ../shared/corpus is absent, so no corpus models"
 fi

@@ -8,6 +8,7 @@ import { pathToFileURL } from 'node:url';
 const [nodeModules, ...specs] = process.argv.slice(2);
 const THREE = await import(pathToFileURL(path.join(nodeModules, 'three/build/three.module.js')));
 const { GLTFLoader } = await import(pathToFileURL(path.join(nodeModules, 'three/examples/jsm/loaders/GLTFLoader.js')));
+const { MeshoptDecoder } = await import(pathToFileURL(path.join(nodeModules, 'three/examples/jsm/libs/meshopt_decoder.module.js')));
 
 // Node has no DOM: GLTFLoader decodes textures through createImageBitmap, so stand in for it
 // with a PNG header reader (the loader then builds a Texture whose image has the PNG's size).
@@ -35,7 +36,7 @@ for (const spec of specs) {
     const data = fs.readFileSync(file);
     const base = pathToFileURL(path.dirname(path.resolve(file)) + '/').href;
     const gltf = await new Promise((resolve, reject) =>
-      new GLTFLoader().parse(data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength), base, resolve, reject));
+      new GLTFLoader().setMeshoptDecoder(MeshoptDecoder).parse(data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength), base, resolve, reject));
     let mesh = null;
     gltf.scene.traverse((o) => { if (o.isMesh) mesh = o; });
     if (!mesh) throw new Error('no mesh');
@@ -63,6 +64,13 @@ for (const spec of specs) {
       }
       if (ones === 0) problems.push(`clip ${clip.name} has no weight set`);
     }
+    // Every morph target's positions decode to finite numbers (meshopt and quantisation included),
+    // and the base mesh has a real extent.
+    for (const attr of [mesh.geometry.attributes.position, ...(mesh.geometry.morphAttributes.position || [])])
+      for (let i = 0; i < attr.count * 3; i++) if (!Number.isFinite(attr.array[i])) { problems.push('non-finite position'); break; }
+    mesh.geometry.computeBoundingBox();
+    const size = mesh.geometry.boundingBox.getSize(new THREE.Vector3()).multiply(mesh.scale);
+    if (!(size.length() > 0.1)) problems.push(`base mesh extent ${size.length()}`);
     if (problems.length) throw new Error(problems.join('; '));
     console.log(`ok   ${file}: ${got.vertices} vertices, ${got.targets} targets, ${got.clips} clips, texture ${got.images}`);
     passed++;
