@@ -30,6 +30,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)

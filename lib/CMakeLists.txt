@@ -10,6 +10,7 @@ add_library(md2core STATIC
   src/clips.cpp
   src/decode.cpp
   src/diagnostics.cpp
+  src/draco.cpp
   src/encode.cpp
   src/engines.cpp
   src/expand.cpp
@@ -23,8 +24,10 @@ add_library(md2core STATIC
   src/sample.cpp
 )
 target_include_directories(md2core PUBLIC include PRIVATE src)
-target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+target_link_libraries(md2core PUBLIC glm::glm PRIVATE PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # tinygltf is compiled into gltf.cpp (writer only, image code off) rather than linked from
 # libtinygltf.so, so no other library's copy of its symbols (libdraco exports one) can be
 # picked up at link time.
+# Draco's headers do not build cleanly under the project's warnings.
+set_source_files_properties(src/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 set_source_files_properties(src/gltf.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")

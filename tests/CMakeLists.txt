@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# test_compact.cpp decodes Draco with Draco's own decoder; its headers need the warnings off.
+set_source_files_properties(test_compact.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 add_executable(md2_tests
   helpers.cpp
   test_decode.cpp
@@ -16,7 +18,7 @@ add_executable(md2_tests
   test_bake.cpp
   test_render.cpp
 )
-target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

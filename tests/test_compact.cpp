@@ -3,6 +3,7 @@
 // reader — and every frame's every vertex is checked against the MD2 within its error budget
 // (half of that frame's scale per axis).
 #include <gtest/gtest.h>
+#include <draco/compression/decode.h>
 #include <meshoptimizer.h>
 
 #include <glm/common.hpp>
@@ -107,6 +108,35 @@ Check check_against_md2(const Gltf& g, const md2::Model& m, float scale) {
   return c;
 }
 
+// Draco's decoder over a KHR_draco_mesh_compression view: the positions (by attribute unique
+// id) and the face count.
+std::unique_ptr<draco::Mesh> draco_decode(const std::byte* data, std::size_t size) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(data), size);
+  draco::Decoder decoder;
+  auto r = decoder.DecodeMeshFromBuffer(&buffer);
+  EXPECT_TRUE(r.ok()) << r.status().error_msg_string();
+  return r.ok() ? std::move(r).value() : nullptr;
+}
+std::vector<double> decode_draco_positions(const std::byte* data, std::size_t size, int unique_id) {
+  const auto mesh = draco_decode(data, size);
+  std::vector<double> out;
+  if (!mesh) return out;
+  const draco::PointAttribute* a = mesh->GetAttributeByUniqueId(static_cast<uint32_t>(unique_id));
+  EXPECT_NE(a, nullptr);
+  if (!a) return out;
+  for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+    float v[3];
+    a->GetMappedValue(p, v);
+    out.insert(out.end(), {v[0], v[1], v[2]});
+  }
+  return out;
+}
+std::size_t draco_face_count(const std::byte* data, std::size_t size) {
+  const auto mesh = draco_decode(data, size);
+  return mesh ? mesh->num_faces() : 0;
+}
+
 md2::Model frames_with_unique_names(md2::Model m) {
   for (std::size_t f = 0; f < m.frames.size(); ++f) m.frames[f].name = "f" + std::to_string(f);
   return m;
@@ -196,4 +226,60 @@ TEST(Compact, CorpusPlayerWithinBudgetAndSmaller) {
   const Check c = check_against_md2(decompress(Gltf::from_glb(out.glb())), m, o.scale);
   EXPECT_EQ(c.frames_checked, 198u);
   EXPECT_LE(c.worst_ratio, 1.0);
+}
+
+// Draco, decoded with Draco's own decoder: a static frame, every point within that frame's
+// budget of an MD2 vertex, every triangle kept; with morph targets it is refused with a flag.
+TEST(Compact, DracoStaticFrameDecodesWithinTheBudget) {
+  const md2::Model m = md2::make_sample().model;
+  const uint32_t f = 7;
+  md2::Model one = m;
+  one.frames = {m.frames[f]};
+  md2::GltfOptions o;
+  o.compression = md2::GltfCompression::draco;
+  const md2::GltfOutput out = md2::write_gltf(one, {}, {}, o);
+  ASSERT_FALSE(out.stats.draco_skipped);
+  const Gltf g = Gltf::from_glb(out.glb());
+  const auto& prim = g.j["meshes"][0]["primitives"][0];
+  ASSERT_TRUE(prim.contains("extensions"));
+  const auto& ext = prim["extensions"]["KHR_draco_mesh_compression"];
+  const auto& bv = g.j["bufferViews"][ext["bufferView"].get<std::size_t>()];
+  const std::byte* data = g.view_data(ext["bufferView"], 0);
+  const std::vector<double> decoded_positions = decode_draco_positions(data, bv["byteLength"], ext["attributes"]["POSITION"]);
+  const std::size_t points = decoded_positions.size() / 3;
+  EXPECT_EQ(points, g.j["accessors"][prim["attributes"]["POSITION"].get<int>()]["count"].get<std::size_t>());
+  EXPECT_EQ(draco_face_count(data, bv["byteLength"]) * 3, g.j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>());
+  EXPECT_EQ(draco_face_count(data, bv["byteLength"]), m.tris.size());
+  const glm::dvec3 budget = glm::dvec3(md2::gltf_direction(glm::abs(m.frames[f].scale))) * 0.5;
+  for (std::size_t p = 0; p < points; ++p) {
+    double best = 1e30;
+    for (uint32_t x = 0; x < m.num_xyz; ++x) {
+      const glm::dvec3 exact(md2::gltf_direction(md2::position(m.frames[f], x)));
+      double worst = 0;
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::fabs(decoded_positions[3 * p + static_cast<std::size_t>(k)] / o.scale - exact[k]) / budget[k]);
+      best = std::min(best, worst);
+    }
+    EXPECT_LE(best, 1.0) << "point " << p;
+  }
+  // Animated output cannot use Draco: the writer says so and writes it without.
+  const md2::GltfOutput animated = md2::write_gltf(m, md2::make_clips(m, md2::ClipMode::automatic), {}, o);
+  EXPECT_TRUE(animated.stats.draco_skipped);
+  EXPECT_EQ(Gltf::from_glb(animated.glb()).j.value("extensionsUsed", nlohmann::json::array()).size(), 0u);
+}
+
+TEST(Compact, ConvertWarnsWhenDracoMeetsMorphTargets) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  CliResult r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "a.glb").string(), "--compress", "draco"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("warning[GLTF_DRACO_SKIPPED]"), std::string::npos) << r.err;
+  r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string(), "--compress", "draco", "--frame", "2"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("GLTF_DRACO_SKIPPED"), std::string::npos);
+  const Gltf g = Gltf::from_glb(read_bytes(dir / "s.glb"));
+  EXPECT_EQ(g.j["extensionsRequired"], nlohmann::json::array({"KHR_draco_mesh_compression"}));
+  EXPECT_FALSE(g.j.contains("animations"));
+  r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "x.glb").string(), "--frame", "99"});
+  EXPECT_EQ(r.code, 1);
 }

@@ -26,6 +26,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "internal.hpp"
 #include "md2/md2.hpp"
 #include "reader.hpp"
 
@@ -361,7 +362,11 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
   GltfStats& st = out.stats;
   tinygltf::Model g;
   const bool meshopt = o.compression == GltfCompression::meshopt;
-  const bool quant = o.quantize || meshopt;
+  // Draco cannot hold morph targets (its extension covers the base primitive only), so it is
+  // used for a single frame and skipped, with a flag for the caller to report, otherwise.
+  const bool draco = o.compression == GltfCompression::draco && frames.size() == 1;
+  st.draco_skipped = o.compression == GltfCompression::draco && !draco;
+  const bool quant = (o.quantize || meshopt) && !draco;
   ExpandedMesh e = expand(m);
   uint32_t nv = static_cast<uint32_t>(e.xyz.size());
   // Reserve the buffer once: reallocating a megabyte buffer as it grows costs more page
@@ -507,12 +512,67 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
       st.float_texcoords = true;
       prim.attributes["TEXCOORD_0"] = b.floats(std::span<const float>(uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     }
-  } else {
+  } else if (draco) {
+    detail::DracoMesh dm;
+    const std::span<const float> p = flatten(base_pos), n = flatten(base_nrm);
+    dm.positions.assign(p.begin(), p.end());
+    dm.normals.assign(n.begin(), n.end());
+    dm.uvs = uv;
+    dm.indices = idx;
+    // Enough bits that Draco's grid over the largest extent is finer than the frame's own step
+    // (the error budget is half of it), plus one for margin.
+    glm::vec3 lo(0.0f), hi(0.0f);
+    for (uint32_t v = 0; v < nv; ++v) lo = v ? glm::min(lo, base_pos[v]) : base_pos[v], hi = v ? glm::max(hi, base_pos[v]) : base_pos[v];
+    const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});
+    double finest = 0;
+    for (const glm::vec3& h : budgets) {
+      const glm::vec3 s2 = gltf_direction(h) * (2.0f * o.scale);
+      for (int k = 0; k < 3; ++k)
+        if (s2[k] * 255.0 >= extent / 255.0 && (finest == 0 || s2[k] < finest)) finest = s2[k];
+    }
+    dm.position_bits = finest > 0 && extent > 0 ? std::clamp(static_cast<int>(std::ceil(std::log2(extent / finest + 1.0))) + 1, 8, 16) : 14;
+    const detail::DracoEncoded enc = detail::draco_encode(dm);
+    if (enc.error.empty()) {
+      const auto accessor = [&](int type, int component, uint32_t count, bool minmax) {
+        tinygltf::Accessor a;
+        a.componentType = component;
+        a.type = type;
+        a.count = count;
+        if (minmax) {
+          a.minValues = {lo.x, lo.y, lo.z};
+          a.maxValues = {hi.x, hi.y, hi.z};
+        }
+        g.accessors.push_back(a);
+        return static_cast<int>(g.accessors.size() - 1);
+      };
+      prim.attributes["POSITION"] = accessor(TINYGLTF_TYPE_VEC3, kFloat, enc.points, true);
+      prim.attributes["NORMAL"] = accessor(TINYGLTF_TYPE_VEC3, kFloat, enc.points, false);
+      prim.attributes["TEXCOORD_0"] = accessor(TINYGLTF_TYPE_VEC2, kFloat, enc.points, false);
+      prim.indices = accessor(TINYGLTF_TYPE_SCALAR,
+                              enc.points <= 65535 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                              enc.faces * 3, false);
+      const int view = b.view(enc.bytes.data(), enc.bytes.size(), 0, 0, ViewKind::other);
+      prim.extensions["KHR_draco_mesh_compression"] =
+          object({{"bufferView", tinygltf::Value(view)},
+                  {"attributes", object({{"POSITION", tinygltf::Value(enc.position_id)},
+                                         {"NORMAL", tinygltf::Value(enc.normal_id)},
+                                         {"TEXCOORD_0", tinygltf::Value(enc.uv_id)}})}});
+      g.extensionsUsed.push_back("KHR_draco_mesh_compression");
+      g.extensionsRequired.push_back("KHR_draco_mesh_compression");
+      st.uncompressed_bytes = std::size_t{nv} * 32 + idx.size() * (nv <= 65535 ? 2 : 4);
+      const double half_step = extent / ((1 << dm.position_bits) - 1) / 2;  // Draco's grid: half a step at most
+      st.max_error = half_step / o.scale;
+      if (finest > 0) st.max_error_ratio = half_step / (finest / 2);
+    } else {
+      st.draco_skipped = true;  // Draco refused the mesh: written uncompressed
+    }
+  }
+  if (!quant && prim.attributes.empty()) {
     prim.attributes["POSITION"] = b.floats(flatten(base_pos), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
     prim.attributes["NORMAL"] = b.floats(flatten(base_nrm), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
     prim.attributes["TEXCOORD_0"] = b.floats(std::span<const float>(uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   }
-  prim.indices = b.indices(idx, nv);
+  if (prim.indices < 0) prim.indices = b.indices(idx, nv);
 
   // One morph target per frame other than the base, unless it equals the base exactly.
   std::vector<int> target_of_frame(frames.size(), -1);

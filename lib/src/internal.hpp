@@ -13,4 +13,18 @@ inline constexpr double kMaxCoordinate = 1e30;
 // Which engines would load the file, from the header and what decode found.
 std::vector<EngineVerdict> judge_engines(const DecodeResult& result);
 
+// One static mesh for KHR_draco_mesh_compression (draco.cpp, the only file with Draco).
+struct DracoMesh {
+  std::vector<float> positions, normals, uvs;  // 3, 3 and 2 per point
+  std::vector<uint32_t> indices;               // three per triangle
+  int position_bits = 14;
+};
+struct DracoEncoded {
+  std::vector<std::byte> bytes;
+  uint32_t points = 0, faces = 0;  // as encoded (what a decoder returns)
+  int position_id = -1, normal_id = -1, uv_id = -1;
+  std::string error;  // set when Draco refused the mesh
+};
+DracoEncoded draco_encode(const DracoMesh& mesh);
+
 }  // namespace md2::detail

@@ -1,4 +1,6 @@
 // md2tool convert: MD2 -> animated glTF 2.0 (.glb, or .gltf + .bin + PNG skins).
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -35,12 +37,13 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   std::vector<md2::GltfSkin> skins;
   if (!resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, ctx, skins)) return kExitBadInput;
 
+  const uint32_t frame = o.frame < 0 ? 0 : static_cast<uint32_t>(std::min<int64_t>(o.frame, UINT32_MAX));
+  if (o.frame >= 0 && frame >= m.frames.size()) {
+    ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    return kExitUsage;
+  }
   if (out_path.extension() == ".obj") {
     // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
-    if (o.frame >= m.frames.size()) {
-      ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
-      return kExitUsage;
-    }
     const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
     const std::string stem = out_path.stem().string();
     std::vector<std::string> names;
@@ -54,7 +57,7 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
       }
     } else {
       names.push_back(out_path.filename().string());
-      frames.push_back(o.frame);
+      frames.push_back(frame);
     }
     const int s = write_obj_sequence({dir, stem, o.scale}, m, skins, names,
                                      [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); }, ctx);
@@ -76,7 +79,21 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   g.name = input.rel.filename().string();
   g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
   name_gltf_files(out_path, skins.size(), g);
-  const md2::GltfOutput out = md2::write_gltf(m, clips, skins, g);
+  // --frame N: that frame alone, a static mesh (no targets, no animation), as Draco needs.
+  md2::Model one;
+  if (o.frame >= 0) {
+    one = m;
+    one.frames = {m.frames[frame]};
+    clips.clear();
+    g.base_frame = 0;
+  }
+  const md2::GltfOutput out = md2::write_gltf(o.frame >= 0 ? one : m, clips, skins, g);
+  if (out.stats.draco_skipped) {
+    ctx.err << file << ": warning[GLTF_DRACO_SKIPPED]: KHR_draco_mesh_compression cannot hold morph targets, so the "
+            << out.stats.targets << " targets were written without it; use --frame N for a static Draco mesh, or "
+            << "--compress meshopt for the animation\n";
+    if (ctx.stats) ++ctx.stats->warnings;
+  }
   const std::vector<OutFile> files = gltf_files(out_path, g, out, skins);
   OutputSet set(ctx);
   for (const OutFile& f : files)
@@ -148,7 +165,8 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
       ->check(CLI::IsMember({"keep", "drop"}))
       ->capture_default_str();
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
-  c->add_option("--frame", o.frame, "OBJ: the frame to write")->capture_default_str();
+  c->add_option("--frame", o.frame, "One frame only: OBJ's frame (default 0); for glTF a static mesh without animation")
+      ->check(CLI::Range(int64_t{0}, int64_t{UINT32_MAX}));
   c->add_flag("--all-frames", o.all_frames, "OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)");
   add_batch_flags(c, o.batch, true);
   return c;

@@ -134,7 +134,7 @@ struct ConvertOptions {
   std::string compress = "none";    // none, meshopt (EXT_meshopt_compression), draco (static output)
   std::string target_normals = "keep";  // keep, drop
   bool strict = false;
-  uint32_t frame = 0;       // OBJ: the frame written
+  int64_t frame = -1;       // --frame: OBJ's frame (default 0); glTF: one static frame, no animation
   bool all_frames = false;  // OBJ: every keyframe, unbaked
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
