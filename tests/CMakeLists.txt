@@ -55,8 +55,16 @@ add_test(NAME clients.validator.sample COMMAND node ${MD2_CLIENTS}/validate.mjs 
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
 add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus_meshopt)
 add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS})
+# Blender's importer decodes Draco through libextern_draco.so, which Debian's Blender lacks:
+# the test builds one on Debian's libdraco (tests/clients/blender_draco) and points Blender at it.
+add_library(extern_draco SHARED clients/blender_draco/extern_draco.cpp)
+target_link_libraries(extern_draco PRIVATE draco::draco)
+set_target_properties(extern_draco PROPERTIES OUTPUT_NAME extern_draco)
+target_compile_options(extern_draco PRIVATE -w)
 add_test(NAME clients.blender
-  COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py -- ${MD2_SAMPLE_SPECS})
+  COMMAND ${CMAKE_COMMAND} -E env BLENDER_EXTERN_DRACO_LIBRARY_PATH=$<TARGET_FILE:extern_draco>
+          blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py --
+          ${MD2_SAMPLE_SPECS} ${MD2_CLIENT_OUT}/sample/sample_draco.glb:0:0:1)
 set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
   clients.blender PROPERTIES FIXTURES_REQUIRED client_outputs)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.

@@ -27,7 +27,9 @@ for spec in specs:
         mesh = meshes[0]
         keys = mesh.data.shape_keys.key_blocks if mesh.data.shape_keys else []
         problems = []
-        if len(keys) != targets + 1:
+        if not mesh.data.vertices:
+            problems.append("no vertices")
+        if len(keys) != (targets + 1 if targets else 0):
             problems.append("shape keys %d != %d targets + basis" % (len(keys), targets))
         shape_actions = [a for a in bpy.data.actions if any("key_blocks" in fc.data_path for fc in a.fcurves)]
         if len(shape_actions) != clips:

@@ -23,6 +23,7 @@ printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) c
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.glb" --compress meshopt
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.gltf" --compress meshopt
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt_posonly.glb" --compress meshopt --target-normals drop
+"$md2tool" convert -q "$s" -o "$out/sample/sample_draco.glb" --compress draco --frame 4
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   n=0
   while IFS=$'\t' read -r _ _ repo _ path _; do
@@ -33,7 +34,7 @@ if [ -f "$corpus/MANIFEST.tsv" ]; then
     "$md2tool" convert -q "$f" -o "$out/corpus_meshopt/$name.glb" --compress meshopt 2>/dev/null
     n=$((n + 1))
   done < <(tail -n +2 "$corpus/MANIFEST.tsv")
-  echo "converted the sample 12 ways and $n corpus models (float and meshopt) into $out"
+  echo "converted the sample 13 ways and $n corpus models (float and meshopt) into $out"
 else
-  echo "converted the sample 12 ways into $out; ../shared/corpus is absent, so no corpus models"
+  echo "converted the sample 13 ways into $out; ../shared/corpus is absent, so no corpus models"
 fi
