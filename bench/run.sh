@@ -120,6 +120,15 @@ done
     echo "render-thumbnail shares one GL context between the threads (draws are serialised; loading,"
     echo "skins and PNG encoding run in parallel), and llvmpipe already rasterises on every core."
   fi
+  echo
+  echo "## Compact glTF (\`--quantize\`, \`--compress meshopt\`) against the MD2"
+  echo
+  echo "Every 198-frame corpus model (bench/compact.sh). \`× MD2\` is the .glb's size over the MD2's;"
+  echo "gz columns compare both after \`gzip -9\` (what a web server sends). The error is the largest"
+  echo "position error over any frame, vertex and axis as a fraction of that frame's budget (half its"
+  echo "MD2 step); 100% would be at the budget."
+  echo
+  bench/compact.sh "$md2tool" "$c"
   if [ -x "$BUILD/bench/md2-bench-stages" ]; then
     echo
     echo "## Library stages (in-process, Google Benchmark)"
