@@ -42,6 +42,7 @@ demo: build
 	@$(MD2TOOL) make-sample -o $(DEMO)
 	@$(MD2TOOL) info $(DEMO)/sample.md2
 	@$(MD2TOOL) convert -v $(DEMO)/sample.md2 -o $(DEMO)/sample.glb
+	@$(MD2TOOL) convert -v $(DEMO)/sample.md2 -o $(DEMO)/sample_meshopt.glb --compress meshopt
 	@$(MD2TOOL) bake-frames -v $(DEMO)/sample.md2 --rate 30 --out-dir $(DEMO)/obj
 	@$(MD2TOOL) render-thumbnail -v $(DEMO)/sample.md2 -o $(DEMO)/sample.png
 	@$(MD2TOOL) render-thumbnail -v $(DEMO)/sample.md2 --clip run --sheet -o $(DEMO)/sample_run_sheet.png --size 128

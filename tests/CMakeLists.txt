@@ -22,7 +22,8 @@ target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus")
+  MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
+  MD2TOOL_BINARY="$<TARGET_FILE:md2tool>")
 gtest_discover_tests(md2_tests DISCOVERY_TIMEOUT 60)
 
 # Real clients over real outputs: make_outputs.sh writes them (a fixture), then the Khronos

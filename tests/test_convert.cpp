@@ -2,6 +2,10 @@
 // that leave nothing behind.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <sstream>
 
 #include "cli.hpp"
@@ -219,4 +223,25 @@ TEST(Convert, GltfSideFilesAreRemovedWhenTheGltfCannotBeWritten) {
   const Result r = run({"convert", (dir / "sample.md2").string(), "-o", (dir / "o" / "robot.gltf").string()});
   EXPECT_EQ(r.code, md2tool::kExitCannotWrite);
   EXPECT_EQ(files_in(dir / "o"), (std::vector<std::string>{"robot.gltf"}));  // only the folder we made
+}
+
+// Ctrl-C (SIGINT) or SIGTERM at the worst moment — the temporary file complete, not yet renamed
+// into place — leaves no file at all: the handler removes the temporary file, then the process
+// dies of the signal. The signal is injected by the binary itself (MD2TOOL_TEST_SIGNAL_BEFORE_RENAME).
+TEST(Convert, InterruptedConversionLeavesNoFile) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  fs::create_directories(dir / "out");
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const std::string cmd = "MD2TOOL_TEST_SIGNAL_BEFORE_RENAME=" + std::to_string(sig) + " '" MD2TOOL_BINARY "' -q convert '" +
+                            (dir / "sample.md2").string() + "' -o '" + (dir / "out" / "s.glb").string() + "' 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << "the shell reports the child's death by the signal";
+    EXPECT_TRUE(fs::is_empty(dir / "out")) << "a temporary or partial file was left behind";
+  }
+  // Without the injection the same command writes the file.
+  const std::string ok = "'" MD2TOOL_BINARY "' -q convert '" + (dir / "sample.md2").string() + "' -o '" + (dir / "out" / "s.glb").string() + "'";
+  EXPECT_EQ(std::system(ok.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "s.glb"));
 }

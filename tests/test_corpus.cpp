@@ -7,8 +7,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
+#include "gltf_reader.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;
@@ -180,4 +182,63 @@ TEST(Corpus, BatchConvertsEveryValidModelWhateverTheThreadCount) {
     EXPECT_NE(r.err.find("malformed_zero_numvertices.md2:@24: error[MD2_EMPTY_SECTION]", list), std::string::npos);
     EXPECT_NE(r.err.find("ratamahatta.md2:@24: error[MD2_COUNT_OVER_LIMIT]", list), std::string::npos);
   }
+}
+
+// Every prefix of every corpus model fails cleanly: an error with an offset inside the file,
+// never a crash (the sanitizer build runs this too). A prefix that reaches ofs_end may decode.
+TEST(Corpus, TruncationSweepOverEveryModel) {
+  SKIP_WITHOUT_CORPUS();
+  std::size_t prefixes = 0;
+  for (const Row& row : manifest()) {
+    SCOPED_TRACE(row.path);
+    const Bytes full = read(row.path);
+    const md2::DecodeResult whole = md2::decode(full);
+    const std::size_t end = whole.header_read && whole.header.ofs_end > 0 ? static_cast<std::size_t>(whole.header.ofs_end) : full.size();
+    for (std::size_t n = 0; n < full.size(); ++n) {
+      const md2::DecodeResult r = md2::decode(std::span<const std::byte>(full.data(), n));
+      if (n < end || !whole.ok()) {
+        ASSERT_FALSE(r.ok()) << "prefix of " << n << " bytes decoded";
+        ASSERT_GT(r.count(md2::Severity::error), 0u) << n;
+      }
+      for (const md2::Diagnostic& d : r.diagnostics) ASSERT_LE(d.offset, n) << n;
+      ++prefixes;
+    }
+  }
+  EXPECT_GT(prefixes, 1000000u);
+}
+
+// Byte-flip mutants of each corpus model through the commands (info, convert with meshopt,
+// bake-frames to MD2): each exits 0 or 2 (invalid input), never crashes, and a written glTF
+// parses. Deterministic: the flips come from a fixed seed per model.
+TEST(Corpus, ByteFlipMutantsNeverCrashAnyCommand) {
+  SKIP_WITHOUT_CORPUS();
+  const auto dir = temp_dir();
+  std::size_t runs = 0, accepted = 0;
+  for (const Row& row : manifest()) {
+    const Bytes full = read(row.path);
+    std::mt19937 rng(static_cast<uint32_t>(std::hash<std::string>{}(fs::path(row.path).filename().string())));
+    for (int k = 0; k < 6; ++k) {
+      Bytes b = full;
+      const int flips = 1 + static_cast<int>(rng() % 8);
+      for (int i = 0; i < flips && !b.empty(); ++i) b[rng() % b.size()] ^= static_cast<std::byte>(1u << (rng() % 8));
+      const fs::path in = dir / "m.md2";
+      write_bytes(in, b);
+      SCOPED_TRACE(row.path + " mutant " + std::to_string(k));
+      const CliResult info = run_cli({"-q", "info", in.string()});
+      EXPECT_TRUE(info.code == 0 || info.code == 2) << info.code;
+      const CliResult conv = run_cli({"-q", "convert", in.string(), "-o", (dir / "m.glb").string(), "--compress", "meshopt"});
+      EXPECT_TRUE(conv.code == 0 || conv.code == 2) << conv.code << conv.err;
+      if (conv.code == 0) {
+        EXPECT_NO_THROW((void)Gltf::from_glb(read_bytes(dir / "m.glb")));
+        ++accepted;
+      }
+      const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro", "-o",
+                                      (dir / "b.md2").string()});
+      EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
+      fs::remove(dir / "m.glb");
+      runs += 3;
+    }
+  }
+  EXPECT_GT(runs, 300u);
+  EXPECT_GT(accepted, 0u) << "some mutants should still be valid models";
 }

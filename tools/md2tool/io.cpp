@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -143,6 +144,9 @@ std::string write_file_atomic(const fs::path& path, std::span<const std::span<co
       return "cannot write " + tmp.string();
     }
   }
+  // Fault injection for the interrupt test: the signal arrives with the whole temporary file
+  // written and not yet renamed, the worst moment (docs/security.md).
+  if (const char* sig = std::getenv("MD2TOOL_TEST_SIGNAL_BEFORE_RENAME"); sig && *sig) std::raise(std::atoi(sig));
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
