@@ -62,12 +62,13 @@ for f in "${inputs[@]}"; do
     else size[$tool]=-; frames[$tool]=-; errs[$tool]=failed; fi
   }
   run_tool md2tool "$work/m.glb" "$md2tool" convert -q "$f" -o "$work/m.glb"
+  run_tool md2tool-meshopt "$work/mo.glb" "$md2tool" convert -q "$f" -o "$work/mo.glb" --compress meshopt
   run_tool assimp "$work/a.glb" assimp export "$f" "$work/a.glb"
   run_tool three "$work/t.glb" node bench/three_md2_to_glb.mjs "$nm" "$f" "$work/t.glb"
   if [ -f "$work/t.glb" ]; then
     run_tool gltf-transform "$work/g.glb" node "$nm/@gltf-transform/cli/bin/cli.js" optimize "$work/t.glb" "$work/g.glb" --compress meshopt
   fi
-  for tool in md2tool assimp three gltf-transform; do
+  for tool in md2tool md2tool-meshopt assimp three gltf-transform; do
     [ -n "${ms[$tool]:-}" ] || continue
     ratio=$(awk -v a="${ms[md2tool]}" -v b="${ms[$tool]}" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }')
     rows+=("| $name | $kb | $tool | ${ms[$tool]} | ${mb[$tool]} | ${size[$tool]} | ${frames[$tool]} | ${errs[$tool]} | $ratio |")
@@ -89,7 +90,8 @@ done
   echo
   echo "assimp exports frame 0 only. three.js's exporter writes every frame unindexed and without"
   echo "the skin. glTF-Transform's \`optimize --compress meshopt\` runs on the three.js output (its"
-  echo "time is its own step only)."
+  echo "time is its own step only). \`md2tool-meshopt\` is \`convert --compress meshopt\` (quantised, within"
+  echo "half of each frame's MD2 step; see the compact table below)."
   echo
   echo "| input | MD2 KB | tool | wall ms | peak MB | output KB | frames | validator errors | md2tool time ratio |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
