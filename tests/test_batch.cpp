@@ -324,3 +324,13 @@ TEST(Batch, ProgressBarOnlyOnATerminal) {
   EXPECT_EQ(plain.err.find('\r'), std::string::npos);
   EXPECT_EQ(plain.err.find("\033["), std::string::npos);
 }
+
+TEST(Batch, AnEmptyFolderSaysSo) {
+  const auto dir = temp_dir();
+  fs::create_directories(dir / "empty");
+  write_bytes(dir / "empty" / "readme.txt", Bytes(10));
+  const CliResult r = run_cli({"convert", (dir / "empty").string(), "--out-dir", (dir / "out").string()});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("no models found"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}

@@ -90,6 +90,10 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
               const std::function<int(const Input&, Context&)>& job) {
   const auto start = Clock::now();
   const std::size_t n = list.inputs.size();
+  if (n == 0 && list.failed.empty()) {  // an empty folder or an archive without models
+    if (ctx.verbosity >= 0) ctx.err << "md2tool: no models found in the inputs\n";
+    return kExitOk;
+  }
   std::vector<Done> done(n);
   std::vector<char> ready(n, 0);
 
