@@ -138,3 +138,28 @@ TEST(RenderCli, ThumbnailSheetAndFailureCodes) {
   EXPECT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "nope", "-o", (dir / "n.png").string()}).code, 1);
   EXPECT_FALSE(fs::exists(dir / "n.png"));
 }
+
+// A batch of thumbnails on two worker threads sharing one GL context gives the same PNGs as one
+// thread: draws are serialised and each binds the context.
+TEST(RenderCli, ThreadsShareOneContextAndChangeNoPixel) {
+  NEED_GL();
+  const auto dir = temp_dir();
+  fs::create_directories(dir / "in");
+  for (int i = 0; i < 6; ++i) {
+    md2::Sample s = md2::make_sample();
+    for (md2::Frame& f : s.model.frames) f.translate[1] += static_cast<float>(i);  // each a little different
+    write_bytes(dir / "in" / ("m" + std::to_string(i) + ".md2"), md2::encode(s.model));
+    write_bytes(dir / "in" / ("m" + std::to_string(i) + ".pcx"), md2::encode_pcx(s.skin));
+  }
+  for (const char* jobs : {"1", "2"}) {
+    const CliResult r = run_cli({"render-thumbnail", (dir / "in").string(), "-j", jobs, "--size", "64", "--out-dir",
+                                 (dir / (std::string("j") + jobs)).string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  for (int i = 0; i < 6; ++i) {
+    const std::string f = "m" + std::to_string(i) + ".png";
+    const Bytes one = read_bytes(dir / "j1" / f);
+    ASSERT_FALSE(one.empty()) << f;
+    EXPECT_EQ(one, read_bytes(dir / "j2" / f)) << f;
+  }
+}
