@@ -317,13 +317,13 @@ using I16x4 = std::array<int16_t, 4>;  // xyz and padding
 using I8x4 = std::array<int8_t, 4>;
 
 // The finest MD2 step of any frame and axis, in glTF units (budgets are half steps in Quake
-// units); axes flatter than 1/255 of `extent` are left out. 0 when there is none.
-double finest_frame_step(std::span<const glm::vec3> budgets, float scale, double extent) {
+// units); 0 when there is none (no budgets, or every scale 0).
+double finest_frame_step(std::span<const glm::vec3> budgets, float scale) {
   double finest = 0;
   for (const glm::vec3& h : budgets) {
     const glm::vec3 s = gltf_direction(h) * (2.0f * scale);
     for (int k = 0; k < 3; ++k)
-      if (s[k] * 255.0 >= extent / 255.0 && (finest == 0 || s[k] < finest)) finest = s[k];
+      if (s[k] > 0 && (finest == 0 || s[k] < finest)) finest = s[k];
   }
   return finest;
 }
@@ -426,9 +426,10 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
     // The MD2 itself holds each frame to a lattice of step `scale`, so a uniform step a little
     // under the finest frame scale keeps every position within half of its own frame's step
     // (the error budget) while the deltas stay small integers, which compress far better than
-    // a full int16 range would. Flat axes (a scale under 1/255 of the extent) are left out of
-    // the minimum; int16 range bounds the step from below.
-    const double finest = finest_frame_step(budgets, o.scale, extent);
+    // a full int16 range would. int16 bounds the step from below: a model nearly flat on one
+    // axis (a scale under extent / 32766) cannot meet that axis's budget, and -v says by how
+    // much.
+    const double finest = finest_frame_step(budgets, o.scale);
     step = std::max(extent / 32766.0, finest * 0.98);
     if (!(step > 0)) step = 1.0;
   }
@@ -507,7 +508,7 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
     glm::vec3 lo(0.0f), hi(0.0f);
     for (uint32_t v = 0; v < nv; ++v) lo = v ? glm::min(lo, base_pos[v]) : base_pos[v], hi = v ? glm::max(hi, base_pos[v]) : base_pos[v];
     const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});
-    const double finest = finest_frame_step(budgets, o.scale, extent);
+    const double finest = finest_frame_step(budgets, o.scale);
     dm.position_bits = finest > 0 && extent > 0 ? std::clamp(static_cast<int>(std::ceil(std::log2(extent / finest + 1.0))) + 1, 8, 16) : 14;
     const detail::DracoEncoded enc = detail::draco_encode(dm);
     if (enc.error.empty()) {
