@@ -264,11 +264,12 @@ TEST(Batch, FailFastStopsAndKeepGoingIsTheDefault) {
   EXPECT_FALSE(fs::exists(dir / "ff" / "b.glb"));
   EXPECT_NE(r.err.find("3 inputs: 0 ok, 1 failed, 2 not run (stopped)"), std::string::npos) << r.err;
 
-  r = run_cli({"convert", "-j", "1", (dir / "a_broken.md2").string(), (dir / "b.md2").string(), (dir / "c.md2").string(),
-               "--out-dir", (dir / "all").string()});
+  r = run_cli({"convert", "-j", "1", "--keep-going", (dir / "a_broken.md2").string(), (dir / "b.md2").string(),
+               (dir / "c.md2").string(), "--out-dir", (dir / "all").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(fs::exists(dir / "all" / "b.glb"));
   EXPECT_TRUE(fs::exists(dir / "all" / "c.glb"));
+  EXPECT_EQ(run_cli({"convert", "--keep-going", "--fail-fast", (dir / "b.md2").string()}).code, 1);
 }
 
 TEST(Batch, TwoInputsWithOneOutputAreRefused) {

@@ -82,7 +82,9 @@ void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
   c->add_flag("-r,--recursive", o.recursive, "Folders: take every subfolder's models too");
   c->add_option("-j,--jobs", o.jobs, "Worker threads (default: the number of cores); output does not depend on it")
       ->check(CLI::Range(1u, 256u));
-  c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
+  CLI::Option* fail_fast = c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
+  c->add_flag("--keep-going", o.keep_going, "Go on after a failed input and list the failures at the end (the default)")
+      ->excludes(fail_fast);
   if (generic_json) c->add_flag("--json", o.json, "One JSON object per input, then a summary object, on stdout");
 }
 

@@ -19,6 +19,7 @@ struct BatchOptions {
   bool recursive = false;
   unsigned jobs = 0;  // 0: the number of cores
   bool fail_fast = false;
+  bool keep_going = false;  // --keep-going: the default, accepted so scripts can spell it out
   bool json = false;  // one JSON object per input (the command's own, or a generic one), then a summary
 };
 // -r, -j, --fail-fast (and --json when the command has no JSON of its own).
