@@ -174,7 +174,7 @@ class Builder {
 
   template <typename T, std::size_t N>
   int ints(const std::vector<std::array<T, N>>& v, int component, bool normalized, int type, std::size_t components,
-           int /*target*/, bool minmax, const char* filter = nullptr) {
+           bool minmax, const char* filter = nullptr) {
     return int_accessor(int_view(v, components, filter), v, 0, v.size(), component, normalized, type, components, minmax);
   }
 
@@ -466,7 +466,7 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
       qbase[v] = quantise(bf, v);
       measure(bf, base, v, {qbase[v][0], qbase[v][1], qbase[v][2]});
     }
-    prim.attributes["POSITION"] = b.ints(qbase, TINYGLTF_COMPONENT_TYPE_SHORT, false, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    prim.attributes["POSITION"] = b.ints(qbase, TINYGLTF_COMPONENT_TYPE_SHORT, false, TINYGLTF_TYPE_VEC3, 3, true);
     nbase.resize(nv);
     if (meshopt) {
       // Octahedral filter: the view holds the encoded normals, and the deltas are taken from
@@ -480,18 +480,18 @@ GltfOutput write_frames(const Model& m, std::span<const FloatFrame> frames, std:
       meshopt_encodeFilterOct(encoded.data(), nv, 4, 8, f4.data());
       nbase = encoded;
       meshopt_decodeFilterOct(nbase.data(), nv, 4);
-      prim.attributes["NORMAL"] = b.ints(encoded, TINYGLTF_COMPONENT_TYPE_BYTE, true, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER,
+      prim.attributes["NORMAL"] = b.ints(encoded, TINYGLTF_COMPONENT_TYPE_BYTE, true, TINYGLTF_TYPE_VEC3, 3,
                                          false, "OCTAHEDRAL");
     } else {
       for (uint32_t v = 0; v < nv; ++v)
         nbase[v] = {to_i8(base_nrm[v].x * 127.0), to_i8(base_nrm[v].y * 127.0), to_i8(base_nrm[v].z * 127.0), 0};
-      prim.attributes["NORMAL"] = b.ints(nbase, TINYGLTF_COMPONENT_TYPE_BYTE, true, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["NORMAL"] = b.ints(nbase, TINYGLTF_COMPONENT_TYPE_BYTE, true, TINYGLTF_TYPE_VEC3, 3, false);
     }
     if (uv_unit) {
       std::vector<std::array<uint16_t, 2>> quv(nv);
       for (uint32_t v = 0; v < nv; ++v)
         quv[v] = {static_cast<uint16_t>(std::lround(uv[2 * v] * 65535.0)), static_cast<uint16_t>(std::lround(uv[2 * v + 1] * 65535.0))};
-      prim.attributes["TEXCOORD_0"] = b.ints(quv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, true, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.attributes["TEXCOORD_0"] = b.ints(quv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, true, TINYGLTF_TYPE_VEC2, 2, false);
     } else {
       st.float_texcoords = true;
       prim.attributes["TEXCOORD_0"] = b.floats(std::span<const float>(uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
