@@ -71,7 +71,8 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   CLI::App* c = app.add_subcommand("render-thumbnail", "Render PNG previews offscreen with OpenGL (EGL; llvmpipe without a GPU)");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
   c->add_option("-o,--output", o.output, "Output PNG for one input (default: <stem>.png, <stem>_sheet.png with --sheet)");
-  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing)")->capture_default_str();
+  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
+      ->capture_default_str();
   c->add_option("--size", o.size, "Image (or sheet cell) size WxH, or one number for a square")->capture_default_str();
   c->add_option("--background", o.background, "#rrggbb, black, white or transparent (PNG alpha)")->capture_default_str();
   c->add_option("--yaw", o.yaw, "Degrees around the vertical axis; 0 faces the model")->check(CLI::Range(-360.0f, 360.0f))->capture_default_str();
