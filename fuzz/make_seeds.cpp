@@ -42,6 +42,20 @@ int main(int argc, char** argv) {
   }
   put(out / "md2" / "edge.md2", md2::encode(edge));
   put(out / "image" / "skin.pcx", md2::encode_pcx(s.skin));
+  // The two other ways a Quake 2 PCX ends: a palette with no 0x0C before it, and no palette.
+  {
+    std::vector<std::byte> pcx = md2::encode_pcx(s.skin);
+    pcx.erase(pcx.end() - 769);
+    put(out / "image" / "skin_unmarked.pcx", pcx);
+    pcx.resize(pcx.size() - 768);
+    put(out / "image" / "skin_nopalette.pcx", pcx);
+  }
+  {
+    std::vector<std::byte> pal;  // a raw .pal, for parse_palette
+    for (const auto& c : md2::quake2_palette())
+      for (uint8_t v : c) pal.push_back(static_cast<std::byte>(v));
+    put(out / "image" / "quake2.pal", pal);
+  }
   // A small archive: two models and a skin, then a traversal name and a record past the end.
   {
     std::vector<std::byte> pak(12);

@@ -14,9 +14,12 @@ add_executable(md2_tests
   test_compact.cpp
   test_corpus.cpp
   test_gltf.cpp
+  test_gltf_meshes.cpp
   test_convert.cpp
   test_bake.cpp
   test_render.cpp
+  test_palette.cpp
+  test_players.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,6 +56,14 @@ set(MD2_MESHOPT_SPECS
   ${MD2_CLIENT_OUT}/sample/sample_meshopt.gltf:18:4:1
   ${MD2_CLIENT_OUT}/sample/sample_meshopt_posonly.glb:18:4:1)
 add_test(NAME clients.validator.sample COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/sample)
+add_test(NAME clients.validator.player COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/player)
+# A player: body and weapon play in step in three.js, and Blender imports both with the variants.
+set(MD2_PLAYER_SPECS ${MD2_CLIENT_OUT}/player/robot.glb:3 ${MD2_CLIENT_OUT}/player/robot.gltf:3
+  ${MD2_CLIENT_OUT}/player/robot_quantized.glb:3)
+add_test(NAME clients.threejs.player COMMAND node ${MD2_CLIENTS}/three_player_check.mjs ${MD2_NODE_MODULES}
+  ${MD2_PLAYER_SPECS} ${MD2_CLIENT_OUT}/player/robot_meshopt.glb:3 ${MD2_CLIENT_OUT}/player/robot_flipbook.glb:3)
+add_test(NAME clients.blender.player
+  COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_player_check.py -- ${MD2_PLAYER_SPECS})
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
 add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus_meshopt)
 add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS})
@@ -67,7 +78,7 @@ add_test(NAME clients.blender
           blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py --
           ${MD2_SAMPLE_SPECS} ${MD2_CLIENT_OUT}/sample/sample_draco.glb:0:0:1)
 set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
-  clients.blender PROPERTIES FIXTURES_REQUIRED client_outputs)
+  clients.blender clients.validator.player clients.threejs.player clients.blender.player PROPERTIES FIXTURES_REQUIRED client_outputs)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

@@ -2,6 +2,8 @@
 // be made (no EGL or driver); in CI it runs on Mesa's llvmpipe.
 #include <gtest/gtest.h>
 
+#include <glm/common.hpp>
+
 #include "helpers.hpp"
 
 using namespace md2test;
@@ -33,6 +35,37 @@ struct Scene {
   md2::FloatFrame frame = md2::decode_frame(s.model.frames[0]);
   md2::Bounds fit = md2::frame_bounds(s.model.frames[0]);
 };
+
+// A skin of one colour: under any shading its pixels keep that hue.
+md2::RgbaImage flat_skin(uint8_t r, uint8_t g, uint8_t b) {
+  md2::RgbaImage img;
+  img.width = img.height = 4;
+  for (int i = 0; i < 16; ++i) img.pixels.insert(img.pixels.end(), {r, g, b, 255});
+  return img;
+}
+
+// Pixels whose channel c (0 red, 1 green) is above both others by 40, and their mean x.
+struct Hue {
+  int count = 0;
+  double mean_x = 0;
+};
+Hue hue(const md2::RgbaImage& img, int c) {
+  Hue h;
+  for (uint32_t y = 0; y < img.height; ++y)
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const auto p = at(img, x, y);
+      if (p[c] > p[(c + 1) % 3] + 40 && p[c] > p[(c + 2) % 3] + 40) ++h.count, h.mean_x += x;
+    }
+  if (h.count > 0) h.mean_x /= h.count;
+  return h;
+}
+
+md2::FloatFrame moved(md2::FloatFrame f, glm::vec3 by) {
+  for (glm::vec3& p : f.positions) p += by;
+  return f;
+}
+
+md2::Bounds merged(const md2::Bounds& a, const md2::Bounds& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
 
 }  // namespace
 
@@ -162,4 +195,77 @@ TEST(RenderCli, ThreadsShareOneContextAndChangeNoPixel) {
     ASSERT_FALSE(one.empty()) << f;
     EXPECT_EQ(one, read_bytes(dir / "j2" / f)) << f;
   }
+}
+
+// A body and its weapon: one camera fitted to both, each mesh with its own skin or grey.
+TEST(Render, SeveralMeshesEachWithItsOwnSkin) {
+  NEED_GL();
+  Scene sc;
+  const md2::RgbaImage red = flat_skin(255, 0, 0), green = flat_skin(0, 255, 0);
+  const float width = sc.fit.max.y - sc.fit.min.y;
+  const md2::FloatFrame right = moved(sc.frame, {0, width * 1.5f, 0});  // Quake +Y: the image's right at yaw 0
+  const md2::Bounds fit = merged(sc.fit, md2::float_frame_bounds(right));
+  md2::RenderOptions o;
+  o.width = o.height = 128;
+  o.yaw = o.pitch = 0;
+  const md2::Renderer::Mesh both[] = {{&sc.s.model, &sc.frame, &red}, {&sc.s.model, &right, &green}};
+  const md2::RgbaImage img = renderer()->render(both, fit, o);
+  const Hue r = hue(img, 0), g = hue(img, 1);
+  EXPECT_GT(r.count, 200);
+  EXPECT_GT(g.count, 200);
+  EXPECT_GT(g.mean_x, r.mean_x + 30) << "green drawn at its own place, right of red";
+
+  const md2::RgbaImage first = renderer()->render(std::span(both, 1), fit, o);
+  EXPECT_EQ(hue(first, 1).count, 0);
+  EXPECT_EQ(hue(first, 0).count, r.count);  // same camera, same place: the red figure is unchanged
+
+  const md2::Renderer::Mesh with_grey[] = {both[0], {&sc.s.model, &right, nullptr}};
+  const md2::RgbaImage grey = renderer()->render(with_grey, fit, o);
+  EXPECT_EQ(hue(grey, 0).count, r.count);
+  EXPECT_EQ(hue(grey, 1).count, 0);
+  int grey_right = 0;
+  for (uint32_t y = 0; y < 128; ++y)
+    for (uint32_t x = 64; x < 128; ++x) {
+      const auto p = at(grey, x, y);
+      grey_right += p[0] == p[1] && p[1] == p[2] && p != at(grey, 0, 0);
+    }
+  EXPECT_GT(grey_right, 200);
+}
+
+// One figure straight behind the other in an orthographic view has the same outline: with depth
+// testing the near one hides the far one completely, whichever is drawn last.
+TEST(Render, MeshesAreDepthTestedWhateverTheirOrder) {
+  NEED_GL();
+  Scene sc;
+  const md2::RgbaImage red = flat_skin(255, 0, 0), green = flat_skin(0, 255, 0);
+  const float depth = sc.fit.max.x - sc.fit.min.x;
+  const md2::FloatFrame near = moved(sc.frame, {depth * 1.5f, 0, 0});  // Quake +X: towards the camera at yaw 0
+  const md2::Bounds fit = merged(sc.fit, md2::float_frame_bounds(near));
+  md2::RenderOptions o;
+  o.width = o.height = 128;
+  o.yaw = o.pitch = 0;
+  o.ortho = true;
+  const md2::Renderer::Mesh far_first[] = {{&sc.s.model, &sc.frame, &red}, {&sc.s.model, &near, &green}};
+  const md2::Renderer::Mesh near_first[] = {far_first[1], far_first[0]};
+  const md2::RgbaImage a = renderer()->render(far_first, fit, o);
+  const md2::RgbaImage b = renderer()->render(near_first, fit, o);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(hue(b, 0).count, 0);
+  EXPECT_GT(hue(b, 1).count, 200);
+}
+
+// The one-mesh call is the span of one: the same pixels, textured, grey and without a skin.
+TEST(Render, OneMeshSpanIsTheOneMeshCall) {
+  NEED_GL();
+  Scene sc;
+  for (const bool textured : {true, false})
+    for (const md2::RgbaImage* skin : {static_cast<const md2::RgbaImage*>(&sc.skin), static_cast<const md2::RgbaImage*>(nullptr)}) {
+      md2::RenderOptions o;
+      o.width = 80;
+      o.height = 64;
+      o.textured = textured;
+      const md2::Renderer::Mesh mesh{&sc.s.model, &sc.frame, skin};
+      const md2::RgbaImage one = renderer()->render(sc.s.model, sc.frame, sc.fit, skin, o);
+      EXPECT_EQ(one, renderer()->render(std::span(&mesh, 1), sc.fit, o)) << textured << (skin != nullptr);
+    }
 }

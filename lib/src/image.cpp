@@ -11,8 +11,8 @@
 
 namespace md2 {
 
-ImageResult decode_image(std::span<const std::byte> bytes) {
-  if (!bytes.empty() && bytes[0] == std::byte{0x0A}) return decode_pcx(bytes);
+ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback) {
+  if (!bytes.empty() && bytes[0] == std::byte{0x0A}) return decode_pcx(bytes, fallback);
   ImageResult res;
   const auto fail = [&](std::string why) {
     res.error = Diagnostic{Code::IMAGE_UNSUPPORTED, code_info(Code::IMAGE_UNSUPPORTED).severity, 0, {std::move(why)}};

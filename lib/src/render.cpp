@@ -5,10 +5,14 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <mutex>
 #include <numbers>
+#include <span>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -167,88 +171,69 @@ Bounds float_frame_bounds(const FloatFrame& f) {
   return b;
 }
 
-RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
-                           const RenderOptions& o) {
-  const ExpandedMesh e = expand(m);
-  // Interleaved position, normal, uv in glTF axes (Y up, facing +Z); faces counter-clockwise.
-  std::vector<float> vb;
-  vb.reserve(e.xyz.size() * 8);
-  for (std::size_t v = 0; v < e.xyz.size(); ++v) {
-    const glm::vec3 p = gltf_direction(frame.positions[e.xyz[v]]);
-    const glm::vec3 n = gltf_direction(frame.normals[e.xyz[v]]);
-    const St& st = m.st[e.st[v]];
-    vb.insert(vb.end(), {p.x, p.y, p.z, n.x, n.y, n.z, static_cast<float>(st.s) / static_cast<float>(m.skinwidth),
-                         static_cast<float>(st.t) / static_cast<float>(m.skinheight)});
-  }
-  std::vector<uint32_t> ib(e.indices.size());
-  for (std::size_t t = 0; t + 2 < e.indices.size(); t += 3) {
-    ib[t] = e.indices[t];
-    ib[t + 1] = e.indices[t + 2];
-    ib[t + 2] = e.indices[t + 1];
-  }
-  // Some tools wrote normals pointing inwards (gekk, the Mission64 crate): when most vertex
-  // normals disagree with their faces, light the model with them reversed so it is not black.
+namespace {
+
+// One mesh on the CPU: interleaved position, normal, uv in glTF axes (Y up, facing +Z) and
+// counter-clockwise triangles. Built before the lock, so worker threads do this in parallel.
+struct MeshData {
+  std::vector<float> vb;  // 8 floats a vertex
+  std::vector<uint32_t> ib;
+  const RgbaImage* skin = nullptr;  // null: shaded grey
+};
+
+constexpr std::size_t kStride = 8;
+constexpr GLsizei kStrideBytes = kStride * sizeof(float);
+
+glm::vec3 attribute(const std::vector<float>& vb, uint32_t vertex, std::size_t first) {
+  const std::size_t i = vertex * kStride + first;
+  return {vb[i], vb[i + 1], vb[i + 2]};
+}
+
+// Some tools wrote normals pointing inwards (gekk, the Mission64 crate): when most vertex
+// normals disagree with their faces, light the model with them reversed so it is not black.
+void face_normals_outwards(MeshData& d) {
   std::size_t agree = 0, total = 0;
-  for (std::size_t t = 0; t + 2 < ib.size(); t += 3) {
-    const auto p = [&](std::size_t k) { return glm::vec3(vb[ib[t + k] * 8], vb[ib[t + k] * 8 + 1], vb[ib[t + k] * 8 + 2]); };
-    const auto n = [&](std::size_t k) { return glm::vec3(vb[ib[t + k] * 8 + 3], vb[ib[t + k] * 8 + 4], vb[ib[t + k] * 8 + 5]); };
+  for (std::size_t t = 0; t + 2 < d.ib.size(); t += 3) {
+    const auto p = [&](std::size_t k) { return attribute(d.vb, d.ib[t + k], 0); };
+    const auto n = [&](std::size_t k) { return attribute(d.vb, d.ib[t + k], 3); };
     const glm::vec3 face = glm::cross(p(1) - p(0), p(2) - p(0));
     agree += glm::dot(face, n(0) + n(1) + n(2)) > 0.0f;
     ++total;
   }
   if (total > 0 && agree * 2 < total)
-    for (std::size_t v = 0; v < e.xyz.size(); ++v)
-      for (std::size_t k = 3; k < 6; ++k) vb[v * 8 + k] = -vb[v * 8 + k];
+    for (std::size_t v = 0; v < d.vb.size() / kStride; ++v)
+      for (std::size_t k = 3; k < 6; ++k) d.vb[v * kStride + k] = -d.vb[v * kStride + k];
+}
 
-  // The context is made current on the calling thread for this draw only, so one Renderer
-  // serves every worker thread of a batch (the mesh work above runs in parallel).
-  std::lock_guard lock(s_->mu);
-  eglMakeCurrent(s_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, s_->context);
-  struct Release {
-    EGLDisplay d;
-    ~Release() { eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
-  } release{s_->display};
-  const auto w = static_cast<GLsizei>(o.width), h = static_cast<GLsizei>(o.height);
-  GLuint fbo[2], rb[3];
-  glGenFramebuffers(2, fbo);
-  glGenRenderbuffers(3, rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
-  glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
-  glBindRenderbuffer(GL_RENDERBUFFER, rb[2]);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[2]);
-
-  GLuint vao, buffers[2], tex = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glGenBuffers(2, buffers);
-  glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vb.size() * 4), vb.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(ib.size() * 4), ib.data(), GL_STATIC_DRAW);
-  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(0));
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(12));
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 32, reinterpret_cast<void*>(24));
-  const bool textured = o.textured && skin && skin->width > 0;
-  if (textured) {
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(skin->width), static_cast<GLsizei>(skin->height), 0,
-                 GL_RGBA, GL_UNSIGNED_BYTE, skin->pixels.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+MeshData mesh_data(const Model& m, const FloatFrame& frame, const RgbaImage* skin) {
+  const ExpandedMesh e = expand(m);
+  MeshData d;
+  d.skin = skin && skin->width > 0 ? skin : nullptr;
+  d.vb.reserve(e.xyz.size() * kStride);
+  for (std::size_t v = 0; v < e.xyz.size(); ++v) {
+    const glm::vec3 p = gltf_direction(frame.positions[e.xyz[v]]);
+    const glm::vec3 n = gltf_direction(frame.normals[e.xyz[v]]);
+    const St& st = m.st[e.st[v]];
+    d.vb.insert(d.vb.end(), {p.x, p.y, p.z, n.x, n.y, n.z, static_cast<float>(st.s) / static_cast<float>(m.skinwidth),
+                             static_cast<float>(st.t) / static_cast<float>(m.skinheight)});
   }
+  d.ib.resize(e.indices.size());
+  for (std::size_t t = 0; t + 2 < e.indices.size(); t += 3) {  // MD2 faces are clockwise
+    d.ib[t] = e.indices[t];
+    d.ib[t + 1] = e.indices[t + 2];
+    d.ib[t + 2] = e.indices[t + 1];
+  }
+  face_normals_outwards(d);
+  return d;
+}
 
-  // Camera: orbit the centre of the fitted bounds so their bounding sphere fills the view.
+struct Camera {
+  glm::mat4 mvp;
+  glm::vec3 light;
+};
+
+// Orbit the centre of the fitted bounds so their bounding sphere fills the view.
+Camera fit_camera(const Bounds& fit, const RenderOptions& o) {
   const glm::vec3 lo = gltf_direction(fit.min), hi = gltf_direction(fit.max);
   const glm::vec3 centre = (lo + hi) * 0.5f;
   const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f) * o.margin;
@@ -262,48 +247,141 @@ RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds
   const glm::mat4 proj = o.ortho ? glm::ortho(-radius * sx, radius * sx, -radius * sy, radius * sy, dist - radius * 2, dist + radius * 2)
                                  : glm::perspective(aspect >= 1 ? fov : 2 * std::atan(std::tan(fov / 2) / aspect), aspect,
                                                     std::max(dist - radius * 2, dist * 0.01f), dist + radius * 2);
-  const glm::mat4 mvp = proj * view;
-  const glm::vec3 light = glm::normalize(dir + glm::vec3(0.3f, 0.6f, 0.0f));
+  return {proj * view, glm::normalize(dir + glm::vec3(0.3f, 0.6f, 0.0f))};
+}
 
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-  glViewport(0, 0, w, h);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);  // back faces are not drawn, as in the engine
+// A 4x multisampled colour + depth framebuffer (fbo[0]) resolved into a plain one (fbo[1]).
+struct Target {
+  GLuint fbo[2] = {}, rb[3] = {};
+  GLsizei w = 0, h = 0;
+};
+
+Target make_target(GLsizei w, GLsizei h) {
+  Target t{.w = w, .h = h};
+  glGenFramebuffers(2, t.fbo);
+  glGenRenderbuffers(3, t.rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.rb[0]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.rb[1]);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.rb[0]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.rb[1]);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.rb[2]);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.rb[2]);
+  return t;
+}
+
+void destroy(Target& t) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(2, t.fbo);
+  glDeleteRenderbuffers(3, t.rb);
+}
+
+void begin_frame(const Target& t, GLuint program, const Camera& cam, const RenderOptions& o) {
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo[0]);
+  glViewport(0, 0, t.w, t.h);
+  glEnable(GL_DEPTH_TEST);  // meshes drawn together hide each other where they overlap
+  glEnable(GL_CULL_FACE);   // back faces are not drawn, as in the engine
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   glEnable(GL_MULTISAMPLE);
   glClearColor(o.background[0], o.background[1], o.background[2], o.background[3]);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(s_->program);
-  glUniformMatrix4fv(glGetUniformLocation(s_->program, "mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
-  glUniform3fv(glGetUniformLocation(s_->program, "light"), 1, glm::value_ptr(light));
-  glUniform1i(glGetUniformLocation(s_->program, "textured"), textured ? 1 : 0);
-  glUniform1i(glGetUniformLocation(s_->program, "skin"), 0);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(ib.size()), GL_UNSIGNED_INT, nullptr);
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "mvp"), 1, GL_FALSE, glm::value_ptr(cam.mvp));
+  glUniform3fv(glGetUniformLocation(program, "light"), 1, glm::value_ptr(cam.light));
+  glUniform1i(glGetUniformLocation(program, "skin"), 0);
+}
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
-  RgbaImage img;
-  img.width = o.width;
-  img.height = o.height;
-  img.pixels.resize(static_cast<std::size_t>(w) * h * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
-  // GL's rows run bottom to top; images run top to bottom.
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (std::size_t y = 0; y < static_cast<std::size_t>(h) / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(h) - 1 - y) * row));
+GLuint upload_skin(const RgbaImage& skin) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(skin.width), static_cast<GLsizei>(skin.height), 0, GL_RGBA,
+               GL_UNSIGNED_BYTE, skin.pixels.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return tex;
+}
 
+// Uploads, draws and frees one mesh; its skin (if any) is the texture on unit 0 meanwhile.
+void draw_mesh(const MeshData& d, GLuint program, bool textured) {
+  GLuint vao = 0, buffers[2] = {};
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(2, buffers);
+  glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.vb.size() * 4), d.vb.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.ib.size() * 4), d.ib.data(), GL_STATIC_DRAW);
+  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStrideBytes, reinterpret_cast<void*>(0));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStrideBytes, reinterpret_cast<void*>(12));
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kStrideBytes, reinterpret_cast<void*>(24));
+  textured = textured && d.skin;
+  const GLuint tex = textured ? upload_skin(*d.skin) : 0;
+  glUniform1i(glGetUniformLocation(program, "textured"), textured ? 1 : 0);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(d.ib.size()), GL_UNSIGNED_INT, nullptr);
   if (tex) glDeleteTextures(1, &tex);
   glDeleteBuffers(2, buffers);
   glDeleteVertexArrays(1, &vao);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(2, fbo);
-  glDeleteRenderbuffers(3, rb);
+}
+
+RgbaImage read_back(const Target& t) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo[0]);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.fbo[1]);
+  glBlitFramebuffer(0, 0, t.w, t.h, 0, 0, t.w, t.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo[1]);
+  RgbaImage img;
+  img.width = static_cast<uint32_t>(t.w);
+  img.height = static_cast<uint32_t>(t.h);
+  img.pixels.resize(static_cast<std::size_t>(t.w) * static_cast<std::size_t>(t.h) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, t.w, t.h, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+  // GL's rows run bottom to top; images run top to bottom.
+  const std::size_t row = static_cast<std::size_t>(t.w) * 4, h = static_cast<std::size_t>(t.h);
+  for (std::size_t y = 0; y < h / 2; ++y)
+    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  return img;
+}
+
+}  // namespace
+
+RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
+                           const RenderOptions& o) {
+  const Mesh mesh{&m, &frame, skin};
+  return render(std::span(&mesh, 1), fit, o);
+}
+
+RgbaImage Renderer::render(std::span<const Mesh> meshes, const Bounds& fit, const RenderOptions& o) {
+  std::vector<MeshData> data;
+  data.reserve(meshes.size());
+  for (const Mesh& mesh : meshes) {
+    assert(mesh.model && mesh.frame);  // the caller's contract: a skin may be null, a model not
+    data.push_back(mesh_data(*mesh.model, *mesh.frame, mesh.skin));
+  }
+  const Camera cam = fit_camera(fit, o);
+
+  // The context is made current on the calling thread for this draw only, so one Renderer
+  // serves every worker thread of a batch (the mesh work above runs in parallel).
+  std::lock_guard lock(s_->mu);
+  eglMakeCurrent(s_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, s_->context);
+  struct Release {
+    EGLDisplay d;
+    ~Release() { eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+  } release{s_->display};
+  Target target = make_target(static_cast<GLsizei>(o.width), static_cast<GLsizei>(o.height));
+  begin_frame(target, s_->program, cam, o);
+  for (const MeshData& d : data) draw_mesh(d, s_->program, o.textured);
+  RgbaImage img = read_back(target);
+  destroy(target);
   return img;
 }
 

@@ -149,6 +149,44 @@ IndexedImage make_skin() {
   return img;
 }
 
+// The weapon: a gun held forward in the right hand, posed with the right arm frame by frame,
+// as a Quake 2 player's weapon.md2 follows its body.
+const Box kGun = {{-2, -11.5f, -5}, {10, -9.5f, -1}, {0, -10.5f, 16}, 0};
+
+IndexedImage make_weapon_skin() {
+  IndexedImage img;
+  img.width = img.height = kTileSize;
+  img.pixels.assign(static_cast<std::size_t>(kTileSize) * kTileSize, 1);
+  img.palette[0] = {20, 20, 24};
+  img.palette[1] = {60, 200, 90};  // a green no part of the body's skin has
+  for (int x = 0; x < kTileSize; ++x) img.pixels[static_cast<std::size_t>(kTileSize / 2) * kTileSize + x] = 0;
+  return img;
+}
+
+Model make_weapon(const std::array<Pose, 19>& poses, const std::array<std::string, 19>& names) {
+  Model m;
+  m.skinwidth = m.skinheight = kTileSize;
+  m.num_xyz = 8;
+  m.skins = {"players/robot/weapon.pcx"};
+  m.st = {{1, kTileSize - 1}, {kTileSize - 1, kTileSize - 1}, {kTileSize - 1, 1}, {1, 1}};
+  for (const int* q : kQuads) {
+    m.tris.push_back({{uint16_t(q[0]), uint16_t(q[2]), uint16_t(q[1])}, {0, 2, 1}});
+    m.tris.push_back({{uint16_t(q[0]), uint16_t(q[3]), uint16_t(q[2])}, {0, 3, 2}});
+  }
+  const glm::vec3 centre = (kGun.lo + kGun.hi) * 0.5f;
+  for (std::size_t f = 0; f < poses.size(); ++f) {
+    std::vector<glm::vec3> pos(8), nrm(8);
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 c = corner(kGun, i);
+      pos[i] = pose_point(kArmR, c, poses[f]);
+      nrm[i] = glm::normalize(pose_point(kArmR, c + glm::normalize(c - centre), poses[f]) - pos[i]);
+    }
+    m.frames.push_back(quantize_frame(names[f], pos, nrm));
+  }
+  m.glcmds = make_glcmds(m);
+  return m;
+}
+
 }  // namespace
 
 Sample make_sample() {
@@ -202,6 +240,8 @@ Sample make_sample() {
   }
   m.glcmds = make_glcmds(m);
   out.skin = make_skin();
+  out.weapon = make_weapon(poses, names);
+  out.weapon_skin = make_weapon_skin();
   return out;
 }
 

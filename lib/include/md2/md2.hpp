@@ -99,6 +99,11 @@ enum class Code : uint16_t {
   IMAGE_PCX_TRUNCATED,
   IMAGE_PCX_NO_PALETTE,
   IMAGE_UNSUPPORTED,
+  IMAGE_PCX_PALETTE_UNMARKED,
+  IMAGE_PCX_FALLBACK_PALETTE,
+  PALETTE_BAD,
+  SKIN_DUPLICATE,
+  PLAYER_WEAPON_FRAMES,
   // Clips files (--clips FILE): the offset is the byte offset of the line.
   CLIPS_SYNTAX,
   CLIPS_RANGE,
@@ -387,15 +392,33 @@ struct RgbaImage {
 };
 RgbaImage to_rgba(const IndexedImage& image);
 
+// 256 RGB colours: a PCX's own palette, a colormap.pcx's, or a raw .pal/.lmp.
+using Palette = std::array<std::array<uint8_t, 3>, 256>;
+// The standard Quake 2 palette (id's baseq2/pics/colormap.pcx), built in as data: the last
+// resort for a PCX with no palette of its own (pcx_palette.cpp names its public source).
+const Palette& quake2_palette();
+struct PaletteResult {
+  std::optional<Palette> palette;
+  std::optional<Diagnostic> error;  // PALETTE_BAD
+};
+// A palette file: exactly 768 raw bytes (.pal, .lmp), or a PCX whose last 768 bytes are its
+// palette (pics/colormap.pcx), read as the engine reads it.
+PaletteResult parse_palette(std::span<const std::byte> bytes);
+
 struct ImageResult {
   std::optional<RgbaImage> image;
   std::optional<Diagnostic> error;  // set when image is not
+  std::vector<Diagnostic> notes;    // e.g. IMAGE_PCX_PALETTE_UNMARKED
+  bool used_fallback_palette = false;  // a PCX with no palette of its own, decoded with `fallback`
 };
 inline constexpr uint32_t kMaxImageSize = 16384;  // width and height
-// Quake 2 PCX: 8 bits, one plane, RLE, 256-colour palette after a 0x0C byte.
-ImageResult decode_pcx(std::span<const std::byte> bytes);
+// Quake 2 PCX: 8 bits, one plane, RLE. The palette is read as Quake 2's own loader reads it:
+// when at least 768 bytes follow the image data, the file's last 768 bytes, whether or not the
+// 0x0C marker precedes them (a note when it does not). With fewer, the image has no palette:
+// it is decoded with `fallback` when given (used_fallback_palette), else IMAGE_PCX_NO_PALETTE.
+ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
 // PCX by its header, else PNG, TGA, JPEG, BMP (stb_image).
-ImageResult decode_image(std::span<const std::byte> bytes);
+ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
 std::vector<std::byte> encode_png(const RgbaImage& image);
 
 // ---------------------------------------------------------------------------------------------
@@ -439,6 +462,8 @@ struct GltfSkin {
   std::vector<std::byte> png;    // encoded image
 };
 
+// Several meshes (write_gltf_meshes): counts and sizes are sums, max_error and
+// max_error_ratio maxima, and a flag is set when any mesh sets it.
 struct GltfStats {
   uint32_t vertices_in = 0, vertices_out = 0, triangles = 0, targets = 0, clips = 0, skins = 0;
   uint32_t zero_targets_dropped = 0, degenerate_dropped = 0, normals_repaired = 0;
@@ -469,6 +494,23 @@ struct GltfOutput {
 
 GltfOutput write_gltf(const Model& model, std::span<const Clip> clips, std::span<const GltfSkin> skins,
                       const GltfOptions& options);
+
+// One mesh of a scene: an MD2 (st, triangles, skin size) with its frames and its skins.
+struct GltfMesh {
+  const Model* model = nullptr;
+  // Empty: the model's own keyframes (decoded, with the MD2's error budget); else float frames
+  // such as baked in-betweens.
+  std::span<const FloatFrame> frames;
+  std::span<const GltfSkin> skins;  // materials; the first is the default
+  std::string name;                 // node and mesh name
+};
+// Several meshes, each on its own node, driven by the same animations, as the engine draws a
+// player and its weapon: clips index the first mesh's frames, and every other mesh shows its
+// own frame k (its last when it has fewer) whenever the first shows frame k. The first mesh's
+// skins are the KHR_materials_variants variants (when more than one); another mesh maps a skin
+// to the variant of the same name, and otherwise keeps its first skin in every variant.
+// GltfOptions::name names the scene; image_uris (.gltf) run over every mesh's skins in order.
+GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const Clip> clips, const GltfOptions& options);
 // The same over float frames (baked in-betweens): the model gives st, triangles and skin size;
 // clips index into frames.
 GltfOutput write_gltf_frames(const Model& model, std::span<const FloatFrame> frames, std::span<const Clip> clips,
@@ -504,6 +546,13 @@ class Renderer {
   // Safe to call from several threads: draws are serialised and bind the context meanwhile.
   RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
                    const RenderOptions& options);
+  // Several meshes in one image (a player and its weapon), each with its own frame and skin.
+  struct Mesh {
+    const Model* model = nullptr;
+    const FloatFrame* frame = nullptr;
+    const RgbaImage* skin = nullptr;  // null: shaded grey
+  };
+  RgbaImage render(std::span<const Mesh> meshes, const Bounds& fit, const RenderOptions& options);
 
   struct State;
 
@@ -523,6 +572,10 @@ RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std:
 struct Sample {
   Model model;
   IndexedImage skin;
+  // As a Quake 2 player (make-sample --player): a gun in the right hand, frame for frame with
+  // the body, and its skin.
+  Model weapon;
+  IndexedImage weapon_skin;
 };
 Sample make_sample();
 

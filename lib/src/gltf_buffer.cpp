@@ -1,0 +1,163 @@
+// The glTF writer's binary buffer: buffer views, raw or EXT_meshopt_compression, and the
+// accessors over them. meshoptimizer is used here and for vertex order (gltf_geometry.cpp).
+#include <meshoptimizer.h>
+
+#include <cstring>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+#include "gltf_internal.hpp"
+
+namespace md2::gltf {
+
+namespace {
+
+// Touching a fresh multi-megabyte buffer page by page costs one fault per 4 KiB page, which in
+// a virtual machine outweighs the encoding itself (faerie.md2: ~600 faults of ~1300 in the
+// whole process). Asking the kernel to populate the range takes one call instead. A hint only:
+// on kernels without MADV_POPULATE_WRITE (< 5.14) it fails and nothing changes.
+void prefault(void* p, std::size_t n) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
+void pad4(std::vector<std::byte>& bin) {
+  while (bin.size() % 4) bin.push_back(std::byte{0});
+}
+
+std::vector<unsigned char> encode_indices(const std::byte* p, std::size_t count, std::size_t index_size) {
+  std::vector<unsigned int> idx(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (index_size == 2) {
+      uint16_t v;
+      std::memcpy(&v, p + 2 * i, 2);
+      idx[i] = v;
+    } else {
+      std::memcpy(&idx[i], p + 4 * i, 4);
+    }
+  }
+  std::vector<unsigned char> enc(meshopt_encodeIndexBufferBound(count, count));
+  enc.resize(meshopt_encodeIndexBuffer(enc.data(), enc.size(), idx.data(), count));
+  return enc;
+}
+
+std::vector<unsigned char> encode_vertices(const std::byte* p, std::size_t count, std::size_t stride) {
+  std::vector<unsigned char> enc(meshopt_encodeVertexBufferBound(count, stride));
+  enc.resize(meshopt_encodeVertexBuffer(enc.data(), enc.size(), p, count, stride));
+  return enc;
+}
+
+}  // namespace
+
+Builder::Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt) : g_(g), meshopt_(meshopt) {
+  bin_.reserve(expected_bytes);
+  prefault(bin_.data(), expected_bytes);
+}
+
+int Builder::view(const void* data, std::size_t size, int target, std::size_t stride, ViewKind kind, const char* filter,
+                  std::size_t index_size) {
+  tinygltf::BufferView bv;
+  bv.byteLength = size;
+  bv.target = target;
+  const auto* p = static_cast<const std::byte*>(data);
+  if (meshopt_ && kind != ViewKind::image) {
+    meshopt_view(bv, p, size, stride, kind, filter, index_size);
+  } else {
+    pad4(bin_);
+    bv.buffer = 0;
+    bv.byteOffset = bin_.size();
+    bin_.insert(bin_.end(), p, p + size);
+  }
+  uncompressed_ += size;
+  g_.bufferViews.push_back(bv);
+  return static_cast<int>(g_.bufferViews.size() - 1);
+}
+
+// The view's own place is in the fallback buffer 1; its compressed bytes go into buffer 0.
+void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride,
+                           ViewKind kind, const char* filter, std::size_t index_size) {
+  fallback_ = (fallback_ + 3) / 4 * 4;
+  bv.buffer = 1;
+  bv.byteOffset = fallback_;
+  fallback_ += size;
+  MeshoptView m;
+  m.view = static_cast<int>(g_.bufferViews.size());
+  std::vector<unsigned char> enc;
+  if (kind == ViewKind::index) {
+    m.mode = "TRIANGLES";
+    m.stride = index_size;
+    m.count = size / index_size;
+    enc = encode_indices(p, m.count, index_size);
+  } else {
+    m.stride = stride ? stride : 4;
+    m.count = size / m.stride;
+    m.filter = filter;
+    enc = encode_vertices(p, m.count, m.stride);
+  }
+  pad4(bin_);
+  m.offset = bin_.size();
+  m.length = enc.size();
+  const auto* e = reinterpret_cast<const std::byte*>(enc.data());
+  bin_.insert(bin_.end(), e, e + enc.size());
+  meshopt_views_.push_back(m);
+}
+
+int Builder::push_accessor(const tinygltf::Accessor& a) {
+  g_.accessors.push_back(a);
+  return static_cast<int>(g_.accessors.size() - 1);
+}
+
+int Builder::floats(std::span<const float> v, int type, int components, int target, bool minmax) {
+  tinygltf::Accessor a;
+  a.bufferView = view(v.data(), v.size() * sizeof(float), target, 4 * static_cast<std::size_t>(components),
+                      target == TINYGLTF_TARGET_ARRAY_BUFFER ? ViewKind::vertex : ViewKind::other);
+  a.componentType = kFloat;
+  a.type = type;
+  a.count = v.size() / static_cast<std::size_t>(components);
+  if (minmax) {
+    a.minValues.assign(components, 0.0);
+    a.maxValues.assign(components, 0.0);
+    for (std::size_t i = 0; i < a.count; ++i)
+      for (int c = 0; c < components; ++c) {
+        const double x = v[i * components + c];
+        if (i == 0 || x < a.minValues[c]) a.minValues[c] = x;
+        if (i == 0 || x > a.maxValues[c]) a.maxValues[c] = x;
+      }
+  }
+  return push_accessor(a);
+}
+
+int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
+  tinygltf::Accessor a;
+  a.type = TINYGLTF_TYPE_SCALAR;
+  a.count = idx.size();
+  if (vertex_count <= 65535) {  // 65535 is the restart index for uint16
+    std::vector<uint16_t> s(idx.begin(), idx.end());
+    a.bufferView = view(s.data(), s.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 2);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  } else {
+    a.bufferView = view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 4);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  }
+  return push_accessor(a);
+}
+
+int Builder::bare_accessor(int type, int component, uint32_t count) {
+  tinygltf::Accessor a;
+  a.componentType = component;
+  a.type = type;
+  a.count = count;
+  return push_accessor(a);
+}
+
+}  // namespace md2::gltf
