@@ -46,6 +46,9 @@ demo: build
 	@$(MD2TOOL) bake-frames -v $(DEMO)/sample.md2 --rate 30 --out-dir $(DEMO)/obj
 	@$(MD2TOOL) render-thumbnail -v $(DEMO)/sample.md2 -o $(DEMO)/sample.png
 	@$(MD2TOOL) render-thumbnail -v $(DEMO)/sample.md2 --clip run --sheet -o $(DEMO)/sample_run_sheet.png --size 128
+	@$(MD2TOOL) make-sample --player -o $(DEMO)
+	@$(MD2TOOL) convert -v $(DEMO)/players/robot -o $(DEMO)/robot.glb
+	@$(MD2TOOL) render-thumbnail -v $(DEMO)/players/robot --sheet --variants -o $(DEMO)/robot_variants.png --size 128
 
 npm: $(NPM_STAMP)
 

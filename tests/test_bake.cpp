@@ -245,3 +245,72 @@ TEST(BakeCli, GltfFlipbookFilesAreAllOrNothing) {
   EXPECT_FALSE(fs::exists(dir / "o" / "flip.bin"));  // the side files it wrote are gone again
   EXPECT_FALSE(fs::exists(dir / "o" / "flip_skin0.png"));
 }
+
+// -o's extension picks the format, as convert's does; --format is for --out-dir.
+TEST(BakeCli, OutputExtensionChoosesTheFormat) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  const std::string in = (dir / "sample.md2").string();
+  CliResult r = run_cli({"bake-frames", in, "-o", (dir / "baked.md2").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["format"], "md2");
+  const md2::DecodeResult d = md2::decode(read_bytes(dir / "baked.md2"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.model->frames.size(), 55u);
+  EXPECT_EQ(d.model->tris, md2::make_sample().model.tris);
+
+  r = run_cli({"bake-frames", in, "-o", (dir / "flip.glb").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Bytes glb = read_bytes(dir / "flip.glb");
+  ASSERT_GE(glb.size(), 12u);
+  EXPECT_EQ(std::memcmp(glb.data(), "glTF", 4), 0);
+  const Gltf g = Gltf::from_glb(glb);
+  EXPECT_EQ(g.j["meshes"][0]["primitives"][0]["targets"].size(), 54u);  // the 55 baked frames less the base
+
+  r = run_cli({"bake-frames", in, "--clip", "run", "-o", (dir / "g" / "flip.gltf").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "g" / "flip.gltf"));
+  EXPECT_TRUE(fs::exists(dir / "g" / "flip.bin"));
+  r = run_cli({"bake-frames", in, "--format", "gltf", "-o", (dir / "same.glb").string()});  // agreeing: fine
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// -o x.obj is the OBJ sequence named after x in x's folder, as convert --all-frames -o x.obj.
+TEST(BakeCli, ObjOutputNamesTheSequence) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "-o", (dir / "seq" / "robot.obj").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_files(dir / "seq", ".obj"), 55u);
+  EXPECT_TRUE(fs::exists(dir / "seq" / "robot_run_0004.obj"));
+  EXPECT_FALSE(fs::exists(dir / "seq" / "robot.obj"));
+  EXPECT_NE(read_text(dir / "seq" / "robot.mtl").find("map_Kd robot_skin.png"), std::string::npos);
+  EXPECT_EQ(parse_obj(read_text(dir / "seq" / "robot_run_0004.obj")).mtllib, "robot.mtl");
+}
+
+TEST(BakeCli, FormatAndOutputThatDisagreeAreUsageErrors) {
+  const auto dir = temp_dir();
+  write_sample(dir);
+  const std::string in = (dir / "sample.md2").string();
+  CliResult r = run_cli({"bake-frames", in, "--format", "obj", "-o", (dir / "x.glb").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--format obj conflicts with -o " + (dir / "x.glb").string() + ": its extension means --format gltf"),
+            std::string::npos)
+      << r.err;
+  r = run_cli({"bake-frames", in, "--format", "md2", "-o", (dir / "x.gltf").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--format md2 conflicts with -o"), std::string::npos) << r.err;
+  r = run_cli({"bake-frames", in, "--format", "gltf", "-o", (dir / "x.md2").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("its extension means --format md2"), std::string::npos) << r.err;
+  for (const char* name : {"x.png", "x", "x.MD2x"}) {
+    r = run_cli({"bake-frames", in, "-o", (dir / name).string()});
+    EXPECT_EQ(r.code, 1) << name;
+    EXPECT_NE(r.err.find("the output must end in .md2, .glb, .gltf or .obj"), std::string::npos) << r.err;
+  }
+  r = run_cli({"bake-frames", in, "-o", (dir / "x.glb").string(), "--out-dir", (dir / "o").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  for (const char* name : {"x.glb", "x.gltf", "x.md2", "x.png", "x"}) EXPECT_FALSE(fs::exists(dir / name)) << name;
+}

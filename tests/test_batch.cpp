@@ -190,7 +190,7 @@ TEST(Batch, ConvertingAnArchiveMirrorsItAndWritesNothingOutside) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(tree(dir), (std::vector<std::string>{"out/models/items/box/tris.glb", "out/models/monsters/tank/tris.glb", "pak0.pak"}));
   // The tank's skin came from inside the archive (the archive is its game folder).
-  EXPECT_NE(r.err.find("skin " + (dir / "pak0.pak").string() + ":models/monsters/tank/skin.pcx (128x64)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skin skin from " + (dir / "pak0.pak").string() + ":models/monsters/tank/skin.pcx (128x64)"), std::string::npos) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "out/models/monsters/tank/tris.glb"));
   ASSERT_EQ(g.j["images"].size(), 1u);
   EXPECT_EQ(g.j["images"][0]["mimeType"], "image/png");

@@ -134,7 +134,9 @@ TEST(Convert, BrokenSkinImageIsReportedAgainstTheImage) {
   const Result r = run({"convert", (dir / "sample.md2").string(), "-o", (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0);
   EXPECT_NE(r.err.find("skin.pcx:@"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("warning[IMAGE_PCX_NO_PALETTE]"), std::string::npos) << r.err;
+  // A PCX with no palette of its own is drawn in the engine's colours, as Quake 2 draws skins.
+  EXPECT_NE(r.err.find("note[IMAGE_PCX_FALLBACK_PALETTE]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("built-in Quake 2 palette"), std::string::npos) << r.err;
 }
 
 TEST(Convert, SkinFlagOverrides) {

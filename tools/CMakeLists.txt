@@ -8,6 +8,9 @@ add_library(md2cli STATIC
   md2tool/cmd_sample.cpp
   md2tool/cmd_convert.cpp
   md2tool/skins.cpp
+  md2tool/gamefs.cpp
+  md2tool/player.cpp
+  md2tool/parts.cpp
   md2tool/resolve.cpp
   md2tool/cmd_bake.cpp
   md2tool/cmd_render.cpp

@@ -3,7 +3,7 @@
 # model of ../shared/corpus when it is there. Usage: make_outputs.sh MD2TOOL OUT_DIR CORPUS_DIR
 set -euo pipefail
 md2tool=$1 out=$2 corpus=$3
-rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus" "$out/corpus_meshopt"
+rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus" "$out/corpus_meshopt" "$out/player"
 "$md2tool" make-sample -q -o "$out/src"
 s="$out/src/sample.md2"
 "$md2tool" convert -q "$s" -o "$out/sample/sample.glb"
@@ -24,6 +24,18 @@ printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) c
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.gltf" --compress meshopt
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt_posonly.glb" --compress meshopt --target-normals drop
 "$md2tool" convert -q "$s" -o "$out/sample/sample_draco.glb" --compress draco --frame 4
+# A Quake 2 player folder: body and weapon in one scene, three skins as variants.
+"$md2tool" make-sample -q --player -o "$out/src"
+p="$out/src/players/robot"
+"$md2tool" convert -q "$p" -o "$out/player/robot.glb"
+"$md2tool" convert -q "$p" -o "$out/player/robot.gltf"
+"$md2tool" convert -q "$p" -o "$out/player/robot_quantized.glb" --quantize
+"$md2tool" convert -q "$p" -o "$out/player/robot_meshopt.glb" --compress meshopt
+"$md2tool" bake-frames -q "$p" --rate 30 -o "$out/player/robot_flipbook.glb"
+if [ -f "$corpus/MANIFEST.tsv" ]; then
+  "$md2tool" convert -q "$corpus/adickin__Md2-Viewer/models-3/gekk" -o "$out/corpus/gekk_folder.glb" 2>/dev/null
+  "$md2tool" convert -q "$corpus/netpipe__dirtyquake2/models/lag/blood/bpool.md2" -o "$out/corpus/bpool_palette.glb" 2>/dev/null
+fi
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   n=0
   while IFS=$'\t' read -r _ _ repo _ path _; do

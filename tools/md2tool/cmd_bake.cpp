@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "io.hpp"
 #include "obj_out.hpp"
+#include "parts.hpp"
 
 namespace md2tool {
 namespace fs = std::filesystem;
@@ -43,109 +44,197 @@ std::string frame_name(const std::string& clip, std::size_t k) {
   return clip.substr(0, md2::kFrameNameSize - d.size()) + d;
 }
 
-int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_ms, double anim_ms, Context& ctx) {
-  const std::string& file = input.name;
-  const Loaded l = load_md2(input, o.strict, ctx);
-  report_load(ctx, file, l);
-  if (!l.ok()) return kExitBadInput;
-  const md2::Model& m = *l.result.model;
-  const bool from_file = !is_clip_mode(o.clips);
-  std::vector<md2::Clip> clips;
-  if (!resolve_clips(o.clips, static_cast<float>(1000.0 / anim_ms), m, ctx, clips)) return kExitBadInput;
-  if (!o.only.empty()) {
-    std::vector<md2::Clip> kept;
-    for (const std::string& name : o.only) {
-      bool found = false;
-      for (const md2::Clip& c : clips)
-        if (c.name == name) kept.push_back(c), found = true;
-      if (!found) {
-        ctx.err << file << ": error[USAGE]: no clip named " << name << " (clips:";
-        for (const md2::Clip& c : clips) ctx.err << ' ' << c.name;
-        ctx.err << ")\n";
-        return kExitUsage;
-      }
+// The format an -o name asks for, by its extension (as convert's -o): empty when it names none.
+std::string format_of(const fs::path& output) {
+  const std::string ext = output.extension().string();
+  if (ext == ".md2") return "md2";
+  if (ext == ".glb" || ext == ".gltf") return "gltf";
+  if (ext == ".obj") return "obj";
+  return {};
+}
+
+// --clip NAME...: the clips kept, in the order named; false after a usage error.
+bool keep_named_clips(const std::vector<std::string>& only, const std::string& file, std::vector<md2::Clip>& clips,
+                      const Context& ctx) {
+  if (only.empty()) return true;
+  std::vector<md2::Clip> kept;
+  for (const std::string& name : only) {
+    bool found = false;
+    for (const md2::Clip& c : clips)
+      if (c.name == name) kept.push_back(c), found = true;
+    if (!found) {
+      ctx.err << file << ": error[USAGE]: no clip named " << name << " (clips:";
+      for (const md2::Clip& c : clips) ctx.err << ' ' << c.name;
+      ctx.err << ")\n";
+      return false;
     }
-    clips = std::move(kept);
   }
-  std::vector<md2::BakedClip> baked;
-  std::size_t total = 0;
+  clips = std::move(kept);
+  return true;
+}
+
+struct Baked {
+  std::vector<md2::BakedClip> clips;
+  std::size_t total = 0;  // frames over all clips
+};
+
+// A clips file gives each clip its own keyframe time; otherwise --anim-time is every clip's.
+Baked bake_clips(const std::vector<md2::Clip>& clips, bool from_file, double anim_ms, double frame_ms) {
+  Baked b;
   for (const md2::Clip& c : clips) {
     const double clip_anim_ms = from_file ? 1000.0 / c.fps : anim_ms;
-    baked.push_back(md2::bake_clip(c, md2::steps_per_interval(clip_anim_ms, frame_ms)));
-    total += baked.back().samples.size();
+    b.clips.push_back(md2::bake_clip(c, md2::steps_per_interval(clip_anim_ms, frame_ms)));
+    b.total += b.clips.back().samples.size();
   }
-  // Outputs go to --out-dir / the input's mirrored path (or -o).
-  const fs::path base = o.output.empty() ? output_base(o.out_dir, input, ctx) : fs::path(o.output);
-  if (base.empty()) return kExitCannotWrite;
-  const fs::path out_dir = base.has_parent_path() ? base.parent_path() : fs::path(".");
+  return b;
+}
+
+// A player's weapon follows the body's samples with its own frames (holding its last).
+Baked follow(const Baked& body, const md2::Model& weapon) {
+  Baked w = body;
+  for (md2::BakedClip& c : w.clips)
+    for (md2::BakeSample& s : c.samples) s = {weapon_frame(weapon, s.a), weapon_frame(weapon, s.b), s.t};
+  return w;
+}
+
+bool within_frame_limit(const BakeOptions& o, const std::string& file, std::size_t total, const Context& ctx) {
+  const uint32_t limit = o.q2pro ? kQ2proMaxFrames : kQuake2MaxFrames;
+  if (total <= limit) return true;
+  ctx.err << file << ": error[BAKE_TOO_MANY_FRAMES]: " << total << " baked frames are over the "
+          << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
+          << "; bake fewer clips (--clip) or at a lower rate\n";
+  return false;
+}
+
+// Where one input's files go. --out-dir: the input's mirrored folder, named after the input.
+// -o: its folder; an OBJ sequence is named after its stem, as convert --all-frames -o x.obj is.
+struct Destination {
+  fs::path dir;
+  std::string prefix;  // OBJ: <prefix>_<clip>_NNNN.obj, <prefix>.mtl, <prefix>_skin.png
+  fs::path file;       // gltf, md2
+};
+
+bool destination(const BakeOptions& o, const Input& input, const Context& ctx, Destination& d) {
   const std::string stem = input.rel.filename().string();
-  std::vector<fs::path> outputs;
+  if (o.output.empty()) {
+    const fs::path base = output_base(o.out_dir, input, ctx);
+    if (base.empty()) return false;
+    d.dir = base.has_parent_path() ? base.parent_path() : fs::path(".");
+    d.prefix = stem;
+    d.file = d.dir / (stem + "_baked." + (o.format == "md2" ? "md2" : "glb"));
+    return true;
+  }
+  const fs::path out(o.output);
+  d.dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  d.prefix = out.stem().string();
+  d.file = out;
+  std::error_code ec;
+  fs::create_directories(d.dir, ec);
+  if (!ec) return true;
+  ctx.err << d.dir.string() << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
+  return false;
+}
 
+int write_obj_frames(const BakeOptions& o, const md2::Model& m, const Baked& baked, const std::vector<md2::GltfSkin>& skins,
+                     const std::string& prefix, const Destination& d, const Context& ctx, std::vector<fs::path>& outputs) {
+  std::vector<std::string> names;
+  std::vector<const md2::BakeSample*> samples;
+  for (const md2::BakedClip& b : baked.clips)
+    for (std::size_t k = 0; k < b.samples.size(); ++k) {
+      char n[24];
+      std::snprintf(n, sizeof n, "%04zu", k);
+      names.push_back(prefix + "_" + b.name + "_" + n + ".obj");
+      samples.push_back(&b.samples[k]);
+    }
+  return write_obj_sequence({d.dir, prefix, o.scale}, m, skins, names,
+                            [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
+}
+
+// Every baked frame in clip order, named <clip>NNN, and the clips over them at the output rate.
+std::vector<md2::FloatFrame> flipbook(const md2::Model& m, const Baked& baked, double frame_ms, std::vector<md2::Clip>& flip) {
+  std::vector<md2::FloatFrame> frames;
+  frames.reserve(baked.total);
+  for (const md2::BakedClip& b : baked.clips) {
+    md2::Clip c;
+    c.name = b.name;
+    c.first = static_cast<uint32_t>(frames.size());
+    for (std::size_t k = 0; k < b.samples.size(); ++k) {
+      frames.push_back(md2::bake_frame(m, b.samples[k]));
+      frames.back().name = frame_name(b.name, k);
+    }
+    c.last = static_cast<uint32_t>(frames.size() - 1);
+    c.fps = static_cast<float>(1000.0 / frame_ms);
+    c.loop = b.loop;
+    flip.push_back(c);
+  }
+  return frames;
+}
+
+md2::Model baked_md2(const md2::Model& m, const std::vector<md2::FloatFrame>& frames) {
+  md2::Model out = m;  // skins, st, triangles and glcmds kept
+  out.frames.clear();
+  for (const md2::FloatFrame& f : frames) out.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
+  return out;
+}
+
+// What one input bakes: the model, and a player's weapon beside it.
+struct BakeParts {
+  const md2::Model& body;
+  const Baked& baked;
+  const std::vector<md2::GltfSkin>& skins;
+  const std::optional<Weapon>& weapon;
+};
+
+int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, const std::string& stem, const fs::path& out,
+                   const Context& ctx, std::vector<fs::path>& outputs) {
+  std::vector<md2::Clip> flip, unused;
+  const std::vector<md2::FloatFrame> frames = flipbook(p.body, p.baked, frame_ms, flip);
+  std::vector<md2::FloatFrame> weapon_frames;
+  if (p.weapon) weapon_frames = flipbook(p.weapon->model(), follow(p.baked, p.weapon->model()), frame_ms, unused);
+  OutputSet set(ctx);
   if (o.format == "md2") {
-    const uint32_t limit = o.q2pro ? kQ2proMaxFrames : kQuake2MaxFrames;
-    if (total > limit) {
-      ctx.err << file << ": error[BAKE_TOO_MANY_FRAMES]: " << total << " baked frames are over the "
-              << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
-              << "; bake fewer clips (--clip) or at a lower rate\n";
-      return kExitUsage;
-    }
-  }
-  std::vector<md2::GltfSkin> skins;
-  if (o.format != "md2" && !resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, ctx, skins)) return kExitBadInput;
-
-  if (o.format == "obj") {
-    std::vector<std::string> names;
-    std::vector<const md2::BakeSample*> samples;
-    for (const md2::BakedClip& b : baked)
-      for (std::size_t k = 0; k < b.samples.size(); ++k) {
-        char n[24];
-        std::snprintf(n, sizeof n, "%04zu", k);
-        names.push_back(stem + "_" + b.name + "_" + n + ".obj");
-        samples.push_back(&b.samples[k]);
-      }
-    const int s = write_obj_sequence({out_dir, stem, o.scale}, m, skins, names,
-                                     [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
-    if (s != kExitOk) return s;
+    if (!set.put(out, md2::encode(baked_md2(p.body, frames)))) return kExitCannotWrite;
+    const fs::path beside = (out.has_parent_path() ? out.parent_path() : fs::path(".")) / "weapon_baked.md2";
+    if (p.weapon && !set.put(beside, md2::encode(baked_md2(p.weapon->model(), weapon_frames)))) return kExitCannotWrite;
   } else {
-    std::vector<md2::FloatFrame> frames;
-    std::vector<md2::Clip> flip;
-    frames.reserve(total);
-    for (const md2::BakedClip& b : baked) {
-      md2::Clip c;
-      c.name = b.name;
-      c.first = static_cast<uint32_t>(frames.size());
-      for (std::size_t k = 0; k < b.samples.size(); ++k) {
-        frames.push_back(md2::bake_frame(m, b.samples[k]));
-        frames.back().name = frame_name(b.name, k);
-      }
-      c.last = static_cast<uint32_t>(frames.size() - 1);
-      c.fps = static_cast<float>(1000.0 / frame_ms);
-      c.loop = b.loop;
-      flip.push_back(c);
+    md2::GltfOptions go;
+    go.scale = o.scale;
+    go.interpolation = md2::Interpolation::step;  // a flipbook: every frame is real geometry
+    go.name = stem;
+    go.generator = std::string("md2tool ") + MD2TOOL_VERSION;
+    std::vector<md2::GltfMesh> meshes = {{&p.body, frames, p.skins, stem}};
+    std::vector<md2::GltfSkin> all = p.skins;
+    if (p.weapon) {
+      meshes.push_back({&p.weapon->model(), weapon_frames, p.weapon->skins, "weapon"});
+      all.insert(all.end(), p.weapon->skins.begin(), p.weapon->skins.end());
     }
-    fs::path out = o.output.empty() ? out_dir / (stem + "_baked." + (o.format == "md2" ? "md2" : "glb")) : fs::path(o.output);
-    std::error_code ec;
-    if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-    OutputSet set(ctx);
-    if (o.format == "md2") {
-      md2::Model baked_model = m;  // skins, st, triangles and glcmds kept
-      baked_model.frames.clear();
-      for (const md2::FloatFrame& f : frames) baked_model.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
-      if (!set.put(out, md2::encode(baked_model))) return kExitCannotWrite;
-    } else {
-      md2::GltfOptions go;
-      go.scale = o.scale;
-      go.interpolation = md2::Interpolation::step;  // a flipbook: every frame is real geometry
-      go.name = stem;
-      go.generator = std::string("md2tool ") + MD2TOOL_VERSION;
-      name_gltf_files(out, skins.size(), go);
-      const md2::GltfOutput g = md2::write_gltf_frames(m, frames, flip, skins, go);
-      for (const OutFile& f : gltf_files(out, go, g, skins))
-        if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
-    }
-    outputs = set.written();
+    name_gltf_files(out, all.size(), go);
+    const md2::GltfOutput g = md2::write_gltf_meshes(meshes, flip, go);
+    for (const OutFile& f : gltf_files(out, go, g, all))
+      if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
   }
+  outputs = set.written();
+  return kExitOk;
+}
 
+// Body and weapon as two OBJ sequences, all or nothing: <prefix>_weapon_<clip>_NNNN.obj.
+int write_obj_parts(const BakeOptions& o, const BakeParts& p, const Destination& d, const Context& ctx,
+                    std::vector<fs::path>& outputs) {
+  if (const int s = write_obj_frames(o, p.body, p.baked, p.skins, d.prefix, d, ctx, outputs); s != kExitOk || !p.weapon) return s;
+  std::vector<fs::path> more;
+  const int s = write_obj_frames(o, p.weapon->model(), follow(p.baked, p.weapon->model()), p.weapon->skins,
+                                 d.prefix + "_weapon", d, ctx, more);
+  if (s != kExitOk) {
+    std::error_code ignored;
+    for (const fs::path& f : outputs) fs::remove(f, ignored);
+    return s;
+  }
+  outputs.insert(outputs.end(), more.begin(), more.end());
+  return kExitOk;
+}
+
+void report(const BakeOptions& o, const std::string& file, bool batch, double frame_ms, const Baked& baked,
+            const std::vector<fs::path>& outputs, const Context& ctx) {
   if (o.json) {
     nlohmann::ordered_json j;
     j["schema"] = "md2tool.bake/1";
@@ -153,23 +242,64 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
     j["format"] = o.format;
     j["frame_time_ms"] = frame_ms;
     nlohmann::ordered_json cj = nlohmann::ordered_json::array();
-    for (const md2::BakedClip& b : baked)
+    for (const md2::BakedClip& b : baked.clips)
       cj.push_back({{"name", b.name}, {"keyframes", b.keyframes}, {"steps", b.steps}, {"frames", b.samples.size()},
                     {"loop", b.loop}});
     j["clips"] = cj;
-    j["frames"] = total;
+    j["frames"] = baked.total;
     nlohmann::ordered_json outs = nlohmann::ordered_json::array();
     for (const fs::path& p : outputs) outs.push_back(p.string());
     j["outputs"] = outs;
     ctx.out << j.dump(batch ? -1 : 2) << '\n';
   }
   if (ctx.verbosity > 0) {
-    for (const md2::BakedClip& b : baked)
+    for (const md2::BakedClip& b : baked.clips)
       ctx.err << file << ": " << b.name << ": " << b.keyframes << " keyframes -> " << b.samples.size() << " frames ("
               << b.steps << " per interval, " << (b.loop ? "loop" : "once") << ")\n";
-    ctx.err << file << ": " << total << " frames, " << outputs.size() << " files written\n";
+    ctx.err << file << ": " << baked.total << " frames, " << outputs.size() << " files written\n";
   }
+}
+
+int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_ms, double anim_ms, Context& ctx) {
+  const std::string& file = input.name;
+  const Loaded l = load_md2(input, o.strict, ctx);
+  report_load(ctx, file, l);
+  if (!l.ok()) return kExitBadInput;
+  const md2::Model& m = *l.result.model;
+  std::vector<md2::Clip> clips;
+  if (!resolve_clips(o.clips, static_cast<float>(1000.0 / anim_ms), m, ctx, clips)) return kExitBadInput;
+  if (!keep_named_clips(o.only, file, clips, ctx)) return kExitUsage;
+  const Baked baked = bake_clips(clips, !is_clip_mode(o.clips), anim_ms, frame_ms);
+  if (o.format == "md2" && !within_frame_limit(o, file, baked.total, ctx)) return kExitUsage;
+  const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
+  std::vector<md2::GltfSkin> skins;
+  if (o.format != "md2" && !resolve_skins(skin_args, input, l.result, ctx, skins)) return kExitBadInput;
+  std::optional<Weapon> weapon;
+  if (const int s = load_weapon(input, m, o.weapon, o.format != "md2" ? &skin_args : nullptr, ctx, weapon); s != kExitOk)
+    return s;
+  Destination d;
+  if (!destination(o, input, ctx, d)) return kExitCannotWrite;
+  std::vector<fs::path> outputs;
+  const BakeParts parts{m, baked, skins, weapon};
+  const int s = o.format == "obj" ? write_obj_parts(o, parts, d, ctx, outputs)
+                                  : write_flipbook(o, parts, frame_ms, input.rel.filename().string(), d.file, ctx, outputs);
+  if (s != kExitOk) return s;
+  report(o, file, batch, frame_ms, baked, outputs, ctx);
   return kExitOk;
+}
+
+// -o names its format by its extension; --format may say the same, never something else.
+bool check_output(const BakeOptions& o, const Context& ctx) {
+  if (o.output.empty()) return true;
+  const std::string implied = format_of(o.output);
+  if (implied.empty()) {
+    ctx.err << "md2tool: -o " << o.output << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence)\n";
+    return false;
+  }
+  if (implied == o.format) return true;
+  ctx.err << "md2tool: --format " << o.format << " conflicts with -o " << o.output << ": its extension means --format "
+          << implied << "; drop --format or change the extension\n";
+  return false;
 }
 
 }  // namespace
@@ -177,12 +307,22 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
 CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   CLI::App* c = app.add_subcommand("bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook or MD2");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
-  c->add_option("--format", o.format, "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2")
-      ->check(CLI::IsMember({"obj", "gltf", "md2"}))
-      ->capture_default_str();
-  c->add_option("-o,--output", o.output, "Output file for gltf (.glb/.gltf) or md2, one input only");
+  CLI::Option* format = c->add_option("--format", o.format,
+                                      "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2; default: -o's extension, "
+                                      "else obj")
+                            ->check(CLI::IsMember({"obj", "gltf", "md2"}))
+                            ->capture_default_str();
+  CLI::Option* output = c->add_option("-o,--output", o.output,
+                                      "One input's output; its extension picks the format: .md2, .glb/.gltf (flipbook), "
+                                      ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it)");
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(output);
+  // Runs once parsing is done: only then is it known whether --format was given at all.
+  c->callback([&o, format] {
+    const std::string implied = format_of(o.output);
+    if (format->count() == 0 && !implied.empty()) o.format = implied;
+  });
   auto* rate = c->add_option("--rate", o.rate, "Output frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
   c->add_option("--frame-time", o.frame_time, "Output frame time, e.g. 33ms or 0.033s")->excludes(rate);
   c->add_option("--anim-time", o.anim_time, "Time between keyframes (a clips file's fps gives each clip's)")->capture_default_str();
@@ -195,23 +335,13 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   c->add_option("--scale", o.scale, "Metres per Quake unit for obj/gltf (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
+  c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
+  add_weapon_flags(c, o.weapon);
   return c;
 }
 
 int run_bake(const BakeOptions& o, Context& ctx) {
-  if (!o.output.empty() && o.format == "obj") {
-    ctx.err << "md2tool: an OBJ sequence is many files: use --out-dir, not -o\n";
-    return kExitUsage;
-  }
-  if (!o.output.empty()) {
-    const std::string ext = fs::path(o.output).extension().string();
-    const bool ok = o.format == "md2" ? ext == ".md2" : (ext == ".glb" || ext == ".gltf");
-    if (!ok) {
-      ctx.err << "md2tool: -o " << o.output << ": a " << o.format << " output must end in "
-              << (o.format == "md2" ? ".md2" : ".glb or .gltf") << '\n';
-      return kExitUsage;
-    }
-  }
+  if (!check_output(o, ctx)) return kExitUsage;
   double frame_ms = 1000.0 / 30.0;
   if (o.rate > 0) frame_ms = 1000.0 / o.rate;
   if (!o.frame_time.empty()) {

@@ -11,6 +11,8 @@
 #include "commands.hpp"
 #include "io.hpp"
 #include "obj_out.hpp"
+#include "parts.hpp"
+#include "player.hpp"
 
 namespace md2tool {
 namespace fs = std::filesystem;
@@ -18,53 +20,31 @@ namespace fs = std::filesystem;
 namespace {
 
 
-// Converts one file; returns its exit status.
-int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out_path, Context& ctx) {
-  const std::string& file = input.name;
-  const Loaded l = load_md2(input, o.strict, ctx);
-  report_load(ctx, file, l);
-  if (!l.ok()) return kExitBadInput;
-  const md2::Model& m = *l.result.model;
-
-  if (o.base_frame >= m.frames.size()) {
-    ctx.err << file << ": error[USAGE]: --base-frame " << o.base_frame << " is past the last frame ("
-            << m.frames.size() - 1 << ")\n";
-    return kExitUsage;
-  }
-
-  std::vector<md2::Clip> clips;
-  if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
-  std::vector<md2::GltfSkin> skins;
-  if (!resolve_skins({o.skins, o.game_dir, o.strict}, input, l.result, ctx, skins)) return kExitBadInput;
-
-  const uint32_t frame = o.frame < 0 ? 0 : static_cast<uint32_t>(std::min<int64_t>(o.frame, UINT32_MAX));
-  if (o.frame >= 0 && frame >= m.frames.size()) {
-    ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
-    return kExitUsage;
-  }
-  if (out_path.extension() == ".obj") {
-    // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
-    const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
-    const std::string stem = out_path.stem().string();
-    std::vector<std::string> names;
-    std::vector<uint32_t> frames;
-    if (o.all_frames) {
-      for (uint32_t f = 0; f < m.frames.size(); ++f) {
-        char n[24];
-        std::snprintf(n, sizeof n, "_%04u.obj", f);
-        names.push_back(stem + n);
-        frames.push_back(f);
-      }
-    } else {
-      names.push_back(out_path.filename().string());
-      frames.push_back(frame);
+int convert_obj(const ConvertOptions& o, const md2::Model& m, uint32_t frame, const std::vector<md2::GltfSkin>& skins,
+                const std::string& file, const fs::path& out_path, Context& ctx) {
+  // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
+  const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
+  const std::string stem = out_path.stem().string();
+  std::vector<std::string> names;
+  std::vector<uint32_t> frames;
+  if (o.all_frames) {
+    for (uint32_t f = 0; f < m.frames.size(); ++f) {
+      char n[24];
+      std::snprintf(n, sizeof n, "_%04u.obj", f);
+      names.push_back(stem + n);
+      frames.push_back(f);
     }
-    const int s = write_obj_sequence({dir, stem, o.scale}, m, skins, names,
-                                     [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); }, ctx);
-    if (s == kExitOk && ctx.verbosity > 0) ctx.err << file << " -> " << names.size() << " OBJ files in " << dir.string() << '\n';
-    return s;
+  } else {
+    names.push_back(out_path.filename().string());
+    frames.push_back(frame);
   }
+  const int s = write_obj_sequence({dir, stem, o.scale}, m, skins, names,
+                                   [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); }, ctx);
+  if (s == kExitOk && ctx.verbosity > 0) ctx.err << file << " -> " << names.size() << " OBJ files in " << dir.string() << '\n';
+  return s;
+}
 
+md2::GltfOptions gltf_options(const ConvertOptions& o, const Input& input) {
   md2::GltfOptions g;
   g.scale = o.scale;
   g.base_frame = o.base_frame;
@@ -76,51 +56,105 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   g.compression = o.compress == "meshopt" ? md2::GltfCompression::meshopt
                   : o.compress == "draco" ? md2::GltfCompression::draco
                                           : md2::GltfCompression::none;
-  g.name = input.rel.filename().string();
+  g.name = input.player ? input.player->name : input.rel.filename().string();  // players/male: "male"
   g.generator = std::string("md2tool ") + MD2TOOL_VERSION;
-  name_gltf_files(out_path, skins.size(), g);
-  // --frame N: that frame alone, a static mesh (no targets, no animation), as Draco needs.
-  md2::Model one;
+  return g;
+}
+
+void report_gltf(const ConvertOptions& o, const std::string& file, const fs::path& out_path, const md2::GltfOutput& out,
+                 const std::vector<OutFile>& files, const Context& ctx) {
+  const md2::GltfStats& s = out.stats;
+  uint64_t bytes = 0;
+  for (const OutFile& f : files)
+    for (const auto& piece : f.pieces) bytes += piece.size();
+  ctx.err << file << " -> " << out_path.string() << ": vertices " << s.vertices_in << " in, " << s.vertices_out
+          << " out; " << s.triangles << " triangles; " << s.targets << " morph targets";
+  if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";
+  ctx.err << "; " << s.clips << " clips; " << s.skins << " skins; weights " << s.weights_bytes << " bytes; " << bytes
+          << " bytes written\n";
+  if (!o.quantize && o.compress == "none") return;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s: max position error %.4g Quake units (%.1f%% of the MD2's half step, %llu axis values over it)",
+                file.c_str(), s.max_error, 100.0 * s.max_error_ratio, static_cast<unsigned long long>(s.over_budget));
+  ctx.err << line;
+  if (s.normal_components_clamped) ctx.err << "; " << s.normal_components_clamped << " normal-delta components clamped";
+  if (s.float_texcoords) ctx.err << "; texcoords kept float (some outside [0, 1])";
+  if (s.uncompressed_bytes) ctx.err << "; buffer data " << s.uncompressed_bytes << " bytes before compression";
+  ctx.err << '\n';
+}
+
+// One frame alone (--frame N): a static mesh, as Draco needs.
+md2::Model single_frame(const md2::Model& m, uint32_t frame) {
+  md2::Model one = m;
+  one.frames = {m.frames[frame]};
+  return one;
+}
+
+int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,
+                 const std::vector<md2::GltfSkin>& skins, const std::optional<Weapon>& weapon, const fs::path& out_path,
+                 Context& ctx) {
+  md2::GltfOptions g = gltf_options(o, input);
+  name_gltf_files(out_path, skins.size() + (weapon ? weapon->skins.size() : 0), g);
+  md2::Model body_one, weapon_one;
+  const md2::Model* body = &m;
+  const md2::Model* arm = weapon ? &weapon->model() : nullptr;
   if (o.frame >= 0) {
-    one = m;
-    one.frames = {m.frames[frame]};
+    const auto frame = static_cast<uint32_t>(o.frame);
+    body_one = single_frame(m, frame);
+    body = &body_one;
+    if (arm) weapon_one = single_frame(*arm, weapon_frame(*arm, frame)), arm = &weapon_one;
     clips.clear();
     g.base_frame = 0;
   }
-  const md2::GltfOutput out = md2::write_gltf(o.frame >= 0 ? one : m, clips, skins, g);
+  std::vector<md2::GltfMesh> meshes = {{body, {}, skins, g.name}};
+  if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon"});
+  const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
   if (out.stats.draco_skipped) {
-    ctx.err << file << ": warning[GLTF_DRACO_SKIPPED]: KHR_draco_mesh_compression cannot hold morph targets, so the "
+    ctx.err << input.name << ": warning[GLTF_DRACO_SKIPPED]: KHR_draco_mesh_compression cannot hold morph targets, so the "
             << out.stats.targets << " targets were written without it; use --frame N for a static Draco mesh, or "
             << "--compress meshopt for the animation\n";
     if (ctx.stats) ++ctx.stats->warnings;
   }
-  const std::vector<OutFile> files = gltf_files(out_path, g, out, skins);
+  std::vector<md2::GltfSkin> all = skins;
+  if (weapon) all.insert(all.end(), weapon->skins.begin(), weapon->skins.end());
+  const std::vector<OutFile> files = gltf_files(out_path, g, out, all);
   OutputSet set(ctx);
   for (const OutFile& f : files)
     if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
-  if (ctx.verbosity > 0) {
-    const md2::GltfStats& s = out.stats;
-    uint64_t bytes = 0;
-    for (const OutFile& f : files)
-      for (const auto& piece : f.pieces) bytes += piece.size();
-    ctx.err << file << " -> " << out_path.string() << ": vertices " << s.vertices_in << " in, " << s.vertices_out
-            << " out; " << s.triangles << " triangles; " << s.targets << " morph targets";
-    if (s.zero_targets_dropped) ctx.err << " (" << s.zero_targets_dropped << " frames equal to the base)";
-    ctx.err << "; " << s.clips << " clips; " << s.skins << " skins; weights " << s.weights_bytes << " bytes; "
-            << bytes << " bytes written\n";
-    if (o.quantize || o.compress != "none") {
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "%s: max position error %.4g Quake units (%.1f%% of the MD2's half step, %llu axis values over it)",
-                    file.c_str(), s.max_error, 100.0 * s.max_error_ratio, static_cast<unsigned long long>(s.over_budget));
-      ctx.err << line;
-      if (s.normal_components_clamped) ctx.err << "; " << s.normal_components_clamped << " normal-delta components clamped";
-      if (s.float_texcoords) ctx.err << "; texcoords kept float (some outside [0, 1])";
-      if (s.uncompressed_bytes) ctx.err << "; buffer data " << s.uncompressed_bytes << " bytes before compression";
-      ctx.err << '\n';
-    }
-  }
+  if (ctx.verbosity > 0) report_gltf(o, input.name, out_path, out, files, ctx);
   return kExitOk;
+}
+
+bool check_frames(const ConvertOptions& o, const md2::Model& m, const std::string& file, const Context& ctx) {
+  if (o.base_frame >= m.frames.size()) {
+    ctx.err << file << ": error[USAGE]: --base-frame " << o.base_frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    return false;
+  }
+  if (o.frame >= 0 && static_cast<uint64_t>(o.frame) >= m.frames.size()) {
+    ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    return false;
+  }
+  return true;
+}
+
+// Converts one input (a model, or a player's body with its weapon); returns its exit status.
+int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out_path, Context& ctx) {
+  const Loaded l = load_md2(input, o.strict, ctx);
+  report_load(ctx, input.name, l);
+  if (!l.ok()) return kExitBadInput;
+  const md2::Model& m = *l.result.model;
+  if (!check_frames(o, m, input.name, ctx)) return kExitUsage;
+  std::vector<md2::Clip> clips;
+  if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
+  const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
+  std::vector<md2::GltfSkin> skins;
+  if (!resolve_skins(skin_args, input, l.result, ctx, skins)) return kExitBadInput;
+  if (out_path.extension() == ".obj")
+    return convert_obj(o, m, o.frame < 0 ? 0 : static_cast<uint32_t>(o.frame), skins, input.name, out_path, ctx);
+  std::optional<Weapon> weapon;
+  if (const int s = load_weapon(input, m, o.weapon, &skin_args, ctx, weapon); s != kExitOk) return s;
+  return convert_gltf(o, input, m, std::move(clips), skins, weapon, out_path, ctx);
 }
 
 }  // namespace
@@ -149,6 +183,11 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable; the first is the default)")
       ->check(CLI::ExistingFile);
+  c->add_option("--palette", o.palette,
+                "Palette for PCX skins that carry none: a colormap.pcx or 768 raw bytes (.pal, .lmp); default: the "
+                "game folder's pics/colormap.pcx, else the built-in Quake 2 palette")
+      ->check(CLI::ExistingFile);
+  add_weapon_flags(c, o.weapon);
   c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
       ->check(CLI::IsMember({"sparse", "dense"}))
       ->capture_default_str();

@@ -9,7 +9,9 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "gamefs.hpp"
 #include "io.hpp"
+#include "player.hpp"
 
 namespace md2tool {
 namespace {
@@ -132,6 +134,46 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
   os << '\n';
 }
 
+// Where the model's skins and palette are looked up, and what a player folder holds.
+struct Surroundings {
+  GameDir game;
+  std::shared_ptr<const PlayerFolder> player;
+};
+
+ordered_json names_json(const std::vector<FileRef>& files) {
+  ordered_json a = ordered_json::array();
+  for (const FileRef& f : files) a.push_back(f.shown);
+  return a;
+}
+
+void add_surroundings(ordered_json& j, const Surroundings& s) {
+  j["game_dir"] = s.game.empty() ? ordered_json(nullptr) : ordered_json{{"path", s.game.shown}, {"reason", s.game.reason}};
+  if (!s.player) return;
+  const PlayerFolder& p = *s.player;
+  j["player"] = {{"name", p.name},
+                 {"weapon", p.weapon ? ordered_json(p.weapon->shown) : ordered_json(nullptr)},
+                 {"weapon_skin", p.weapon_skin ? ordered_json(p.weapon_skin->shown) : ordered_json(nullptr)},
+                 {"vweps", names_json(p.vweps)},
+                 {"skins", names_json(p.skins)},
+                 {"icons", names_json(p.icons)}};
+}
+
+void surroundings_text(std::ostream& os, const Surroundings& s) {
+  os << "  game folder: " << (s.game.empty() ? "none found" : s.game.shown + " (" + s.game.reason + ")") << '\n';
+  if (!s.player) return;
+  const PlayerFolder& p = *s.player;
+  const auto list = [&](const char* what, const std::vector<FileRef>& files) {
+    os << "    " << what << " (" << files.size() << "):";
+    for (const FileRef& f : files) os << ' ' << f.filename();
+    os << '\n';
+  };
+  os << "  player " << p.name << ": body tris.md2, weapon " << (p.weapon ? p.weapon->filename() : "none")
+     << ", weapon skin " << (p.weapon_skin ? p.weapon_skin->filename() : "none") << '\n';
+  list("skins", p.skins);
+  list("icons", p.icons);
+  if (!p.vweps.empty()) list("vweps", p.vweps);
+}
+
 }  // namespace
 
 CLI::App* register_info(CLI::App& app, InfoOptions& o) {
@@ -160,8 +202,11 @@ int run_info(const InfoOptions& o, Context& ctx) {
   b.json = o.json;
   return run_batch(inputs, b, {}, ctx, [&](const Input& in, Context& job) {
     const Loaded l = load_md2(in, o.strict, job);
+    Surroundings around;
+    if (l.ok()) around = {find_game_dir(in, *l.result.model, "", job), in.player};
     if (o.json) {
       ordered_json j = report_json(in.name, l.result, o, l.read_error);
+      if (l.ok()) add_surroundings(j, around);
       if (in.pak) {
         j["archive"] = in.pak->shown;
         j["entry"] = in.entry->name;
@@ -176,6 +221,7 @@ int run_info(const InfoOptions& o, Context& ctx) {
         job.out << '\n';
       }
       if (l.read_error.empty() && job.verbosity >= 0) report_text(job.out, in.name, l.result, o);
+      if (l.ok() && job.verbosity >= 0) surroundings_text(job.out, around);
       report_load(job, in.name, l);
     }
     return l.ok() ? kExitOk : kExitBadInput;

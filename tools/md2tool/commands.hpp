@@ -20,6 +20,14 @@ class App;
 
 namespace md2tool {
 
+struct PlayerFolder;
+
+// Player folders: --no-weapon leaves the weapon out; --weapon NAME draws w_NAME.md2 instead.
+struct WeaponArgs {
+  bool no_weapon = false;
+  std::string weapon;
+};
+
 // What one input's job read and wrote, for the batch summary.
 struct JobStats {
   uint64_t bytes_in = 0, bytes_out = 0;
@@ -72,10 +80,15 @@ struct SkinArgs {
   const std::vector<std::string>& files;
   const std::string& game_dir;
   bool strict;
+  const std::string* palette = nullptr;  // --palette: for PCX skins that carry none
 };
-// A model inside a PAK finds its skins inside that PAK (it acts as the game folder).
+// A model inside a PAK finds its skins inside that PAK (it acts as the game folder); a
+// player's body takes every skin of its folder (player.hpp). -v says which game folder.
 bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
                    const Context& ctx, std::vector<md2::GltfSkin>& out);
+// A player's weapon: the folder's weapon.* image, else the skins its MD2 names.
+bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
+                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);
 
 // Writes several files all or nothing: each one atomically; when one fails, those already
 // written by this set are removed (an OBJ sequence, a .gltf with its .bin and PNGs).
@@ -136,6 +149,8 @@ struct ConvertOptions {
   bool strict = false;
   int64_t frame = -1;       // --frame: OBJ's frame (default 0); glTF: one static frame, no animation
   bool all_frames = false;  // OBJ: every keyframe, unbaked
+  std::string palette;      // --palette FILE
+  WeaponArgs weapon;        // player folders: --no-weapon, --weapon NAME
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
 int run_convert(const ConvertOptions& o, Context& ctx);
@@ -158,6 +173,8 @@ struct BakeOptions {
   float scale = 1.0f / 32.0f;
   std::string game_dir;
   std::vector<std::string> skins;
+  std::string palette;  // --palette FILE
+  WeaponArgs weapon;    // player folders: the weapon is baked beside the body
 };
 CLI::App* register_bake(CLI::App& app, BakeOptions& o);
 int run_bake(const BakeOptions& o, Context& ctx);
@@ -183,6 +200,10 @@ struct RenderCmdOptions {
   std::string game_dir;
   std::vector<std::string> skins;
   bool strict = false;
+  std::string palette;   // --palette FILE
+  std::string variant;   // --variant NAME: the skin drawn
+  bool variants = false;  // --sheet --variants: one cell per skin
+  WeaponArgs weapon;
 };
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o);
 int run_render(const RenderCmdOptions& o, Context& ctx);
@@ -190,6 +211,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx);
 // ---- md2tool make-sample
 struct SampleOptions {
   std::string out_dir = "sample";
+  bool player = false;  // --player: players/robot/ as a Quake 2 player folder
 };
 CLI::App* register_sample(CLI::App& app, SampleOptions& o);
 int run_sample(const SampleOptions& o, Context& ctx);

@@ -14,6 +14,7 @@ namespace md2tool {
 
 struct Context;
 struct ReadResult;
+struct PlayerFolder;
 
 // An opened PAK: its directory, read and checked once, shared by the models inside.
 struct PakArchive {
@@ -32,6 +33,9 @@ struct Input {
   // argument, its path below the folder for a folder's, the entry's path for a PAK's
   // (models/monsters/tank/tris).
   std::filesystem::path rel;
+  bool listed = false;  // found by listing a folder or an archive (not named as an argument)
+  // Set for a player's body (players/NAME/tris.md2): its weapon and skins come with it.
+  std::shared_ptr<const PlayerFolder> player;
 };
 
 struct InputList {
@@ -41,7 +45,14 @@ struct InputList {
   bool batch = false;               // several inputs, or a folder or archive argument
 };
 
-// Expands the arguments in order (a folder's files sorted by path). Problems are printed to
+// Opens an archive: the header and the directory, checked (refused entries are warnings, or
+// errors with strict). Null after printing why not.
+std::shared_ptr<PakArchive> open_pak(const std::filesystem::path& path, const std::string& shown, bool strict,
+                                     const Context& ctx);
+
+// Expands the arguments in order (a folder's files sorted by path). A player folder's body
+// brings its weapon and skins; a listed weapon.md2 or w_*.md2 of such a folder is not an
+// input of its own. Problems are printed to
 // ctx.err: an unreadable argument or a broken archive is a failure; an archive's refused
 // entries are warnings (errors with strict), and such an entry is never read.
 InputList collect_inputs(const std::vector<std::string>& args, bool recursive, bool strict, const Context& ctx);

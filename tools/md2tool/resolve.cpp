@@ -5,6 +5,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "io.hpp"
+#include "player.hpp"
 #include "skins.hpp"
 
 namespace md2tool {
@@ -55,56 +56,105 @@ bool resolve_clips(const std::string& clips, float fps, const md2::Model& m, con
   return true;
 }
 
-bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
-                   const Context& ctx, std::vector<md2::GltfSkin>& skins) {
-  const std::string& model_file = model.name;
-  std::vector<FoundSkin> found;
-  std::vector<md2::Diagnostic> skin_diags;
-  if (!args.files.empty()) {
-    for (const std::string& s : args.files) found.push_back({s, fs::path(s).stem().string()});
-  } else {
-    SkinLookup lookup = model.pak ? find_skins_in_pak(*decoded.model, decoded.header, model.pak->index, model.entry->name, model.file)
-                                  : find_skins(*decoded.model, decoded.header, {model.file, args.game_dir});
-    found = std::move(lookup.skins);
-    skin_diags = std::move(lookup.diagnostics);
+namespace {
+
+// The palette for a PCX that has none: --palette, else the game folder's pics/colormap.pcx,
+// else the built-in Quake 2 palette; `source` says which, for the note.
+md2::Palette fallback_palette(const SkinArgs& args, const GameDir& game, const Context& ctx, std::string& source) {
+  std::vector<std::pair<std::optional<FileRef>, std::string>> tries;
+  if (args.palette && !args.palette->empty()) tries.push_back({disk_ref(*args.palette), "--palette " + *args.palette});
+  if (auto f = game.find("pics/colormap.pcx")) tries.push_back({f, f->shown});
+  for (const auto& [file, shown] : tries) {
+    ReadResult in = read_ref(*file, kMaxImageFile);
+    md2::PaletteResult p = in.error.empty() ? md2::parse_palette(in.bytes) : md2::PaletteResult{};
+    if (p.palette) {
+      source = "the palette of " + shown;
+      return *p.palette;
+    }
+    ctx.err << file->shown << ": warning[PALETTE_BAD]: " << (in.error.empty() ? md2::message(*p.error) : in.error)
+            << "; not used\n";
   }
-  std::vector<std::string> found_paths;  // beside skins: where each came from
+  source = "the built-in Quake 2 palette";
+  return md2::quake2_palette();
+}
+
+// One image decoded, with the engine's palette when a PCX has none of its own.
+md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const SkinArgs& args, const GameDir& game,
+                             const Context& ctx) {
+  md2::ImageResult img = md2::decode_image(bytes);
+  if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
+  std::string source;
+  const md2::Palette palette = fallback_palette(args, game, ctx, source);
+  img = md2::decode_image(bytes, &palette);
+  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {source}});
+  return img;
+}
+
+}  // namespace
+
+bool load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
+                const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   for (const FoundSkin& f : found) {
-    const std::string where = f.entry ? model.pak->shown + ":" + f.entry->name : f.path.string();
-    // The same file named twice is decoded once (the writer then shares the image).
-    bool again = false;
-    for (std::size_t k = 0; k < skins.size() && !again; ++k)
-      if (found_paths[k] == where) {
-        skins.push_back({f.name, skins[k].png});
-        found_paths.push_back(where);
-        again = true;
-      }
-    if (again) continue;
-    ReadResult in = f.entry ? read_range(f.path, f.entry->offset, f.entry->length, kMaxImageFile) : read_file(f.path, kMaxImageFile);
+    const std::string& where = f.file.shown;
+    ReadResult in = read_ref(f.file, kMaxImageFile);
     if (!in.error.empty()) {
       ctx.err << where << ": " << (args.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
       if (ctx.stats && !args.strict) ++ctx.stats->warnings;
       if (args.strict) return false;
       continue;
     }
-    md2::ImageResult img = md2::decode_image(in.bytes);
-    if (!img.image) {
-      std::vector<md2::Diagnostic> d = {*img.error};
-      promote(d, args.strict);
-      report_diagnostics(ctx, where, d);
-      if (has_error(d)) return false;
-      continue;
-    }
+    md2::ImageResult img = decode_skin(in.bytes, args, game, ctx);
+    std::vector<md2::Diagnostic> d = img.notes;
+    if (img.error) d.push_back(*img.error);
+    promote(d, args.strict);
+    report_diagnostics(ctx, where, d);
+    if (has_error(d)) return false;
+    if (!img.image) continue;
     skins.push_back({f.name, md2::encode_png(*img.image)});
-    found_paths.push_back(where);
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << where << " (" << img.image->width << "x" << img.image->height << ")\n";
+      ctx.err << model_file << ": skin " << f.name << " from " << where << " (" << img.image->width << "x" << img.image->height << ")\n";
   }
-  if (skins.empty())
-    skin_diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
-  promote(skin_diags, args.strict);
-  report_diagnostics(ctx, model_file, skin_diags);
-  return !has_error(skin_diags);
+  return true;
+}
+
+GameDir model_game_dir(const SkinArgs& args, const Input& model, const md2::Model& m, const Context& ctx) {
+  GameDir game = find_game_dir(model, m, args.game_dir, ctx);
+  if (ctx.verbosity > 0)
+    ctx.err << model.name << ": game folder " << (game.empty() ? "none found" : game.shown + " (" + game.reason + ")") << '\n';
+  return game;
+}
+
+bool finish_skins(const SkinArgs& args, const std::string& model_file, std::vector<md2::Diagnostic> diags, bool none,
+                  const Context& ctx) {
+  if (none) diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
+  promote(diags, args.strict);
+  report_diagnostics(ctx, model_file, diags);
+  return !has_error(diags);
+}
+
+bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
+                   std::vector<md2::GltfSkin>& skins) {
+  const GameDir game = model_game_dir(args, model, *decoded.model, ctx);
+  SkinLookup lookup;
+  if (!args.files.empty()) {
+    for (const std::string& s : args.files) lookup.skins.push_back({disk_ref(s), fs::path(s).stem().string()});
+  } else if (model.player) {
+    lookup = player_skins(*decoded.model, *model.player);
+  } else {
+    lookup = find_skins(*decoded.model, decoded.header, model, model_folder(model), game);
+  }
+  if (!load_skins(lookup.skins, args, game, model.name, ctx, skins)) return false;
+  return finish_skins(args, model.name, std::move(lookup.diagnostics), skins.empty(), ctx);
+}
+
+bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
+                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+  const GameDir game = find_game_dir(weapon, *decoded.model, args.game_dir, ctx);
+  SkinLookup lookup;
+  if (player.weapon_skin) lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
+  else lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
+  if (!load_skins(lookup.skins, args, game, weapon.name, ctx, skins)) return false;
+  return finish_skins(args, weapon.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }
 
 bool OutputSet::put(const fs::path& path, std::span<const std::span<const std::byte>> pieces) {

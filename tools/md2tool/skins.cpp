@@ -1,7 +1,8 @@
 #include "skins.hpp"
 
 #include <algorithm>
-#include <cctype>
+#include <filesystem>
+#include <optional>
 #include <system_error>
 
 namespace md2tool {
@@ -9,148 +10,119 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kExtensions[] = {"pcx", "png", "tga", "jpg", "jpeg", "bmp"};
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-// True when `p` exists as a regular file whose real location is inside `root`.
-bool inside(const fs::path& root, const fs::path& p) {
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return false;
-  const fs::path real_root = fs::weakly_canonical(root, ec);
-  if (ec) return false;
-  const fs::path real = fs::weakly_canonical(p, ec);
-  if (ec) return false;
-  const auto [r, q] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
-  return r == real_root.end();
-}
-
-bool unsafe_name(const std::string& name) { return !md2::unsafe_path_reason(name).empty(); }
-
-// A file in `dir` whose stem equals `stem` and whose extension is an image's, ignoring case.
-fs::path find_by_stem(const fs::path& dir, const std::string& stem) {
-  std::error_code ec;
-  std::vector<fs::path> hits;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const fs::path& p = entry.path();
-    if (lower(p.stem().string()) != lower(stem)) continue;
-    const std::string ext = lower(p.extension().string());
-    for (const char* e : kExtensions)
-      if (ext == std::string(".") + e) hits.push_back(p);
-  }
-  if (hits.empty()) return {};
-  // Prefer the order of kExtensions (pcx first, Quake's own), then the name, for determinism.
-  std::sort(hits.begin(), hits.end(), [](const fs::path& a, const fs::path& b) {
-    const auto rank = [](const fs::path& p) {
-      const std::string ext = lower(p.extension().string());
-      for (std::size_t i = 0; i < std::size(kExtensions); ++i)
-        if (ext == std::string(".") + kExtensions[i]) return i;
-      return std::size(kExtensions);
-    };
-    return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
-  });
-  return hits.front();
-}
-
 md2::Diagnostic skin_diag(md2::Code c, uint64_t at, std::vector<std::string> args) {
   return {c, md2::code_info(c).severity, at, std::move(args)};
 }
 
+// An image beside the model with this stem, in the order of preference of image_rank.
+const FileRef* by_stem(const Folder& beside, const std::string& stem) {
+  const FileRef* best = nullptr;
+  for (const FileRef& f : beside.files)
+    if (is_image_name(f.filename()) && lower(f.stem()) == lower(stem) &&
+        (!best || image_rank(f.filename()) < image_rank(best->filename())))
+      best = &f;
+  return best;
+}
+
+// The name relative to the model's own folder (a PAK entry's folder inside the archive).
+std::optional<FileRef> relative_to_model(const Input& in, const std::string& name, bool& refused) {
+  GameDir here;
+  if (in.pak) {
+    const std::string dir = fs::path(game_path(in.entry->name)).parent_path().generic_string();
+    if (const md2::PakEntry* e = in.pak->index.find(dir.empty() ? name : dir + "/" + name))
+      return pak_ref(in.pak, *e);
+    return std::nullopt;
+  }
+  here.dir = in.file.has_parent_path() ? in.file.parent_path() : fs::path(".");
+  here.shown = here.dir.string();
+  return here.find(name, &refused);
+}
+
+std::optional<FileRef> resolve_one(const std::string& name, const Input& in, const Folder& beside, const GameDir& game,
+                                   bool& refused) {
+  const std::string p = game_path(name);
+  if (auto f = game.find(p, &refused)) return f;
+  if (auto f = relative_to_model(in, p, refused)) return f;
+  if (const FileRef* f = beside.find(fs::path(p).filename().string())) return *f;
+  if (const FileRef* f = by_stem(beside, fs::path(p).stem().string())) return *f;
+  return std::nullopt;
+}
+
+// Adds a skin unless the same file is already there; variant names stay unique.
+bool add_skin(std::vector<FoundSkin>& skins, const FileRef& f) {
+  for (const FoundSkin& s : skins)
+    if (s.file.shown == f.shown) return false;
+  std::string name = f.stem();
+  for (int n = 2; std::any_of(skins.begin(), skins.end(), [&](const FoundSkin& s) { return s.name == name; }); ++n)
+    name = f.stem() + "_" + std::to_string(n);
+  skins.push_back({f, name});
+  return true;
+}
+
+// An image named for the model with something added (faerie2 for faerie). A '_' after the
+// stem marks another part (ogros_g_bfg is a weapon's pickup skin, gekk_i an icon), not a skin.
+bool stem_prefixed(const std::string& image_stem, const std::string& stem) {
+  const std::string s = lower(image_stem), m = lower(stem);
+  return s.size() > m.size() && s.starts_with(m) && s[m.size()] != '_';
+}
+
+// No named skin resolved: an image named for the model, or the only one starting with its stem,
+// or Quake's skin.*.
+const FileRef* guess(const Folder& beside, const std::string& stem) {
+  if (const FileRef* f = by_stem(beside, stem)) return f;
+  const FileRef* only = nullptr;
+  int count = 0;
+  for (const FileRef& f : beside.files)
+    if (is_image_name(f.filename()) && stem_prefixed(f.stem(), stem)) only = &f, ++count;
+  if (count == 1) return only;
+  return by_stem(beside, "skin");
+}
+
 }  // namespace
 
-SkinLookup find_skins_in_pak(const md2::Model& m, const md2::Header& h, const md2::PakIndex& pak,
-                             const std::string& model_entry, const fs::path& archive) {
+SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in, const Folder& beside,
+                      const GameDir& game) {
   SkinLookup out;
-  const std::string dir = fs::path(model_entry).parent_path().generic_string();
-  const auto beside = [&](const std::string& file) { return dir.empty() ? file : dir + "/" + file; };
-  // An image entry beside the model with this stem, in the order of kExtensions.
-  const auto by_stem = [&](const std::string& stem) -> const md2::PakEntry* {
-    for (const char* e : kExtensions)
-      if (const md2::PakEntry* hit = pak.find(beside(stem + "." + e))) return hit;
-    return nullptr;
-  };
   for (std::size_t i = 0; i < m.skins.size(); ++i) {
     const std::string& name = m.skins[i];
-    if (name.empty()) continue;
+    if (name.empty()) continue;  // ignored at decode, with its own warning
     const uint64_t at = static_cast<uint64_t>(h.ofs_skins) + md2::kSkinNameSize * i;
-    if (unsafe_name(name)) {
+    if (!md2::unsafe_path_reason(name).empty()) {
       out.diagnostics.push_back(skin_diag(md2::Code::SKIN_PATH_REFUSED, at, {std::to_string(i), name}));
       continue;
     }
-    const md2::PakEntry* e = pak.find(name);
-    if (!e) e = pak.find(beside(fs::path(name).filename().string()));
-    if (!e) e = by_stem(fs::path(name).stem().string());
-    if (!e) {
-      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
-      continue;
+    bool refused = false;
+    const std::optional<FileRef> f = resolve_one(name, in, beside, game, refused);
+    if (!f) {
+      out.diagnostics.push_back(skin_diag(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
+    } else if (!add_skin(out.skins, *f)) {
+      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_DUPLICATE, at, {std::to_string(i), name}));
     }
-    out.skins.push_back({archive, fs::path(name).stem().string(), e});
   }
   if (out.skins.empty()) {
-    for (const std::string& stem : {fs::path(model_entry).stem().string(), std::string("skin")}) {
-      if (const md2::PakEntry* e = by_stem(stem)) {
-        out.diagnostics.push_back(skin_diag(md2::Code::SKIN_GUESSED, md2::field::num_skins, {e->name}));
-        out.skins.push_back({archive, fs::path(e->name).stem().string(), e});
-        break;
-      }
+    const std::string stem = in.pak ? fs::path(game_path(in.entry->name)).stem().string() : in.file.stem().string();
+    if (const FileRef* g = guess(beside, stem)) {
+      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_GUESSED, md2::field::num_skins, {g->filename()}));
+      add_skin(out.skins, *g);
     }
   }
   return out;
 }
 
-SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const SkinSearch& s) {
+SkinLookup player_skins(const md2::Model& m, const PlayerFolder& p) {
   SkinLookup out;
-  const fs::path model_dir = s.model_path.has_parent_path() ? s.model_path.parent_path() : fs::path(".");
-  for (std::size_t i = 0; i < m.skins.size(); ++i) {
-    const std::string& name = m.skins[i];
-    if (name.empty()) continue;  // ignored at decode, with its own warning
-    const uint64_t at = static_cast<uint64_t>(h.ofs_skins) + md2::kSkinNameSize * i;
-    const auto diag = [&](md2::Code c) {
-      out.diagnostics.push_back({c, md2::code_info(c).severity, at, {std::to_string(i), name}});
-    };
-    if (unsafe_name(name)) {
-      diag(md2::Code::SKIN_PATH_REFUSED);
-      continue;
-    }
-    fs::path found;
-    bool refused = false;
-    std::vector<std::pair<fs::path, fs::path>> tries;  // (root, candidate)
-    if (!s.game_dir.empty()) tries.push_back({s.game_dir, s.game_dir / name});
-    tries.push_back({model_dir, model_dir / name});
-    for (const auto& [root, candidate] : tries) {
-      std::error_code ec;
-      if (!fs::exists(candidate, ec)) continue;
-      if (inside(root, candidate)) {
-        found = candidate;
-        break;
-      }
-      refused = true;  // exists, but a link leads outside the root
-    }
-    if (found.empty()) found = find_by_stem(model_dir, fs::path(name).stem().string());
-    if (!found.empty() && !inside(model_dir, found) && !(!s.game_dir.empty() && inside(s.game_dir, found))) {
-      found.clear();
-      refused = true;
-    }
-    if (found.empty()) {
-      diag(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND);
-      continue;
-    }
-    out.skins.push_back({found, fs::path(name).stem().string()});
-  }
-  if (out.skins.empty()) {
-    for (const std::string& stem : {s.model_path.stem().string(), std::string("skin")}) {
-      const fs::path guess = find_by_stem(model_dir, stem);
-      if (!guess.empty() && inside(model_dir, guess)) {
-        out.diagnostics.push_back({md2::Code::SKIN_GUESSED, md2::code_info(md2::Code::SKIN_GUESSED).severity,
-                                   md2::field::num_skins, {guess.filename().string()}});
-        out.skins.push_back({guess, guess.stem().string()});
-        break;
-      }
-    }
-  }
+  std::vector<FileRef> order = p.skins;
+  const auto first = [&](const std::string& stem) {
+    const auto it = std::find_if(order.begin(), order.end(), [&](const FileRef& f) { return lower(f.stem()) == lower(stem); });
+    if (it == order.end()) return false;
+    std::rotate(order.begin(), it, it + 1);
+    return true;
+  };
+  bool named = false;
+  for (const std::string& name : m.skins)
+    if (!named && !name.empty()) named = first(fs::path(game_path(name)).stem().string());
+  if (!named) first(p.name);
+  for (const FileRef& f : order) add_skin(out.skins, f);
   return out;
 }
 

@@ -1,25 +1,20 @@
-// Finding a model's skin images on disk. Skin names come from an untrusted file: a name that
-// is absolute, has a '..' component, or resolves (through links) outside the allowed roots is
-// refused and never opened.
+// Finding a model's skin images. Skin names come from an untrusted file: a name that is
+// absolute, has a '..' component, or resolves (through links) outside the model's folder and
+// the game folder is refused and never opened.
 #pragma once
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "gamefs.hpp"
 #include "md2/md2.hpp"
+#include "player.hpp"
 
 namespace md2tool {
 
-struct SkinSearch {
-  std::filesystem::path model_path;
-  std::filesystem::path game_dir;  // empty: none
-};
-
 struct FoundSkin {
-  std::filesystem::path path;  // the image file to read (the archive, for an entry)
-  std::string name;            // the variant name
-  const md2::PakEntry* entry = nullptr;  // set when the image is an entry of a PAK
+  FileRef file;
+  std::string name;  // the variant name: the file's stem, unique within the model
 };
 
 struct SkinLookup {
@@ -27,15 +22,17 @@ struct SkinLookup {
   std::vector<md2::Diagnostic> diagnostics;  // offsets point at the skin names in the MD2
 };
 
-// Tries each name relative to --game-dir and to the model's folder, then the same base name
-// with another extension (pcx, png, tga, jpg, jpeg, bmp; any letter case) beside the model;
-// when no name resolves, <model stem>.* or skin.* beside the model (a note says so).
-SkinLookup find_skins(const md2::Model& model, const md2::Header& header, const SkinSearch& search);
+// The skins the MD2 names, as the engine would find them: each name ('\' read as '/') in the
+// game folder, then relative to the model's folder, then its file name beside the model, then
+// its stem with another image extension beside the model. Names that resolve to one file give
+// one skin (SKIN_DUPLICATE). When no name resolves: <stem>.* beside the model, else the one
+// image beside it whose name starts with the model's stem, else skin.* (SKIN_GUESSED); never
+// an unrelated image.
+SkinLookup find_skins(const md2::Model& model, const md2::Header& header, const Input& input, const Folder& beside,
+                      const GameDir& game);
 
-// The same lookup inside a PAK for the model at `model_entry`: each name as a path in the
-// archive, then beside the model, then its stem with another image extension beside the
-// model; then <model stem>.* or skin.* beside the model. Unsafe names are refused.
-SkinLookup find_skins_in_pak(const md2::Model& model, const md2::Header& header, const md2::PakIndex& pak,
-                             const std::string& model_entry, const std::filesystem::path& archive);
+// A player's skins: every skin image in its folder, the default first: the one the MD2 names
+// (by file stem), else the one named like the folder, else the first by name.
+SkinLookup player_skins(const md2::Model& model, const PlayerFolder& player);
 
 }  // namespace md2tool

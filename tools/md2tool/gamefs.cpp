@@ -1,0 +1,193 @@
+#include "gamefs.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <mutex>
+#include <system_error>
+
+#include "commands.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kImageExtensions[] = {".pcx", ".png", ".tga", ".jpg", ".jpeg", ".bmp"};
+
+// True when `p` is a regular file whose real location is inside `root`.
+bool inside(const fs::path& root, const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;
+  const fs::path real_root = fs::weakly_canonical(root, ec);
+  if (ec) return false;
+  const fs::path real = fs::weakly_canonical(p, ec);
+  if (ec) return false;
+  const auto [r, q] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  return r == real_root.end();
+}
+
+std::vector<std::string> components(const fs::path& p) {
+  std::vector<std::string> out;
+  for (const fs::path& c : p)
+    if (!c.empty() && c != "/" && c != ".") out.push_back(lower(c.string()));
+  return out;
+}
+
+// The folder above `dir` whose tail is the skin name's folders, or "" when they do not match.
+fs::path tail_match(const fs::path& dir, const std::string& name) {
+  const std::vector<std::string> want = components(fs::path(game_path(name)).parent_path());
+  const std::vector<std::string> have = components(dir);
+  if (want.empty() || want.size() > have.size()) return {};
+  if (!std::equal(want.begin(), want.end(), have.end() - static_cast<std::ptrdiff_t>(want.size()))) return {};
+  fs::path up = dir;
+  for (std::size_t i = 0; i < want.size(); ++i) up = up.parent_path();
+  return up.empty() ? fs::path(".") : up;
+}
+
+// pak*.pak directly in `dir`, in the order id's file system searches them (pak9 before pak0).
+std::vector<fs::path> pak_files(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string n = lower(it->path().filename().string());
+    if (n.starts_with("pak") && n.ends_with(".pak") && it->is_regular_file(ec)) out.push_back(it->path());
+  }
+  std::sort(out.begin(), out.end(), [](const fs::path& a, const fs::path& b) { return b < a; });
+  return out;
+}
+
+bool holds_game_data(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir / "pics", ec) || !pak_files(dir).empty();
+}
+
+// A game folder's archives are opened once per process, whichever model needs them first
+// (their refused entries are reported once), and shared by the worker threads.
+std::vector<std::shared_ptr<const PakArchive>> game_paks(const fs::path& dir, const Context& ctx) {
+  static std::mutex mu;
+  static std::map<fs::path, std::vector<std::shared_ptr<const PakArchive>>> cache;
+  std::error_code ec;
+  const fs::path key = fs::weakly_canonical(dir, ec);
+  std::lock_guard lock(mu);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  std::vector<std::shared_ptr<const PakArchive>> paks;
+  for (const fs::path& p : pak_files(dir))
+    if (auto pak = open_pak(p, p.string(), false, ctx)) paks.push_back(std::move(pak));
+  return cache[key] = paks;
+}
+
+GameDir on_disk(const fs::path& dir, std::string reason, const Context& ctx) {
+  GameDir g;
+  g.dir = dir;
+  g.shown = dir.string();
+  g.reason = std::move(reason);
+  g.paks = game_paks(dir, ctx);
+  return g;
+}
+
+}  // namespace
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string game_path(const std::string& name) {
+  std::string p = name;
+  std::replace(p.begin(), p.end(), '\\', '/');
+  return p;
+}
+
+std::size_t image_rank(const std::string& filename) {
+  const std::string ext = lower(fs::path(filename).extension().string());
+  for (std::size_t i = 0; i < std::size(kImageExtensions); ++i)
+    if (ext == kImageExtensions[i]) return i;
+  return std::size(kImageExtensions);
+}
+
+bool is_image_name(const std::string& filename) { return image_rank(filename) < std::size(kImageExtensions); }
+
+std::string FileRef::filename() const { return fs::path(entry ? game_path(entry->name) : path.string()).filename().string(); }
+std::string FileRef::stem() const { return fs::path(filename()).stem().string(); }
+
+ReadResult read_ref(const FileRef& f, uint64_t max_bytes) {
+  if (f.entry) return read_range(f.path, f.entry->offset, f.entry->length, max_bytes);
+  return read_file(f.path, max_bytes);
+}
+
+Input input_of(const FileRef& f, const fs::path& rel) { return {f.shown, f.path, f.pak, f.entry, rel, false, nullptr}; }
+
+FileRef disk_ref(const fs::path& p) { return {p.string(), p, nullptr, nullptr}; }
+FileRef pak_ref(const std::shared_ptr<const PakArchive>& pak, const md2::PakEntry& e) {
+  return {pak->shown + ":" + e.name, pak->path, pak, &e};
+}
+
+const FileRef* Folder::find(const std::string& filename) const {
+  const std::string want = lower(filename);
+  for (const FileRef& f : files)
+    if (lower(f.filename()) == want) return &f;
+  return nullptr;
+}
+
+Folder model_folder(const Input& model) {
+  Folder out;
+  if (model.pak) {
+    const std::string dir = lower(fs::path(model.entry->name).parent_path().generic_string());
+    out.shown = model.pak->shown + ":" + dir;
+    for (const md2::PakEntry& e : model.pak->index.entries)
+      if (lower(fs::path(e.name).parent_path().generic_string()) == dir)
+        out.files.push_back(pak_ref(model.pak, e));
+  } else {
+    const fs::path dir = model.file.has_parent_path() ? model.file.parent_path() : fs::path(".");
+    out.shown = dir.string();
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      if (inside(dir, it->path())) out.files.push_back(disk_ref(it->path()));
+  }
+  std::sort(out.files.begin(), out.files.end(), [](const FileRef& a, const FileRef& b) { return a.filename() < b.filename(); });
+  return out;
+}
+
+std::optional<FileRef> GameDir::find(const std::string& name, bool* refused) const {
+  const std::string p = game_path(name);
+  if (!md2::unsafe_path_reason(p).empty()) return std::nullopt;
+  if (pak) {
+    if (const md2::PakEntry* e = pak->index.find(p)) return pak_ref(pak, *e);
+    return std::nullopt;
+  }
+  for (const auto& a : paks)
+    if (const md2::PakEntry* e = a->index.find(p)) return pak_ref(a, *e);
+  if (dir.empty()) return std::nullopt;
+  const fs::path candidate = dir / p;
+  std::error_code ec;
+  if (!fs::exists(candidate, ec)) return std::nullopt;
+  if (inside(dir, candidate)) return disk_ref(candidate);
+  if (refused) *refused = true;
+  return std::nullopt;
+}
+
+GameDir find_game_dir(const Input& model, const md2::Model& m, const std::string& flag, const Context& ctx) {
+  if (!flag.empty()) return on_disk(flag, "--game-dir", ctx);
+  if (model.pak) {
+    GameDir g;
+    g.pak = model.pak;
+    g.shown = model.pak->shown;
+    g.reason = "the model's archive";
+    return g;
+  }
+  std::error_code ec;
+  const fs::path dir = fs::absolute(model.file, ec).parent_path();
+  for (const std::string& name : m.skins)
+    if (const fs::path up = tail_match(dir, name); !up.empty())
+      return on_disk(up, "skin name " + game_path(name) + " matches the model's path", ctx);
+  // A game folder is a few levels up at most (baseq2/models/monsters/tank/tris.md2 is four).
+  fs::path up = dir;
+  for (int level = 0; level < 8 && !up.empty(); ++level, up = up.parent_path()) {
+    if (holds_game_data(up)) return on_disk(up, "holds pics/ or pak*.pak", ctx);
+    if (up == up.parent_path()) break;
+  }
+  return {};
+}
+
+}  // namespace md2tool

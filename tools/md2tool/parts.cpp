@@ -1,0 +1,61 @@
+#include "parts.hpp"
+
+#include <algorithm>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli.hpp"
+#include "player.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+void add_weapon_flags(CLI::App* c, WeaponArgs& o) {
+  auto* none = c->add_flag("--no-weapon", o.no_weapon, "Player folders: leave the weapon out");
+  c->add_option("--weapon", o.weapon, "Player folders: draw this w_*.md2 (e.g. w_railgun) instead of weapon.md2")
+      ->excludes(none);
+}
+
+namespace {
+
+// The model file the weapon comes from, or null (with a message when --weapon names none).
+const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::string& body, const Context& ctx, bool& bad) {
+  if (w.weapon.empty()) return p.weapon ? &*p.weapon : nullptr;
+  for (const FileRef& f : p.vweps)
+    if (lower(f.stem()) == lower(w.weapon) || lower(f.filename()) == lower(w.weapon)) return &f;
+  std::string have;
+  for (const FileRef& f : p.vweps) have += (have.empty() ? "" : ", ") + f.stem();
+  ctx.err << body << ": error[USAGE]: --weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
+  bad = true;
+  return nullptr;
+}
+
+}  // namespace
+
+int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, const SkinArgs* skins,
+                const Context& ctx, std::optional<Weapon>& out) {
+  out.reset();
+  if (!body.player || w.no_weapon) return kExitOk;
+  bool bad = false;
+  const FileRef* file = pick(*body.player, w, body.name, ctx, bad);
+  if (!file) return bad ? kExitUsage : kExitOk;
+  Weapon weapon{input_of(*file, fs::path(body.rel).replace_filename(file->stem())), {}, {}};
+  weapon.loaded = load_md2(weapon.input, skins && skins->strict, ctx);
+  report_load(ctx, weapon.input.name, weapon.loaded);
+  if (!weapon.loaded.ok()) return kExitBadInput;
+  const std::size_t nw = weapon.model().frames.size(), nb = body_model.frames.size();
+  if (nw != nb) {
+    md2::Diagnostic d{md2::Code::PLAYER_WEAPON_FRAMES, md2::Severity::warning, md2::field::num_frames,
+                      {std::to_string(nw), std::to_string(nb)}};
+    if (skins && skins->strict) d.severity = md2::Severity::error;
+    report_diagnostics(ctx, weapon.input.name, {d});
+    if (d.severity == md2::Severity::error) return kExitBadInput;
+  }
+  if (skins && !resolve_weapon_skins(*skins, weapon.input, weapon.loaded.result, *body.player, ctx, weapon.skins))
+    return kExitBadInput;
+  out = std::move(weapon);
+  return kExitOk;
+}
+
+}  // namespace md2tool

@@ -1,0 +1,65 @@
+#include "player.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_icon(const std::string& stem) { return lower(stem).ends_with("_i"); }
+
+std::string folder_name(const Input& body) {
+  const std::string p = body.pak ? game_path(body.entry->name) : fs::absolute(body.file).generic_string();
+  return fs::path(p).parent_path().filename().string();
+}
+
+bool in_players(const Input& body) {
+  const std::string p = body.pak ? game_path(body.entry->name) : fs::absolute(body.file).generic_string();
+  return lower(fs::path(p).parent_path().parent_path().filename().string()) == "players";
+}
+
+// One image per stem: pcx before the others (Quake's own format), as the folder lists them.
+void add_image(std::vector<FileRef>& list, const FileRef& f) {
+  for (FileRef& have : list)
+    if (lower(have.stem()) == lower(f.stem())) {
+      if (image_rank(f.filename()) < image_rank(have.filename())) have = f;
+      return;
+    }
+  list.push_back(f);
+}
+
+}  // namespace
+
+bool is_player_part(const std::string& filename) {
+  const std::string n = lower(filename);
+  return n == "weapon.md2" || (n.starts_with("w_") && n.ends_with(".md2"));
+}
+
+std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder& folder) {
+  const std::string file = lower(body.pak ? fs::path(game_path(body.entry->name)).filename().string() : body.file.filename().string());
+  if (file != "tris.md2") return nullptr;
+  auto p = std::make_shared<PlayerFolder>();
+  p->name = folder_name(body);
+  bool icons = false;
+  for (const FileRef& f : folder.files) {
+    const std::string n = lower(f.filename()), stem = lower(f.stem());
+    if (n == "weapon.md2") p->weapon = f;
+    else if (is_player_part(n)) p->vweps.push_back(f);
+    else if (!is_image_name(n)) continue;
+    else if (is_icon(stem)) p->icons.push_back(f), icons = true;
+    else if (stem == "weapon") {
+      if (!p->weapon_skin || image_rank(n) < image_rank(p->weapon_skin->filename())) p->weapon_skin = f;
+    }
+    else add_image(p->skins, f);
+  }
+  if (!in_players(body) && !p->weapon && !icons) return nullptr;
+  // A VWep model's skin (w_railgun.pcx beside w_railgun.md2) is a weapon's, not the player's.
+  std::erase_if(p->skins, [&](const FileRef& s) {
+    return std::any_of(p->vweps.begin(), p->vweps.end(), [&](const FileRef& w) { return lower(w.stem()) == lower(s.stem()); });
+  });
+  return p;
+}
+
+}  // namespace md2tool
