@@ -295,11 +295,11 @@ TEST(GameDir, PaletteLessSkinTakesTheGameFoldersColormapOrTheBuiltInPalette) {
   write_bytes(dir / "game/models/items/box/skin.pcx", pcx(flat(kRed), false));
   const CliResult r = run_cli({"convert", "-v", (dir / "game/models/items/box/tris.md2").string(), "-o", (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("(skin name models/items/box/skin.pcx matches the model's path)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(skin names match the model's path, and it holds pics/ or pak*.pak)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("colormap.pcx"), std::string::npos) << r.err;
   EXPECT_EQ(material_colour(Gltf::from_glb(read_bytes(dir / "a.glb")), 0), (Rgb{90, 60, 30}));
   const auto info = nlohmann::json::parse(run_cli({"info", "--json", (dir / "game/models/items/box/tris.md2").string()}).out);
-  EXPECT_EQ(info["game_dir"]["reason"], "skin name models/items/box/skin.pcx matches the model's path");
+  EXPECT_EQ(info["game_dir"]["reason"], "skin names match the model's path, and it holds pics/ or pak*.pak");
   // --palette wins over the colormap.
   Bytes raw(768, std::byte{0});
   raw[3] = std::byte{7}, raw[4] = std::byte{8}, raw[5] = std::byte{9};
@@ -532,6 +532,8 @@ TEST(Player, VWepModelsAreListedAndWeaponPicksOne) {
   const Gltf g = Gltf::from_glb(read_bytes(dir / "r.glb"));
   const std::vector<md2::Clip> clips = md2::make_clips(p.body, md2::ClipMode::automatic);
   expect_node_follows(g, 1, rail, clips, body_frame);
+  const int rail_material = g.j["meshes"][1]["primitives"][0]["material"];
+  EXPECT_EQ(material_colour(g, rail_material), kBlue) << "a VWep wears its own image";
   const CliResult bad = run_cli({"convert", p.dir.string(), "--weapon", "w_bfg", "-o", (dir / "b.glb").string()});
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("--weapon w_bfg: the folder has w_railgun"), std::string::npos) << bad.err;
@@ -539,4 +541,68 @@ TEST(Player, VWepModelsAreListedAndWeaponPicksOne) {
   // The batch converts the folder once: neither weapon model on its own.
   ASSERT_EQ(run_cli({"convert", "-r", dir.string(), "--out-dir", (dir / "out").string()}).code, 0);
   EXPECT_EQ(tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
+}
+
+TEST(Skins, ASkinNameCannotMakeAnAncestorAGameFolder) {
+  // A hostile name whose folders end the model's path would make the folder above them a root
+  // to read any image from; without game data there it is not a game folder.
+  const fs::path dir = temp_dir();
+  fs::create_directories(dir / "home/downloads/evil");
+  fs::create_directories(dir / "home/Pictures");
+  md2::Model m = md2::make_sample().model;
+  m.skins = {"downloads/evil/x.pcx", "Pictures/secret.pcx"};
+  write_bytes(dir / "home/downloads/evil/evil.md2", md2::encode(m));
+  write_bytes(dir / "home/Pictures/secret.pcx", pcx(flat(kRed)));
+  const CliResult r = run_cli({"convert", "-v", (dir / "home/downloads/evil/evil.md2").string(), "-o", (dir / "e.glb").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("game folder none found"), std::string::npos) << r.err;
+  EXPECT_FALSE(Gltf::from_glb(read_bytes(dir / "e.glb")).j.contains("images")) << r.err;
+}
+
+TEST(Skins, TwoNamesOfOneFileGiveOneVariant) {
+  const fs::path dir = temp_dir();
+  md2::Model m = md2::make_sample().model;
+  m.skins = {"models/x/skin.pcx", "skin.pcx"};
+  fs::create_directories(dir / "game/pics");
+  fs::create_directories(dir / "game/models/x");
+  write_bytes(dir / "game/models/x/tris.md2", md2::encode(m));
+  write_bytes(dir / "game/models/x/skin.pcx", pcx(flat(kRed)));
+  const CliResult r = run_cli({"convert", (dir / "game/models/x/tris.md2").string(), "-o", (dir / "x.glb").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(Gltf::from_glb(read_bytes(dir / "x.glb")).j["materials"].size(), 1u);
+  EXPECT_NE(r.err.find("note[SKIN_DUPLICATE]: skin 1 (skin.pcx)"), std::string::npos) << r.err;
+}
+
+TEST(GameDir, ABadPaletteIsReportedOnceAndStrictFailsOnIt) {
+  const fs::path dir = temp_dir();
+  md2::Model m = md2::make_sample().model;
+  m.skins = {"a.pcx", "b.pcx"};
+  fs::create_directories(dir / "game/pics");
+  fs::create_directories(dir / "game/models/x");
+  write_bytes(dir / "game/pics/colormap.pcx", Bytes(100, std::byte{1}));  // not a palette
+  write_bytes(dir / "game/models/x/tris.md2", md2::encode(m));
+  write_bytes(dir / "game/models/x/a.pcx", pcx(flat(kRed), false));
+  write_bytes(dir / "game/models/x/b.pcx", pcx(flat(kBlue), false));
+  const std::string model = (dir / "game/models/x/tris.md2").string();
+  const CliResult r = run_cli({"convert", model, "-o", (dir / "x.glb").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count(r.err, "warning[PALETTE_BAD]"), 1u) << r.err;
+  EXPECT_EQ(count(r.err, "decoded with the built-in Quake 2 palette"), 2u) << r.err;
+  EXPECT_EQ(run_cli({"convert", "-q", "--strict", model, "-o", (dir / "y.glb").string()}).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "y.glb"));
+  // A --palette that is not one fails the input.
+  write_bytes(dir / "bad.pal", Bytes(10, std::byte{0}));
+  const CliResult b = run_cli({"convert", model, "--palette", (dir / "bad.pal").string(), "-o", (dir / "z.glb").string()});
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("error[PALETTE_BAD]"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(dir / "z.glb"));
+}
+
+TEST(Player, BakingToTheWeaponsNameKeepsBoth) {
+  const fs::path dir = temp_dir();
+  const Player p = write_player(dir);
+  ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "-o", (dir / "out/weapon_baked.md2").string()}).code, 0);
+  EXPECT_TRUE(md2::decode(read_bytes(dir / "out/weapon_baked.md2")).ok());
+  EXPECT_EQ(md2::decode(read_bytes(dir / "out/weapon_baked.md2")).model->num_xyz, p.body.num_xyz);
+  EXPECT_EQ(md2::decode(read_bytes(dir / "out/weapon_baked_weapon.md2")).model->num_xyz, p.weapon.num_xyz);
 }

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <map>
 #include <mutex>
+#include <ostream>
+#include <sstream>
 #include <system_error>
 
 #include "commands.hpp"
@@ -64,17 +66,48 @@ bool holds_game_data(const fs::path& dir) {
 
 // A game folder's archives are opened once per process, whichever model needs them first
 // (their refused entries are reported once), and shared by the worker threads.
+// The key is each archive's real path, size and time, so a rewritten archive is read again.
+std::string paks_key(const std::vector<fs::path>& paks) {
+  std::string key;
+  for (const fs::path& p : paks) {
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(p, ec);
+    if (ec) return {};
+    const auto size = fs::file_size(p, ec);
+    const auto time = fs::last_write_time(p, ec).time_since_epoch().count();
+    if (ec) return {};
+    key += real.string() + '|' + std::to_string(size) + '|' + std::to_string(time) + '\n';
+  }
+  return key;
+}
+
+// An archive of the game folder is not what the user asked to convert: one that cannot be
+// used is skipped with one warning (the first job that needs it says so), never an error.
+std::shared_ptr<PakArchive> open_game_pak(const fs::path& p, const Context& ctx) {
+  std::ostringstream why;
+  const Context quiet{ctx.out, why, -1, ctx.max_output, nullptr, false};
+  std::shared_ptr<PakArchive> pak = open_pak(p, p.string(), false, quiet);
+  if (!pak) {
+    std::string first = why.str().substr(0, why.str().find('\n'));
+    ctx.err << p.string() << ": warning[GAME_PAK_SKIPPED]: the game folder's archive is not used: " << first << '\n';
+    if (ctx.stats) ++ctx.stats->warnings;
+  }
+  return pak;
+}
+
 std::vector<std::shared_ptr<const PakArchive>> game_paks(const fs::path& dir, const Context& ctx) {
   static std::mutex mu;
-  static std::map<fs::path, std::vector<std::shared_ptr<const PakArchive>>> cache;
-  std::error_code ec;
-  const fs::path key = fs::weakly_canonical(dir, ec);
+  static std::map<std::string, std::vector<std::shared_ptr<const PakArchive>>> cache;
+  const std::vector<fs::path> files = pak_files(dir);
+  if (files.empty()) return {};
+  const std::string key = paks_key(files);
   std::lock_guard lock(mu);
-  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  if (const auto it = cache.find(key); !key.empty() && it != cache.end()) return it->second;
   std::vector<std::shared_ptr<const PakArchive>> paks;
-  for (const fs::path& p : pak_files(dir))
-    if (auto pak = open_pak(p, p.string(), false, ctx)) paks.push_back(std::move(pak));
-  return cache[key] = paks;
+  for (const fs::path& p : files)
+    if (auto pak = open_game_pak(p, ctx)) paks.push_back(std::move(pak));
+  if (!key.empty()) cache[key] = paks;
+  return paks;
 }
 
 GameDir on_disk(const fs::path& dir, std::string reason, const Context& ctx) {
@@ -108,6 +141,23 @@ std::size_t image_rank(const std::string& filename) {
 
 bool is_image_name(const std::string& filename) { return image_rank(filename) < std::size(kImageExtensions); }
 
+std::string FileRef::identity() const {
+  std::error_code ec;
+  if (entry) return fs::weakly_canonical(path, ec).string() + ":" + lower(game_path(entry->name));
+  return fs::weakly_canonical(path, ec).string();
+}
+
+std::string model_path(const Input& model) {
+  if (model.pak) return game_path(model.entry->name);
+  std::error_code ec;
+  return fs::absolute(model.file, ec).generic_string();
+}
+
+std::string folder_key(const Input& model) {
+  const std::string dir = fs::path(model_path(model)).parent_path().generic_string();
+  return model.pak ? model.pak->shown + ":" + lower(dir) : dir;
+}
+
 std::string FileRef::filename() const { return fs::path(entry ? game_path(entry->name) : path.string()).filename().string(); }
 std::string FileRef::stem() const { return fs::path(filename()).stem().string(); }
 
@@ -133,10 +183,10 @@ const FileRef* Folder::find(const std::string& filename) const {
 Folder model_folder(const Input& model) {
   Folder out;
   if (model.pak) {
-    const std::string dir = lower(fs::path(model.entry->name).parent_path().generic_string());
+    const std::string dir = lower(fs::path(model_path(model)).parent_path().generic_string());
     out.shown = model.pak->shown + ":" + dir;
     for (const md2::PakEntry& e : model.pak->index.entries)
-      if (lower(fs::path(e.name).parent_path().generic_string()) == dir)
+      if (lower(fs::path(game_path(e.name)).parent_path().generic_string()) == dir)
         out.files.push_back(pak_ref(model.pak, e));
   } else {
     const fs::path dir = model.file.has_parent_path() ? model.file.parent_path() : fs::path(".");
@@ -161,10 +211,20 @@ std::optional<FileRef> GameDir::find(const std::string& name, bool* refused) con
   if (dir.empty()) return std::nullopt;
   const fs::path candidate = dir / p;
   std::error_code ec;
-  if (!fs::exists(candidate, ec)) return std::nullopt;
+  if (!fs::is_regular_file(candidate, ec)) return std::nullopt;
   if (inside(dir, candidate)) return disk_ref(candidate);
   if (refused) *refused = true;
   return std::nullopt;
+}
+
+// A skin name points at the game folder only when the folder it names holds game data too: a
+// hostile name must not make an arbitrary ancestor (the home folder, '/') a root to read from.
+fs::path named_game_dir(const fs::path& dir, const md2::Model& m) {
+  for (const std::string& name : m.skins) {
+    if (!md2::unsafe_path_reason(game_path(name)).empty()) continue;
+    if (const fs::path up = tail_match(dir, name); !up.empty() && holds_game_data(up)) return up;
+  }
+  return {};
 }
 
 GameDir find_game_dir(const Input& model, const md2::Model& m, const std::string& flag, const Context& ctx) {
@@ -178,9 +238,8 @@ GameDir find_game_dir(const Input& model, const md2::Model& m, const std::string
   }
   std::error_code ec;
   const fs::path dir = fs::absolute(model.file, ec).parent_path();
-  for (const std::string& name : m.skins)
-    if (const fs::path up = tail_match(dir, name); !up.empty())
-      return on_disk(up, "skin name " + game_path(name) + " matches the model's path", ctx);
+  if (const fs::path up = named_game_dir(dir, m); !up.empty())
+    return on_disk(up, "skin names match the model's path, and it holds pics/ or pak*.pak", ctx);
   // A game folder is a few levels up at most (baseq2/models/monsters/tank/tris.md2 is four).
   fs::path up = dir;
   for (int level = 0; level < 8 && !up.empty(); ++level, up = up.parent_path()) {

@@ -24,6 +24,8 @@ struct FileRef {
   const md2::PakEntry* entry = nullptr;
   std::string filename() const;  // the last path component
   std::string stem() const;      // filename without its extension
+  // The same for two names of one file: the real path on disk, or the archive and entry.
+  std::string identity() const;
 };
 FileRef disk_ref(const std::filesystem::path& p);
 FileRef pak_ref(const std::shared_ptr<const PakArchive>& pak, const md2::PakEntry& e);
@@ -56,6 +58,12 @@ struct GameDir {
 // tail of the model's folder (models/items/ammo/bullets/mgclip/skin.pcx); else the nearest
 // folder at or above the model's that holds pics/ or pak*.pak.
 GameDir find_game_dir(const Input& model, const md2::Model& m, const std::string& flag, const Context& ctx);
+
+// A model's own path with '/' separators: its entry name inside a PAK ('\\' read as '/'), or
+// its absolute path on disk. Every folder question about a model starts from it.
+std::string model_path(const Input& model);
+// The folder a model sits in, as a key: two models share it when they are in one folder.
+std::string folder_key(const Input& model);
 
 std::string lower(std::string s);
 // A skin name as a path: '\' separates like '/' (players\doom\doom.pcx).

@@ -33,7 +33,7 @@ const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::strin
 
 }  // namespace
 
-int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, const SkinArgs* skins,
+int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict, const SkinArgs* skins,
                 const Context& ctx, std::optional<Weapon>& out) {
   out.reset();
   if (!body.player || w.no_weapon) return kExitOk;
@@ -41,14 +41,14 @@ int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArg
   const FileRef* file = pick(*body.player, w, body.name, ctx, bad);
   if (!file) return bad ? kExitUsage : kExitOk;
   Weapon weapon{input_of(*file, fs::path(body.rel).replace_filename(file->stem())), {}, {}};
-  weapon.loaded = load_md2(weapon.input, skins && skins->strict, ctx);
+  weapon.loaded = load_md2(weapon.input, strict, ctx);
   report_load(ctx, weapon.input.name, weapon.loaded);
   if (!weapon.loaded.ok()) return kExitBadInput;
   const std::size_t nw = weapon.model().frames.size(), nb = body_model.frames.size();
   if (nw != nb) {
     md2::Diagnostic d{md2::Code::PLAYER_WEAPON_FRAMES, md2::Severity::warning, md2::field::num_frames,
                       {std::to_string(nw), std::to_string(nb)}};
-    if (skins && skins->strict) d.severity = md2::Severity::error;
+    if (strict) d.severity = md2::Severity::error;
     report_diagnostics(ctx, weapon.input.name, {d});
     if (d.severity == md2::Severity::error) return kExitBadInput;
   }

@@ -24,7 +24,8 @@ struct Weapon {
 // Returns an exit code after printing why when it cannot be used: kExitUsage for a --weapon
 // the folder lacks, kExitBadInput for an unreadable or invalid weapon. A frame count other
 // than the body's is a warning (PLAYER_WEAPON_FRAMES): the weapon holds its last frame.
-int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, const SkinArgs* skins,
+// `skins` null: no skins are looked up (untextured drawing, MD2 output).
+int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict, const SkinArgs* skins,
                 const Context& ctx, std::optional<Weapon>& out);
 
 // The weapon's frame shown with the body's frame k: its own k, or its last when it has fewer.

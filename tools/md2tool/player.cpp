@@ -10,14 +10,10 @@ namespace {
 
 bool is_icon(const std::string& stem) { return lower(stem).ends_with("_i"); }
 
-std::string folder_name(const Input& body) {
-  const std::string p = body.pak ? game_path(body.entry->name) : fs::absolute(body.file).generic_string();
-  return fs::path(p).parent_path().filename().string();
-}
+std::string folder_name(const Input& body) { return fs::path(model_path(body)).parent_path().filename().string(); }
 
 bool in_players(const Input& body) {
-  const std::string p = body.pak ? game_path(body.entry->name) : fs::absolute(body.file).generic_string();
-  return lower(fs::path(p).parent_path().parent_path().filename().string()) == "players";
+  return lower(fs::path(model_path(body)).parent_path().parent_path().filename().string()) == "players";
 }
 
 // One image per stem: pcx before the others (Quake's own format), as the folder lists them.
@@ -38,8 +34,7 @@ bool is_player_part(const std::string& filename) {
 }
 
 std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder& folder) {
-  const std::string file = lower(body.pak ? fs::path(game_path(body.entry->name)).filename().string() : body.file.filename().string());
-  if (file != "tris.md2") return nullptr;
+  if (lower(fs::path(model_path(body)).filename().string()) != "tris.md2") return nullptr;
   auto p = std::make_shared<PlayerFolder>();
   p->name = folder_name(body);
   bool icons = false;
@@ -55,9 +50,11 @@ std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder&
     else add_image(p->skins, f);
   }
   if (!in_players(body) && !p->weapon && !icons) return nullptr;
-  // A VWep model's skin (w_railgun.pcx beside w_railgun.md2) is a weapon's, not the player's.
+  // A VWep model's skin (w_railgun.pcx beside w_railgun.md2) is that weapon's, not the player's.
   std::erase_if(p->skins, [&](const FileRef& s) {
-    return std::any_of(p->vweps.begin(), p->vweps.end(), [&](const FileRef& w) { return lower(w.stem()) == lower(s.stem()); });
+    const bool vwep = std::any_of(p->vweps.begin(), p->vweps.end(), [&](const FileRef& w) { return lower(w.stem()) == lower(s.stem()); });
+    if (vwep) p->vwep_skins.push_back(s);
+    return vwep;
   });
   return p;
 }

@@ -19,6 +19,7 @@ struct PlayerFolder {
   std::vector<FileRef> skins;          // every skin image but icons and weapon skins, by name; one per stem
   std::vector<FileRef> icons;          // *_i images
   std::optional<FileRef> weapon_skin;  // weapon.* (pcx first)
+  std::vector<FileRef> vwep_skins;     // images named like a w_*.md2 (w_railgun.pcx)
 };
 
 // The player folder `body` belongs to: its file is tris.md2 (any case) in a folder that sits in

@@ -58,35 +58,50 @@ bool resolve_clips(const std::string& clips, float fps, const md2::Model& m, con
 
 namespace {
 
-// The palette for a PCX that has none: --palette, else the game folder's pics/colormap.pcx,
-// else the built-in Quake 2 palette; `source` says which, for the note.
-md2::Palette fallback_palette(const SkinArgs& args, const GameDir& game, const Context& ctx, std::string& source) {
-  std::vector<std::pair<std::optional<FileRef>, std::string>> tries;
-  if (args.palette && !args.palette->empty()) tries.push_back({disk_ref(*args.palette), "--palette " + *args.palette});
-  if (auto f = game.find("pics/colormap.pcx")) tries.push_back({f, f->shown});
-  for (const auto& [file, shown] : tries) {
-    ReadResult in = read_ref(*file, kMaxImageFile);
-    md2::PaletteResult p = in.error.empty() ? md2::parse_palette(in.bytes) : md2::PaletteResult{};
-    if (p.palette) {
-      source = "the palette of " + shown;
-      return *p.palette;
-    }
-    ctx.err << file->shown << ": warning[PALETTE_BAD]: " << (in.error.empty() ? md2::message(*p.error) : in.error)
-            << "; not used\n";
+// The palette for a PCX that has none, found once per model on first need: --palette, else the
+// game folder's pics/colormap.pcx, else the built-in Quake 2 palette. A --palette that is not
+// one fails the input; a broken colormap.pcx is skipped with a warning (an error with --strict).
+struct Fallback {
+  bool resolved = false, ok = true;
+  md2::Palette palette{};
+  std::string source;
+};
+
+bool try_palette(const FileRef& file, bool asked, const SkinArgs& args, const Context& ctx, Fallback& fb) {
+  ReadResult in = read_ref(file, kMaxImageFile);
+  md2::PaletteResult p = in.error.empty() ? md2::parse_palette(in.bytes) : md2::PaletteResult{};
+  if (p.palette) {
+    fb.palette = *p.palette;
+    fb.source = "the palette of " + file.shown;
+    return true;
   }
-  source = "the built-in Quake 2 palette";
-  return md2::quake2_palette();
+  md2::Diagnostic d = p.error ? *p.error : md2::Diagnostic{md2::Code::PALETTE_BAD, md2::Severity::error, 0, {in.error}};
+  if (!asked) d.severity = md2::Severity::warning;
+  std::vector<md2::Diagnostic> diags = {d};
+  promote(diags, args.strict);
+  report_diagnostics(ctx, file.shown, diags);
+  fb.ok = !has_error(diags);
+  return false;
+}
+
+void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fb) {
+  if (fb.resolved) return;
+  fb.resolved = true;
+  if (args.palette && !args.palette->empty() && (try_palette(disk_ref(*args.palette), true, args, ctx, fb) || !fb.ok)) return;
+  if (auto f = game.find("pics/colormap.pcx"); f && (try_palette(*f, false, args, ctx, fb) || !fb.ok)) return;
+  fb.palette = md2::quake2_palette();
+  fb.source = "the built-in Quake 2 palette";
 }
 
 // One image decoded, with the engine's palette when a PCX has none of its own.
 md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const SkinArgs& args, const GameDir& game,
-                             const Context& ctx) {
+                             const Context& ctx, Fallback& fb) {
   md2::ImageResult img = md2::decode_image(bytes);
   if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
-  std::string source;
-  const md2::Palette palette = fallback_palette(args, game, ctx, source);
-  img = md2::decode_image(bytes, &palette);
-  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {source}});
+  resolve_fallback(args, game, ctx, fb);
+  if (!fb.ok) return img;
+  img = md2::decode_image(bytes, &fb.palette);
+  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {fb.source}});
   return img;
 }
 
@@ -94,6 +109,7 @@ md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const SkinArgs
 
 bool load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
                 const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+  Fallback fallback;
   for (const FoundSkin& f : found) {
     const std::string& where = f.file.shown;
     ReadResult in = read_ref(f.file, kMaxImageFile);
@@ -103,7 +119,8 @@ bool load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const
       if (args.strict) return false;
       continue;
     }
-    md2::ImageResult img = decode_skin(in.bytes, args, game, ctx);
+    md2::ImageResult img = decode_skin(in.bytes, args, game, ctx, fallback);
+    if (!fallback.ok) return false;
     std::vector<md2::Diagnostic> d = img.notes;
     if (img.error) d.push_back(*img.error);
     promote(d, args.strict);
@@ -151,8 +168,12 @@ bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::
                           const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   const GameDir game = find_game_dir(weapon, *decoded.model, args.game_dir, ctx);
   SkinLookup lookup;
-  if (player.weapon_skin) lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
-  else lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
+  // A VWep (w_railgun.md2) wears its own image, weapon.md2 (and a VWep without one) weapon.*.
+  const std::string stem = lower(fs::path(model_path(weapon)).stem().string());
+  for (const FileRef& f : player.vwep_skins)
+    if (lookup.skins.empty() && lower(f.stem()) == stem) lookup.skins.push_back({f, f.stem()});
+  if (lookup.skins.empty() && player.weapon_skin) lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
+  if (lookup.skins.empty()) lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
   if (!load_skins(lookup.skins, args, game, weapon.name, ctx, skins)) return false;
   return finish_skins(args, weapon.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }

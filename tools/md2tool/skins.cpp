@@ -50,8 +50,9 @@ std::optional<FileRef> resolve_one(const std::string& name, const Input& in, con
 
 // Adds a skin unless the same file is already there; variant names stay unique.
 bool add_skin(std::vector<FoundSkin>& skins, const FileRef& f) {
+  const std::string id = f.identity();
   for (const FoundSkin& s : skins)
-    if (s.file.shown == f.shown) return false;
+    if (s.file.identity() == id) return false;
   std::string name = f.stem();
   for (int n = 2; std::any_of(skins.begin(), skins.end(), [&](const FoundSkin& s) { return s.name == name; }); ++n)
     name = f.stem() + "_" + std::to_string(n);
