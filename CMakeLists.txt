@@ -39,6 +39,9 @@ if(MD2_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# make install / make deb: the CMake package, md2.pc, man pages, completions, docs, CPack.
+include(cmake/install.cmake)
+
 if(MD2_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -21,7 +21,7 @@ SMOKE_RUNS ?= 6000
 LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
 
-.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm bench
+.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm bench install deb
 
 all: build
 
@@ -37,8 +37,10 @@ configure:
 build: deps configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the project's own sample model.
-demo: build
+# The main job on the project's own sample model. It runs md2tool alone, so it builds md2tool
+# alone (not the tests, benchmarks and fuzz seeds `make build` and `make test` build).
+demo: deps configure
+	@cmake --build $(BUILD) -j $(JOBS) --target md2tool
 	@$(MD2TOOL) make-sample -o $(DEMO)
 	@$(MD2TOOL) info $(DEMO)/sample.md2
 	@$(MD2TOOL) convert -v $(DEMO)/sample.md2 -o $(DEMO)/sample.glb
@@ -112,10 +114,32 @@ fuzz-smoke: fuzz-build
 bench: build
 	@bench/run.sh
 
-# Regenerates the generated documentation (a test fails when it is stale).
+# make install [PREFIX=/usr/local] [DESTDIR=]: md2tool, its man pages and shell completions,
+# share/doc/md2tool, libmd2 (shared and static), md2/md2.hpp, the CMake package
+# (find_package(md2tool)) and md2.pc, through CMake's install rules.
+PREFIX ?= /usr/local
+install: deps
+	@cmake $(CMAKE_ARGS) -DCMAKE_INSTALL_PREFIX=$(PREFIX) -DMD2_DEBIAN_DOCS=OFF >$(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@cmake --build $(BUILD) -j $(JOBS)
+	@DESTDIR="$(DESTDIR)" cmake --install $(BUILD)
+
+# make deb: $(BUILD)/md2tool_*.deb, libmd2-*_*.deb and libmd2-dev_*.deb through CPack
+# (dependencies from dpkg-shlibdeps), then lintian over them (fails on an error).
+deb:
+	@scripts/install-deps.sh deb
+	@cmake $(CMAKE_ARGS) -DCMAKE_INSTALL_PREFIX=/usr -DMD2_DEBIAN_DOCS=ON >$(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@cmake --build $(BUILD) -j $(JOBS)
+	@rm -f $(BUILD)/*.deb
+	@cd $(BUILD) && cpack -G DEB >cpack.log 2>&1 || { cat cpack.log; exit 1; }
+	@ls -1 $(BUILD)/*.deb
+	@lintian --fail-on error $(BUILD)/*.deb
+
+# Regenerates the generated documentation: docs/diagnostics.md, the man pages (docs/man/*.1) and
+# the shell completions (completions/*); a test fails when one is stale.
 docs: build
 	@$(BUILD)/tools/md2-gen-docs > docs/diagnostics.md
 	@echo "wrote docs/diagnostics.md"
+	@$(BUILD)/tools/md2-gen-cli-docs $(CURDIR)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) *.configure.log

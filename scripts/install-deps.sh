@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
 # Installs the Debian packages md2tool needs that are missing, and nothing else.
 # Quiet and quick when everything is present; safe to run again (idempotent).
-# Usage: scripts/install-deps.sh [build|test|demo]
+# Usage: scripts/install-deps.sh [build|test|demo|deb]
 set -euo pipefail
 profile="${1:-build}"
 
 build_pkgs=(cmake make g++ pkg-config libglm-dev libcli11-dev nlohmann-json3-dev
             libtinygltf-dev libstb-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
             libmeshoptimizer-dev libdraco-dev)
-test_pkgs=(libgtest-dev nodejs npm blender python3-numpy clang libclang-rt-14-dev)
+test_pkgs=(libgtest-dev nodejs npm blender python3-numpy clang libclang-rt-14-dev groff-base parallel jq)
+# make deb: dpkg-shlibdeps computes the packages' dependencies; lintian checks them.
+deb_pkgs=(dpkg-dev lintian)
 
 pkgs=("${build_pkgs[@]}")
 case "$profile" in
   build|demo) ;;
   test) pkgs+=("${test_pkgs[@]}") ;;
-  *) echo "install-deps: unknown profile '$profile' (build, demo, test)" >&2; exit 1 ;;
+  deb) pkgs+=("${deb_pkgs[@]}") ;;
+  *) echo "install-deps: unknown profile '$profile' (build, demo, test, deb)" >&2; exit 1 ;;
 esac
 
 missing=()

@@ -10,7 +10,9 @@ add_executable(md2_tests
   test_encode.cpp
   test_clips.cpp
   test_cli.cpp
+  test_cli_docs.cpp
   test_batch.cpp
+  test_files_from.cpp
   test_compact.cpp
   test_corpus.cpp
   test_gltf.cpp
@@ -87,3 +89,28 @@ add_test(NAME render.without_gl
   COMMAND sh -c "rm -rf nogl && mkdir nogl && \"$1\" make-sample -q -o nogl && __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json \"$1\" render-thumbnail nogl/sample.md2 -o nogl/t.png 2>nogl/err; code=$?; cat nogl/err; test $code -eq 3 && grep -q 'error\\[GL_UNAVAILABLE\\]' nogl/err && test ! -e nogl/t.png"
     sh $<TARGET_FILE:md2tool>
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The generated man pages render without a warning, and the completions work in their shells
+# (zsh and fish only when installed: skipped otherwise).
+add_test(NAME cli_docs.man_groff
+  COMMAND sh -c "status=0; for p in \"$1\"/docs/man/*.1; do w=$(groff -ww -z -man \"$p\" 2>&1); if [ -n \"$w\" ]; then echo \"$p: $w\"; status=1; fi; done; exit $status"
+    sh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_docs.bash_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh bash ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/completion-check)
+add_test(NAME cli_docs.zsh_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh zsh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_docs.fish_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh fish ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_docs.zsh_syntax cli_docs.fish_syntax PROPERTIES SKIP_RETURN_CODE 77)
+
+# What `make install` puts in place, used from outside the build: a DESTDIR install with prefix
+# /usr, the installed md2tool (--version, make-sample, convert), and a program built on the
+# installed CMake package (md2tool::md2, md2tool::md2_static) and on md2.pc.
+add_test(NAME install.tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/install-test)
+set_tests_properties(install.tree PROPERTIES TIMEOUT 180)
+
+# docs/batch.md's GNU parallel recipe over the corpus matches one `convert -r` run (skipped
+# without ../shared/corpus, GNU parallel or jq).
+add_test(NAME batch.parallel_recipe
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/parallel_recipe.sh $<TARGET_FILE:md2tool> ${PROJECT_SOURCE_DIR}/../shared/corpus
+          ${CMAKE_BINARY_DIR}/parallel-recipe)
+set_tests_properties(batch.parallel_recipe PROPERTIES SKIP_REGULAR_EXPRESSION "^SKIP:")

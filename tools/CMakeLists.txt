@@ -28,3 +28,13 @@ target_link_libraries(md2tool PRIVATE md2cli)
 # Writes docs/diagnostics.md from the library's code table (`make docs`).
 add_executable(md2-gen-docs gen_docs.cpp)
 target_link_libraries(md2-gen-docs PRIVATE md2core)
+
+# md2tool links the static core, so the installed binary needs no libmd2.so.
+include(GNUInstallDirs)
+install(TARGETS md2tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tool)
+
+# Man pages and shell completions generated from the App that run() parses (clidocs.hpp);
+# `make docs` writes them and tests/test_cli_docs.cpp fails when the committed ones are stale.
+target_sources(md2cli PRIVATE md2tool/cli_model.cpp md2tool/manpages.cpp md2tool/completions.cpp)
+add_executable(md2-gen-cli-docs gen_cli_docs.cpp)
+target_link_libraries(md2-gen-cli-docs PRIVATE md2cli)

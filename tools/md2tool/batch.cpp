@@ -76,6 +76,20 @@ std::string progress_line(std::size_t done, std::size_t total, double seconds, c
   return line;
 }
 
+// The closing object under --json, on one line. Its counts add up across runs (shards), and
+// "exit" is the run's exit code, so a merge can tell how each shard ended.
+std::string summary_json(std::size_t inputs, std::size_t ok, std::size_t warned, std::size_t failed, std::size_t not_run,
+                         uint64_t bytes_in, uint64_t bytes_out, double seconds, int status,
+                         const std::vector<std::pair<std::string, std::string>>& failures) {
+  nlohmann::json f = nlohmann::json::array();
+  for (const auto& [name, e] : failures) f.push_back({{"file", name}, {"error", e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e)}});
+  return nlohmann::json{{"summary",
+                         {{"inputs", inputs}, {"ok", ok}, {"with_warnings", warned}, {"failed", failed}, {"not_run", not_run},
+                          {"bytes_in", bytes_in}, {"bytes_out", bytes_out}, {"seconds", std::round(seconds * 1000) / 1000},
+                          {"exit", status}, {"failures", f}}}}
+      .dump();
+}
+
 }  // namespace
 
 void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
@@ -86,13 +100,30 @@ void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
   c->add_flag("--keep-going", o.keep_going, "Go on after a failed input and list the failures at the end (the default)")
       ->excludes(fail_fast);
   if (generic_json) c->add_flag("--json", o.json, "One JSON object per input, then a summary object, on stdout");
+  CLI::Option* from = c->add_option("--files-from", o.files_from,
+                                    "Also take the inputs a list names, one a line (- : standard input), after the arguments")
+                          ->type_name("LIST");
+  c->add_flag("-0,--null", o.null_separated, "--files-from's list is NUL-separated (find -print0)")->needs(from);
+  // Only commands that mirror inputs below --out-dir have a use for the base of that mirror.
+  if (c->get_option_no_throw("--out-dir"))
+    c->add_option("--relative-to", o.relative_to,
+                  "Outputs mirror each input's path below DIR, as for -r DIR (files named one by one too); "
+                  "an input outside DIR is an error")
+        ->type_name("DIR")
+        ->check(CLI::ExistingDirectory);
+  // A list can stand in for the arguments; collect_inputs refuses a command given neither.
+  if (CLI::Option* files = c->get_option_no_throw("files")) files->required(false);
 }
 
 int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx,
               const std::function<int(const Input&, Context&)>& job) {
   const auto start = Clock::now();
   const std::size_t n = list.inputs.size();
-  if (n == 0 && list.failed.empty()) {  // an empty folder or an archive without models
+  if (n == 0 && list.failed.empty()) {
+    if (list.status != kExitOk) return list.status;  // no inputs at all, or a list refused
+    // An empty folder or an archive without models (or an empty shard of a list): still a
+    // summary under --json, so every run's output merges the same way.
+    if (o.json && list.batch) ctx.out << summary_json(0, 0, 0, 0, 0, 0, 0, 0.0, kExitOk, {}) << '\n';
     if (ctx.verbosity >= 0) ctx.err << "md2tool: no models found in the inputs\n";
     return kExitOk;
   }
@@ -206,7 +237,9 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
       failures.emplace_back(list.inputs[i].name, first_error(d.err));
       if (status == kExitOk) status = d.status;
     }
-    if (json_each) {
+    // A command with JSON of its own prints nothing for an input that failed before its report
+    // (bake-frames): the generic object stands in, so every input has its line to merge.
+    if (json_each || (o.json && d.status != kExitOk && d.out.empty())) {
       nlohmann::json j = {{"file", list.inputs[i].name}, {"ok", d.status == kExitOk}, {"exit", d.status},
                           {"outputs", d.stats.outputs},   {"bytes_in", d.stats.bytes_in}, {"bytes_out", d.stats.bytes_out},
                           {"warnings", d.stats.warnings}};
@@ -225,14 +258,7 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
   std::sort(failures.begin(), failures.end());
   const std::size_t total = n + list.failed.size();
   if (o.json && list.batch) {
-    nlohmann::json f = nlohmann::json::array();
-    for (const auto& [name, e] : failures) f.push_back({{"file", name}, {"error", e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e)}});
-    ctx.out << nlohmann::json{{"summary",
-                               {{"inputs", total}, {"ok", ok}, {"with_warnings", warned}, {"failed", failures.size()},
-                                {"not_run", not_run}, {"bytes_in", bytes_in}, {"bytes_out", bytes_out},
-                                {"seconds", std::round(seconds * 1000) / 1000}, {"failures", f}}}}
-                   .dump()
-            << '\n';
+    ctx.out << summary_json(total, ok, warned, failures.size(), not_run, bytes_in, bytes_out, seconds, status, failures) << '\n';
   } else if (list.batch) {
     if (ctx.verbosity >= 0) {
       ctx.err << "md2tool: " << total << " inputs: " << ok << " ok";

@@ -21,8 +21,13 @@ struct BatchOptions {
   bool fail_fast = false;
   bool keep_going = false;  // --keep-going: the default, accepted so scripts can spell it out
   bool json = false;  // one JSON object per input (the command's own, or a generic one), then a summary
+  std::string files_from;  // --files-from LIST: more inputs, from a file or "-" (standard input)
+  bool null_separated = false;  // -0, --null: the list is NUL-separated (find -print0)
+  std::string relative_to;      // --relative-to DIR: outputs mirror each input's path below DIR
 };
-// -r, -j, --fail-fast (and --json when the command has no JSON of its own).
+// -r, -j, --fail-fast, --keep-going, --files-from, -0 (and --json when the command has no JSON
+// of its own; --relative-to when it has --out-dir). The positional files become optional:
+// collect_inputs refuses a command with neither files nor a list.
 void add_batch_flags(CLI::App* command, BatchOptions& o, bool generic_json);
 
 struct BatchSpec {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
@@ -82,31 +83,29 @@ md2::ClipMode parse_clip_mode(const std::string& name) {
   return md2::ClipMode::automatic;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal) {
-  CLI::App app{"md2tool: inspect and convert Quake 2 MD2 models", "md2tool"};
-  app.set_version_flag("--version", std::string("md2tool ") + MD2TOOL_VERSION);
-  app.require_subcommand(1);
-  app.fallthrough();  // -v and -q are accepted before or after the subcommand
-  int verbose = 0;
-  bool quiet = false;
-  app.add_flag("-v,--verbose", verbose, "Say more (repeatable)");
-  app.add_flag("-q,--quiet", quiet, "Print errors only");
-  uint64_t max_output = kDefaultMaxOutput;
-  app.add_option("--max-output", max_output, "Largest output file in bytes; a larger one is refused before writing")
+std::unique_ptr<CLI::App> make_app(AllOptions& o) {
+  auto app = std::make_unique<CLI::App>("md2tool: inspect and convert Quake 2 MD2 models", "md2tool");
+  app->set_version_flag("--version", std::string("md2tool ") + MD2TOOL_VERSION);
+  app->require_subcommand(1);
+  app->fallthrough();  // -v and -q are accepted before or after the subcommand
+  app->add_flag("-v,--verbose", o.verbose, "Say more (repeatable)");
+  app->add_flag("-q,--quiet", o.quiet, "Print errors only");
+  app->add_option("--max-output", o.max_output, "Largest output file in bytes; a larger one is refused before writing")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
       ->capture_default_str();
+  // This order is the order of `md2tool --help`.
+  register_info(*app, o.info);
+  register_render(*app, o.render);
+  register_bake(*app, o.bake);
+  register_convert(*app, o.convert);
+  register_sample(*app, o.sample);
+  return app;
+}
 
-  InfoOptions info;
-  SampleOptions sample;
-  ConvertOptions convert;
-  BakeOptions bake;
-  RenderCmdOptions render;
-  CLI::App* info_cmd = register_info(app, info);
-  CLI::App* render_cmd = register_render(app, render);
-  CLI::App* bake_cmd = register_bake(app, bake);
-  CLI::App* convert_cmd = register_convert(app, convert);
-  CLI::App* sample_cmd = register_sample(app, sample);
-
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal) {
+  AllOptions o;
+  const std::unique_ptr<CLI::App> owned = make_app(o);
+  CLI::App& app = *owned;
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
   try {
     app.parse(reversed);
@@ -124,12 +123,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     err << "Run 'md2tool --help' or 'md2tool COMMAND --help' for usage.\n";
     return kExitUsage;
   }
-  Context ctx{out, err, quiet ? -1 : verbose, max_output, nullptr, err_is_terminal};
-  if (info_cmd->parsed()) return run_info(info, ctx);
-  if (sample_cmd->parsed()) return run_sample(sample, ctx);
-  if (convert_cmd->parsed()) return run_convert(convert, ctx);
-  if (bake_cmd->parsed()) return run_bake(bake, ctx);
-  if (render_cmd->parsed()) return run_render(render, ctx);
+  Context ctx{out, err, o.quiet ? -1 : o.verbose, o.max_output, nullptr, err_is_terminal};
+  const auto parsed = [&app](const char* name) { return app.get_subcommand(name)->parsed(); };
+  if (parsed("info")) return run_info(o.info, ctx);
+  if (parsed("make-sample")) return run_sample(o.sample, ctx);
+  if (parsed("convert")) return run_convert(o.convert, ctx);
+  if (parsed("bake-frames")) return run_bake(o.bake, ctx);
+  if (parsed("render-thumbnail")) return run_render(o.render, ctx);
   return kExitUsage;
 }
 

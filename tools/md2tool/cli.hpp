@@ -1,9 +1,18 @@
 // The md2tool command line, callable in-process: main() only calls run().
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "commands.hpp"
+#include "io.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace md2tool {
 
@@ -15,6 +24,22 @@ enum Exit : int {
   kExitUnavailable = 3,  // a feature this build or machine lacks (e.g. no OpenGL)
   kExitCannotWrite = 4,  // an output could not be written
 };
+
+// Every value the command line sets: the global flags and each command's options struct.
+struct AllOptions {
+  int verbose = 0;
+  bool quiet = false;
+  uint64_t max_output = kDefaultMaxOutput;
+  InfoOptions info;
+  SampleOptions sample;
+  ConvertOptions convert;
+  BakeOptions bake;
+  RenderCmdOptions render;
+};
+
+// The CLI11 App that run() parses, bound to `o` (which must outlive it). The man pages and the
+// shell completions are generated from it too (clidocs.hpp), so they list what run() accepts.
+std::unique_ptr<CLI::App> make_app(AllOptions& o);
 
 // args excludes the program name; err_is_terminal allows a batch's progress bar on err.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal = false);

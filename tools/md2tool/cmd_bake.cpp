@@ -10,6 +10,7 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "gamefs.hpp"
 #include "io.hpp"
 #include "obj_out.hpp"
 #include "parts.hpp"
@@ -185,6 +186,14 @@ struct BakeParts {
   const std::optional<Weapon>& weapon;
 };
 
+// The weapon's baked MD2 beside the body's: weapon_baked.md2 (w_railgun_baked.md2 for a VWep),
+// or <body>_weapon.md2 when -o already took that name.
+fs::path weapon_md2_path(const fs::path& body, const Weapon& w) {
+  const fs::path dir = body.has_parent_path() ? body.parent_path() : fs::path(".");
+  const fs::path named = dir / (fs::path(model_path(w.input)).stem().string() + "_baked.md2");
+  return named.filename() == body.filename() ? dir / (body.stem().string() + "_weapon.md2") : named;
+}
+
 int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, const std::string& stem, const fs::path& out,
                    const Context& ctx, std::vector<fs::path>& outputs) {
   std::vector<md2::Clip> flip, unused;
@@ -194,8 +203,8 @@ int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, co
   OutputSet set(ctx);
   if (o.format == "md2") {
     if (!set.put(out, md2::encode(baked_md2(p.body, frames)))) return kExitCannotWrite;
-    const fs::path beside = (out.has_parent_path() ? out.parent_path() : fs::path(".")) / "weapon_baked.md2";
-    if (p.weapon && !set.put(beside, md2::encode(baked_md2(p.weapon->model(), weapon_frames)))) return kExitCannotWrite;
+    if (p.weapon && !set.put(weapon_md2_path(out, *p.weapon), md2::encode(baked_md2(p.weapon->model(), weapon_frames))))
+      return kExitCannotWrite;
   } else {
     md2::GltfOptions go;
     go.scale = o.scale;
@@ -275,7 +284,7 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
   std::vector<md2::GltfSkin> skins;
   if (o.format != "md2" && !resolve_skins(skin_args, input, l.result, ctx, skins)) return kExitBadInput;
   std::optional<Weapon> weapon;
-  if (const int s = load_weapon(input, m, o.weapon, o.format != "md2" ? &skin_args : nullptr, ctx, weapon); s != kExitOk)
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, o.format != "md2" ? &skin_args : nullptr, ctx, weapon); s != kExitOk)
     return s;
   Destination d;
   if (!destination(o, input, ctx, d)) return kExitCannotWrite;
@@ -360,7 +369,7 @@ int run_bake(const BakeOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
-  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   BatchOptions b = o.batch;
   b.json = o.json;

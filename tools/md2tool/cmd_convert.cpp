@@ -153,7 +153,7 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   if (out_path.extension() == ".obj")
     return convert_obj(o, m, o.frame < 0 ? 0 : static_cast<uint32_t>(o.frame), skins, input.name, out_path, ctx);
   std::optional<Weapon> weapon;
-  if (const int s = load_weapon(input, m, o.weapon, &skin_args, ctx, weapon); s != kExitOk) return s;
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, &skin_args, ctx, weapon); s != kExitOk) return s;
   return convert_gltf(o, input, m, std::move(clips), skins, weapon, out_path, ctx);
 }
 
@@ -227,7 +227,7 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
-  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {
     if (!o.output.empty()) return convert_one(o, in, o.output, job);

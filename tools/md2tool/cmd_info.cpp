@@ -192,7 +192,7 @@ CLI::App* register_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, Context& ctx) {
-  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   // An archive is listed once, before its first model: entries, models, refused entries.
   std::map<const PakArchive*, std::size_t> models;
   std::map<const Input*, const PakArchive*> first_of;

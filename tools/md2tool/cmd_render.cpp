@@ -128,10 +128,10 @@ md2::RgbaImage draw_sheet(md2::Renderer& r, const RenderCmdOptions& o, const Sce
   return md2::contact_sheet(cells, sheet_columns(o.columns, cells.size()), labels, background_bytes(ro));
 }
 
-// The skins as images, the --variant one first.
+// The skins as images, in variant order; `pick` is the one drawn (--variant, else the default).
 bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std::vector<md2::GltfSkin>& skins,
-                  const Context& ctx, std::vector<md2::RgbaImage>& out) {
-  std::size_t pick = 0;
+                  const Context& ctx, std::vector<md2::RgbaImage>& out, std::size_t& pick) {
+  pick = 0;
   if (!o.variant.empty()) {
     while (pick < skins.size() && skins[pick].name != o.variant) ++pick;
     if (pick == skins.size()) {
@@ -141,8 +141,9 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
       return false;
     }
   }
-  for (std::size_t i = 0; i < skins.size(); ++i)
-    if (auto img = md2::decode_image(skins[(i + pick) % skins.size()].png).image) out.push_back(std::move(*img));
+  for (const md2::GltfSkin& k : skins)
+    if (auto img = md2::decode_image(k.png).image) out.push_back(std::move(*img));
+  if (pick >= out.size()) pick = 0;
   return true;
 }
 
@@ -222,9 +223,10 @@ int render_one(const RenderCmdOptions& o, const md2::RenderOptions& ro, const In
   std::vector<md2::GltfSkin> skins;
   if (ro.textured && !resolve_skins(skin_args, input, l.result, job, skins)) return kExitBadInput;
   std::optional<Weapon> weapon;
-  if (const int s = load_weapon(input, m, o.weapon, ro.textured ? &skin_args : nullptr, job, weapon); s != kExitOk) return s;
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, weapon); s != kExitOk) return s;
   Scene scene{&m, weapon ? &weapon->model() : nullptr, {}, {}, {}};
-  if (!decode_skins(o, file, skins, job, scene.skins)) return kExitUsage;
+  std::size_t pick = 0;
+  if (!decode_skins(o, file, skins, job, scene.skins, pick)) return kExitUsage;
   if (weapon && !weapon->skins.empty()) scene.weapon_skin = md2::decode_image(weapon->skins[0].png).image;
   md2::Renderer* renderer = shared.get(job);
   if (!renderer) return kExitUnavailable;
@@ -233,7 +235,7 @@ int render_one(const RenderCmdOptions& o, const md2::RenderOptions& ro, const In
   const uint32_t last = clip ? clip->last : (o.sheet && !o.variants ? static_cast<uint32_t>(m.frames.size() - 1) : o.frame);
   scene.fit = scene_fit(scene, first, last);
   const md2::BakeSample pose = clip ? clip_sample(*clip, o.time) : md2::BakeSample{o.frame, o.frame, 0.0f};
-  const md2::RgbaImage* skin = scene.skins.empty() ? nullptr : &scene.skins[0];
+  const md2::RgbaImage* skin = scene.skins.empty() ? nullptr : &scene.skins[pick];
   const md2::RgbaImage image = o.sheet ? draw_sheet(*renderer, o, scene, first, last, pose, skin, ro)
                                        : draw(*renderer, scene, pose, skin, ro);
   return write_image(o, input, image, job);
@@ -252,7 +254,7 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   c->add_option("--yaw", o.yaw, "Degrees around the vertical axis; 0 faces the model")->check(CLI::Range(-360.0f, 360.0f))->capture_default_str();
   c->add_option("--pitch", o.pitch, "Degrees above the horizon")->check(CLI::Range(-89.0f, 89.0f))->capture_default_str();
   c->add_flag("--ortho", o.ortho, "Orthographic instead of perspective");
-  c->add_flag("--no-texture", o.no_texture, "Shaded grey, no skin");
+  auto* no_texture = c->add_flag("--no-texture", o.no_texture, "Shaded grey, no skin");
   auto* frame = c->add_option("--frame", o.frame, "Frame to draw")->capture_default_str();
   auto* clip = c->add_option("--clip", o.clip, "Clip to draw from: with --time, or --sheet")->excludes(frame);
   c->add_option("--time", o.time, "Seconds into --clip (interpolated like bake-frames)")->needs(clip)->check(CLI::Range(0.0, 1e6));
@@ -262,7 +264,8 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's")->check(CLI::ExistingFile);
   c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
-  c->add_option("--variant", o.variant, "The skin (variant name, e.g. ctf_r) to draw instead of the default");
+  c->add_option("--variant", o.variant, "The skin (variant name, e.g. ctf_r) to draw instead of the default")
+      ->excludes(no_texture);
   c->add_flag("--variants", o.variants, "With --sheet: one cell per skin instead of one per frame")->needs(sheet);
   add_weapon_flags(c, o.weapon);
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
@@ -293,7 +296,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
   ro.ortho = o.ortho;
   ro.textured = !o.no_texture;
 
-  const InputList inputs = collect_inputs(o.files, o.batch.recursive, o.strict, ctx);
+  const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   SharedRenderer shared;
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx,

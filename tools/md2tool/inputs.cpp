@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <fstream>
+#include <iostream>
+#include <optional>
 #include <ostream>
 #include <system_error>
 
+#include "batch.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include "io.hpp"
@@ -40,10 +44,35 @@ struct Collector {
   const Context& ctx;
   bool strict;
   InputList list;
+  fs::path base;  // --relative-to, absolute and normal; empty without it
 
   void fail(const std::string& arg, int status) {
     list.failed.push_back(arg);
     if (list.status == kExitOk) list.status = status;
+  }
+
+  // --relative-to: p's path below the base (lexically: a symbolic link is a name like any
+  // other, as for find and -r). Outside it, an error: its outputs would have no place there.
+  std::optional<fs::path> below_base(const fs::path& p, const std::string& shown) {
+    const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(base);
+    if (!rel.empty() && *rel.begin() != "..") return rel;
+    ctx.err << shown << ": error[USAGE]: not below --relative-to " << base.string() << '\n';
+    fail(shown, kExitUsage);
+    return std::nullopt;
+  }
+  // Where a named file's outputs go: its stem, or its path below the base.
+  std::optional<fs::path> file_rel(const fs::path& p, const std::string& shown) {
+    if (base.empty()) return p.stem();
+    std::optional<fs::path> rel = below_base(p, shown);
+    if (rel) rel->replace_extension();
+    return rel;
+  }
+  // The folder an archive's entry paths go below: none, or the archive's folder below the base.
+  std::optional<fs::path> pak_prefix(const fs::path& p, const std::string& shown) {
+    if (base.empty()) return fs::path();
+    std::optional<fs::path> rel = below_base(p, shown);
+    if (rel) *rel = rel->parent_path();
+    return rel;
   }
 
   // Every model in an archive: entries named *.md2 or starting with "IDP2".
@@ -58,20 +87,26 @@ struct Collector {
   }
 
   // ARCHIVE:FOLDER/ (pak:players/male/): every model below that folder of the archive.
-  bool add_pak_folder(const std::shared_ptr<PakArchive>& pak, const std::string& shown, std::string folder) {
+  bool add_pak_folder(const std::shared_ptr<PakArchive>& pak, const std::string& shown, std::string folder, const fs::path& prefix) {
     while (!folder.empty() && folder.back() == '/') folder.pop_back();
     if (folder.empty()) return false;
-    const std::string prefix = lower(folder) + "/";
+    const std::string below = lower(folder) + "/";
     const std::size_t before = list.inputs.size();
     for (const md2::PakEntry& e : pak->index.entries)
-      if (lower(e.name).starts_with(prefix) && (ends_with(e.name, ".md2") || entry_magic(*pak, e) == "IDP2"))
-        list.inputs.push_back({shown + ":" + e.name, pak->path, pak, &e, fs::path(e.name).replace_extension(), true, nullptr});
+      if (lower(e.name).starts_with(below) && (ends_with(e.name, ".md2") || entry_magic(*pak, e) == "IDP2"))
+        list.inputs.push_back({shown + ":" + e.name, pak->path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
     list.batch = list.batch || list.inputs.size() > before + 1;
     return list.inputs.size() > before;
   }
 
   void add_folder(const fs::path& dir, const std::string& shown, bool recursive) {
     list.batch = true;
+    fs::path root = dir;  // what the mirrored paths are relative to
+    if (!base.empty()) {
+      const fs::path abs = fs::absolute(dir).lexically_normal();
+      if (abs != base && !below_base(dir, shown)) return;
+      root = base;
+    }
     std::vector<fs::path> files;
     std::error_code ec;
     const auto opts = fs::directory_options::skip_permission_denied;
@@ -89,7 +124,7 @@ struct Collector {
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
-      const fs::path rel = p.lexically_relative(dir);
+      const fs::path rel = base.empty() ? p.lexically_relative(dir) : fs::absolute(p).lexically_normal().lexically_relative(root);
       const std::string m = magic(p), name = p.filename().string();
       if (m == "PACK" || (m.empty() && ends_with(name, ".pak"))) {
         add_pak(p, p.string(), rel.parent_path());
@@ -103,28 +138,33 @@ struct Collector {
     std::error_code ec;
     if (fs::is_directory(arg, ec)) return add_folder(arg, arg, recursive);
     if (fs::exists(arg, ec)) {
-      if (magic(arg) == "PACK") return add_pak(arg, arg, {});
-      list.inputs.push_back({arg, arg, nullptr, nullptr, fs::path(arg).stem(), false, nullptr});
+      if (magic(arg) == "PACK") {
+        if (const std::optional<fs::path> prefix = pak_prefix(arg, arg)) add_pak(arg, arg, *prefix);
+        return;
+      }
+      if (const std::optional<fs::path> rel = file_rel(arg, arg)) list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
       return;
     }
     // ARCHIVE:ENTRY: the longest prefix before a ':' that is an existing file.
     for (std::size_t colon = arg.rfind(':'); colon != std::string::npos && colon > 0; colon = arg.rfind(':', colon - 1)) {
       const std::string archive = arg.substr(0, colon), entry = arg.substr(colon + 1);
       if (!fs::is_regular_file(archive, ec)) continue;
+      const std::optional<fs::path> prefix = pak_prefix(archive, arg);
+      if (!prefix) return;
       std::shared_ptr<PakArchive> pak = open_pak(archive, archive, strict, ctx);
       if (!pak) return fail(arg, kExitBadInput);
       const md2::PakEntry* e = pak->index.find(entry);
-      if (!e && add_pak_folder(pak, archive, entry)) return;
+      if (!e && add_pak_folder(pak, archive, entry, *prefix)) return;
       if (!e) {
         const md2::Diagnostic d{md2::Code::PAK_ENTRY_NOT_FOUND, md2::Severity::error, 0, {entry}};
         print_diagnostics(ctx.err, archive, {d});
         return fail(arg, kExitBadInput);
       }
-      list.inputs.push_back({archive + ":" + e->name, archive, pak, e, fs::path(e->name).replace_extension(), false, nullptr});
+      list.inputs.push_back({archive + ":" + e->name, archive, pak, e, *prefix / fs::path(e->name).replace_extension(), false, nullptr});
       return;
     }
     // Not there at all: kept, so the command reports error[IO_READ] for it in its place.
-    list.inputs.push_back({arg, arg, nullptr, nullptr, fs::path(arg).stem(), false, nullptr});
+    if (const std::optional<fs::path> rel = file_rel(arg, arg)) list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
   }
 };
 
@@ -170,25 +210,110 @@ std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& sh
 // Player bodies get their folder; the listed weapons of those folders are dropped.
 static void group_players(std::vector<Input>& inputs) {
   std::vector<std::string> player_dirs;
-  const auto dir_of = [](const Input& in) {
-    return in.pak ? in.pak->shown + ":" + lower(fs::path(in.entry->name).parent_path().generic_string())
-                  : fs::absolute(in.file).parent_path().string();
-  };
+  const auto file_of = [](const Input& in) { return lower(fs::path(model_path(in)).filename().string()); };
   for (Input& in : inputs) {
+    if (file_of(in) != "tris.md2") continue;  // only a body lists its folder
     in.player = find_player(in, model_folder(in));
-    if (in.player) player_dirs.push_back(dir_of(in));
+    if (in.player) player_dirs.push_back(folder_key(in));
   }
   std::erase_if(inputs, [&](const Input& in) {
-    const std::string file = in.pak ? fs::path(in.entry->name).filename().string() : in.file.filename().string();
-    return in.listed && is_player_part(file) && std::find(player_dirs.begin(), player_dirs.end(), dir_of(in)) != player_dirs.end();
+    return in.listed && is_player_part(file_of(in)) &&
+           std::find(player_dirs.begin(), player_dirs.end(), folder_key(in)) != player_dirs.end();
   });
 }
 
+PathList read_path_list(std::istream& in, bool nul_separated) {
+  const char sep = nul_separated ? '\0' : '\n';
+  PathList list;
+  std::string entry;
+  uint64_t total = 0;
+  const auto refuse = [&](std::string why) {
+    list.paths.clear();
+    list.error = std::move(why);
+    return list;
+  };
+  const auto too_long = [&] {
+    return refuse("entry " + std::to_string(list.paths.size() + 1) + " is longer than " + std::to_string(kMaxListEntry) + " bytes");
+  };
+  // One entry ends: a CRLF line's '\r' is not part of the path.
+  const auto take = [&] {
+    if (!nul_separated && !entry.empty() && entry.back() == '\r') entry.pop_back();
+    if (entry.size() > kMaxListEntry) return false;
+    if (!entry.empty()) list.paths.push_back(std::move(entry));
+    entry.clear();
+    return true;
+  };
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    const auto got = static_cast<std::size_t>(in.gcount());
+    total += got;
+    if (total > kMaxListBytes) return refuse("the list is larger than " + std::to_string(kMaxListBytes >> 20) + " MiB; split it");
+    for (std::size_t i = 0; i < got; ++i) {
+      if (buf[i] == sep) {
+        if (!take()) return too_long();
+      } else if (buf[i] == '\0') {  // a path cannot hold one; find -print0 wrote this list
+        return refuse("entry " + std::to_string(list.paths.size() + 1) + " holds a NUL byte: a NUL-separated list needs -0");
+      } else {
+        if (entry.size() > kMaxListEntry) return too_long();  // the room for a '\r' is used up
+        entry.push_back(buf[i]);
+      }
+    }
+  }
+  if (in.bad()) return refuse("cannot read the list");
+  if (!take()) return too_long();
+  return list;
+}
+
 InputList collect_inputs(const std::vector<std::string>& args, bool recursive, bool strict, const Context& ctx) {
-  Collector c{ctx, strict, {}};
-  for (const std::string& a : args) c.add(a, recursive);
+  BatchOptions b;
+  b.recursive = recursive;
+  return collect_inputs(args, b, strict, ctx);
+}
+
+// --files-from's paths: "-" is standard input (the only place the tool reads it).
+static bool read_files_from(const BatchOptions& b, std::vector<std::string>& paths, const Context& ctx) {
+  const std::string& shown = b.files_from;
+  PathList list;
+  if (shown == "-") {
+    list = read_path_list(std::cin, b.null_separated);
+  } else {
+    std::error_code ec;
+    if (fs::is_directory(shown, ec)) {
+      ctx.err << shown << ": error[IO_READ]: --files-from needs a list file, not a folder (give the folder as an argument)\n";
+      return false;
+    }
+    std::ifstream in(shown, std::ios::binary);
+    if (!in) {
+      ctx.err << shown << ": error[IO_READ]: cannot open the list: " << std::error_code(errno, std::generic_category()).message() << '\n';
+      return false;
+    }
+    list = read_path_list(in, b.null_separated);
+  }
+  if (!list.error.empty()) {
+    ctx.err << (shown == "-" ? std::string("<stdin>") : shown) << ": error[INPUT_LIST]: " << list.error << '\n';
+    return false;
+  }
+  paths.insert(paths.end(), std::make_move_iterator(list.paths.begin()), std::make_move_iterator(list.paths.end()));
+  return true;
+}
+
+InputList collect_inputs(const std::vector<std::string>& args, const BatchOptions& b, bool strict, const Context& ctx) {
+  std::vector<std::string> all = args;
+  if (!b.files_from.empty() && !read_files_from(b, all, ctx)) return {{}, {}, kExitBadInput, true};
+  if (args.empty() && b.files_from.empty()) {
+    ctx.err << "md2tool: no inputs: name MD2 files, folders or archives, or a list of them with --files-from LIST\n"
+               "Run 'md2tool COMMAND --help' for usage.\n";
+    return {{}, {}, kExitUsage, false};
+  }
+  Collector c{ctx, strict, {}, {}};
+  if (!b.relative_to.empty()) c.base = fs::absolute(b.relative_to).lexically_normal();
+  // lexically_normal keeps a trailing separator ("dir/"), which lexically_relative then sees
+  // as an empty last component.
+  if (!c.base.empty() && !c.base.has_filename()) c.base = c.base.parent_path();
+  for (const std::string& a : all) c.add(a, b.recursive);
   group_players(c.list.inputs);
-  c.list.batch = c.list.batch || args.size() > 1;
+  // A list is a batch even of one: a shard always ends with its summary, whatever its size.
+  c.list.batch = c.list.batch || all.size() > 1 || !b.files_from.empty();
   return std::move(c.list);
 }
 

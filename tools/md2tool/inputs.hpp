@@ -1,9 +1,12 @@
 // What a command works on: the arguments expanded into models. An argument is an MD2 file, a
 // folder (its files; with -r every subfolder too; models are found by content, "IDP2", or by
 // a .md2 name), a Quake 2 PAK archive (every model inside), or ARCHIVE.pak:ENTRY (one model).
+// More arguments can come from a list (--files-from), one a line or NUL-separated.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@ namespace md2tool {
 struct Context;
 struct ReadResult;
 struct PlayerFolder;
+struct BatchOptions;
 
 // An opened PAK: its directory, read and checked once, shared by the models inside.
 struct PakArchive {
@@ -45,6 +49,19 @@ struct InputList {
   bool batch = false;               // several inputs, or a folder or archive argument
 };
 
+// --files-from: the paths a list names. A list is text from find, a shard of one, or a file a
+// person wrote; its size and each entry's are bounded so a wrong file (a model, /dev/zero) is
+// refused instead of read into memory whole.
+constexpr uint64_t kMaxListBytes = uint64_t{64} << 20;
+constexpr std::size_t kMaxListEntry = 4096;  // PATH_MAX on Linux
+struct PathList {
+  std::vector<std::string> paths;
+  std::string error;  // why the list was refused (then paths is empty)
+};
+// One path a line (a trailing '\r' dropped: lists written on Windows), or NUL-separated (find
+// -print0, names holding newlines); empty entries skipped.
+PathList read_path_list(std::istream& in, bool nul_separated);
+
 // Opens an archive: the header and the directory, checked (refused entries are warnings, or
 // errors with strict). Null after printing why not.
 std::shared_ptr<PakArchive> open_pak(const std::filesystem::path& path, const std::string& shown, bool strict,
@@ -56,6 +73,11 @@ std::shared_ptr<PakArchive> open_pak(const std::filesystem::path& path, const st
 // ctx.err: an unreadable argument or a broken archive is a failure; an archive's refused
 // entries are warnings (errors with strict), and such an entry is never read.
 InputList collect_inputs(const std::vector<std::string>& args, bool recursive, bool strict, const Context& ctx);
+// The same with the batch flags: the arguments, then the paths of --files-from's list (standard
+// input for "-"), with --relative-to's base for the mirrored output paths. A list that cannot be
+// read is fatal (status 2, no inputs): a shard must not quietly convert part of its share. No
+// argument and no list is a usage error (status 1, no inputs).
+InputList collect_inputs(const std::vector<std::string>& args, const BatchOptions& batch, bool strict, const Context& ctx);
 
 // The input's bytes: the file, or the entry inside its archive.
 ReadResult read_input(const Input& in, uint64_t max_bytes);

@@ -1,0 +1,10 @@
+# Builds main.cpp against the installed CMake package, once per library flavour.
+cmake_minimum_required(VERSION 3.25)
+project(md2_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(md2tool 0.1 REQUIRED)
+add_executable(consumer_shared main.cpp)
+target_link_libraries(consumer_shared PRIVATE md2tool::md2)
+add_executable(consumer_static main.cpp)
+target_link_libraries(consumer_static PRIVATE md2tool::md2_static)
