@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
+#include <cctype>
 #include <set>
 
 #include "clidocs.hpp"
@@ -26,11 +26,21 @@ std::set<std::string> help_flags(const std::vector<std::string>& args) {
   const CliResult r = run_cli(args);
   EXPECT_EQ(r.code, 0);
   std::set<std::string> out;
-  static const std::regex flag(R"(^\s+(?:-\w,\s?)?(--[a-z0-9-]+))");
+  // An indented line that starts with `--name`, or with `-x, --name` (no std::regex: GCC 12's
+  // <regex> trips -Wmaybe-uninitialized under the sanitizer build's -Werror).
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);) {
-    std::smatch m;
-    if (std::regex_search(line, m, flag)) out.insert(m[1]);
+    std::size_t i = line.find_first_not_of(" \t");
+    if (i == 0 || i == std::string::npos) continue;
+    if (line.compare(i, 1, "-") == 0 && i + 2 < line.size() && std::isalnum(static_cast<unsigned char>(line[i + 1])) &&
+        line[i + 2] == ',')
+      i = line.find_first_not_of(' ', i + 3);
+    if (i == std::string::npos || line.compare(i, 2, "--") != 0) continue;
+    std::size_t end = i + 2;
+    while (end < line.size() && (std::islower(static_cast<unsigned char>(line[end])) ||
+                                 std::isdigit(static_cast<unsigned char>(line[end])) || line[end] == '-'))
+      ++end;
+    if (end > i + 2) out.insert(line.substr(i, end - i));
   }
   return out;
 }
@@ -72,6 +82,9 @@ TEST(CliDocs, EveryFlagOfHelpIsOnItsPageAndCompleted) {
     args.push_back("--help");
     const std::set<std::string> flags = help_flags(args);
     EXPECT_GE(flags.size(), 2u) << command;
+    if (command == "convert") {  // the parser of --help's lines finds short-and-long and long-only flags
+      EXPECT_TRUE(flags.count("--output") && flags.count("--compress") && flags.count("--no-weapon")) << flags.size();
+    }
     for (const std::string& flag : flags) {
       EXPECT_NE(man.find("\\fB" + roff_minus(flag) + "\\fR"), std::string::npos) << page << ": " << flag;
       EXPECT_NE(bash.find(" " + flag), std::string::npos) << flag;
