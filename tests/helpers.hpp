@@ -124,6 +124,15 @@ inline std::filesystem::path temp_dir() {
   return dir;
 }
 
+// Every regular file under `root`, relative to it, sorted: what a command wrote, as a list.
+inline std::vector<std::string> file_tree(const std::filesystem::path& root) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+    if (e.is_regular_file()) files.push_back(e.path().lexically_relative(root).generic_string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 // md2tool's command line, in-process.
 struct CliResult {
   int code;

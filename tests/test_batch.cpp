@@ -17,14 +17,6 @@ using md2::Code;
 
 namespace {
 
-// Every file under `root`, relative to it.
-std::vector<std::string> tree(const fs::path& root) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files.push_back(e.path().lexically_relative(root).generic_string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 const Bytes kSample = sample_bytes();
 const Bytes kTiny = md2::encode(tiny_model());
@@ -188,7 +180,7 @@ TEST(Batch, ConvertingAnArchiveMirrorsItAndWritesNothingOutside) {
   write_bytes(dir / "pak0.pak", game_pak());
   const CliResult r = run_cli({"-v", "convert", (dir / "pak0.pak").string(), "--out-dir", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir), (std::vector<std::string>{"out/models/items/box/tris.glb", "out/models/monsters/tank/tris.glb", "pak0.pak"}));
+  EXPECT_EQ(file_tree(dir), (std::vector<std::string>{"out/models/items/box/tris.glb", "out/models/monsters/tank/tris.glb", "pak0.pak"}));
   // The tank's skin came from inside the archive (the archive is its game folder).
   EXPECT_NE(r.err.find("skin skin from " + (dir / "pak0.pak").string() + ":models/monsters/tank/skin.pcx (128x64)"), std::string::npos) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "out/models/monsters/tank/tris.glb"));
@@ -210,11 +202,11 @@ TEST(Batch, FoldersFindModelsByContentAndMirrorTheirStructure) {
 
   CliResult r = run_cli({"convert", in.string(), "--out-dir", (dir / "flat").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir / "flat"), (std::vector<std::string>{"a.glb"}));
+  EXPECT_EQ(file_tree(dir / "flat"), (std::vector<std::string>{"a.glb"}));
 
   r = run_cli({"convert", "-r", in.string(), "--out-dir", (dir / "deep").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir / "deep"), (std::vector<std::string>{"a.glb", "sub/deeper/b.glb", "sub/deeper/models/c/tris.glb",
+  EXPECT_EQ(file_tree(dir / "deep"), (std::vector<std::string>{"a.glb", "sub/deeper/b.glb", "sub/deeper/models/c/tris.glb",
                                                           "sub/noext.glb"}));
   EXPECT_NE(r.err.find("md2tool: 4 inputs: 4 ok"), std::string::npos) << r.err;
 }
@@ -234,10 +226,10 @@ TEST(Batch, OutputsDoNotDependOnTheThreadCount) {
     runs.push_back(run_cli({"convert", in.string(), "-j", jobs, "--out-dir", (dir / (std::string("j") + jobs)).string()}));
     EXPECT_EQ(runs.back().code, 2);
   }
-  const auto files = tree(dir / "j1");
+  const auto files = file_tree(dir / "j1");
   ASSERT_EQ(files.size(), 9u);
   for (const char* other : {"j2", "j4"}) {
-    ASSERT_EQ(tree(dir / other), files);
+    ASSERT_EQ(file_tree(dir / other), files);
     for (const std::string& f : files) EXPECT_EQ(read_bytes(dir / "j1" / f), read_bytes(dir / other / f)) << other << '/' << f;
   }
   // The messages too, in input order, save the summary's timing and folder names.

@@ -43,13 +43,6 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
   return lines;
 }
 
-std::vector<std::string> tree(const fs::path& root) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files.push_back(e.path().lexically_relative(root).generic_string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 }  // namespace
 
@@ -122,7 +115,7 @@ TEST(FilesFrom, NulListWithoutArguments) {
   write_text(dir / "list0", list);
   const CliResult r = run_cli({"convert", "--files-from", (dir / "list0").string(), "-0", "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir / "out"), (std::vector<std::string>{"a.glb", "b.glb"}));
+  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"a.glb", "b.glb"}));
   // -0 means nothing without a list.
   EXPECT_EQ(run_cli({"convert", (dir / "a.md2").string(), "-0", "-o", (dir / "x.glb").string()}).code, 1);
 }
@@ -214,16 +207,16 @@ TEST(FilesFrom, RelativeToMirrorsListedFiles) {
                                  "--out-dir", (dir / "sharded").string()});
     EXPECT_EQ(r.code, 0) << r.err;
   }
-  EXPECT_EQ(tree(dir / "sharded"), tree(dir / "whole"));
-  EXPECT_EQ(tree(dir / "whole"), (std::vector<std::string>{"x/deep/tris.glb", "y/models/box/tris.glb", "y/tris.glb"}));
-  for (const std::string& f : tree(dir / "whole"))
+  EXPECT_EQ(file_tree(dir / "sharded"), file_tree(dir / "whole"));
+  EXPECT_EQ(file_tree(dir / "whole"), (std::vector<std::string>{"x/deep/tris.glb", "y/models/box/tris.glb", "y/tris.glb"}));
+  for (const std::string& f : file_tree(dir / "whole"))
     EXPECT_EQ(read_bytes(dir / "whole" / f), read_bytes(dir / "sharded" / f)) << f;
 
   // ARCHIVE:ENTRY too.
   const CliResult entry = run_cli({"convert", (root / "y" / "game.pak").string() + ":models/box/tris.md2", "--relative-to",
                                    root.string(), "--out-dir", (dir / "entry").string()});
   EXPECT_EQ(entry.code, 0) << entry.err;
-  EXPECT_EQ(tree(dir / "entry"), (std::vector<std::string>{"y/models/box/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "entry"), (std::vector<std::string>{"y/models/box/tris.glb"}));
 
   // An input outside the base is refused; the others run.
   write_bytes(dir / "outside.md2", kTiny);
@@ -231,7 +224,7 @@ TEST(FilesFrom, RelativeToMirrorsListedFiles) {
                                  root.string(), "--out-dir", (dir / "o").string()});
   EXPECT_EQ(out.code, 1);
   EXPECT_NE(out.err.find((dir / "outside.md2").string() + ": error[USAGE]: not below --relative-to"), std::string::npos) << out.err;
-  EXPECT_EQ(tree(dir / "o"), (std::vector<std::string>{"y/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "o"), (std::vector<std::string>{"y/tris.glb"}));
 }
 
 // The lines of several runs, concatenated, still parse one by one, and what a merge needs is

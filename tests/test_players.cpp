@@ -58,13 +58,19 @@ Player write_player(const fs::path& root, int weapon_frames = -1, const std::str
   return p;
 }
 
-Rgb image_pixel(const Gltf& g, int image) {
+// The pixels of a glTF's embedded image as RGBA (none, with a failure, when it does not decode).
+md2::RgbaImage glb_image(const Gltf& g, int image) {
   const auto& bv = g.j["bufferViews"][g.j["images"][image]["bufferView"].get<int>()];
   const std::byte* p = g.bin.data() + bv.value("byteOffset", std::size_t{0});
   const md2::ImageResult r = md2::decode_image({p, bv["byteLength"].get<std::size_t>()});
   EXPECT_TRUE(r.image);
-  if (!r.image) return {};
-  return {r.image->pixels[0], r.image->pixels[1], r.image->pixels[2]};
+  return r.image.value_or(md2::RgbaImage{});
+}
+
+Rgb image_pixel(const Gltf& g, int image) {
+  const md2::RgbaImage img = glb_image(g, image);
+  if (img.pixels.empty()) return {};
+  return {img.pixels[0], img.pixels[1], img.pixels[2]};
 }
 
 // The colour of a material's base texture.
@@ -132,13 +138,6 @@ uint32_t body_frame(const md2::Clip& c, std::size_t key) {
   return c.first + static_cast<uint32_t>(key % (c.last - c.first + 1));
 }
 
-std::vector<std::string> tree(const fs::path& root) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files.push_back(e.path().lexically_relative(root).generic_string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 }  // namespace
 
@@ -207,7 +206,7 @@ TEST(Player, BatchesConvertTheFolderOnceAndKeepTheMirroredName) {
   write_player(dir / "in");
   const CliResult r = run_cli({"convert", "-r", (dir / "in").string(), "--out-dir", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
   EXPECT_EQ(Gltf::from_glb(read_bytes(dir / "out/players/hero/tris.glb")).j["meshes"].size(), 2u);
 }
 
@@ -221,7 +220,7 @@ TEST(Player, InsideAPakByFolderAddress) {
   write_bytes(dir / "pak0.pak", make_pak(files));
   const CliResult r = run_cli({"convert", (dir / "pak0.pak").string() + ":players/hero/", "--out-dir", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
   const Gltf g = Gltf::from_glb(read_bytes(dir / "out/players/hero/tris.glb"));
   EXPECT_EQ(g.j["meshes"].size(), 2u);
   EXPECT_EQ(variant_names(g), (std::vector<std::string>{"ctf_r", "ctf_b", "hero"}));
@@ -404,12 +403,6 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// The pixels of a glTF's image as RGBA.
-md2::RgbaImage glb_image(const Gltf& g, int image) {
-  const auto& bv = g.j["bufferViews"][g.j["images"][image]["bufferView"].get<int>()];
-  const std::byte* p = g.bin.data() + bv.value("byteOffset", std::size_t{0});
-  return *md2::decode_image({p, bv["byteLength"].get<std::size_t>()}).image;
-}
 
 }  // namespace
 
@@ -508,7 +501,7 @@ TEST(Player, BakeFramesBakesTheWeaponBesideTheBody) {
   EXPECT_EQ(Gltf::from_glb(read_bytes(dir / "flip.glb")).j["meshes"].size(), 2u);
   // OBJ: <stem>_weapon_<clip>_NNNN.obj beside <stem>_<clip>_NNNN.obj.
   ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "--rate", "30", "--clip", "stand", "--out-dir", (dir / "obj").string()}).code, 0);
-  const std::vector<std::string> files = tree(dir / "obj");
+  const std::vector<std::string> files = file_tree(dir / "obj");
   const auto has = [&](const std::string& f) { return std::find(files.begin(), files.end(), f) != files.end(); };
   // (A folder's model is named by its path below that folder: tris.)
   EXPECT_TRUE(has("tris_stand_0000.obj"));
@@ -540,7 +533,7 @@ TEST(Player, VWepModelsAreListedAndWeaponPicksOne) {
   EXPECT_FALSE(fs::exists(dir / "b.glb"));
   // The batch converts the folder once: neither weapon model on its own.
   ASSERT_EQ(run_cli({"convert", "-r", dir.string(), "--out-dir", (dir / "out").string()}).code, 0);
-  EXPECT_EQ(tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
 }
 
 TEST(Skins, ASkinNameCannotMakeAnAncestorAGameFolder) {
