@@ -5,27 +5,10 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { loadThree } from './three_node.mjs';
 
 const [nodeModules, ...specs] = process.argv.slice(2);
-const THREE = await import(pathToFileURL(path.join(nodeModules, 'three/build/three.module.js')));
-const { GLTFLoader } = await import(pathToFileURL(path.join(nodeModules, 'three/examples/jsm/loaders/GLTFLoader.js')));
-const { MeshoptDecoder } = await import(pathToFileURL(path.join(nodeModules, 'three/examples/jsm/libs/meshopt_decoder.module.js')));
-
-globalThis.self = globalThis;
-globalThis.ProgressEvent ??= class ProgressEvent extends Event {
-  constructor(type, init = {}) { super(type); Object.assign(this, init); }
-};
-globalThis.createImageBitmap = async (blob) => {
-  const b = new Uint8Array(await blob.arrayBuffer());
-  const dv = new DataView(b.buffer, b.byteOffset);
-  return { width: dv.getUint32(16), height: dv.getUint32(20), close() {} };
-};
-const realFetch = globalThis.fetch;
-globalThis.fetch = async (url, opts) => {
-  const u = typeof url === 'string' ? url : (url.url ?? String(url));
-  if (u.startsWith('file:')) return new Response(fs.readFileSync(new URL(u)));
-  return realFetch(url, opts);
-};
+const { THREE, GLTFLoader, MeshoptDecoder } = await loadThree(nodeModules);
 
 // The name of the morph target a mesh shows (weight 1), or 'base' when none.
 function shown(mesh) {
