@@ -14,6 +14,9 @@ add_library(md2cli STATIC
   md2tool/resolve.cpp
   md2tool/cmd_bake.cpp
   md2tool/cmd_render.cpp
+  md2tool/render_scene.cpp
+  md2tool/render_output.cpp
+  md2tool/render_anim.cpp
   md2tool/obj_out.cpp
 
 )
@@ -38,3 +41,27 @@ install(TARGETS md2tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT to
 target_sources(md2cli PRIVATE md2tool/cli_model.cpp md2tool/manpages.cpp md2tool/completions.cpp)
 add_executable(md2-gen-cli-docs gen_cli_docs.cpp)
 target_link_libraries(md2-gen-cli-docs PRIVATE md2cli)
+
+# md2tool-oiio.so: OpenImageIO behind a C table (imageio/md2_imageio.h), opened with dlopen on
+# first need (md2tool/imageio.cpp) so that its ~0.45 s start-up stays off the PCX/PNG/TGA/JPEG/
+# BMP and PNG-preview paths. In the build tree it sits beside md2tool; installed, in
+# <libdir>/md2tool/ (MD2TOOL_MODULE_DIR, relative to bin/).
+# pkg-config: Debian's OpenImageIO CMake package also requires the openimageio-tools binaries.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+add_library(md2gif STATIC imageio/gif_timing.cpp)
+target_include_directories(md2gif PUBLIC imageio)
+set_target_properties(md2gif PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(md2tool-oiio MODULE imageio/module.cpp imageio/oiio_decode.cpp imageio/oiio_encode.cpp)
+target_link_libraries(md2tool-oiio PRIVATE md2gif PkgConfig::OIIO)
+set_target_properties(md2tool-oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# OpenImageIO's headers trip the project's strict warnings.
+target_compile_options(md2tool-oiio PRIVATE -Wno-conversion -Wno-shadow -Wno-pedantic -Wno-deprecated-declarations)
+file(RELATIVE_PATH MD2TOOL_MODULE_REL ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/md2tool)
+target_sources(md2cli PRIVATE md2tool/imageio.cpp)
+target_include_directories(md2cli PRIVATE imageio)
+target_link_libraries(md2cli PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(md2cli PRIVATE MD2TOOL_MODULE_REL="${MD2TOOL_MODULE_REL}")
+add_dependencies(md2tool md2tool-oiio)
+install(TARGETS md2tool-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/md2tool COMPONENT tool)

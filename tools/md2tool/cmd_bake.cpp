@@ -282,7 +282,8 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
   if (o.format == "md2" && !within_frame_limit(o, file, baked.total, ctx)) return kExitUsage;
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
   std::vector<md2::GltfSkin> skins;
-  if (o.format != "md2" && !resolve_skins(skin_args, input, l.result, ctx, skins)) return kExitBadInput;
+  if (o.format != "md2")
+    if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;
   std::optional<Weapon> weapon;
   if (const int s = load_weapon(input, m, o.weapon, o.strict, o.format != "md2" ? &skin_args : nullptr, ctx, weapon); s != kExitOk)
     return s;

@@ -149,7 +149,7 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
   std::vector<md2::GltfSkin> skins;
-  if (!resolve_skins(skin_args, input, l.result, ctx, skins)) return kExitBadInput;
+  if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;
   if (out_path.extension() == ".obj")
     return convert_obj(o, m, o.frame < 0 ? 0 : static_cast<uint32_t>(o.frame), skins, input.name, out_path, ctx);
   std::optional<Weapon> weapon;

@@ -1,11 +1,10 @@
-// md2tool render-thumbnail: offscreen previews (one frame, a moment of a clip, or a contact
-// sheet of a clip's frames) through one GL context for all inputs.
+// md2tool render-thumbnail: offscreen previews (one frame, a moment of a clip, a contact sheet of
+// a clip's frames, or an animation) through one GL context for all inputs.
 #include <cmath>
-#include <optional>
-
-#include <glm/common.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
@@ -14,8 +13,9 @@
 #include "commands.hpp"
 #include "io.hpp"
 #include "parts.hpp"
-
-#include <mutex>
+#include "render_anim.hpp"
+#include "render_output.hpp"
+#include "render_scene.hpp"
 
 namespace md2tool {
 namespace fs = std::filesystem;
@@ -56,60 +56,6 @@ bool parse_colour(const std::string& s, std::array<float, 4>& c) {
   return true;
 }
 
-md2::Bounds union_bounds(const md2::Model& m, uint32_t first, uint32_t last) {
-  md2::Bounds b = md2::frame_bounds(m.frames[first]);
-  for (uint32_t f = first + 1; f <= last; ++f) {
-    const md2::Bounds fb = md2::frame_bounds(m.frames[f]);
-    b.min = glm::min(b.min, fb.min);
-    b.max = glm::max(b.max, fb.max);
-  }
-  return b;
-}
-
-// The pose of a clip at `time` seconds, lerped like the engine; a looping clip wraps around.
-md2::BakeSample clip_sample(const md2::Clip& clip, double time) {
-  const uint32_t n = clip.last - clip.first + 1;
-  const double pos = time * clip.fps;
-  const double whole = std::floor(pos);
-  float t = static_cast<float>(pos - whole);
-  uint32_t k = 0;
-  if (clip.loop) k = static_cast<uint32_t>(std::fmod(whole, n));
-  else if (whole >= n - 1) k = n - 1, t = 0;
-  else k = static_cast<uint32_t>(whole);
-  return {clip.first + k, clip.first + (clip.loop ? (k + 1) % n : std::min(k + 1, n - 1)), t};
-}
-
-// What one input draws: the body and, for a player, its weapon, with their skins.
-struct Scene {
-  const md2::Model* body = nullptr;
-  const md2::Model* weapon = nullptr;
-  std::vector<md2::RgbaImage> skins;  // the body's, the default first
-  std::optional<md2::RgbaImage> weapon_skin;
-  md2::Bounds fit;  // the frames drawn, body and weapon together
-};
-
-// A keyframe exactly as decoded, or an in-between lerped like the engine.
-md2::FloatFrame pose_frame(const md2::Model& m, const md2::BakeSample& s) {
-  return s.t == 0.0f ? md2::decode_frame(m.frames[s.a]) : md2::bake_frame(m, s);
-}
-
-md2::RgbaImage draw(md2::Renderer& r, const Scene& s, const md2::BakeSample& pose, const md2::RgbaImage* skin,
-                    const md2::RenderOptions& ro) {
-  const md2::FloatFrame body = pose_frame(*s.body, pose);
-  std::vector<md2::Renderer::Mesh> meshes = {{s.body, &body, skin}};
-  md2::FloatFrame weapon;
-  if (s.weapon) {
-    weapon = pose_frame(*s.weapon, {weapon_frame(*s.weapon, pose.a), weapon_frame(*s.weapon, pose.b), pose.t});
-    meshes.push_back({s.weapon, &weapon, s.weapon_skin ? &*s.weapon_skin : nullptr});
-  }
-  return r.render(meshes, s.fit, ro);
-}
-
-std::array<uint8_t, 4> background_bytes(const md2::RenderOptions& ro) {
-  const auto bg = [&](int i) { return static_cast<uint8_t>(std::lround(ro.background[i] * 255.0f)); };
-  return {bg(0), bg(1), bg(2), bg(3)};
-}
-
 uint32_t sheet_columns(uint32_t asked, std::size_t cells) {
   return asked ? asked : static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
 }
@@ -145,13 +91,6 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
     if (auto img = md2::decode_image(k.png).image) out.push_back(std::move(*img));
   if (pick >= out.size()) pick = 0;
   return true;
-}
-
-md2::Bounds scene_fit(const Scene& s, uint32_t first, uint32_t last) {
-  md2::Bounds b = union_bounds(*s.body, first, last);
-  if (!s.weapon) return b;
-  const md2::Bounds w = union_bounds(*s.weapon, weapon_frame(*s.weapon, first), weapon_frame(*s.weapon, last));
-  return {glm::min(b.min, w.min), glm::max(b.max, w.max)};
 }
 
 // One GL context for the batch, made on the first input that gets that far; the worker
@@ -193,60 +132,81 @@ int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std:
   return kExitOk;
 }
 
-int write_image(const RenderCmdOptions& o, const Input& input, const md2::RgbaImage& image, Context& job) {
-  fs::path out = o.output;
-  if (out.empty()) {
-    const fs::path base = output_base(o.out_dir, input, job);
-    if (base.empty()) return kExitCannotWrite;
-    out = fs::path(base) += o.sheet ? "_sheet.png" : ".png";
-  }
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  OutputSet set(job);
-  if (!set.put(out, md2::encode_png(image))) return kExitCannotWrite;
-  if (job.verbosity > 0) job.err << input.name << " -> " << out.string() << " (" << image.width << "x" << image.height << ")\n";
+// The animation's clips: --all-clips, --clip, else the first.
+std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vector<md2::Clip>& clips, const md2::Clip* clip) {
+  if (o.all_clips) return clips;
+  if (clip || clips.empty()) return {clip ? *clip : md2::Clip{}};
+  return {clips.front()};
+}
+
+// Everything an input's previews need before drawing: the model, its clips, skins and weapon.
+struct Prepared {
+  Loaded loaded;
+  std::vector<md2::Clip> clips;
+  const md2::Clip* clip = nullptr;
+  std::optional<Weapon> weapon;
+  Scene scene;
+  std::size_t pick = 0;
+};
+
+int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input& input, Context& job, Prepared& p) {
+  p.loaded = load_md2(input, o.strict, job);
+  report_load(job, input.name, p.loaded);
+  if (!p.loaded.ok()) return kExitBadInput;
+  const md2::Model& m = *p.loaded.result.model;
+  if (!resolve_clips(o.clips, 10.0f, m, job, p.clips)) return kExitBadInput;
+  if (const int s = check_render_args(o, m, p.clips, input.name, p.clip, job); s != kExitOk) return s;
+  const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
+  std::vector<md2::GltfSkin> skins;
+  if (ro.textured)
+    if (const int s = resolve_skins(skin_args, input, p.loaded.result, job, skins); s != kExitOk) return s;
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, p.weapon); s != kExitOk)
+    return s;
+  p.scene = Scene{&m, p.weapon ? &p.weapon->model() : nullptr, {}, {}, {}};
+  if (!decode_skins(o, input.name, skins, job, p.scene.skins, p.pick)) return kExitUsage;
+  if (p.weapon && !p.weapon->skins.empty()) p.scene.weapon_skin = md2::decode_image(p.weapon->skins[0].png).image;
   return kExitOk;
 }
 
-int render_one(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input& input, SharedRenderer& shared,
-               Context& job) {
-  const std::string& file = input.name;
-  const Loaded l = load_md2(input, o.strict, job);
-  report_load(job, file, l);
-  if (!l.ok()) return kExitBadInput;
-  const md2::Model& m = *l.result.model;
-  std::vector<md2::Clip> clips;
-  if (!resolve_clips(o.clips, 10.0f, m, job, clips)) return kExitBadInput;
-  const md2::Clip* clip = nullptr;
-  if (const int s = check_render_args(o, m, clips, file, clip, job); s != kExitOk) return s;
-  const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
-  std::vector<md2::GltfSkin> skins;
-  if (ro.textured && !resolve_skins(skin_args, input, l.result, job, skins)) return kExitBadInput;
-  std::optional<Weapon> weapon;
-  if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, weapon); s != kExitOk) return s;
-  Scene scene{&m, weapon ? &weapon->model() : nullptr, {}, {}, {}};
-  std::size_t pick = 0;
-  if (!decode_skins(o, file, skins, job, scene.skins, pick)) return kExitUsage;
-  if (weapon && !weapon->skins.empty()) scene.weapon_skin = md2::decode_image(weapon->skins[0].png).image;
+int render_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
+                     Prepared& p, const md2::RgbaImage* skin, const Input& input, Context& job) {
+  const std::vector<md2::Clip> clips = animated_clips(o, p.clips, p.clip);
+  uint32_t first = clips.front().first, last = clips.front().last;
+  for (const md2::Clip& c : clips) first = std::min(first, c.first), last = std::max(last, c.last);
+  fit_frames(p.scene, first, last);  // one camera for the whole animation
+  return write_animation(r, o, f, ro, p.scene, skin, plan_animation(clips, o.rate), input, job);
+}
+
+int render_one(const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro, const Input& input,
+               SharedRenderer& shared, Context& job) {
+  Prepared p;
+  if (const int s = prepare(o, ro, input, job, p); s != kExitOk) return s;
   md2::Renderer* renderer = shared.get(job);
   if (!renderer) return kExitUnavailable;
-
-  const uint32_t first = clip ? clip->first : (o.sheet && !o.variants ? 0 : o.frame);
-  const uint32_t last = clip ? clip->last : (o.sheet && !o.variants ? static_cast<uint32_t>(m.frames.size() - 1) : o.frame);
-  scene.fit = scene_fit(scene, first, last);
-  const md2::BakeSample pose = clip ? clip_sample(*clip, o.time) : md2::BakeSample{o.frame, o.frame, 0.0f};
-  const md2::RgbaImage* skin = scene.skins.empty() ? nullptr : &scene.skins[pick];
-  const md2::RgbaImage image = o.sheet ? draw_sheet(*renderer, o, scene, first, last, pose, skin, ro)
-                                       : draw(*renderer, scene, pose, skin, ro);
-  return write_image(o, input, image, job);
+  const md2::RgbaImage* skin = p.scene.skins.empty() ? nullptr : &p.scene.skins[p.pick];
+  if (o.animate) return render_animation(*renderer, o, f, ro, p, skin, input, job);
+  const md2::Model& m = *p.loaded.result.model;
+  const bool all = o.sheet && !o.variants;
+  const uint32_t first = p.clip ? p.clip->first : all ? 0 : o.frame;
+  const uint32_t last = p.clip ? p.clip->last : all ? static_cast<uint32_t>(m.frames.size() - 1) : o.frame;
+  fit_frames(p.scene, first, last);
+  const md2::BakeSample pose = p.clip ? clip_sample(*p.clip, o.time) : md2::BakeSample{o.frame, o.frame, 0.0f};
+  const md2::RgbaImage image = o.sheet ? draw_sheet(*renderer, o, p.scene, first, last, pose, skin, ro)
+                                       : draw(*renderer, p.scene, pose, skin, ro);
+  return write_preview(o, f, input, image, job);
 }
 
 }  // namespace
 
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
-  CLI::App* c = app.add_subcommand("render-thumbnail", "Render PNG previews offscreen with OpenGL (EGL; llvmpipe without a GPU)");
+  CLI::App* c = app.add_subcommand("render-thumbnail",
+                                    "Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
-  c->add_option("-o,--output", o.output, "Output PNG for one input (default: <stem>.png, <stem>_sheet.png with --sheet)");
+  auto* output = c->add_option("-o,--output", o.output,
+                               "Output for one input; its extension picks the format: .png, .jpg, .webp, .tif, .exr (linear half float), .gif "
+                               "(default: <stem>.png, <stem>_sheet.png with --sheet, <stem>.gif with --animate)");
+  c->add_option("--format", o.format, "Format of the --out-dir outputs: png, jpg, webp, tif, exr, gif")->excludes(output);
+  c->add_option("--quality", o.quality, "JPEG and WebP quality")->check(CLI::Range(1, 100))->capture_default_str();
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str();
   c->add_option("--size", o.size, "Image (or sheet cell) size WxH, or one number for a square")->capture_default_str();
@@ -257,8 +217,12 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   auto* no_texture = c->add_flag("--no-texture", o.no_texture, "Shaded grey, no skin");
   auto* frame = c->add_option("--frame", o.frame, "Frame to draw")->capture_default_str();
   auto* clip = c->add_option("--clip", o.clip, "Clip to draw from: with --time, or --sheet")->excludes(frame);
-  c->add_option("--time", o.time, "Seconds into --clip (interpolated like bake-frames)")->needs(clip)->check(CLI::Range(0.0, 1e6));
+  auto* time = c->add_option("--time", o.time, "Seconds into --clip (interpolated like bake-frames)")->needs(clip)->check(CLI::Range(0.0, 1e6));
   auto* sheet = c->add_flag("--sheet", o.sheet, "A contact sheet of the clip's frames (every frame without --clip), numbered");
+  auto* animate = c->add_flag("--animate", o.animate, "An animated GIF of --clip (default: the first clip) with in-betweens, looping as the clip does")
+                      ->excludes(sheet)->excludes(frame)->excludes(time);
+  c->add_option("--rate", o.rate, "With --animate: frames a second (default: the clip's own rate)")->needs(animate)->check(CLI::Range(0.1, 50.0));
+  c->add_flag("--all-clips", o.all_clips, "With --animate: every clip in turn, the whole looping")->needs(animate)->excludes(clip);
   c->add_option("--columns", o.columns, "Sheet columns (default: about square)")->check(CLI::Range(1, 256));
   c->add_option("--clips", o.clips, "How frames are grouped into clips (as for convert)")->capture_default_str();
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
@@ -283,10 +247,8 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
     ctx.err << "md2tool: --background " << o.background << ": expected #rrggbb, black, white or transparent\n";
     return kExitUsage;
   }
-  if (!o.output.empty() && fs::path(o.output).extension() != ".png") {
-    ctx.err << "md2tool: -o " << o.output << ": the output must end in .png\n";
-    return kExitUsage;
-  }
+  PreviewFormat format;
+  if (int status = 0; !preview_format(o, ro.background[3] < 1.0f, format, status, ctx)) return status;
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
@@ -300,7 +262,7 @@ int run_render(const RenderCmdOptions& o, Context& ctx) {
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   SharedRenderer shared;
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx,
-                   [&](const Input& input, Context& job) { return render_one(o, ro, input, shared, job); });
+                   [&](const Input& input, Context& job) { return render_one(o, format, ro, input, shared, job); });
 }
 
 }  // namespace md2tool

@@ -84,11 +84,13 @@ struct SkinArgs {
 };
 // A model inside a PAK finds its skins inside that PAK (it acts as the game folder); a
 // player's body takes every skin of its folder (player.hpp). -v says which game folder.
-bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
-                   const Context& ctx, std::vector<md2::GltfSkin>& out);
+// Each returns an exit code: kExitOk, kExitBadInput, or kExitUnavailable for a skin only
+// OpenImageIO reads when its module cannot be loaded.
+int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
+                  const Context& ctx, std::vector<md2::GltfSkin>& out);
 // A player's weapon: the folder's weapon.* image, else the skins its MD2 names.
-bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
-                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);
+int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
+                         const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);
 
 // Writes several files all or nothing: each one atomically; when one fails, those already
 // written by this set are removed (an OBJ sequence, a .gltf with its .bin and PNGs).
@@ -183,7 +185,9 @@ int run_bake(const BakeOptions& o, Context& ctx);
 struct RenderCmdOptions {
   BatchOptions batch;
   std::vector<std::string> files;
-  std::string output;        // -o: one input only, .png
+  std::string output;        // -o: one input only; its extension is the format
+  std::string format;        // --format EXT for --out-dir outputs (default png, gif with --animate)
+  int quality = 90;          // --quality: JPEG and WebP
   std::string out_dir = ".";
   std::string size = "256x256";
   std::string background = "#3b4049";  // or "transparent"
@@ -203,6 +207,9 @@ struct RenderCmdOptions {
   std::string palette;   // --palette FILE
   std::string variant;   // --variant NAME: the skin drawn
   bool variants = false;  // --sheet --variants: one cell per skin
+  bool animate = false;   // --animate: an animated GIF
+  double rate = 0;        // --rate: frames a second of the animation (0: the clip's)
+  bool all_clips = false; // --all-clips: every clip in turn
   WeaponArgs weapon;
 };
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o);

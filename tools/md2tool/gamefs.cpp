@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kImageExtensions[] = {".pcx", ".png", ".tga", ".jpg", ".jpeg", ".bmp"};
+// stb's formats first (no OpenImageIO start-up), then what only OpenImageIO reads.
+const char* const kImageExtensions[] = {".pcx", ".png", ".tga", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff",
+                                        ".dds", ".psd", ".webp", ".exr", ".hdr"};
 
 // True when `p` is a regular file whose real location is inside `root`.
 bool inside(const fs::path& root, const fs::path& p) {

@@ -52,8 +52,9 @@ int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArg
     report_diagnostics(ctx, weapon.input.name, {d});
     if (d.severity == md2::Severity::error) return kExitBadInput;
   }
-  if (skins && !resolve_weapon_skins(*skins, weapon.input, weapon.loaded.result, *body.player, ctx, weapon.skins))
-    return kExitBadInput;
+  if (skins)
+    if (const int s = resolve_weapon_skins(*skins, weapon.input, weapon.loaded.result, *body.player, ctx, weapon.skins); s != kExitOk)
+      return s;
   out = std::move(weapon);
   return kExitOk;
 }

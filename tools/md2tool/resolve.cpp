@@ -4,6 +4,7 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "imageio.hpp"
 #include "io.hpp"
 #include "player.hpp"
 #include "skins.hpp"
@@ -93,10 +94,35 @@ void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& 
   fb.source = "the built-in Quake 2 palette";
 }
 
+// What stb cannot read goes to OpenImageIO (loaded now, on first need); IMAGE_UNSUPPORTED only
+// when neither reads it. `unavailable` is set, with the reason printed, when the file is of a
+// format only OpenImageIO reads and its module cannot be loaded.
+md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const FileRef& file, md2::ImageResult stb,
+                                     const Context& ctx, bool& unavailable) {
+  std::string why;
+  const ImageIo* io = ImageIo::get(why);
+  if (!io) {
+    if (!needs_imageio(bytes)) return stb;
+    ctx.err << file.shown << ": error[IMAGEIO_UNAVAILABLE]: " << why << '\n';
+    unavailable = true;
+    return stb;
+  }
+  md2::RgbaImage img;
+  why = io->decode(bytes, "skin" + fs::path(file.filename()).extension().string(), img);
+  if (!why.empty()) {
+    stb.error->args = {"neither stb nor " + io->library() + " reads it (" + why + ")"};
+    return stb;
+  }
+  if (ctx.verbosity > 0) ctx.err << file.shown << ": read with " << io->library() << '\n';
+  return {std::move(img), std::nullopt, {}};
+}
+
 // One image decoded, with the engine's palette when a PCX has none of its own.
-md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const SkinArgs& args, const GameDir& game,
-                             const Context& ctx, Fallback& fb) {
+md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const FileRef& file, const SkinArgs& args,
+                             const GameDir& game, const Context& ctx, Fallback& fb, bool& unavailable) {
   md2::ImageResult img = md2::decode_image(bytes);
+  if (!img.image && img.error && img.error->code == md2::Code::IMAGE_UNSUPPORTED)
+    return decode_with_imageio(bytes, file, std::move(img), ctx, unavailable);
   if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
   resolve_fallback(args, game, ctx, fb);
   if (!fb.ok) return img;
@@ -107,31 +133,33 @@ md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const SkinArgs
 
 }  // namespace
 
-bool load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
-                const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
+               const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
+  bool unavailable = false;
   for (const FoundSkin& f : found) {
     const std::string& where = f.file.shown;
     ReadResult in = read_ref(f.file, kMaxImageFile);
     if (!in.error.empty()) {
       ctx.err << where << ": " << (args.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
       if (ctx.stats && !args.strict) ++ctx.stats->warnings;
-      if (args.strict) return false;
+      if (args.strict) return kExitBadInput;
       continue;
     }
-    md2::ImageResult img = decode_skin(in.bytes, args, game, ctx, fallback);
-    if (!fallback.ok) return false;
+    md2::ImageResult img = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
+    if (unavailable) return kExitUnavailable;
+    if (!fallback.ok) return kExitBadInput;
     std::vector<md2::Diagnostic> d = img.notes;
     if (img.error) d.push_back(*img.error);
     promote(d, args.strict);
     report_diagnostics(ctx, where, d);
-    if (has_error(d)) return false;
+    if (has_error(d)) return kExitBadInput;
     if (!img.image) continue;
     skins.push_back({f.name, md2::encode_png(*img.image)});
     if (ctx.verbosity > 0)
       ctx.err << model_file << ": skin " << f.name << " from " << where << " (" << img.image->width << "x" << img.image->height << ")\n";
   }
-  return true;
+  return kExitOk;
 }
 
 GameDir model_game_dir(const SkinArgs& args, const Input& model, const md2::Model& m, const Context& ctx) {
@@ -141,16 +169,16 @@ GameDir model_game_dir(const SkinArgs& args, const Input& model, const md2::Mode
   return game;
 }
 
-bool finish_skins(const SkinArgs& args, const std::string& model_file, std::vector<md2::Diagnostic> diags, bool none,
-                  const Context& ctx) {
+int finish_skins(const SkinArgs& args, const std::string& model_file, std::vector<md2::Diagnostic> diags, bool none,
+                 const Context& ctx) {
   if (none) diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
   promote(diags, args.strict);
   report_diagnostics(ctx, model_file, diags);
-  return !has_error(diags);
+  return has_error(diags) ? kExitBadInput : kExitOk;
 }
 
-bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
-                   std::vector<md2::GltfSkin>& skins) {
+int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
+                  std::vector<md2::GltfSkin>& skins) {
   const GameDir game = model_game_dir(args, model, *decoded.model, ctx);
   SkinLookup lookup;
   if (!args.files.empty()) {
@@ -160,12 +188,12 @@ bool resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeRe
   } else {
     lookup = find_skins(*decoded.model, decoded.header, model, model_folder(model), game);
   }
-  if (!load_skins(lookup.skins, args, game, model.name, ctx, skins)) return false;
+  if (const int s = load_skins(lookup.skins, args, game, model.name, ctx, skins); s != kExitOk) return s;
   return finish_skins(args, model.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }
 
-bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
-                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
+                         const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   const GameDir game = find_game_dir(weapon, *decoded.model, args.game_dir, ctx);
   SkinLookup lookup;
   // A VWep (w_railgun.md2) wears its own image, weapon.md2 (and a VWep without one) weapon.*.
@@ -174,7 +202,7 @@ bool resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::
     if (lookup.skins.empty() && lower(f.stem()) == stem) lookup.skins.push_back({f, f.stem()});
   if (lookup.skins.empty() && player.weapon_skin) lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
   if (lookup.skins.empty()) lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
-  if (!load_skins(lookup.skins, args, game, weapon.name, ctx, skins)) return false;
+  if (const int s = load_skins(lookup.skins, args, game, weapon.name, ctx, skins); s != kExitOk) return s;
   return finish_skins(args, weapon.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }
 
