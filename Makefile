@@ -134,12 +134,14 @@ deb:
 	@ls -1 $(BUILD)/*.deb
 	@lintian --fail-on error $(BUILD)/*.deb
 
-# Regenerates the generated documentation: docs/diagnostics.md, the man pages (docs/man/*.1) and
-# the shell completions (completions/*); a test fails when one is stale.
+# Regenerates the generated documentation: docs/diagnostics.md, the man pages (docs/man/*.1),
+# the shell completions (completions/*) and the pictures (docs/images/, drawn by md2tool); a test
+# fails when one is stale.
 docs: build
 	@$(BUILD)/tools/md2-gen-docs > docs/diagnostics.md
 	@echo "wrote docs/diagnostics.md"
 	@$(BUILD)/tools/md2-gen-cli-docs $(CURDIR)
+	@$(BUILD)/tools/md2-gen-doc-images $(CURDIR)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) *.configure.log

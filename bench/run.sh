@@ -97,12 +97,14 @@ done
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   printf '%s\n' "${rows[@]}"
   echo
-  echo "## md2tool alone (whole processes)"
+  echo "## md2tool alone (whole processes): start-up, and OpenImageIO kept off it"
   echo
-  echo "| what | wall ms |"
-  echo "| --- | --- |"
-  echo "| process start: \`info\` on the sample | $(median_ms "$md2tool" info -q "$work/sample/sample.md2") |"
-  echo "| \`render-thumbnail\` of the sample, 256×256 (context creation included) | $(median_ms "$md2tool" render-thumbnail -q "$work/sample/sample.md2" -o "$work/r.png") |"
+  echo "OpenImageIO lives in md2tool-oiio.so, opened with dlopen only by what needs it (skins stb"
+  echo "cannot read, previews that are not PNG, animations). \"Module missing\" runs with"
+  echo "\`MD2TOOL_IMAGEIO\` pointing nowhere; shared objects are those \`LD_DEBUG=files\` shows opened."
+  echo "The thumbnails are 256×256, GL context creation included."
+  echo
+  bench/startup.sh "$md2tool" "$work/sample/sample.md2" "$work" "$RUNS"
   echo
   if [ ${#corpus[@]} -gt 0 ]; then
     echo "## Batches over the corpus (\`-r ../shared/corpus\`, ${#corpus[@]} valid models and 2 broken ones)"

@@ -11,7 +11,7 @@ set(MD2_DEB_RELEASE 1)
 set(MD2_DEB_VERSION ${PROJECT_VERSION}-${MD2_DEB_RELEASE})
 set(MD2_DEB_SOURCE md2tool)
 set(MD2_LIB_PACKAGE libmd2-${MD2_SOVERSION})
-set(MD2_DEB_PACKAGES tool md2tool lib ${MD2_LIB_PACKAGE} dev libmd2-dev)
+set(MD2_DEB_PACKAGES tool md2tool imageio md2tool-imageio lib ${MD2_LIB_PACKAGE} dev libmd2-dev)
 
 if(MD2_DEBIAN_DOCS)
   string(TIMESTAMP MD2_COPYRIGHT_YEAR "%Y" UTC)
@@ -35,7 +35,7 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "${MD2_MAINTAINER}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
-set(CPACK_COMPONENTS_ALL tool lib dev)
+set(CPACK_COMPONENTS_ALL tool imageio lib dev)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_RELEASE ${MD2_DEB_RELEASE})
@@ -58,6 +58,17 @@ engine, reports every defect with a stable code and byte offset, and says which
 engines would load the file. It converts models to animated glTF 2.0 (morph
 targets, one animation per clip, skins), bakes frames to OBJ and renders
 thumbnails and contact sheets.")
+
+set(CPACK_DEBIAN_TOOL_PACKAGE_RECOMMENDS md2tool-imageio)
+
+set(CPACK_DEBIAN_IMAGEIO_PACKAGE_NAME md2tool-imageio)
+set(CPACK_DEBIAN_IMAGEIO_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_IMAGEIO_PACKAGE_DEPENDS "md2tool (= ${MD2_DEB_VERSION})")
+set(CPACK_DEBIAN_IMAGEIO_DESCRIPTION "Quake 2 MD2 model tool (OpenImageIO formats)
+md2tool's OpenImageIO module, which md2tool loads only when it is needed:
+skins in TIFF, DDS, PSD, WebP, EXR and HDR, previews as JPEG, WebP, TIFF and
+EXR, and animated GIF previews. PCX, PNG, TGA, JPEG and BMP skins and PNG
+previews work without it.")
 
 set(CPACK_DEBIAN_LIB_PACKAGE_NAME ${MD2_LIB_PACKAGE})
 set(CPACK_DEBIAN_LIB_PACKAGE_SECTION libs)

@@ -1,6 +1,7 @@
 # Install rules beyond the targets' own (lib/ and tools/ install libmd2 and md2tool) and the
 # Debian packages (`make deb`). Components, one package each:
 #   tool  md2tool            bin/md2tool, man pages, shell completions, share/doc/md2tool
+#   imageio md2tool-imageio  <libdir>/md2tool/md2tool-oiio.so (OpenImageIO, loaded on demand)
 #   lib   libmd2-<soversion> libmd2.so.<soversion>
 #   dev   libmd2-dev         md2.hpp, libmd2.a, the libmd2.so link, the CMake package, md2.pc
 include(GNUInstallDirs)

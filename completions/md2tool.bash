@@ -63,14 +63,14 @@ _md2tool() {
                 --out-dir) _md2tool_dirs; return ;;
                 --clips) COMPREPLY=($(compgen -W "auto stem q2player none" -- "$cur")); _md2tool_files; return ;;
                 --game-dir) _md2tool_dirs; return ;;
-                --skin) _md2tool_files pcx png tga jpg jpeg bmp; return ;;
+                --skin) _md2tool_files pcx png tga jpg jpeg bmp tif tiff dds psd webp exr hdr; return ;;
                 --palette) _md2tool_files pcx pal lmp; return ;;
                 --files-from) _md2tool_files; return ;;
                 --relative-to) _md2tool_dirs; return ;;
-                --size|--background|--yaw|--pitch|--frame|--clip|--time|--columns|--variant|--weapon|-j|--jobs) return ;;
+                --format|--quality|--size|--background|--yaw|--pitch|--frame|--clip|--time|--rate|--columns|--variant|--weapon|-j|--jobs) return ;;
             esac
             if [[ $cur == -* ]]; then
-                COMPREPLY=($(compgen -W "-h --help -o --output --out-dir --size --background --yaw --pitch --ortho --no-texture --frame --clip --time --sheet --columns --clips --game-dir --skin --palette --variant --variants --no-weapon --weapon --strict -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
+                COMPREPLY=($(compgen -W "-h --help -o --output --format --quality --out-dir --size --background --yaw --pitch --ortho --no-texture --frame --clip --time --sheet --animate --rate --all-clips --columns --clips --game-dir --skin --palette --variant --variants --no-weapon --weapon --strict -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
                 _md2tool_files md2 pak
             fi ;;
@@ -83,7 +83,7 @@ _md2tool() {
                 --files-from) _md2tool_files; return ;;
                 --relative-to) _md2tool_dirs; return ;;
                 --game-dir) _md2tool_dirs; return ;;
-                --skin) _md2tool_files pcx png tga jpg jpeg bmp; return ;;
+                --skin) _md2tool_files pcx png tga jpg jpeg bmp tif tiff dds psd webp exr hdr; return ;;
                 --palette) _md2tool_files pcx pal lmp; return ;;
                 --rate|--frame-time|--anim-time|--clip|-j|--jobs|--scale|--weapon) return ;;
             esac
@@ -101,7 +101,7 @@ _md2tool() {
                 --interpolation) COMPREPLY=($(compgen -W "linear step" -- "$cur")); return ;;
                 --uv) COMPREPLY=($(compgen -W "skin engine" -- "$cur")); return ;;
                 --game-dir) _md2tool_dirs; return ;;
-                --skin) _md2tool_files pcx png tga jpg jpeg bmp; return ;;
+                --skin) _md2tool_files pcx png tga jpg jpeg bmp tif tiff dds psd webp exr hdr; return ;;
                 --palette) _md2tool_files pcx pal lmp; return ;;
                 --weights) COMPREPLY=($(compgen -W "sparse dense" -- "$cur")); return ;;
                 --compress) COMPREPLY=($(compgen -W "none meshopt draco" -- "$cur")); return ;;

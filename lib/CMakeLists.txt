@@ -11,6 +11,7 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 # and the shared md2_shared (libmd2.so / md2tool::md2) are both made from those objects.
 add_library(md2_objects OBJECT
   src/bake.cpp
+  src/camera.cpp
   src/clips.cpp
   src/decode.cpp
   src/diagnostics.cpp

@@ -20,15 +20,21 @@ add_executable(md2_tests
   test_convert.cpp
   test_bake.cpp
   test_render.cpp
+  test_camera.cpp
   test_palette.cpp
   test_players.cpp
+  test_imageio.cpp
+  test_doc_images.cpp
 )
-target_link_libraries(md2_tests PRIVATE md2core md2cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+# OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
+set_source_files_properties(test_imageio.cpp test_doc_images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
-  MD2TOOL_BINARY="$<TARGET_FILE:md2tool>")
+  MD2TOOL_BINARY="$<TARGET_FILE:md2tool>"
+  MD2TOOL_MODULE="$<TARGET_FILE:md2tool-oiio>")
 gtest_discover_tests(md2_tests DISCOVERY_TIMEOUT 60)
 
 # Real clients over real outputs: make_outputs.sh writes them (a fixture), then the Khronos

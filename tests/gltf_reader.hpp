@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "md2/md2.hpp"
+
 namespace md2test {
 
 struct Gltf {
@@ -88,5 +92,14 @@ struct Gltf {
     return out;
   }
 };
+
+// The pixels of a glTF's embedded image as RGBA (none, with a failure, when it does not decode).
+inline md2::RgbaImage glb_image(const Gltf& g, int image) {
+  const auto& bv = g.j["bufferViews"][g.j["images"][image]["bufferView"].get<int>()];
+  const std::byte* p = g.bin.data() + bv.value("byteOffset", std::size_t{0});
+  const md2::ImageResult r = md2::decode_image({p, bv["byteLength"].get<std::size_t>()});
+  EXPECT_TRUE(r.image);
+  return r.image.value_or(md2::RgbaImage{});
+}
 
 }  // namespace md2test

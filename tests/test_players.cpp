@@ -58,14 +58,6 @@ Player write_player(const fs::path& root, int weapon_frames = -1, const std::str
   return p;
 }
 
-// The pixels of a glTF's embedded image as RGBA (none, with a failure, when it does not decode).
-md2::RgbaImage glb_image(const Gltf& g, int image) {
-  const auto& bv = g.j["bufferViews"][g.j["images"][image]["bufferView"].get<int>()];
-  const std::byte* p = g.bin.data() + bv.value("byteOffset", std::size_t{0});
-  const md2::ImageResult r = md2::decode_image({p, bv["byteLength"].get<std::size_t>()});
-  EXPECT_TRUE(r.image);
-  return r.image.value_or(md2::RgbaImage{});
-}
 
 Rgb image_pixel(const Gltf& g, int image) {
   const md2::RgbaImage img = glb_image(g, image);

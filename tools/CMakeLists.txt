@@ -41,6 +41,12 @@ install(TARGETS md2tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT to
 target_sources(md2cli PRIVATE md2tool/cli_model.cpp md2tool/manpages.cpp md2tool/completions.cpp)
 add_executable(md2-gen-cli-docs gen_cli_docs.cpp)
 target_link_libraries(md2-gen-cli-docs PRIVATE md2cli)
+# The docs' pictures (docs/images/images.txt), drawn by md2tool itself; tests/test_doc_images.cpp
+# fails when the committed ones are stale.
+target_sources(md2cli PRIVATE md2tool/doc_images.cpp)
+add_executable(md2-gen-doc-images gen_doc_images.cpp)
+target_link_libraries(md2-gen-doc-images PRIVATE md2cli)
+add_dependencies(md2-gen-doc-images md2tool-oiio)
 
 # md2tool-oiio.so: OpenImageIO behind a C table (imageio/md2_imageio.h), opened with dlopen on
 # first need (md2tool/imageio.cpp) so that its ~0.45 s start-up stays off the PCX/PNG/TGA/JPEG/
@@ -48,7 +54,7 @@ target_link_libraries(md2-gen-cli-docs PRIVATE md2cli)
 # <libdir>/md2tool/ (MD2TOOL_MODULE_DIR, relative to bin/).
 # pkg-config: Debian's OpenImageIO CMake package also requires the openimageio-tools binaries.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 add_library(md2gif STATIC imageio/gif_timing.cpp)
 target_include_directories(md2gif PUBLIC imageio)
 set_target_properties(md2gif PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -64,4 +70,6 @@ target_include_directories(md2cli PRIVATE imageio)
 target_link_libraries(md2cli PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(md2cli PRIVATE MD2TOOL_MODULE_REL="${MD2TOOL_MODULE_REL}")
 add_dependencies(md2tool md2tool-oiio)
-install(TARGETS md2tool-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/md2tool COMPONENT tool)
+# Its own Debian package (md2tool-imageio, recommended by md2tool): OpenImageIO and its 260
+# libraries are needed only by those who use the formats stb does not cover.
+install(TARGETS md2tool-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/md2tool COMPONENT imageio)

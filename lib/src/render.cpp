@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -15,10 +16,10 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "camera.hpp"
 #include "md2/md2.hpp"
 
 namespace md2 {
@@ -232,22 +233,11 @@ struct Camera {
   glm::vec3 light;
 };
 
-// Orbit the centre of the fitted bounds so their bounding sphere fills the view.
-Camera fit_camera(const Bounds& fit, const RenderOptions& o) {
-  const glm::vec3 lo = gltf_direction(fit.min), hi = gltf_direction(fit.max);
-  const glm::vec3 centre = (lo + hi) * 0.5f;
-  const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f) * o.margin;
-  const float yaw = glm::radians(o.yaw), pitch = glm::radians(o.pitch);
-  const glm::vec3 dir(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
-  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
-  const float fov = glm::radians(30.0f);
-  const float dist = radius / std::sin(fov / 2);
-  const glm::mat4 view = glm::lookAt(centre + dir * dist, centre, glm::vec3(0, 1, 0));
-  const float sx = aspect >= 1 ? aspect : 1, sy = aspect >= 1 ? 1 : 1 / aspect;
-  const glm::mat4 proj = o.ortho ? glm::ortho(-radius * sx, radius * sx, -radius * sy, radius * sy, dist - radius * 2, dist + radius * 2)
-                                 : glm::perspective(aspect >= 1 ? fov : 2 * std::atan(std::tan(fov / 2) / aspect), aspect,
-                                                    std::max(dist - radius * 2, dist * 0.01f), dist + radius * 2);
-  return {proj * view, glm::normalize(dir + glm::vec3(0.3f, 0.6f, 0.0f))};
+Camera fit_camera(std::span<const glm::vec3> fit_quake, const RenderOptions& o) {
+  std::vector<glm::vec3> fit(fit_quake.size());
+  std::transform(fit_quake.begin(), fit_quake.end(), fit.begin(), gltf_direction);
+  const detail::CameraFit c = detail::fit_camera(fit, o);
+  return {c.proj * c.view, c.light};
 }
 
 // A 4x multisampled colour + depth framebuffer (fbo[0]) resolved into a plain one (fbo[1]).
@@ -361,6 +351,11 @@ RgbaImage Renderer::render(const Model& m, const FloatFrame& frame, const Bounds
 }
 
 RgbaImage Renderer::render(std::span<const Mesh> meshes, const Bounds& fit, const RenderOptions& o) {
+  const std::array<glm::vec3, 8> corners = detail::box_corners(fit);
+  return render(meshes, corners, o);
+}
+
+RgbaImage Renderer::render(std::span<const Mesh> meshes, std::span<const glm::vec3> fit, const RenderOptions& o) {
   std::vector<MeshData> data;
   data.reserve(meshes.size());
   for (const Mesh& mesh : meshes) {

@@ -42,6 +42,15 @@ md2tool=$root/bin/md2tool
 "$md2tool" make-sample -q -o "$work/x"
 "$md2tool" convert -q "$work/x/sample.md2" -o "$work/x/s.glb"
 test -s "$work/x/s.glb" || fail "convert wrote no s.glb"
+# The OpenImageIO module where the installed binary looks for it (bin/../<libdir>/md2tool).
+test -f "$libdir/md2tool/md2tool-oiio.so" || fail "no $libdir/md2tool/md2tool-oiio.so"
+rc=0
+env -u MD2TOOL_IMAGEIO "$md2tool" render-thumbnail -q "$work/x/sample.md2" -o "$work/x/s.jpg" 2>"$work/jpg.log" || rc=$?
+if [ $rc -eq 0 ]; then
+  test -s "$work/x/s.jpg" || fail "render-thumbnail wrote no s.jpg"
+elif ! grep -q GL_UNAVAILABLE "$work/jpg.log"; then
+  cat "$work/jpg.log"; fail "the installed md2tool cannot write a JPEG through its module"
+fi
 
 expect19() {
   local out

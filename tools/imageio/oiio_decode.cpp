@@ -48,9 +48,13 @@ std::string decode(const void* data, std::size_t size, const std::string& name_h
   config.attribute("oiio:UnassociatedAlpha", 1);  // glTF textures keep straight alpha
   void* proxy_ptr = &proxy;  // the readers of OpenImageIO 2.4 look for it in the config
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
-  auto in = OIIO::ImageInput::open(name_hint, &config, &proxy);
+  auto in = OIIO::ImageInput::create(name_hint, false, &config, &proxy);
   if (!in) return OIIO::geterror();
-  const OIIO::ImageSpec spec = in->spec();
+  // Finding the reader may have read from the proxy (2.4's DDS check leaves it past the
+  // header), so the reader starts from the first byte again.
+  proxy.seek(0);
+  OIIO::ImageSpec spec;
+  if (!in->open(name_hint, spec, config)) return in->geterror();
   if (std::string why = check_spec(spec, max_side); !why.empty()) return why;
   const int nch = std::min(spec.nchannels, 4);
   const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||

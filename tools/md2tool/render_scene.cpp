@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/common.hpp>
-
 #include "parts.hpp"
 
 namespace md2tool {
@@ -13,13 +11,6 @@ namespace {
 // A keyframe exactly as decoded, or an in-between lerped like the engine.
 md2::FloatFrame pose_frame(const md2::Model& m, const md2::BakeSample& s) {
   return s.t == 0.0f ? md2::decode_frame(m.frames[s.a]) : md2::bake_frame(m, s);
-}
-
-void add_points(const md2::Model& m, uint32_t first, uint32_t last, std::vector<glm::vec3>& out) {
-  for (uint32_t f = first; f <= last; ++f) {
-    const md2::FloatFrame frame = md2::decode_frame(m.frames[f]);
-    out.insert(out.end(), frame.positions.begin(), frame.positions.end());
-  }
 }
 
 }  // namespace
@@ -38,9 +29,10 @@ md2::BakeSample clip_sample(const md2::Clip& clip, double time) {
 }
 
 void fit_frames(Scene& s, uint32_t first, uint32_t last) {
-  s.fit.clear();
-  add_points(*s.body, first, last, s.fit);
-  if (s.weapon) add_points(*s.weapon, weapon_frame(*s.weapon, first), weapon_frame(*s.weapon, last), s.fit);
+  s.fit = md2::frame_points(*s.body, first, last);
+  if (!s.weapon) return;
+  const std::vector<glm::vec3> w = md2::frame_points(*s.weapon, weapon_frame(*s.weapon, first), weapon_frame(*s.weapon, last));
+  s.fit.insert(s.fit.end(), w.begin(), w.end());
 }
 
 md2::RgbaImage draw(md2::Renderer& r, const Scene& s, const md2::BakeSample& pose, const md2::RgbaImage* skin,
@@ -52,9 +44,7 @@ md2::RgbaImage draw(md2::Renderer& r, const Scene& s, const md2::BakeSample& pos
     weapon = pose_frame(*s.weapon, {weapon_frame(*s.weapon, pose.a), weapon_frame(*s.weapon, pose.b), pose.t});
     meshes.push_back({s.weapon, &weapon, s.weapon_skin ? &*s.weapon_skin : nullptr});
   }
-  md2::Bounds b{s.fit.empty() ? glm::vec3(0) : s.fit[0], s.fit.empty() ? glm::vec3(0) : s.fit[0]};
-  for (const glm::vec3& p : s.fit) b.min = glm::min(b.min, p), b.max = glm::max(b.max, p);
-  return r.render(meshes, b, ro);  // SHIM until the silhouette fit lands
+  return r.render(meshes, s.fit, ro);
 }
 
 std::array<uint8_t, 4> background_bytes(const md2::RenderOptions& ro) {

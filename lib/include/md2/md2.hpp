@@ -530,7 +530,9 @@ struct RenderOptions {
   bool ortho = false;
   bool textured = true;                               // false: shaded grey
   std::array<float, 4> background{0.23f, 0.25f, 0.29f, 1.0f};  // alpha 0: transparent
-  float margin = 1.08f;  // the fitted bounds' sphere times this fills the view
+  // The fitted points' projected silhouette, times this, fills the view on its binding axis (the
+  // image's width or height) and is centred on the other, in every view.
+  float margin = 1.08f;
 };
 
 class Renderer {
@@ -542,17 +544,24 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
   std::string description() const;  // e.g. "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe ..."
-  // Draws one frame; the camera fits `fit` (Quake units, e.g. a clip's union of bounds).
-  // Safe to call from several threads: draws are serialised and bind the context meanwhile.
-  RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
-                   const RenderOptions& options);
   // Several meshes in one image (a player and its weapon), each with its own frame and skin.
   struct Mesh {
     const Model* model = nullptr;
     const FloatFrame* frame = nullptr;
     const RgbaImage* skin = nullptr;  // null: shaded grey
   };
+  // Draws the meshes with a camera that fits `fit` (points in Quake units): their projected
+  // silhouette times options.margin fills the view. Pass every vertex of every frame an
+  // animation shows (frame_points) and the camera stays put for all of it, in-betweens included:
+  // lerped positions lie inside the keyframes' hull. |coordinates| up to 1e30, as decode allows.
+  // Safe to call from several threads: draws are serialised and bind the context meanwhile.
+  RgbaImage render(std::span<const Mesh> meshes, std::span<const glm::vec3> fit, const RenderOptions& options);
+  // The same fitting the box's eight corners (e.g. a clip's union of frame bounds), which frame
+  // a model less tightly than its own points when it does not fill its box; the second draws
+  // one mesh.
   RgbaImage render(std::span<const Mesh> meshes, const Bounds& fit, const RenderOptions& options);
+  RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
+                   const RenderOptions& options);
 
   struct State;
 
@@ -562,6 +571,9 @@ class Renderer {
 };
 
 Bounds float_frame_bounds(const FloatFrame& frame);
+// The decoded positions (Quake units) of every vertex of frames first..last, in frame order:
+// what Renderer::render fits for a still (first == last) or a clip. first <= last < frames.size().
+std::vector<glm::vec3> frame_points(const Model& model, uint32_t first, uint32_t last);
 // Cells laid out in rows of `columns`, each labelled with its number in the top-left corner.
 RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const uint32_t> labels,
                         std::array<uint8_t, 4> background);
