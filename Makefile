@@ -80,7 +80,7 @@ test-asan: deps-test
 
 fuzz-build: deps-test
 	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DMD2_BUILD_TESTS=OFF $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak md2-fuzz-seeds
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_oiio md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
 # Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600) from a random seed,
@@ -90,7 +90,7 @@ fuzz-build: deps-test
 FUZZ_REPORT = { tail -40 $(FUZZ_BUILD)/fuzz_$$t.log; for c in $(FUZZ_BUILD)/crash-* $(FUZZ_BUILD)/leak-*; do \
 	  [ -f "$$c" ] && [ $$(stat -c %s "$$c") -le 8192 ] && { echo "$$c (base64):"; base64 -w 100 "$$c"; }; done; exit 1; }
 fuzz: fuzz-build
-	@for t in md2 image clips pak; do \
+	@for t in md2 image clips pak oiio; do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
@@ -102,7 +102,7 @@ fuzz: fuzz-build
 # finds) and the seeds, then runs SMOKE_RUNS mutations from a fixed seed into an empty corpus, so
 # the same commit gives the same verdict on every machine. Exploration belongs to make fuzz.
 fuzz-smoke: fuzz-build
-	@for t in md2 image clips pak; do \
+	@for t in md2 image clips pak oiio; do \
 	  rm -rf $(FUZZ_BUILD)/smoke/$$t; mkdir -p $(FUZZ_BUILD)/smoke/$$t; \
 	  echo "fuzz_$$t: regressions, seeds and $(SMOKE_RUNS) runs from seed 1"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -seed=1 -runs=$(SMOKE_RUNS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \

@@ -1,5 +1,5 @@
 // Writes the fuzzers' seed corpora, made by the project's own encoder:
-//   md2-fuzz-seeds OUT_DIR   ->  OUT_DIR/md2/*, OUT_DIR/image/*, OUT_DIR/clips/*
+//   md2-fuzz-seeds OUT_DIR   ->  OUT_DIR/md2/*, OUT_DIR/image/*, OUT_DIR/clips/*, OUT_DIR/oiio/*
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -13,9 +13,12 @@ static void put(const fs::path& p, std::span<const std::byte> b) {
   std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
+void write_oiio_seeds(const fs::path& dir);  // make_oiio_seeds.cpp
+
 int main(int argc, char** argv) {
   if (argc != 2) return 1;
   const fs::path out = argv[1];
+  write_oiio_seeds(out / "oiio");
   for (const char* d : {"md2", "image", "clips", "pak"}) fs::create_directories(out / d);
   const md2::Sample s = md2::make_sample();
   put(out / "md2" / "sample.md2", md2::encode(s.model));

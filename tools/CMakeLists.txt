@@ -58,7 +58,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 add_library(md2gif STATIC imageio/gif_timing.cpp)
 target_include_directories(md2gif PUBLIC imageio)
 set_target_properties(md2gif PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(md2tool-oiio MODULE imageio/module.cpp imageio/oiio_decode.cpp imageio/oiio_encode.cpp)
+add_library(md2tool-oiio MODULE imageio/module.cpp imageio/oiio_decode.cpp imageio/oiio_encode.cpp imageio/exr_header.cpp)
 target_link_libraries(md2tool-oiio PRIVATE md2gif PkgConfig::OIIO)
 set_target_properties(md2tool-oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -32,11 +32,11 @@ typedef struct md2io_anim md2io_anim;
 typedef struct {
   uint32_t abi; /* MD2IO_ABI */
   const char* (*library)(void); /* e.g. "OpenImageIO 2.4.7" */
-  /* Any image OpenImageIO reads (name_hint's extension picks the reader first), converted to
-   * 8-bit sRGB RGBA: 16-bit scaled, float and half taken as linear and encoded to sRGB. Images
-   * wider or taller than max_side are refused before their pixels are read. */
-  int (*decode)(const void* data, size_t size, const char* name_hint, uint32_t max_side, md2io_image* out,
-                char* err, size_t errlen);
+  /* TIFF, DDS, OpenEXR, WebP, PSD or Radiance HDR (the first bytes pick the one reader tried:
+   * formats.hpp), converted to 8-bit sRGB RGBA: 16-bit rounded, float and half taken as linear
+   * and encoded to sRGB. Images wider or taller than max_side are refused before their pixels
+   * are read. */
+  int (*decode)(const void* data, size_t size, uint32_t max_side, md2io_image* out, char* err, size_t errlen);
   /* One still as the format of ext ("jpg", "webp", "tif", "exr"...); quality 1..100 for the
    * lossy ones. exr is linear half float with alpha. */
   int (*encode)(const md2io_image* image, const char* ext, int quality, md2io_bytes* out, char* err,

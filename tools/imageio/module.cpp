@@ -46,10 +46,10 @@ const char* library() {
   return v.c_str();
 }
 
-int decode(const void* data, size_t size, const char* hint, uint32_t max_side, md2io_image* out, char* err, size_t errlen) {
+int decode(const void* data, size_t size, uint32_t max_side, md2io_image* out, char* err, size_t errlen) {
   return guarded(err, errlen, [&]() -> std::string {
     md2io::Image img;
-    if (std::string why = md2io::decode(data, size, hint ? hint : "image", max_side, img); !why.empty()) return why;
+    if (std::string why = md2io::decode(data, size, max_side, img); !why.empty()) return why;
     *out = {img.width, img.height, copy_out(img.rgba)};
     return {};
   });

@@ -1,7 +1,10 @@
 // Any image OpenImageIO reads, as 8-bit sRGB RGBA with straight alpha.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
+#include "exr_header.hpp"
+#include "formats.hpp"
 #include "oiio_module.hpp"
 
 namespace md2io {
@@ -42,19 +45,23 @@ std::string check_spec(const OIIO::ImageSpec& s, uint32_t max_side) {
 
 }  // namespace
 
-std::string decode(const void* data, std::size_t size, const std::string& name_hint, uint32_t max_side, Image& out) {
+namespace {
+
+std::string decode_with(const char* reader, const void* data, std::size_t size, uint32_t max_side, Image& out) {
+  // Skins are small: one thread reads them (no pool to start, none left behind).
+  [[maybe_unused]] static const bool one_thread = OIIO::attribute("threads", 1);
   OIIO::Filesystem::IOMemReader proxy(const_cast<void*>(data), size);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // glTF textures keep straight alpha
   void* proxy_ptr = &proxy;  // the readers of OpenImageIO 2.4 look for it in the config
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
-  auto in = OIIO::ImageInput::create(name_hint, false, &config, &proxy);
+  auto in = OIIO::ImageInput::create(reader, false, &config, &proxy);
   if (!in) return OIIO::geterror();
-  // Finding the reader may have read from the proxy (2.4's DDS check leaves it past the
+  // Making the reader may have read from the proxy (2.4's DDS check leaves it past the
   // header), so the reader starts from the first byte again.
   proxy.seek(0);
   OIIO::ImageSpec spec;
-  if (!in->open(name_hint, spec, config)) return in->geterror();
+  if (!in->open(std::string("image.") + reader, spec, config)) return in->geterror();
   if (std::string why = check_spec(spec, max_side); !why.empty()) return why;
   const int nch = std::min(spec.nchannels, 4);
   const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
@@ -75,6 +82,22 @@ std::string decode(const void* data, std::size_t size, const std::string& name_h
     expand(px.data(), nch, linear, &out.rgba[i * 4]);
   }
   return {};
+}
+
+}  // namespace
+
+// Only the reader the first bytes name (formats.hpp); whatever OpenImageIO throws (a hostile
+// header's allocation) is a message too.
+std::string decode(const void* data, std::size_t size, uint32_t max_side, Image& out) {
+  const char* reader = reader_for(data, size);
+  if (!reader) return "not TIFF, DDS, OpenEXR, WebP, PSD or Radiance HDR";
+  if (std::strcmp(reader, "openexr") == 0)
+    if (std::string why = check_exr_header(static_cast<const uint8_t*>(data), size); !why.empty()) return why;
+  try {
+    return decode_with(reader, data, size, max_side, out);
+  } catch (const std::exception& e) {
+    return std::string("OpenImageIO's ") + reader + " reader failed: " + e.what();
+  }
 }
 
 }  // namespace md2io

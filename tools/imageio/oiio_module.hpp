@@ -17,7 +17,8 @@ struct Image {
 };
 
 // Each returns an empty string on success, else what went wrong.
-std::string decode(const void* data, std::size_t size, const std::string& name_hint, uint32_t max_side, Image& out);
+// Bytes that formats.hpp's reader_for names, with that reader only.
+std::string decode(const void* data, std::size_t size, uint32_t max_side, Image& out);
 std::string encode(const Image& image, const std::string& ext, int quality, std::vector<uint8_t>& out);
 
 // A GIF encoded by OpenImageIO frame by frame as the frames come (so encoding runs beside the

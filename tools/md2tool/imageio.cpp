@@ -1,5 +1,7 @@
 #include "imageio.hpp"
 
+#include "formats.hpp"
+
 #include <dlfcn.h>
 
 #include <array>
@@ -78,10 +80,10 @@ bool ImageIo::loaded() { return g_loaded; }
 
 std::string ImageIo::library() const { return api_->library(); }
 
-std::string ImageIo::decode(std::span<const std::byte> bytes, const std::string& name_hint, md2::RgbaImage& out) const {
+std::string ImageIo::decode(std::span<const std::byte> bytes, md2::RgbaImage& out) const {
   std::array<char, 512> err{};
   md2io_image img{};
-  if (!api_->decode(bytes.data(), bytes.size(), name_hint.c_str(), md2::kMaxImageSize, &img, err.data(), err.size()))
+  if (!api_->decode(bytes.data(), bytes.size(), md2::kMaxImageSize, &img, err.data(), err.size()))
     return error_text(err);
   out.width = img.width;
   out.height = img.height;
@@ -135,13 +137,6 @@ std::string ImageIo::Animation::finish(std::vector<std::byte>& out) {
   return {};
 }
 
-bool needs_imageio(std::span<const std::byte> bytes) {
-  using namespace std::string_view_literals;
-  const auto starts = [&](std::string_view magic, std::size_t at = 0) {
-    return bytes.size() >= at + magic.size() && std::memcmp(bytes.data() + at, magic.data(), magic.size()) == 0;
-  };
-  return starts("II*\0"sv) || starts("MM\0*"sv) || starts("DDS "sv) || starts("\x76\x2f\x31\x01"sv) || starts("8BPS"sv) ||
-         starts("#?RADIANCE"sv) || starts("#?RGBE"sv) || (starts("RIFF"sv) && starts("WEBP"sv, 8));
-}
+bool needs_imageio(std::span<const std::byte> bytes) { return md2io::reader_for(bytes.data(), bytes.size()) != nullptr; }
 
 }  // namespace md2tool

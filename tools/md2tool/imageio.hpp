@@ -25,7 +25,7 @@ class ImageIo {
 
   std::string library() const;  // e.g. "OpenImageIO 2.4.7"
   // Each returns an empty string, or what went wrong.
-  std::string decode(std::span<const std::byte> bytes, const std::string& name_hint, md2::RgbaImage& out) const;
+  std::string decode(std::span<const std::byte> bytes, md2::RgbaImage& out) const;  // needs_imageio's formats
   std::string encode(const md2::RgbaImage& image, const std::string& ext, int quality, std::vector<std::byte>& out) const;
   bool can_animate(const std::string& ext) const;
 
@@ -49,8 +49,9 @@ class ImageIo {
   const md2io_api* api_;
 };
 
-// Whether bytes look like an image only OpenImageIO reads here (TIFF, DDS, EXR, WebP, PSD, HDR),
-// so that a missing module is reported as missing rather than as an unreadable image.
+// Whether the bytes are of a format md2tool gives OpenImageIO (TIFF, DDS, EXR, WebP, PSD, HDR:
+// formats.hpp): only those go to the module, and a missing module is then reported as missing
+// rather than as an unreadable image.
 bool needs_imageio(std::span<const std::byte> bytes);
 
 }  // namespace md2tool

@@ -99,16 +99,16 @@ void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& 
 // format only OpenImageIO reads and its module cannot be loaded.
 md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const FileRef& file, md2::ImageResult stb,
                                      const Context& ctx, bool& unavailable) {
+  if (!needs_imageio(bytes)) return stb;  // stb's formats, and what no reader claims, stay stb's verdict
   std::string why;
   const ImageIo* io = ImageIo::get(why);
   if (!io) {
-    if (!needs_imageio(bytes)) return stb;
     ctx.err << file.shown << ": error[IMAGEIO_UNAVAILABLE]: " << why << '\n';
     unavailable = true;
     return stb;
   }
   md2::RgbaImage img;
-  why = io->decode(bytes, "skin" + fs::path(file.filename()).extension().string(), img);
+  why = io->decode(bytes, img);
   if (!why.empty()) {
     stb.error->args = {"neither stb nor " + io->library() + " reads it (" + why + ")"};
     return stb;
