@@ -72,11 +72,15 @@ test-unit: deps-test configure
 # The GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer. Leak checking
 # is on everywhere except the render tests: Mesa's llvmpipe leaks at exit from code it compiled
 # at run time, which no suppression by library can name (tests/lsan.supp covers the rest).
+# Tests whose processes load Mesa or OpenImageIO run without leak checking: both keep
+# allocations until exit, and the libraries they pull in (OpenVDB, TBB, LLVM) are unmapped before
+# LeakSanitizer reports, so their frames cannot be suppressed by name (tests/lsan.supp).
+NO_LEAK_CHECK = Render*:ImageIo*:DocImages*
 test-asan: deps-test
 	@cmake -S . -B $(ASAN_BUILD) -DMD2_SANITIZE=address,undefined -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS) >$(ASAN_BUILD).configure.log 2>&1 || { cat $(ASAN_BUILD).configure.log; exit 1; }
 	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target md2_tests md2tool
-	@cd $(ASAN_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-Render*'
-	@cd $(ASAN_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='Render*' 
+	@cd $(ASAN_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
+	@cd $(ASAN_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
 
 fuzz-build: deps-test
 	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DMD2_BUILD_TESTS=OFF $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }

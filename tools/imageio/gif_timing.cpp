@@ -1,7 +1,5 @@
 #include "gif_timing.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
 
 namespace md2io {
@@ -88,17 +86,6 @@ std::string set_gif_timing(std::vector<uint8_t>& gif, std::span<const uint16_t> 
   if (!loop && loop_end > loop_at)
     gif.erase(gif.begin() + static_cast<std::ptrdiff_t>(loop_at), gif.begin() + static_cast<std::ptrdiff_t>(loop_end));
   return {};
-}
-
-std::vector<uint16_t> gif_delays(uint32_t frames, double fps) {
-  std::vector<uint16_t> d(frames);
-  // A small epsilon so that 100 * 3 / 30 = 10 exactly, whatever the float rounding.
-  const auto end_of = [&](uint32_t k) { return static_cast<int64_t>(std::floor(100.0 * k / fps + 1e-6)); };
-  for (uint32_t k = 0; k < frames; ++k) {
-    const int64_t cs = end_of(k + 1) - end_of(k);
-    d[k] = static_cast<uint16_t>(std::clamp<int64_t>(cs, 1, 65535));
-  }
-  return d;
 }
 
 }  // namespace md2io

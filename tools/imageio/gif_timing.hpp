@@ -16,8 +16,4 @@ namespace md2io {
 // the GIF cannot be changed (truncated, a block out of place, a frame count other than delays').
 std::string set_gif_timing(std::vector<uint8_t>& gif, std::span<const uint16_t> delays, bool loop);
 
-// Per-frame delays in hundredths for `frames` frames at `fps`, rounded so that the first k
-// frames last floor(100 k / fps) hundredths: the total stays exact (18 at 30 fps: 60).
-std::vector<uint16_t> gif_delays(uint32_t frames, double fps);
-
 }  // namespace md2io
