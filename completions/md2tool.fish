@@ -36,7 +36,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l format 
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l quality -x -d 'JPEG and WebP quality'
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l out-dir -x -a '(__fish_complete_directories)' -d 'Output folder (created if missing)'
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l size -x -d 'Image (or sheet cell) size WxH, or one number for a square'
-complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l background -x -d '#rrggbb, black, white or transparent (PNG alpha)'
+complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l background -x -d '#rrggbb, black, white or transparent (alpha in .png, .webp, .tif, .exr)'
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l yaw -x -d 'Degrees around the vertical axis'
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l pitch -x -d 'Degrees above the horizon'
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l ortho -d 'Orthographic instead of perspective'

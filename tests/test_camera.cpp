@@ -108,7 +108,8 @@ std::vector<glm::vec3> cloud() {
 }  // namespace
 
 // The binding axis reaches 1/margin (within 1%), the other stays inside, every point is in the
-// clip volume; an orthographic view is centred on both axes.
+// clip volume, and the silhouette is centred on both axes (perspective too: the axis that does
+// not bind is balanced by bisection, so within float rounding).
 TEST(Camera, FitsTheSilhouetteTightlyInEveryView) {
   const md2::Sample sample = md2::make_sample();
   const auto tracer = md2::detail::box_corners(kTracer);
@@ -122,10 +123,9 @@ TEST(Camera, FitsTheSilhouetteTightlyInEveryView) {
       EXPECT_TRUE(p.inside) << what;
       EXPECT_LE(std::max(p.max_abs_x, p.max_abs_y), 1 / kMargin + 1e-4f) << what;
       EXPECT_GE(std::max(p.max_abs_x, p.max_abs_y), 0.99f / kMargin) << what;
-      if (v.ortho) {
-        EXPECT_NEAR(p.lo.x + p.hi.x, 0.0f, 1e-4f) << what;
-        EXPECT_NEAR(p.lo.y + p.hi.y, 0.0f, 1e-4f) << what;
-      }
+      const float tolerance = v.ortho ? 1e-4f : 2e-3f;
+      EXPECT_NEAR(p.lo.x + p.hi.x, 0.0f, tolerance) << what;
+      EXPECT_NEAR(p.lo.y + p.hi.y, 0.0f, tolerance) << what;
     }
 }
 

@@ -18,21 +18,24 @@ namespace {
 
 struct Picture {
   std::vector<md2::RgbaImage> frames;
-  std::vector<std::string> delays;
+  std::vector<int> delays;  // a GIF frame's hundredths (FramesPerSecond is 100 / delay), else 0
 };
 
 Picture read_picture(const fs::path& p) {
   Picture pic;
   auto in = OIIO::ImageInput::open(p.string());
+  EXPECT_TRUE(in) << p.string() << ": " << OIIO::geterror();
   if (!in) return pic;
   for (int s = 0; in->seek_subimage(s, 0); ++s) {
     const OIIO::ImageSpec& spec = in->spec();
     md2::RgbaImage img{static_cast<uint32_t>(spec.width), static_cast<uint32_t>(spec.height), {}};
     img.pixels.assign(std::size_t(spec.width) * spec.height * 4, 255);
-    in->read_image(s, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::UINT8, img.pixels.data(), 4);
+    EXPECT_TRUE(in->read_image(s, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::UINT8, img.pixels.data(), 4)) << p.string();
     pic.frames.push_back(std::move(img));
-    pic.delays.push_back(spec.get_string_attribute("FramesPerSecond"));
+    const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond");
+    pic.delays.push_back(fps && fps->type() == OIIO::TypeRational ? static_cast<const int*>(fps->data())[1] : 0);
   }
+  EXPECT_FALSE(pic.frames.empty()) << p.string();
   return pic;
 }
 

@@ -147,6 +147,7 @@ TEST(ImageIoSkins, SixteenBitPngBecomesEightBit) {
   for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = static_cast<uint16_t>(kPattern[i] * 257);
   write_oiio(dir / "skin.png", 4, 2, 4, OIIO::TypeDesc::UINT16, OIIO::TypeDesc::UINT16, wide.data());
   ASSERT_EQ(read_bytes(dir / "skin.png")[24], std::byte{16}) << "the PNG is 16 bits a channel";
+  // v * 257: the high byte (stb's conversion) and the rounded value (OpenImageIO's) agree.
   expect_pattern(converted_skin(dir, "skin.png"), kPattern);
 }
 
@@ -168,8 +169,11 @@ TEST(ImageIoSkins, GarbageIsUnsupportedByBoth) {
   write_bytes(dir / "sample.md2", sample_bytes());
   const CliResult r = run_cli({"convert", (dir / "sample.md2").string(), "--skin", (dir / "skin.tif").string(), "-o",
                                (dir / "out.glb").string()});
+  EXPECT_EQ(r.code, 0) << "a skin that cannot be read is a warning: " << r.err;
   EXPECT_NE(r.err.find("warning[IMAGE_UNSUPPORTED]"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("neither stb nor OpenImageIO"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("OpenImageIO 2."), std::string::npos) << "names the reader that refused it: " << r.err;
+  const Gltf g = Gltf::from_glb(read_bytes(dir / "out.glb"));
+  EXPECT_FALSE(g.j.contains("images")) << "converted without the skin";
 }
 
 TEST(ImageIoTiming, ThirtyFpsAlternatesDelaysAndKeepsTheLength) {
@@ -264,6 +268,10 @@ TEST(ImageIoRender, DeathPlaysOnceAndAllClipsLoop) {
   EXPECT_EQ(all.images.size(), 4u + 6u + 4u + 5u);
   EXPECT_EQ(all.loop_count, 0);
   EXPECT_EQ(std::accumulate(all.delays.begin(), all.delays.end(), 0), 40 + 60 + 40 + 50);
+  // A grouping that finds no clip animates every frame as one looping clip.
+  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clips", "q2player", "--animate", "--all-clips", "--size",
+                     "32", "-o", (dir / "frames.gif").string()}).code, 0);
+  EXPECT_EQ(read_gif(dir / "frames.gif").images.size(), 19u);
 }
 
 TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
@@ -298,6 +306,14 @@ TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
     }
     EXPECT_LT(mean_diff(img, png), name == "a.jpg" || name == "a.webp" ? 4.0 : 0.6) << name;
   }
+  ASSERT_EQ(render("still.gif").code, 0);
+  const Frames still = read_gif(dir / "still.gif");
+  ASSERT_EQ(still.images.size(), 1u);
+  EXPECT_LT(mean_diff(still.images[0], png), 6.0) << "a GIF still (dithered to 256 colours)";
+  const CliResult batch = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64", "--format", "tiff", "--out-dir",
+                                   (dir / "tifs").string()});
+  ASSERT_EQ(batch.code, 0) << batch.err;
+  EXPECT_TRUE(fs::exists(dir / "tifs" / "sample.tif")) << "--format names the --out-dir output";
   ASSERT_EQ(render("lo.jpg", {"--quality", "10"}).code, 0);
   EXPECT_LT(fs::file_size(dir / "lo.jpg"), fs::file_size(dir / "a.jpg"));
   EXPECT_EQ(render("t.jpg", {"--background", "transparent"}).code, 1);
@@ -350,4 +366,20 @@ TEST(ImageIoLoading, WithoutTheModuleOnlyWhatNeedsItFails) {
   const Shell jpg = sh(env + "render-thumbnail " + md2 + " -o " + q(dir / "no.jpg"));
   EXPECT_EQ(jpg.code, 3) << jpg.out;
   EXPECT_FALSE(fs::exists(dir / "no.jpg"));
+}
+
+// In a batch, a model whose skin needs the missing module fails alone (exit 3); the others are
+// converted.
+TEST(ImageIoLoading, AMissingModuleFailsOnlyTheModelsThatNeedIt) {
+  const fs::path dir = temp_dir();
+  fs::create_directories(dir / "in" / "a");
+  fs::create_directories(dir / "in" / "b");
+  write_bytes(dir / "in" / "a" / "sample.md2", sample_bytes());
+  write_oiio(dir / "in" / "a" / "sample.tif", 4, 2, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, kPattern.data());
+  write_sample(dir / "in" / "b");
+  const Shell r = sh("MD2TOOL_IMAGEIO=" + q(dir / "missing.so") + " '" MD2TOOL_BINARY "' convert -r -j 1 " + q(dir / "in") +
+                     " --out-dir " + q(dir / "out"));
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "a" / "sample.glb"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "b" / "sample.glb")) << r.out;
 }

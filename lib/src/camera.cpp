@@ -115,6 +115,26 @@ glm::mat4 perspective(float tx, float ty, float n, float f) {
   return m;
 }
 
+// The eye offset on one axis (0: x, 1: y) within [lo, hi] at which the points' projections
+// (q - e) / (z - ez) reach as far on both sides: their max plus min falls as e grows, so
+// bisection finds it. The midpoint of the feasible range centres the slack at the planes'
+// slope, not the silhouette, which sits off centre on the axis that does not bind.
+float centred(const Local& l, int axis, float ez, float lo, float hi) {
+  const auto balance = [&](float e) {
+    float most = -std::numeric_limits<float>::infinity(), least = std::numeric_limits<float>::infinity();
+    for (const glm::vec3& q : l.q) {
+      const float p = (q[axis] - e) / (q.z - ez);
+      most = std::max(most, p), least = std::min(least, p);
+    }
+    return most + least;
+  };
+  for (int i = 0; i < 40 && lo < hi; ++i) {
+    const float mid = lo * 0.5f + hi * 0.5f;
+    (balance(mid) > 0.0f ? lo : hi) = mid;
+  }
+  return lo * 0.5f + hi * 0.5f;
+}
+
 // A point is inside the frustum's x planes, narrowed by the margin to slope k, when
 // |x - ex| <= k (z - ez): ex - k ez >= A = max(x - k z) and ex + k ez <= B = min(x + k z).
 // Both hold with equality at ez = (B - A) / 2k, ex = (A + B) / 2; any eye farther back (smaller
@@ -131,7 +151,8 @@ glm::vec3 perspective_eye(const Local& l, float kx, float ky, float min_half) {
   // back as far as a silhouette min_half across needs.
   const float back_off = l.lo.z - min_half / std::min(kx, ky);
   const float ez = std::min({(bx - ax) / (2.0f * kx), (by - ay) / (2.0f * ky), back_off});
-  return {ax * 0.5f + bx * 0.5f, ay * 0.5f + by * 0.5f, ez};
+  // Then each axis is centred on its silhouette, as far as the planes allow.
+  return {centred(l, 0, ez, ax + kx * ez, bx - kx * ez), centred(l, 1, ez, ay + ky * ez, by - ky * ez), ez};
 }
 
 Placement perspective_fit(const Local& l, float aspect, float margin, float min_half) {

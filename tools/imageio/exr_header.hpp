@@ -9,8 +9,9 @@
 
 namespace md2io {
 
-// An empty string when every header (one, or each part's) ends inside the file and every
-// attribute's name, type and value fit in what follows it; else what does not.
-std::string check_exr_header(const uint8_t* data, std::size_t size);
+// An empty string when every header (one, or each part's) ends inside the file, every
+// attribute's name, type and value fit in what follows it, and the data window is 1..max_side
+// a side; else what does not.
+std::string check_exr_header(const uint8_t* data, std::size_t size, uint32_t max_side);
 
 }  // namespace md2io

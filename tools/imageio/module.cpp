@@ -75,6 +75,8 @@ md2io_anim* anim_begin(const char* ext, uint32_t w, uint32_t h, int loop, char* 
     return new md2io_anim(w, h, loop != 0);
   } catch (const std::exception& e) {
     return fail(e.what(), err, errlen), nullptr;
+  } catch (...) {
+    return fail("unknown exception", err, errlen), nullptr;
   }
 }
 

@@ -57,6 +57,7 @@ std::string decode_with(const char* reader, const void* data, std::size_t size, 
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
   auto in = OIIO::ImageInput::create(reader, false, &config, &proxy);
   if (!in) return OIIO::geterror();
+  if (!in->supports("ioproxy")) return std::string("OpenImageIO's ") + reader + " reader cannot read from memory";
   // Making the reader may have read from the proxy (2.4's DDS check leaves it past the
   // header), so the reader starts from the first byte again.
   proxy.seek(0);
@@ -92,7 +93,7 @@ std::string decode(const void* data, std::size_t size, uint32_t max_side, Image&
   const char* reader = reader_for(data, size);
   if (!reader) return "not TIFF, DDS, OpenEXR, WebP, PSD or Radiance HDR";
   if (std::strcmp(reader, "openexr") == 0)
-    if (std::string why = check_exr_header(static_cast<const uint8_t*>(data), size); !why.empty()) return why;
+    if (std::string why = check_exr_header(static_cast<const uint8_t*>(data), size, max_side); !why.empty()) return why;
   try {
     return decode_with(reader, data, size, max_side, out);
   } catch (const std::exception& e) {

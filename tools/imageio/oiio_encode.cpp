@@ -18,7 +18,7 @@ std::string write_one(const std::string& ext, const OIIO::ImageSpec& spec, OIIO:
   OIIO::Filesystem::IOVecOutput proxy(bytes);
   auto o = OIIO::ImageOutput::create("preview." + ext);
   if (!o) return OIIO::geterror();
-  o->set_ioproxy(&proxy);
+  if (!o->set_ioproxy(&proxy)) return "OpenImageIO's " + ext + " writer cannot write to memory";
   if (!o->open("preview." + ext, spec) || !o->write_image(type, pixels) || !o->close()) return o->geterror();
   out.assign(bytes.begin(), bytes.end());
   return {};
@@ -55,7 +55,7 @@ std::string Animation::add(const uint8_t* rgba, uint16_t delay) {
   if (!out_) {
     out_ = OIIO::ImageOutput::create("preview.gif");
     if (!out_) return OIIO::geterror();
-    out_->set_ioproxy(&proxy_);
+    if (!out_->set_ioproxy(&proxy_)) return "OpenImageIO's GIF writer cannot write to memory";
     if (!out_->open("preview.gif", spec_)) return out_->geterror();
   } else if (!out_->open("preview.gif", spec_, OIIO::ImageOutput::AppendSubimage)) {
     return out_->geterror();

@@ -170,7 +170,7 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
         d.out = std::move(out).str();
         d.err = std::move(err).str();
       }
-      if (d.status == kExitUnavailable || (o.fail_fast && d.status != kExitOk)) stop.store(true);
+      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o.fail_fast && d.status != kExitOk)) stop.store(true);
       {
         std::lock_guard lock(mu);
         done[i] = std::move(d);

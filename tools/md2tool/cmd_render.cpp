@@ -132,10 +132,13 @@ int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std:
   return kExitOk;
 }
 
-// The animation's clips: --all-clips, --clip, else the first.
-std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vector<md2::Clip>& clips, const md2::Clip* clip) {
+// The animation's clips: --clip, --all-clips, else the first; every frame as one looping clip
+// when the grouping found none (--clips q2player on a model with fewer frames).
+std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vector<md2::Clip>& clips, const md2::Clip* clip,
+                                      const md2::Model& m) {
+  if (clip) return {*clip};
+  if (clips.empty()) return {md2::Clip{"frames", 0, static_cast<uint32_t>(m.frames.size() - 1), 10.0f, true}};
   if (o.all_clips) return clips;
-  if (clip || clips.empty()) return {clip ? *clip : md2::Clip{}};
   return {clips.front()};
 }
 
@@ -170,11 +173,16 @@ int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input
 
 int render_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
                      Prepared& p, const md2::RgbaImage* skin, const Input& input, Context& job) {
-  const std::vector<md2::Clip> clips = animated_clips(o, p.clips, p.clip);
+  const std::vector<md2::Clip> clips = animated_clips(o, p.clips, p.clip, *p.loaded.result.model);
   uint32_t first = clips.front().first, last = clips.front().last;
   for (const md2::Clip& c : clips) first = std::min(first, c.first), last = std::max(last, c.last);
+  const AnimPlan plan = plan_animation(clips, o.rate);
+  if (!plan.error.empty()) {
+    job.err << input.name << ": error[ANIMATE_TOO_MANY_FRAMES]: " << plan.error << '\n';
+    return kExitBadInput;
+  }
   fit_frames(p.scene, first, last);  // one camera for the whole animation
-  return write_animation(r, o, f, ro, p.scene, skin, plan_animation(clips, o.rate), input, job);
+  return write_animation(r, o, f, ro, p.scene, skin, plan, input, job);
 }
 
 int render_one(const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro, const Input& input,
@@ -210,7 +218,8 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str();
   c->add_option("--size", o.size, "Image (or sheet cell) size WxH, or one number for a square")->capture_default_str();
-  c->add_option("--background", o.background, "#rrggbb, black, white or transparent (PNG alpha)")->capture_default_str();
+  c->add_option("--background", o.background, "#rrggbb, black, white or transparent (alpha in .png, .webp, .tif, .exr)")
+      ->capture_default_str();
   c->add_option("--yaw", o.yaw, "Degrees around the vertical axis; 0 faces the model")->check(CLI::Range(-360.0f, 360.0f))->capture_default_str();
   c->add_option("--pitch", o.pitch, "Degrees above the horizon")->check(CLI::Range(-89.0f, 89.0f))->capture_default_str();
   c->add_flag("--ortho", o.ortho, "Orthographic instead of perspective");

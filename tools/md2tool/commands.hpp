@@ -33,6 +33,9 @@ struct JobStats {
   uint64_t bytes_in = 0, bytes_out = 0;
   uint32_t warnings = 0;
   std::vector<std::string> outputs;
+  // Exit 3 for this input alone (a skin only OpenImageIO reads, its module missing): the batch
+  // goes on, where a missing feature every input needs (OpenGL) stops it.
+  bool unavailable_here = false;
 };
 
 struct Context {

@@ -5,7 +5,6 @@
 #include <dlfcn.h>
 
 #include <array>
-#include <atomic>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -19,7 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kModuleName = "md2tool-oiio.so";
-std::atomic<bool> g_loaded{false};
 
 std::vector<fs::path> module_candidates() {
   if (const char* env = std::getenv("MD2TOOL_IMAGEIO"); env && *env) return {env};
@@ -55,7 +53,9 @@ const md2io_api* open_module(std::string& why) {
   return nullptr;
 }
 
-std::string error_text(const std::array<char, 512>& buf) { return buf.data(); }
+std::string error_text(const std::array<char, 512>& buf) { return buf[0] ? buf.data() : "the OpenImageIO module failed"; }
+
+bool whole(const md2::RgbaImage& img) { return img.pixels.size() == std::size_t(img.width) * img.height * 4; }
 
 md2io_image view(const md2::RgbaImage& img) {
   return {img.width, img.height, const_cast<uint8_t*>(img.pixels.data())};
@@ -69,14 +69,11 @@ const ImageIo* ImageIo::get(std::string& why) {
   static std::string failure;
   std::call_once(once, [] {
     api = open_module(failure);
-    g_loaded = api != nullptr;
   });
   static const ImageIo instance(api);
   if (!api) why = failure;
   return api ? &instance : nullptr;
 }
-
-bool ImageIo::loaded() { return g_loaded; }
 
 std::string ImageIo::library() const { return api_->library(); }
 
@@ -93,6 +90,7 @@ std::string ImageIo::decode(std::span<const std::byte> bytes, md2::RgbaImage& ou
 }
 
 std::string ImageIo::encode(const md2::RgbaImage& image, const std::string& ext, int quality, std::vector<std::byte>& out) const {
+  if (!whole(image)) return "an image whose pixels are not width x height x 4 bytes";
   std::array<char, 512> err{};
   const md2io_image in = view(image);
   md2io_bytes bytes{};
@@ -113,7 +111,7 @@ std::unique_ptr<ImageIo::Animation> ImageIo::begin(const std::string& ext, uint3
     why = error_text(err);
     return nullptr;
   }
-  return std::unique_ptr<Animation>(new Animation(api_, a));
+  return std::unique_ptr<Animation>(new Animation(api_, a, width, height));
 }
 
 ImageIo::Animation::~Animation() {
@@ -121,6 +119,7 @@ ImageIo::Animation::~Animation() {
 }
 
 std::string ImageIo::Animation::add(const md2::RgbaImage& frame, uint16_t delay) {
+  if (!whole(frame) || frame.width != width_ || frame.height != height_) return "a frame of another size than the animation's";
   std::array<char, 512> err{};
   if (!api_->anim_frame(anim_, frame.pixels.data(), delay, err.data(), err.size())) return error_text(err);
   return {};

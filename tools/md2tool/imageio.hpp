@@ -21,7 +21,6 @@ class ImageIo {
  public:
   // The module, loaded once per process; nullptr with `why` saying what is missing.
   static const ImageIo* get(std::string& why);
-  static bool loaded();  // whether this process has loaded it (for -v)
 
   std::string library() const;  // e.g. "OpenImageIO 2.4.7"
   // Each returns an empty string, or what went wrong.
@@ -38,9 +37,11 @@ class ImageIo {
 
    private:
     friend class ImageIo;
-    Animation(const md2io_api* api, md2io_anim* anim) : api_(api), anim_(anim) {}
+    Animation(const md2io_api* api, md2io_anim* anim, uint32_t width, uint32_t height)
+        : api_(api), anim_(anim), width_(width), height_(height) {}
     const md2io_api* api_;
     md2io_anim* anim_;
+    uint32_t width_, height_;
   };
   std::unique_ptr<Animation> begin(const std::string& ext, uint32_t width, uint32_t height, bool loop, std::string& why) const;
 

@@ -16,12 +16,17 @@ namespace {
 int64_t hundredths(double seconds) { return static_cast<int64_t>(std::floor(seconds * 100.0 + 1e-6)); }
 
 void plan_clip(const md2::Clip& c, double rate, AnimPlan& plan) {
-  const double fps = rate > 0 ? rate : c.fps;
+  // GIF players slow delays under 2/100 s down to 1/10 s: a faster clip is sampled at 50 fps.
+  const double fps = std::min(rate > 0 ? rate : static_cast<double>(c.fps), kMaxAnimationRate);
   const uint32_t n = c.last - c.first + 1;
   const double length = (c.loop ? n : n - 1) / static_cast<double>(c.fps);
   // Frames at k / fps while inside the clip; a clip that stops also shows its last pose.
-  const auto count = static_cast<uint32_t>(std::ceil(length * fps - 1e-6));
-  const uint32_t frames = std::max<uint32_t>(1, c.loop ? count : count + 1);
+  const double count = std::max(1.0, std::ceil(length * fps - 1e-6) + (c.loop ? 0 : 1));
+  if (count + plan.frames.size() > kMaxAnimationFrames) {
+    plan.error = "clip " + c.name + " would make the animation longer than " + std::to_string(kMaxAnimationFrames) + " frames";
+    return;
+  }
+  const auto frames = static_cast<uint32_t>(count);
   for (uint32_t k = 0; k < frames; ++k) {
     const double t = std::min(k / fps, length);
     plan.frames.push_back({clip_sample(c, t), plan.length + t});
@@ -70,7 +75,8 @@ std::string encode_frames(ImageIo::Animation& anim, FrameQueue& q, const std::ve
 
 AnimPlan plan_animation(std::span<const md2::Clip> clips, double rate) {
   AnimPlan plan;
-  for (const md2::Clip& c : clips) plan_clip(c, rate, plan);
+  for (const md2::Clip& c : clips)
+    if (plan.error.empty()) plan_clip(c, rate, plan);
   plan.loop = clips.size() != 1 || clips[0].loop;
   return plan;
 }
@@ -103,7 +109,13 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
   FrameQueue q;
   std::string encode_error;
   std::thread encoder([&] { encode_error = encode_frames(*anim, q, delays); });
-  for (const AnimFrame& fr : plan.frames) q.push(draw(r, scene, fr.pose, skin, ro));
+  try {
+    for (const AnimFrame& fr : plan.frames) q.push(draw(r, scene, fr.pose, skin, ro));
+  } catch (...) {  // the encoder is joined whatever the rendering throws
+    q.finish();
+    encoder.join();
+    throw;
+  }
   q.finish();
   encoder.join();
   std::vector<std::byte> bytes;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "md2/md2.hpp"
@@ -19,13 +20,17 @@ struct AnimFrame {
   double start = 0;  // seconds from the animation's start
 };
 
+inline constexpr double kMaxAnimationRate = 50;        // frames a second (GIF: 2/100 s a frame)
+inline constexpr std::size_t kMaxAnimationFrames = 10000;  // 200 s at 50 fps
+
 struct AnimPlan {
+  std::string error;  // set (and frames incomplete) when the animation would pass kMaxAnimationFrames
   std::vector<AnimFrame> frames;
   double length = 0;  // seconds: where the last frame ends
   bool loop = true;   // plays forever (a single clip that does not loop plays once)
 };
 
-// One clip after another, each at `rate` frames a second (0: the clip's own fps). A looping
+// One clip after another, each at `rate` frames a second (0: the clip's own fps; at most 50). A looping
 // clip shows n / fps seconds (its last frame lerps back to its first); one that does not loop
 // ends on its last pose, held for one frame.
 AnimPlan plan_animation(std::span<const md2::Clip> clips, double rate);

@@ -49,8 +49,6 @@ bool preview_format(const RenderCmdOptions& o, bool transparent, PreviewFormat& 
     status = kExitUnavailable;
     return false;
   }
-  if (o.animate && o.rate > 50)
-    return usage(ctx, "--rate " + std::to_string(o.rate) + ": GIF players slow frames under 2/100 s down to 1/10 s; 50 fps at most", status);
   return true;
 }
 

@@ -94,15 +94,18 @@ void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& 
   fb.source = "the built-in Quake 2 palette";
 }
 
-// What stb cannot read goes to OpenImageIO (loaded now, on first need); IMAGE_UNSUPPORTED only
-// when neither reads it. `unavailable` is set, with the reason printed, when the file is of a
-// format only OpenImageIO reads and its module cannot be loaded.
-md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const FileRef& file, md2::ImageResult stb,
-                                     const Context& ctx, bool& unavailable) {
-  if (!needs_imageio(bytes)) return stb;  // stb's formats, and what no reader claims, stay stb's verdict
+// TIFF, DDS, EXR, WebP, PSD and HDR (needs_imageio) go to OpenImageIO (loaded now, on first
+// need), so that float images all take one linear-to-sRGB path. Without the module, PSD and HDR
+// fall back to stb; `unavailable` is set, with the reason printed, when stb cannot read the file
+// either. IMAGE_UNSUPPORTED only when neither reads it.
+md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const FileRef& file, const Context& ctx,
+                                     bool& unavailable) {
   std::string why;
   const ImageIo* io = ImageIo::get(why);
+  md2::ImageResult stb;
   if (!io) {
+    stb = md2::decode_image(bytes);
+    if (stb.image) return stb;
     ctx.err << file.shown << ": error[IMAGEIO_UNAVAILABLE]: " << why << '\n';
     unavailable = true;
     return stb;
@@ -110,7 +113,8 @@ md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const 
   md2::RgbaImage img;
   why = io->decode(bytes, img);
   if (!why.empty()) {
-    stb.error->args = {"neither stb nor " + io->library() + " reads it (" + why + ")"};
+    stb.error = md2::Diagnostic{md2::Code::IMAGE_UNSUPPORTED, md2::code_info(md2::Code::IMAGE_UNSUPPORTED).severity, 0,
+                                {io->library() + " cannot read it (" + why + ")"}};
     return stb;
   }
   if (ctx.verbosity > 0) ctx.err << file.shown << ": read with " << io->library() << '\n';
@@ -120,9 +124,8 @@ md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const 
 // One image decoded, with the engine's palette when a PCX has none of its own.
 md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const FileRef& file, const SkinArgs& args,
                              const GameDir& game, const Context& ctx, Fallback& fb, bool& unavailable) {
+  if (needs_imageio(bytes)) return decode_with_imageio(bytes, file, ctx, unavailable);
   md2::ImageResult img = md2::decode_image(bytes);
-  if (!img.image && img.error && img.error->code == md2::Code::IMAGE_UNSUPPORTED)
-    return decode_with_imageio(bytes, file, std::move(img), ctx, unavailable);
   if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
   resolve_fallback(args, game, ctx, fb);
   if (!fb.ok) return img;
@@ -147,7 +150,10 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
       continue;
     }
     md2::ImageResult img = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
-    if (unavailable) return kExitUnavailable;
+    if (unavailable) {
+      if (ctx.stats) ctx.stats->unavailable_here = true;
+      return kExitUnavailable;
+    }
     if (!fallback.ok) return kExitBadInput;
     std::vector<md2::Diagnostic> d = img.notes;
     if (img.error) d.push_back(*img.error);
