@@ -22,7 +22,7 @@ void plan_clip(const md2::Clip& c, double rate, AnimPlan& plan) {
   const double length = (c.loop ? n : n - 1) / static_cast<double>(c.fps);
   // Frames at k / fps while inside the clip; a clip that stops also shows its last pose.
   const double count = std::max(1.0, std::ceil(length * fps - 1e-6) + (c.loop ? 0 : 1));
-  if (count + plan.frames.size() > kMaxAnimationFrames) {
+  if (count + static_cast<double>(plan.frames.size()) > static_cast<double>(kMaxAnimationFrames)) {
     plan.error = "clip " + c.name + " would make the animation longer than " + std::to_string(kMaxAnimationFrames) + " frames";
     return;
   }
