@@ -28,15 +28,8 @@ for f in "$c/assimp__assimp/test/models/MD2/faerie.md2" "$c/assimp__assimp/test/
   [ -f "$f" ] && inputs+=("$f")
 done
 
-median_ms() {  # command...: the median wall time of RUNS runs, in milliseconds
-  local t=() s e
-  for _ in $(seq "$RUNS"); do
-    # $EPOCHREALTIME (bash 5) costs no process of its own, unlike date.
-    s=${EPOCHREALTIME/[.,]/}; "$@" >/dev/null 2>&1; e=${EPOCHREALTIME/[.,]/}
-    t+=("$(( e - s ))")
-  done
-  printf '%s\n' "${t[@]}" | sort -n | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)] / 1000}'
-}
+# shellcheck source=bench/timing.sh
+. bench/timing.sh
 peak_mb() { /usr/bin/time -f '%M' -o "$work/t" "$@" >/dev/null 2>&1 || true; tail -1 "$work/t" | awk '{printf "%.1f", $1 / 1024}'; }
 
 # Every valid corpus model, for the batch figures.

@@ -4,15 +4,9 @@
 # objects the dynamic loader opened. Prints a Markdown table (bench/run.sh puts it in
 # docs/performance.md). Usage: startup.sh <md2tool> <sample.md2> <work dir> [runs]
 set -euo pipefail
-md2tool=$1 sample=$2 work=$3 runs=${4:-5}
-median_ms() {
-  local t=() s e
-  for _ in $(seq "$runs"); do
-    s=${EPOCHREALTIME/[.,]/}; "$@" >/dev/null 2>&1; e=${EPOCHREALTIME/[.,]/}
-    t+=("$(( e - s ))")
-  done
-  printf '%s\n' "${t[@]}" | sort -n | awk '{a[NR]=$1} END {printf "%.1f", a[int((NR+1)/2)] / 1000}'
-}
+md2tool=$1 sample=$2 work=$3 RUNS=${4:-5}
+# shellcheck source=bench/timing.sh
+. "$(dirname "$0")/timing.sh"
 objects() { LD_DEBUG=files "$@" 2>&1 >/dev/null | grep -c 'file=.*\[0\];  \(needed\|dynamically loaded\)' || true; }
 missing() { MD2TOOL_IMAGEIO=/nonexistent/md2tool-oiio.so "$@"; }
 row() {  # label, then the command

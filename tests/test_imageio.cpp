@@ -12,6 +12,7 @@
 #include "gif_timing.hpp"
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
+#include "oiio_frames.hpp"
 #include "render_anim.hpp"
 
 using namespace md2test;
@@ -90,39 +91,6 @@ bool have_gl() {
     return md2::Renderer::create(why) != nullptr;
   }();
   return ok;
-}
-
-struct Frames {
-  std::vector<md2::RgbaImage> images;
-  std::vector<int> delays;  // hundredths, from each subimage's FramesPerSecond (100 / delay)
-  int loop_count = -1;      // gif:LoopCount of the first subimage, -1 when absent
-};
-
-Frames read_gif(const fs::path& p) {
-  Frames f;
-  auto in = OIIO::ImageInput::open(p.string());
-  EXPECT_TRUE(in) << OIIO::geterror();
-  if (!in) return f;
-  f.loop_count = in->spec().get_int_attribute("gif:LoopCount", -1);
-  for (int s = 0; in->seek_subimage(s, 0); ++s) {
-    const OIIO::ImageSpec& spec = in->spec();
-    md2::RgbaImage img{static_cast<uint32_t>(spec.width), static_cast<uint32_t>(spec.height), {}};
-    img.pixels.resize(std::size_t(spec.width) * spec.height * 4);
-    EXPECT_TRUE(in->read_image(s, 0, 0, 4, OIIO::TypeDesc::UINT8, img.pixels.data()));
-    f.images.push_back(std::move(img));
-    const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond");
-    f.delays.push_back(fps && fps->type() == OIIO::TypeRational ? static_cast<const int*>(fps->data())[1] : -1);
-  }
-  return f;
-}
-
-// Mean absolute difference of the colour channels.
-double mean_diff(const md2::RgbaImage& a, const md2::RgbaImage& b) {
-  if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1e9;
-  double sum = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i)
-    if (i % 4 != 3) sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
-  return sum / (a.pixels.size() / 4 * 3);
 }
 
 md2::RgbaImage read_png(const fs::path& p) { return md2::decode_image(read_bytes(p)).image.value_or(md2::RgbaImage{}); }
@@ -227,7 +195,7 @@ TEST(ImageIoTiming, GifBlocksAreWalkedAndChecked) {
   std::vector<uint8_t> cut(gif.begin(), gif.begin() + static_cast<std::ptrdiff_t>(gif.size() / 2));
   EXPECT_NE(md2io::set_gif_timing(cut, std::vector<uint16_t>{7, 9}, true).find("truncated"), std::string::npos);
   write_bytes(dir / "y.gif", Bytes(reinterpret_cast<const std::byte*>(g.data()), reinterpret_cast<const std::byte*>(g.data()) + g.size()));
-  const Frames f = read_gif(dir / "y.gif");
+  const Frames f = read_frames(dir / "y.gif");
   EXPECT_EQ(f.delays, (std::vector<int>{7, 9}));
   EXPECT_EQ(f.loop_count, -1);
 }
@@ -239,7 +207,7 @@ TEST(ImageIoRender, AnimatedGifOfTheRunClipMatchesStills) {
   const CliResult r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "run", "--rate", "30",
                                "--size", "96", "-o", (dir / "run.gif").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  const Frames f = read_gif(dir / "run.gif");
+  const Frames f = read_frames(dir / "run.gif");
   ASSERT_EQ(f.images.size(), 18u);
   EXPECT_EQ(std::accumulate(f.delays.begin(), f.delays.end(), 0), 60);
   EXPECT_EQ(f.loop_count, 0) << "loops forever";
@@ -259,19 +227,19 @@ TEST(ImageIoRender, DeathPlaysOnceAndAllClipsLoop) {
   write_sample(dir);
   ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "death", "--size", "32", "-o",
                      (dir / "death.gif").string()}).code, 0);
-  const Frames once = read_gif(dir / "death.gif");
+  const Frames once = read_frames(dir / "death.gif");
   EXPECT_EQ(once.images.size(), 5u);
   EXPECT_EQ(once.loop_count, -1);
   ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--all-clips", "--size", "32", "--out-dir",
                      (dir / "all").string()}).code, 0);
-  const Frames all = read_gif(dir / "all" / "sample.gif");
+  const Frames all = read_frames(dir / "all" / "sample.gif");
   EXPECT_EQ(all.images.size(), 4u + 6u + 4u + 5u);
   EXPECT_EQ(all.loop_count, 0);
   EXPECT_EQ(std::accumulate(all.delays.begin(), all.delays.end(), 0), 40 + 60 + 40 + 50);
   // A grouping that finds no clip animates every frame as one looping clip.
   ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clips", "q2player", "--animate", "--all-clips", "--size",
                      "32", "-o", (dir / "frames.gif").string()}).code, 0);
-  EXPECT_EQ(read_gif(dir / "frames.gif").images.size(), 19u);
+  EXPECT_EQ(read_frames(dir / "frames.gif").images.size(), 19u);
 }
 
 TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
@@ -307,7 +275,7 @@ TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
     EXPECT_LT(mean_diff(img, png), name == "a.jpg" || name == "a.webp" ? 4.0 : 0.6) << name;
   }
   ASSERT_EQ(render("still.gif").code, 0);
-  const Frames still = read_gif(dir / "still.gif");
+  const Frames still = read_frames(dir / "still.gif");
   ASSERT_EQ(still.images.size(), 1u);
   EXPECT_LT(mean_diff(still.images[0], png), 6.0) << "a GIF still (dithered to 256 colours)";
   const CliResult batch = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64", "--format", "tiff", "--out-dir",
