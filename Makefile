@@ -75,7 +75,7 @@ test-unit: deps-test configure
 # Tests whose processes load Mesa or OpenImageIO run without leak checking: both keep
 # allocations until exit, and the libraries they pull in (OpenVDB, TBB, LLVM) are unmapped before
 # LeakSanitizer reports, so their frames cannot be suppressed by name (tests/lsan.supp).
-NO_LEAK_CHECK = Render*:ImageIo*:DocImages*
+NO_LEAK_CHECK = Render*:ImageIo*:DocImages*:VatFiles*
 test-asan: deps-test
 	@cmake -S . -B $(ASAN_BUILD) -DMD2_SANITIZE=address,undefined -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS) >$(ASAN_BUILD).configure.log 2>&1 || { cat $(ASAN_BUILD).configure.log; exit 1; }
 	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target md2_tests md2tool

@@ -76,7 +76,7 @@ _md2tool() {
             fi ;;
         bake-frames)
             case $prev in
-                --format) COMPREPLY=($(compgen -W "obj gltf md2" -- "$cur")); return ;;
+                --format) COMPREPLY=($(compgen -W "obj gltf md2 vat" -- "$cur")); return ;;
                 -o|--output) _md2tool_files; return ;;
                 --out-dir) _md2tool_dirs; return ;;
                 --clips) COMPREPLY=($(compgen -W "auto stem q2player none" -- "$cur")); _md2tool_files; return ;;
@@ -85,10 +85,12 @@ _md2tool() {
                 --game-dir) _md2tool_dirs; return ;;
                 --skin) _md2tool_files pcx png tga jpg jpeg bmp tif tiff dds psd webp exr hdr; return ;;
                 --palette) _md2tool_files pcx pal lmp; return ;;
-                --rate|--frame-time|--anim-time|--clip|-j|--jobs|--scale|--weapon) return ;;
+                --vat-mode) COMPREPLY=($(compgen -W "absolute offset" -- "$cur")); return ;;
+                --vat-format) COMPREPLY=($(compgen -W "exr png16 png8" -- "$cur")); return ;;
+                --rate|--frame-time|--anim-time|--clip|-j|--jobs|--scale|--weapon|--vat-max-width) return ;;
             esac
             if [[ $cur == -* ]]; then
-                COMPREPLY=($(compgen -W "-h --help --format -o --output --out-dir --rate --frame-time --anim-time --clips --clip --q2pro --json --strict -r --recursive -j --jobs --fail-fast --keep-going --files-from -0 --null --relative-to --scale --game-dir --skin --palette --no-weapon --weapon --version -v --verbose -q --quiet --max-output" -- "$cur"))
+                COMPREPLY=($(compgen -W "-h --help --format -o --output --out-dir --rate --frame-time --anim-time --clips --clip --q2pro --json --strict -r --recursive -j --jobs --fail-fast --keep-going --files-from -0 --null --relative-to --scale --game-dir --skin --palette --no-weapon --weapon --vat-mode --vat-format --vat-max-width --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
                 _md2tool_files md2 pak
             fi ;;

@@ -6,7 +6,7 @@ complete -c md2tool -f
 # Commands.
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a info -d 'Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a render-thumbnail -d 'Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a bake-frames -d 'Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook or MD2'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a bake-frames -d 'Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a convert -d 'Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a make-sample -d 'Write the built-in sample model (sample.md2 + skin.pcx)'
 
@@ -69,7 +69,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -l relativ
 complete -c md2tool -n '__fish_seen_subcommand_from render-thumbnail' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
 
 # md2tool bake-frames
-complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l format -x -a 'obj gltf md2' -d 'obj (one file per frame + .mtl + PNG), gltf (flipbook), md2'
+complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l format -x -a 'obj gltf md2 vat' -d 'obj (one file per frame + .mtl + PNG), gltf (flipbook), md2, vat (vertex animation textures + static .glb + JSON)'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -s o -l output -r -F -d 'One input\'s output'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l out-dir -x -a '(__fish_complete_directories)' -d 'Output folder (created if missing)'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l rate -x -d 'Output frames per second (default 30)'
@@ -93,6 +93,9 @@ complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l skin -x -a '
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l palette -x -a '(__fish_complete_suffix .pcx; __fish_complete_suffix .PCX; __fish_complete_suffix .pal; __fish_complete_suffix .PAL; __fish_complete_suffix .lmp; __fish_complete_suffix .LMP)' -d 'Palette for PCX skins that carry none (as for convert)'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l no-weapon -d 'Player folders: leave the weapon out'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l weapon -x -d 'Player folders: draw this w_*.md2 (e.g. w_railgun) instead of weapon.md2'
+complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-mode -x -a 'absolute offset' -d 'vat: absolute positions, or offset from the base mesh (the first frame)'
+complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-format -x -a 'exr png16 png8' -d 'vat: exr (RGBA half), png16 or png8 (positions remapped into the JSON\'s bounds; normals 8-bit PNG)'
+complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-max-width -x -d 'vat: most texels a row'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
 
 # md2tool convert

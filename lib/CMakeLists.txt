@@ -1,7 +1,8 @@
 # The core (decode, validate, encode, expand, clips, sample) needs the standard library and
 # GLM alone. image.cpp is the one file that uses stb; the gltf*.cpp stage files the ones that use
 # tinygltf (gltf.cpp alone compiles it);
-# render.cpp the one that uses EGL and GL (through libepoxy, which loads libEGL only when used).
+# render.cpp, render_gl.cpp and render_vat.cpp the ones that use EGL and GL (through libepoxy,
+# which loads libEGL only when used).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -32,7 +33,10 @@ add_library(md2_objects OBJECT
   src/pcx.cpp
   src/pcx_palette.cpp
   src/render.cpp
+  src/render_gl.cpp
+  src/render_vat.cpp
   src/sample.cpp
+  src/vat.cpp
 )
 set_target_properties(md2_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)

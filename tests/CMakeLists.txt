@@ -20,15 +20,17 @@ add_executable(md2_tests
   test_convert.cpp
   test_bake.cpp
   test_render.cpp
+  test_render_vat.cpp
   test_camera.cpp
   test_palette.cpp
   test_players.cpp
   test_imageio.cpp
   test_doc_images.cpp
+  test_vat.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
-set_source_files_properties(test_imageio.cpp test_doc_images.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
+set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -72,9 +74,17 @@ add_test(NAME clients.threejs.player COMMAND node ${MD2_CLIENTS}/three_player_ch
   ${MD2_PLAYER_SPECS} ${MD2_CLIENT_OUT}/player/robot_meshopt.glb:3 ${MD2_CLIENT_OUT}/player/robot_flipbook.glb:3)
 add_test(NAME clients.blender.player
   COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_player_check.py -- ${MD2_PLAYER_SPECS})
+# Vertex animation textures: the static meshes validate, three.js and Blender import them (no
+# targets, no clips, the skin), and three.js plays their EXR the way docs/vat.md's shader does.
+set(MD2_VAT_SPECS ${MD2_CLIENT_OUT}/vat/sample.glb:0:0:1 ${MD2_CLIENT_OUT}/vat/sample_offset.glb:0:0:1
+  ${MD2_CLIENT_OUT}/vat/sample_png16.glb:0:0:1)
+add_test(NAME clients.validator.vat COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/vat)
+add_test(NAME clients.threejs.vat COMMAND node ${MD2_CLIENTS}/three_vat_check.mjs ${MD2_NODE_MODULES}
+  ${MD2_CLIENT_OUT}/vat/sample ${MD2_CLIENT_OUT}/vat/sample_offset ${MD2_CLIENT_OUT}/vat/robot ${MD2_CLIENT_OUT}/vat/robot_weapon)
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
 add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus_meshopt)
-add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS})
+add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS}
+  ${MD2_VAT_SPECS})
 # Blender's importer decodes Draco through libextern_draco.so, which Debian's Blender lacks:
 # the test builds one on Debian's libdraco (tests/clients/blender_draco) and points Blender at it.
 add_library(extern_draco SHARED clients/blender_draco/extern_draco.cpp)
@@ -84,9 +94,10 @@ target_compile_options(extern_draco PRIVATE -w)
 add_test(NAME clients.blender
   COMMAND ${CMAKE_COMMAND} -E env BLENDER_EXTERN_DRACO_LIBRARY_PATH=$<TARGET_FILE:extern_draco>
           blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py --
-          ${MD2_SAMPLE_SPECS} ${MD2_CLIENT_OUT}/sample/sample_draco.glb:0:0:1)
+          ${MD2_SAMPLE_SPECS} ${MD2_CLIENT_OUT}/sample/sample_draco.glb:0:0:1 ${MD2_VAT_SPECS})
 set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
-  clients.blender clients.validator.player clients.threejs.player clients.blender.player PROPERTIES FIXTURES_REQUIRED client_outputs)
+  clients.blender clients.validator.player clients.threejs.player clients.blender.player clients.validator.vat
+  clients.threejs.vat PROPERTIES FIXTURES_REQUIRED client_outputs)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

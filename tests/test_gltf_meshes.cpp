@@ -90,7 +90,7 @@ struct Scene {
   std::vector<md2::GltfSkin> body_skins{skin("red", 200), skin("blue", 40), skin("green", 120)};
   std::vector<md2::GltfSkin> weapon_skins{skin("weapon", 90), skin("blue", 40)};
   std::vector<md2::GltfMesh> meshes() const {
-    return {{&models[0], {}, body_skins, "body"}, {&models[1], {}, weapon_skins, "weapon"}, {&models[2], {}, {}, "w_short"}};
+    return {{&models[0], {}, body_skins, "body", {}, {}}, {&models[1], {}, weapon_skins, "weapon", {}, {}}, {&models[2], {}, {}, "w_short", {}, {}}};
   }
 };
 
@@ -266,7 +266,7 @@ TEST(GltfMeshes, OneMeshIsWriteGltf) {
       md2::GltfOptions o = options(form);
       o.binary = binary;
       o.name = "body";
-      const md2::GltfMesh one{&s.models[0], {}, s.body_skins, "body"};
+      const md2::GltfMesh one{&s.models[0], {}, s.body_skins, "body", {}, {}};
       const md2::GltfOutput a = md2::write_gltf(s.models[0], s.clips, s.body_skins, o);
       const md2::GltfOutput b = md2::write_gltf_meshes(std::span(&one, 1), s.clips, o);
       EXPECT_EQ(a.glb_head, b.glb_head);
@@ -288,7 +288,7 @@ TEST(GltfMeshes, FloatFramesForAMesh) {
 
 TEST(GltfMeshes, DracoCompressesEachStaticMesh) {
   const md2::Model body = strip_model(1, 0.0f), weapon = strip_model(1, 40.0f);
-  const std::vector<md2::GltfMesh> meshes{{&body, {}, {}, "body"}, {&weapon, {}, {}, "weapon"}};
+  const std::vector<md2::GltfMesh> meshes{{&body, {}, {}, "body", {}, {}}, {&weapon, {}, {}, "weapon", {}, {}}};
   md2::GltfOptions o;
   o.compression = md2::GltfCompression::draco;
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, {}, o);
@@ -299,7 +299,7 @@ TEST(GltfMeshes, DracoCompressesEachStaticMesh) {
   EXPECT_EQ(g.j["extensionsUsed"], nlohmann::json::array({"KHR_draco_mesh_compression"}));
   // With morph targets in one mesh Draco is skipped there (and said), kept for the static one.
   const md2::Model animated = strip_model(6, 0.0f);
-  const std::vector<md2::GltfMesh> mixed{{&animated, {}, {}, "body"}, {&weapon, {}, {}, "weapon"}};
+  const std::vector<md2::GltfMesh> mixed{{&animated, {}, {}, "body", {}, {}}, {&weapon, {}, {}, "weapon", {}, {}}};
   const md2::GltfOutput out2 = md2::write_gltf_meshes(mixed, md2::clips_by_stem(animated), o);
   EXPECT_TRUE(out2.stats.draco_skipped);
   const Gltf g2 = Gltf::from_glb(out2.glb());

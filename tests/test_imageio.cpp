@@ -13,6 +13,7 @@
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 #include "oiio_frames.hpp"
+#include "shell.hpp"
 #include "render_anim.hpp"
 
 using namespace md2test;
@@ -67,23 +68,6 @@ void expect_pattern(const md2::RgbaImage& img, const std::vector<uint8_t>& want)
   ASSERT_EQ(img.height, 2u);
   EXPECT_EQ(img.pixels, want);
 }
-
-struct Shell {
-  int code;
-  std::string out;  // stdout and stderr
-};
-Shell sh(const std::string& cmd) {
-  Shell r{-1, {}};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 bool have_gl() {
   static const bool ok = [] {

@@ -13,6 +13,8 @@ add_library(md2cli STATIC
   md2tool/parts.cpp
   md2tool/resolve.cpp
   md2tool/cmd_bake.cpp
+  md2tool/bake_out.cpp
+  md2tool/vat_out.cpp
   md2tool/cmd_render.cpp
   md2tool/render_scene.cpp
   md2tool/render_output.cpp

@@ -38,7 +38,8 @@ std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Ge
   return o.compression == GltfCompression::meshopt ? expected / 4 : expected;
 }
 
-void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const std::string& name) {
+void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const MeshInput& in) {
+  const std::string& name = in.name;
   tinygltf::Mesh mesh;
   mesh.name = name;
   const std::size_t targets = enc.prim.targets.size();
@@ -51,6 +52,10 @@ void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const std::string
   tinygltf::Node node;
   node.name = name;
   node.mesh = static_cast<int>(g.meshes.size() - 1);
+  if (!in.extras.empty()) {
+    const nlohmann::json extras = nlohmann::json::parse(in.extras, nullptr, false);
+    if (extras.is_object()) tinygltf::ParseJsonAsValue(&node.extras, extras);
+  }
   if (enc.quantised) {  // KHR_mesh_quantization: the dequantisation is the node's transform
     const Grid& q = enc.grid;
     node.translation = {q.centre.x, q.centre.y, q.centre.z};
@@ -167,7 +172,7 @@ GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> 
   scene.name = o.name;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     scene.nodes.push_back(static_cast<int>(g.nodes.size()));
-    add_mesh_node(g, encoded[m], meshes[m].name);
+    add_mesh_node(g, encoded[m], meshes[m]);
   }
   g.scenes.push_back(scene);
   g.defaultScene = 0;
@@ -193,13 +198,13 @@ void decode_frames(const Model& m, std::vector<FloatFrame>& frames, std::vector<
 }  // namespace
 
 GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<const GltfSkin> skins, const GltfOptions& o) {
-  const GltfMesh mesh{&m, {}, skins, o.name};
+  const GltfMesh mesh{&m, {}, skins, o.name, {}, {}};
   return write_gltf_meshes(std::span(&mesh, 1), clips, o);
 }
 
 GltfOutput write_gltf_frames(const Model& m, std::span<const FloatFrame> frames, std::span<const Clip> clips,
                              std::span<const GltfSkin> skins, const GltfOptions& o) {
-  const gltf::MeshInput mesh{&m, frames, {}, skins, o.name};
+  const gltf::MeshInput mesh{&m, frames, {}, skins, o.name, {}, {}};
   return gltf::write_scene(std::span(&mesh, 1), clips, o);
 }
 
@@ -211,7 +216,8 @@ GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const C
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const GltfMesh& m = meshes[i];
     if (m.frames.empty()) decode_frames(*m.model, decoded[i], budgets[i]);
-    in.push_back({m.model, m.frames.empty() ? std::span<const FloatFrame>(decoded[i]) : m.frames, budgets[i], m.skins, m.name});
+    in.push_back({m.model, m.frames.empty() ? std::span<const FloatFrame>(decoded[i]) : m.frames, budgets[i], m.skins, m.name,
+                  m.texcoord1, m.extras});
   }
   return gltf::write_scene(in, clips, o);
 }

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "gltf_internal.hpp"
+#include "internal.hpp"
 
 namespace md2 {
 
@@ -160,27 +161,33 @@ std::vector<glm::vec3> face_normals(const FloatFrame& f, const ExpandedMesh& e) 
 
 }  // namespace
 
-// Per-frame vertex normals in glTF axes, per output vertex. A zero normal (an index >= 162
-// in the file) is replaced by the area-weighted normal of the faces around that vertex.
-std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
+// Per-frame vertex normals in glTF axes, one per MD2 vertex. A zero normal (an index >= 162
+// in the file, or opposite normals cancelling in a bake) is replaced by the area-weighted
+// normal of the faces around that vertex.
+std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
   const std::size_t n = f.positions.size();
-  std::vector<glm::vec3> xyz_normals(n);
+  std::vector<glm::vec3> out(n);
   bool any_zero = false;
   for (std::size_t i = 0; i < n; ++i) {
-    xyz_normals[i] = gltf_direction(f.normals[i]);
+    out[i] = gltf_direction(f.normals[i]);
     any_zero |= f.normals[i] == glm::vec3(0.0f);
   }
-  if (any_zero) {
-    const std::vector<glm::vec3> face = face_normals(f, e);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (f.normals[i] != glm::vec3(0.0f)) continue;
-      ++repaired;
-      const float len = glm::length(face[i]);
-      xyz_normals[i] = len > 0.0f ? face[i] / len : glm::vec3(0.0f, 1.0f, 0.0f);
-    }
+  if (!any_zero) return out;
+  const std::vector<glm::vec3> face = face_normals(f, e);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (f.normals[i] != glm::vec3(0.0f)) continue;
+    ++repaired;
+    const float len = glm::length(face[i]);
+    out[i] = len > 0.0f ? face[i] / len : glm::vec3(0.0f, 1.0f, 0.0f);
   }
+  return out;
+}
+
+// The same per output vertex.
+std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
+  const std::vector<glm::vec3> xyz = xyz_normals(f, e, repaired);
   std::vector<glm::vec3> out(e.xyz.size());
-  for (std::size_t v = 0; v < e.xyz.size(); ++v) out[v] = xyz_normals[e.xyz[v]];
+  for (std::size_t v = 0; v < e.xyz.size(); ++v) out[v] = xyz[e.xyz[v]];
   return out;
 }
 

@@ -40,6 +40,8 @@ struct MeshInput {
   std::span<const glm::vec3> budgets;
   std::span<const GltfSkin> skins;
   std::string name;
+  std::span<const glm::vec2> texcoord1;  // GltfMesh's
+  std::string extras;
 };
 
 // A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the

@@ -68,6 +68,17 @@ void base_float(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
       en.b.floats(std::span<const float>(en.geo.uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
 }
 
+// TEXCOORD_1 (a VAT's texel centres), float in every encoding: one per MD2 vertex, so an
+// output vertex takes its xyz index's.
+void second_texcoords(Encoder& en, tinygltf::Primitive& prim) {
+  std::vector<float> uv(2 * std::size_t{en.nv});
+  for (uint32_t v = 0; v < en.nv; ++v) {
+    const glm::vec2 t = en.mesh.texcoord1[en.geo.expanded.xyz[v]];
+    uv[2 * v] = t.x, uv[2 * v + 1] = t.y;
+  }
+  prim.attributes["TEXCOORD_1"] = en.b.floats(uv, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+}
+
 // Octahedral filter: the view holds the encoded normals, and the deltas are taken from what a
 // decoder gets back, so base + delta stays exact.
 int octahedral_normals(Encoder& en, Base& base) {
@@ -242,7 +253,7 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
   EncodedMesh out;
   // Draco cannot hold morph targets (its extension covers the base primitive only), so it is
   // used for a single frame and skipped, with a flag for the caller to report, otherwise.
-  out.draco = o.compression == GltfCompression::draco && mesh.frames.size() == 1;
+  out.draco = o.compression == GltfCompression::draco && mesh.frames.size() == 1 && mesh.texcoord1.empty();
   st.draco_skipped |= o.compression == GltfCompression::draco && !out.draco;
   out.quantised = (o.quantize || o.compression == GltfCompression::meshopt) && !out.draco;
   Encoder en{b, mesh, geo, o, st, out.quantised ? quantisation_grid(mesh, geo, o.scale) : Grid{}, geo.vertices()};
@@ -264,6 +275,7 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
     st.draco_skipped = true;  // Draco refused the mesh: written uncompressed
   }
   if (!out.quantised && !out.draco) base_float(en, base, out.prim);
+  if (!mesh.texcoord1.empty()) second_texcoords(en, out.prim);
   if (out.prim.indices < 0) out.prim.indices = b.indices(geo.indices, en.nv);
   morph_targets(en, base, out);
   return out;

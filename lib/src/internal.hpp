@@ -28,3 +28,9 @@ struct DracoEncoded {
 DracoEncoded draco_encode(const DracoMesh& mesh);
 
 }  // namespace md2::detail
+
+namespace md2::gltf {
+// A frame's normals in glTF axes, one per MD2 vertex, zero ones replaced by the area-weighted
+// normal of their faces (counted in `repaired`); gltf_geometry.cpp, used by the VAT too.
+std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired);
+}  // namespace md2::gltf

@@ -3,7 +3,7 @@
 # model of ../shared/corpus when it is there. Usage: make_outputs.sh MD2TOOL OUT_DIR CORPUS_DIR
 set -euo pipefail
 md2tool=$1 out=$2 corpus=$3
-rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus" "$out/corpus_meshopt" "$out/player"
+rm -rf "$out" && mkdir -p "$out/sample" "$out/corpus" "$out/corpus_meshopt" "$out/player" "$out/vat"
 "$md2tool" make-sample -q -o "$out/src"
 s="$out/src/sample.md2"
 "$md2tool" convert -q "$s" -o "$out/sample/sample.glb"
@@ -18,6 +18,10 @@ printf '\xd0\x20\x20' | dd of="$out/src/red.pcx" bs=1 seek=$((size - 768 + 6)) c
 "$md2tool" convert -q "$s" -o "$out/sample/sample_none.glb" --clips none
 "$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.glb"
 "$md2tool" bake-frames -q "$s" --format gltf --rate 30 -o "$out/sample/sample_flipbook.gltf"
+# Vertex animation textures: the static mesh with TEXCOORD_1, EXR and remapped PNG, wrapped rows.
+"$md2tool" bake-frames -q "$s" --format vat --rate 30 -o "$out/vat/sample"
+"$md2tool" bake-frames -q "$s" --format vat --rate 30 --vat-mode offset --vat-max-width 37 -o "$out/vat/sample_offset"
+"$md2tool" bake-frames -q "$s" --format vat --rate 30 --vat-format png16 -o "$out/vat/sample_png16"
 # Compact forms: KHR_mesh_quantization, and EXT_meshopt_compression on top of it.
 "$md2tool" convert -q "$s" -o "$out/sample/sample_quantized.glb" --quantize
 "$md2tool" convert -q "$s" -o "$out/sample/sample_meshopt.glb" --compress meshopt
@@ -32,6 +36,7 @@ p="$out/src/players/robot"
 "$md2tool" convert -q "$p" -o "$out/player/robot_quantized.glb" --quantize
 "$md2tool" convert -q "$p" -o "$out/player/robot_meshopt.glb" --compress meshopt
 "$md2tool" bake-frames -q "$p" --rate 30 -o "$out/player/robot_flipbook.glb"
+"$md2tool" bake-frames -q "$p" --format vat --rate 30 -o "$out/vat/robot"
 if [ -f "$corpus/MANIFEST.tsv" ]; then
   "$md2tool" convert -q "$corpus/adickin__Md2-Viewer/models-3/gekk" -o "$out/corpus/gekk_folder.glb" 2>/dev/null
   "$md2tool" convert -q "$corpus/netpipe__dirtyquake2/models/lag/blood/bpool.md2" -o "$out/corpus/bpool_palette.glb" 2>/dev/null

@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define MD2IO_ABI 1
+#define MD2IO_ABI 2
 #define MD2IO_SYMBOL "md2io_get_api"
 
 typedef struct {
@@ -25,6 +25,15 @@ typedef struct {
   uint8_t* data; /* owned by the module: release with md2io_api.release */
   size_t size;
 } md2io_bytes;
+
+/* Data, not colour (a vertex animation texture): RGBA texels written as they are, with no
+ * colour-space conversion. Exactly one of f32 (for "exr": written as half float) and u16 (for
+ * "png": written as 16-bit) is set. */
+typedef struct {
+  uint32_t width, height;
+  const float* f32;    /* width * height * 4, or NULL */
+  const uint16_t* u16; /* width * height * 4, or NULL */
+} md2io_data;
 
 typedef struct md2io_anim md2io_anim;
 
@@ -49,6 +58,9 @@ typedef struct {
   /* Finishes (and frees) the animation; out gets the file's bytes. With out NULL it is discarded. */
   int (*anim_end)(md2io_anim* anim, md2io_bytes* out, char* err, size_t errlen);
   void (*release)(void* data); /* md2io_image.rgba and md2io_bytes.data */
+  /* ABI 2: a data texture as "exr" (RGBA half, no compression loss beyond half's precision:
+   * ZIP) or "png" (RGBA 16-bit). */
+  int (*encode_data)(const md2io_data* data, const char* ext, md2io_bytes* out, char* err, size_t errlen);
 } md2io_api;
 
 typedef const md2io_api* (*md2io_get_api_fn)(uint32_t abi);

@@ -97,7 +97,18 @@ int anim_end(md2io_anim* a, md2io_bytes* out, char* err, size_t errlen) {
 
 void release(void* p) { std::free(p); }
 
-constexpr md2io_api kApi = {MD2IO_ABI, library, decode, encode, can_animate, anim_begin, anim_frame, anim_end, release};
+int encode_data(const md2io_data* d, const char* ext, md2io_bytes* out, char* err, size_t errlen) {
+  return guarded(err, errlen, [&]() -> std::string {
+    std::vector<uint8_t> bytes;
+    if (std::string why = md2io::encode_data(d->width, d->height, d->f32, d->u16, ext ? ext : "", bytes); !why.empty())
+      return why;
+    *out = {copy_out(bytes), bytes.size()};
+    return {};
+  });
+}
+
+constexpr md2io_api kApi = {MD2IO_ABI, library,    decode,  encode,     can_animate,
+                            anim_begin, anim_frame, anim_end, release, encode_data};
 
 }  // namespace
 

@@ -46,6 +46,22 @@ std::string encode(const Image& image, const std::string& ext, int quality, std:
   return write_one(ext, spec, OIIO::TypeDesc::UINT8, rgb.data(), out);
 }
 
+std::string encode_data(uint32_t width, uint32_t height, const float* f32, const uint16_t* u16, const std::string& ext,
+                        std::vector<uint8_t>& out) {
+  const int w = static_cast<int>(width), h = static_cast<int>(height);
+  if (ext == "exr" && f32) {
+    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::HALF);
+    spec.attribute("compression", "zip");  // lossless: the texels are positions
+    return write_one(ext, spec, OIIO::TypeDesc::FLOAT, f32, out);
+  }
+  if (ext == "png" && u16) {
+    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT16);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // never premultiply data
+    return write_one(ext, spec, OIIO::TypeDesc::UINT16, u16, out);
+  }
+  return "no data writer for " + ext + " with these texels";
+}
+
 Animation::Animation(uint32_t width, uint32_t height, bool loop)
     : spec_(static_cast<int>(width), static_cast<int>(height), 4, OIIO::TypeDesc::UINT8), loop_(loop) {
   spec_.attribute("FramesPerSecond", OIIO::TypeRational, std::vector<int>{10, 1}.data());

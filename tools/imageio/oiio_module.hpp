@@ -20,6 +20,9 @@ struct Image {
 // Bytes that formats.hpp's reader_for names, with that reader only.
 std::string decode(const void* data, std::size_t size, uint32_t max_side, Image& out);
 std::string encode(const Image& image, const std::string& ext, int quality, std::vector<uint8_t>& out);
+// Data texels as they are: float as half in "exr", uint16 in "png".
+std::string encode_data(uint32_t width, uint32_t height, const float* f32, const uint16_t* u16, const std::string& ext,
+                        std::vector<uint8_t>& out);
 
 // A GIF encoded by OpenImageIO frame by frame as the frames come (so encoding runs beside the
 // rendering of the next one), its timing set when it ends.

@@ -1,5 +1,6 @@
 // md2tool bake-frames: in-between frames at a chosen rate, as an OBJ sequence, a glTF flipbook
-// (morph targets with STEP weights at the output rate) or a new MD2.
+// (morph targets with STEP weights at the output rate), a new MD2 or vertex animation textures
+// (the last three in bake_out.cpp).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bake_out.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include "gamefs.hpp"
@@ -36,14 +38,6 @@ double parse_ms(const std::string& text) {
 }
 
 constexpr uint32_t kQuake2MaxFrames = 512, kQ2proMaxFrames = 1024;
-
-std::string frame_name(const std::string& clip, std::size_t k) {
-  char digits[24];
-  std::snprintf(digits, sizeof digits, "%03zu", k);
-  const std::string d = digits;
-  // MD2 frame names hold 16 characters; the stem (the clip name) is what clips regroup by.
-  return clip.substr(0, md2::kFrameNameSize - d.size()) + d;
-}
 
 // The format an -o name asks for, by its extension (as convert's -o): empty when it names none.
 std::string format_of(const fs::path& output) {
@@ -74,11 +68,6 @@ bool keep_named_clips(const std::vector<std::string>& only, const std::string& f
   return true;
 }
 
-struct Baked {
-  std::vector<md2::BakedClip> clips;
-  std::size_t total = 0;  // frames over all clips
-};
-
 // A clips file gives each clip its own keyframe time; otherwise --anim-time is every clip's.
 Baked bake_clips(const std::vector<md2::Clip>& clips, bool from_file, double anim_ms, double frame_ms) {
   Baked b;
@@ -88,14 +77,6 @@ Baked bake_clips(const std::vector<md2::Clip>& clips, bool from_file, double ani
     b.total += b.clips.back().samples.size();
   }
   return b;
-}
-
-// A player's weapon follows the body's samples with its own frames (holding its last).
-Baked follow(const Baked& body, const md2::Model& weapon) {
-  Baked w = body;
-  for (md2::BakedClip& c : w.clips)
-    for (md2::BakeSample& s : c.samples) s = {weapon_frame(weapon, s.a), weapon_frame(weapon, s.b), s.t};
-  return w;
 }
 
 bool within_frame_limit(const BakeOptions& o, const std::string& file, std::size_t total, const Context& ctx) {
@@ -127,7 +108,7 @@ bool destination(const BakeOptions& o, const Input& input, const Context& ctx, D
   }
   const fs::path out(o.output);
   d.dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  d.prefix = out.stem().string();
+  d.prefix = o.format == "vat" ? out.filename().string() : out.stem().string();
   d.file = out;
   std::error_code ec;
   fs::create_directories(d.dir, ec);
@@ -149,81 +130,6 @@ int write_obj_frames(const BakeOptions& o, const md2::Model& m, const Baked& bak
     }
   return write_obj_sequence({d.dir, prefix, o.scale}, m, skins, names,
                             [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
-}
-
-// Every baked frame in clip order, named <clip>NNN, and the clips over them at the output rate.
-std::vector<md2::FloatFrame> flipbook(const md2::Model& m, const Baked& baked, double frame_ms, std::vector<md2::Clip>& flip) {
-  std::vector<md2::FloatFrame> frames;
-  frames.reserve(baked.total);
-  for (const md2::BakedClip& b : baked.clips) {
-    md2::Clip c;
-    c.name = b.name;
-    c.first = static_cast<uint32_t>(frames.size());
-    for (std::size_t k = 0; k < b.samples.size(); ++k) {
-      frames.push_back(md2::bake_frame(m, b.samples[k]));
-      frames.back().name = frame_name(b.name, k);
-    }
-    c.last = static_cast<uint32_t>(frames.size() - 1);
-    c.fps = static_cast<float>(1000.0 / frame_ms);
-    c.loop = b.loop;
-    flip.push_back(c);
-  }
-  return frames;
-}
-
-md2::Model baked_md2(const md2::Model& m, const std::vector<md2::FloatFrame>& frames) {
-  md2::Model out = m;  // skins, st, triangles and glcmds kept
-  out.frames.clear();
-  for (const md2::FloatFrame& f : frames) out.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
-  return out;
-}
-
-// What one input bakes: the model, and a player's weapon beside it.
-struct BakeParts {
-  const md2::Model& body;
-  const Baked& baked;
-  const std::vector<md2::GltfSkin>& skins;
-  const std::optional<Weapon>& weapon;
-};
-
-// The weapon's baked MD2 beside the body's: weapon_baked.md2 (w_railgun_baked.md2 for a VWep),
-// or <body>_weapon.md2 when -o already took that name.
-fs::path weapon_md2_path(const fs::path& body, const Weapon& w) {
-  const fs::path dir = body.has_parent_path() ? body.parent_path() : fs::path(".");
-  const fs::path named = dir / (fs::path(model_path(w.input)).stem().string() + "_baked.md2");
-  return named.filename() == body.filename() ? dir / (body.stem().string() + "_weapon.md2") : named;
-}
-
-int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, const std::string& stem, const fs::path& out,
-                   const Context& ctx, std::vector<fs::path>& outputs) {
-  std::vector<md2::Clip> flip, unused;
-  const std::vector<md2::FloatFrame> frames = flipbook(p.body, p.baked, frame_ms, flip);
-  std::vector<md2::FloatFrame> weapon_frames;
-  if (p.weapon) weapon_frames = flipbook(p.weapon->model(), follow(p.baked, p.weapon->model()), frame_ms, unused);
-  OutputSet set(ctx);
-  if (o.format == "md2") {
-    if (!set.put(out, md2::encode(baked_md2(p.body, frames)))) return kExitCannotWrite;
-    if (p.weapon && !set.put(weapon_md2_path(out, *p.weapon), md2::encode(baked_md2(p.weapon->model(), weapon_frames))))
-      return kExitCannotWrite;
-  } else {
-    md2::GltfOptions go;
-    go.scale = o.scale;
-    go.interpolation = md2::Interpolation::step;  // a flipbook: every frame is real geometry
-    go.name = stem;
-    go.generator = std::string("md2tool ") + MD2TOOL_VERSION;
-    std::vector<md2::GltfMesh> meshes = {{&p.body, frames, p.skins, stem}};
-    std::vector<md2::GltfSkin> all = p.skins;
-    if (p.weapon) {
-      meshes.push_back({&p.weapon->model(), weapon_frames, p.weapon->skins, "weapon"});
-      all.insert(all.end(), p.weapon->skins.begin(), p.weapon->skins.end());
-    }
-    name_gltf_files(out, all.size(), go);
-    const md2::GltfOutput g = md2::write_gltf_meshes(meshes, flip, go);
-    for (const OutFile& f : gltf_files(out, go, g, all))
-      if (!set.put(f.path, f.pieces)) return kExitCannotWrite;
-  }
-  outputs = set.written();
-  return kExitOk;
 }
 
 // Body and weapon as two OBJ sequences, all or nothing: <prefix>_weapon_<clip>_NNNN.obj.
@@ -291,8 +197,9 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
   if (!destination(o, input, ctx, d)) return kExitCannotWrite;
   std::vector<fs::path> outputs;
   const BakeParts parts{m, baked, skins, weapon};
-  const int s = o.format == "obj" ? write_obj_parts(o, parts, d, ctx, outputs)
-                                  : write_flipbook(o, parts, frame_ms, input.rel.filename().string(), d.file, ctx, outputs);
+  const int s = o.format == "obj"   ? write_obj_parts(o, parts, d, ctx, outputs)
+                : o.format == "vat" ? write_vat_parts(o, parts, frame_ms, d.dir, d.prefix, ctx, outputs)
+                                    : write_flipbook(o, parts, frame_ms, input.rel.filename().string(), d.file, ctx, outputs);
   if (s != kExitOk) return s;
   report(o, file, batch, frame_ms, baked, outputs, ctx);
   return kExitOk;
@@ -302,8 +209,10 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
 bool check_output(const BakeOptions& o, const Context& ctx) {
   if (o.output.empty()) return true;
   const std::string implied = format_of(o.output);
+  if (o.format == "vat" && implied.empty()) return true;  // a prefix: out/model -> out/model_pos.exr, ...
   if (implied.empty()) {
-    ctx.err << "md2tool: -o " << o.output << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence)\n";
+    ctx.err << "md2tool: -o " << o.output
+            << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence), or be a prefix with --format vat\n";
     return false;
   }
   if (implied == o.format) return true;
@@ -315,16 +224,18 @@ bool check_output(const BakeOptions& o, const Context& ctx) {
 }  // namespace
 
 CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
-  CLI::App* c = app.add_subcommand("bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook or MD2");
+  CLI::App* c = app.add_subcommand(
+      "bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
   CLI::Option* format = c->add_option("--format", o.format,
-                                      "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2; default: -o's extension, "
-                                      "else obj")
-                            ->check(CLI::IsMember({"obj", "gltf", "md2"}))
+                                      "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2, vat (vertex animation "
+                                      "textures + static .glb + JSON); default: -o's extension, else obj")
+                            ->check(CLI::IsMember({"obj", "gltf", "md2", "vat"}))
                             ->capture_default_str();
   CLI::Option* output = c->add_option("-o,--output", o.output,
                                       "One input's output; its extension picks the format: .md2, .glb/.gltf (flipbook), "
-                                      ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it)");
+                                      ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it); with --format vat "
+                                      "a prefix: NAME_pos.exr, NAME_nrm.exr, NAME.glb, NAME_vat.json");
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str()
       ->excludes(output);
@@ -347,6 +258,16 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
   c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
   add_weapon_flags(c, o.weapon);
+  c->add_option("--vat-mode", o.vat_mode, "vat: absolute positions, or offset from the base mesh (the first frame)")
+      ->check(CLI::IsMember({"absolute", "offset"}))
+      ->capture_default_str();
+  c->add_option("--vat-format", o.vat_format,
+                "vat: exr (RGBA half), png16 or png8 (positions remapped into the JSON's bounds; normals 8-bit PNG)")
+      ->check(CLI::IsMember({"exr", "png16", "png8"}))
+      ->capture_default_str();
+  c->add_option("--vat-max-width", o.vat_max_width, "vat: most texels a row; a frame of more vertices wraps onto several rows")
+      ->check(CLI::Range(1u, 16384u))
+      ->capture_default_str();
   return c;
 }
 

@@ -107,8 +107,8 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
     clips.clear();
     g.base_frame = 0;
   }
-  std::vector<md2::GltfMesh> meshes = {{body, {}, skins, g.name}};
-  if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon"});
+  std::vector<md2::GltfMesh> meshes = {{body, {}, skins, g.name, {}, {}}};
+  if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
   if (out.stats.draco_skipped) {
     ctx.err << input.name << ": warning[GLTF_DRACO_SKIPPED]: KHR_draco_mesh_compression cannot hold morph targets, so the "

@@ -164,7 +164,7 @@ int run_convert(const ConvertOptions& o, Context& ctx);
 struct BakeOptions {
   BatchOptions batch;
   std::vector<std::string> files;
-  std::string format = "obj";  // obj (a sequence), gltf (a flipbook .glb/.gltf), md2
+  std::string format = "obj";  // obj (a sequence), gltf (a flipbook .glb/.gltf), md2, vat
   std::string output;          // -o for gltf/md2 with one input
   std::string out_dir = ".";
   double rate = 0;             // output frames per second; 0: from --frame-time
@@ -180,6 +180,9 @@ struct BakeOptions {
   std::vector<std::string> skins;
   std::string palette;  // --palette FILE
   WeaponArgs weapon;    // player folders: the weapon is baked beside the body
+  std::string vat_mode = "absolute";  // --format vat: absolute, offset
+  std::string vat_format = "exr";     // exr, png16, png8
+  uint32_t vat_max_width = 8192;
 };
 CLI::App* register_bake(CLI::App& app, BakeOptions& o);
 int run_bake(const BakeOptions& o, Context& ctx);

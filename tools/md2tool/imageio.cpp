@@ -101,6 +101,21 @@ std::string ImageIo::encode(const md2::RgbaImage& image, const std::string& ext,
   return {};
 }
 
+std::string ImageIo::encode_data(uint32_t width, uint32_t height, std::span<const float> f32, std::span<const uint16_t> u16,
+                                 const std::string& ext, std::vector<std::byte>& out) const {
+  const std::size_t n = std::size_t{width} * height * 4;
+  if ((!f32.empty() && f32.size() != n) || (!u16.empty() && u16.size() != n) || f32.empty() == u16.empty())
+    return "data texels that are not width x height x 4 of one type";
+  std::array<char, 512> err{};
+  const md2io_data in{width, height, f32.empty() ? nullptr : f32.data(), u16.empty() ? nullptr : u16.data()};
+  md2io_bytes bytes{};
+  if (!api_->encode_data(&in, ext.c_str(), &bytes, err.data(), err.size())) return error_text(err);
+  const auto* p = reinterpret_cast<const std::byte*>(bytes.data);
+  out.assign(p, p + bytes.size);
+  api_->release(bytes.data);
+  return {};
+}
+
 bool ImageIo::can_animate(const std::string& ext) const { return api_->can_animate(ext.c_str()) != 0; }
 
 std::unique_ptr<ImageIo::Animation> ImageIo::begin(const std::string& ext, uint32_t width, uint32_t height, bool loop,

@@ -27,6 +27,9 @@ class ImageIo {
   std::string decode(std::span<const std::byte> bytes, md2::RgbaImage& out) const;  // needs_imageio's formats
   std::string encode(const md2::RgbaImage& image, const std::string& ext, int quality, std::vector<std::byte>& out) const;
   bool can_animate(const std::string& ext) const;
+  // A data texture (RGBA texels as they are): float as "exr" (half), 16-bit as "png".
+  std::string encode_data(uint32_t width, uint32_t height, std::span<const float> f32, std::span<const uint16_t> u16,
+                          const std::string& ext, std::vector<std::byte>& out) const;
 
   // An animation encoded frame by frame (frames must all have the size given to begin).
   class Animation {

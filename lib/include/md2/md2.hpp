@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace md2 {
@@ -503,6 +504,12 @@ struct GltfMesh {
   std::span<const FloatFrame> frames;
   std::span<const GltfSkin> skins;  // materials; the first is the default
   std::string name;                 // node and mesh name
+  // Optional: one per MD2 vertex (xyz index), written as float TEXCOORD_1 (a VAT's texel
+  // centres); a mesh with them is never Draco-compressed.
+  std::span<const glm::vec2> texcoord1;
+  // Optional: a JSON object, the mesh node's extras (three.js userData, Blender's custom
+  // properties). Must parse; an invalid text is dropped.
+  std::string extras;
 };
 // Several meshes, each on its own node, driven by the same animations, as the engine draws a
 // player and its weapon: clips index the first mesh's frames, and every other mesh shows its
@@ -520,9 +527,51 @@ glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);
 glm::vec3 gltf_direction(glm::vec3 quake);
 
 // ---------------------------------------------------------------------------------------------
+// Vertex animation textures (VAT), laid out as SideFX Labs' exporter writes them and Unity's,
+// Unreal's and Godot's VAT shaders read them (docs/vat.md): one texel per MD2 vertex (its xyz
+// index, so the copies a texture seam makes share a column) and one row per frame, the frames of
+// every clip one after another. A frame of more vertices than max_width wraps onto
+// rows_per_frame rows. Row 0 is the image's top row (glTF's and OpenEXR's first).
+enum class VatMode : uint8_t { absolute, offset };  // positions, or offsets from the base mesh
+
+struct VatOptions {
+  float scale = 1.0f / 32.0f;  // metres per Quake unit, glTF axes: as the glTF writer
+  VatMode mode = VatMode::absolute;
+  uint32_t max_width = 8192;
+};
+
+struct VatLayout {
+  uint32_t vertices = 0, frames = 0, width = 0, rows_per_frame = 0, height = 0;
+  // The texel centre of a vertex in frame 0, as TEXCOORD_1 holds it; frame f is
+  // f * rows_per_frame / height further down.
+  glm::vec2 texcoord(uint32_t vertex) const;
+  std::size_t texel(uint32_t frame, uint32_t vertex) const;  // index of its texel, row-major
+};
+// vertices >= 1, frames >= 1, max_width >= 1.
+VatLayout vat_layout(uint32_t vertices, uint32_t frames, uint32_t max_width);
+
+struct Vat {
+  VatLayout layout;
+  VatMode mode = VatMode::absolute;
+  // RGBA float texels, width * height * 4, row 0 first. positions: glTF axes and metres (or the
+  // offset from `base`), A = 1. normals: unit normals packed as n * 0.5 + 0.5, A = 1; a normal
+  // the bake left zero (opposite normals cancelling) is the mean of its faces'. Texels past the
+  // last vertex of a wrapped frame are 0.
+  std::vector<float> positions, normals;
+  glm::vec3 min{0.0f}, max{0.0f};  // per-axis bounds of the stored positions (or offsets)
+  FloatFrame base;                 // the static mesh: the first frame, Quake units
+};
+// frames: every baked frame in row order (at least one), each with model.num_xyz positions.
+Vat make_vat(const Model& model, std::span<const FloatFrame> frames, const VatOptions& options);
+
+// Texels remapped into [0, 1] per channel, (x - min) / (max - min) (0 where an axis has no
+// extent; alpha is 1), and rounded to `levels` steps: 255 for 8-bit, 65535 for 16-bit images.
+std::vector<uint16_t> vat_quantize(std::span<const float> texels, glm::vec3 min, glm::vec3 max, uint32_t levels);
+
+// ---------------------------------------------------------------------------------------------
 // Render: offscreen OpenGL through EGL with no display (surfaceless Mesa, llvmpipe without a
 // GPU), a 4x multisampled framebuffer with depth, textured and lit with the model's normals.
-// GL and EGL are used only in render.cpp.
+// GL and EGL are used only in render.cpp, render_gl.cpp and render_vat.cpp.
 struct RenderOptions {
   uint32_t width = 256, height = 256;
   float yaw = 35.0f;    // degrees around the vertical axis; 0 looks at the model's face (+Z)
@@ -562,6 +611,29 @@ class Renderer {
   RgbaImage render(std::span<const Mesh> meshes, const Bounds& fit, const RenderOptions& options);
   RgbaImage render(const Model& model, const FloatFrame& frame, const Bounds& fit, const RgbaImage* skin,
                    const RenderOptions& options);
+
+  // A vertex animation texture played as a VAT shader plays it (docs/vat.md): the static mesh
+  // as the .glb holds it, the textures as read back from their files, and the rows of frames a
+  // and b lerped by t in the vertex shader, the normals likewise (renormalised).
+  struct VatMesh {
+    std::span<const glm::vec3> positions, normals;  // POSITION, NORMAL: glTF axes, metres
+    std::span<const glm::vec2> uv0, uv1;            // TEXCOORD_0 (skin), TEXCOORD_1 (VAT texel)
+    std::span<const uint32_t> indices;              // counter-clockwise triangles
+    const RgbaImage* skin = nullptr;                // null: shaded grey
+    uint32_t width = 0, height = 0, rows_per_frame = 1;
+    // RGBA float, width * height * 4, top row first; PNG texels as read (0..1).
+    std::span<const float> position_texels, normal_texels;
+    bool remapped = false;  // PNG: a position is min + texel * (max - min)
+    glm::vec3 min{0.0f}, max{0.0f};
+    bool offsets = false;        // texels are offsets from `positions`
+    float scale = 1.0f / 32.0f;  // metres per Quake unit: the camera fits Quake units
+    uint32_t frame_a = 0, frame_b = 0;
+    float t = 0.0f;
+  };
+  // `fit` in Quake units, as render's. An empty image (width 0) when the mesh is not well formed
+  // (attribute counts that differ, an index out of range, textures not width * height * 4
+  // floats, scale <= 0) or a texture side is over the GL's GL_MAX_TEXTURE_SIZE.
+  RgbaImage render_vat(const VatMesh& mesh, std::span<const glm::vec3> fit, const RenderOptions& options);
 
   struct State;
 
