@@ -126,6 +126,16 @@ done
   echo "MD2 step); 100% would be at the budget."
   echo
   bench/compact.sh "$md2tool" "$c"
+  echo
+  echo "## Vertex animation textures (\`bake-frames --format vat\`) against the MD2"
+  echo
+  echo "The sample and every 198-frame corpus model (bench/vat.sh): position texture + normal PNG +"
+  echo "static .glb (with the skins, as the meshopt glTF has them; the JSON aside), × the MD2's bytes."
+  echo "At 10 fps the texture holds the MD2's own keyframes (one row each, plus each looping clip's"
+  echo "return), so it compares like with like; 30 fps is three rows a keyframe, for engines that play"
+  echo "the rows without lerping. See docs/vat.md for each format's precision."
+  echo
+  bench/vat.sh "$md2tool" "$c"
   if [ -x "$BUILD/bench/md2-bench-stages" ]; then
     echo
     echo "## Library stages (in-process, Google Benchmark)"

@@ -94,7 +94,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l palette -x -
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l no-weapon -d 'Player folders: leave the weapon out'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l weapon -x -d 'Player folders: draw this w_*.md2 (e.g. w_railgun) instead of weapon.md2'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-mode -x -a 'absolute offset' -d 'vat: absolute positions, or offset from the base mesh (the first frame)'
-complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-format -x -a 'exr png16 png8' -d 'vat: exr (RGBA half), png16 or png8 (positions remapped into the JSON\'s bounds; normals 8-bit PNG)'
+complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-format -x -a 'exr png16 png8' -d 'vat: the positions as exr (RGBA half), png16 or png8 (remapped into the JSON\'s bounds)'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-max-width -x -d 'vat: most texels a row'
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
 

@@ -97,10 +97,10 @@ TEST(VatFiles, ExrHoldsEveryBakedFrameAndNormal) {
   const fs::path dir = temp_dir();
   const VatFiles vf = bake_vat(dir, {});
   ASSERT_TRUE(vf.ok) << vf.err;
-  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"s.glb", "s_nrm.exr", "s_pos.exr", "s_vat.json"}));
+  EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"s.glb", "s_nrm.png", "s_pos.exr", "s_vat.json"}));
   const md2::Model m = md2::make_sample().model;
   const Bake b = bake(m, 30.0);
-  const Texels pos = read_texels(dir / "out" / "s_pos.exr"), nrm = read_texels(dir / "out" / "s_nrm.exr");
+  const Texels pos = read_texels(dir / "out" / "s_pos.exr"), nrm = read_texels(dir / "out" / "s_nrm.png");
   const md2::VatLayout l = md2::vat_layout(m.num_xyz, static_cast<uint32_t>(b.frames.size()), 8192);
   ASSERT_EQ(pos.width, l.width);
   ASSERT_EQ(pos.height, l.height);

@@ -235,7 +235,7 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   CLI::Option* output = c->add_option("-o,--output", o.output,
                                       "One input's output; its extension picks the format: .md2, .glb/.gltf (flipbook), "
                                       ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it); with --format vat "
-                                      "a prefix: NAME_pos.exr, NAME_nrm.exr, NAME.glb, NAME_vat.json");
+                                      "a prefix: NAME_pos.exr, NAME_nrm.png, NAME.glb, NAME_vat.json");
   c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str()
       ->excludes(output);
@@ -262,7 +262,7 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
       ->check(CLI::IsMember({"absolute", "offset"}))
       ->capture_default_str();
   c->add_option("--vat-format", o.vat_format,
-                "vat: exr (RGBA half), png16 or png8 (positions remapped into the JSON's bounds; normals 8-bit PNG)")
+                "vat: the positions as exr (RGBA half), png16 or png8 (remapped into the JSON's bounds); normals are always 8-bit PNG")
       ->check(CLI::IsMember({"exr", "png16", "png8"}))
       ->capture_default_str();
   c->add_option("--vat-max-width", o.vat_max_width, "vat: most texels a row; a frame of more vertices wraps onto several rows")

@@ -1,7 +1,7 @@
 // The VAT set of one mesh: textures from md2::make_vat, encoded with stb (8-bit PNG) or the
 // OpenImageIO module (EXR half, 16-bit PNG), the static mesh as a .glb with TEXCOORD_1, and the
 // real-time data JSON with the keys SideFX Labs' VAT 3 writes (docs/vat.md), repeated in the
-// .glb node's extras.
+// .glb node's extras. The normals are an 8-bit PNG in every format.
 #include "vat_out.hpp"
 
 #include <nlohmann/json.hpp>
@@ -20,7 +20,7 @@ struct Names {
 
 Names names(const VatArgs& a, const std::string& prefix) {
   const std::string ext = a.format == "exr" ? ".exr" : ".png";
-  return {prefix + "_pos" + ext, prefix + "_nrm" + ext, prefix + ".glb", prefix + "_vat.json"};
+  return {prefix + "_pos" + ext, prefix + "_nrm.png", prefix + ".glb", prefix + "_vat.json"};
 }
 
 nlohmann::ordered_json clip_table(std::span<const md2::Clip> clips, const md2::VatLayout& l) {
@@ -81,12 +81,13 @@ md2::RgbaImage png8(const md2::Vat& vat, std::span<const float> texels, glm::vec
   return img;
 }
 
-// A texture's bytes: `packed` texels are already in [0, 1] (normals), others are remapped
-// into the VAT's bounds for PNG.
+// A texture's bytes: `packed` texels are already in [0, 1] (normals: always an 8-bit PNG, which
+// keeps them within 1/127 where an MD2 normal is one of 162 directions ~16 degrees apart; half
+// float would double the bytes for nothing), others are remapped into the VAT's bounds for PNG.
 std::string encode_texture(const VatArgs& a, const md2::Vat& vat, std::span<const float> texels, bool packed,
                            std::vector<std::byte>& out) {
   const glm::vec3 min = packed ? glm::vec3(0.0f) : vat.min, max = packed ? glm::vec3(1.0f) : vat.max;
-  if (a.format == "png8" || (packed && a.format == "png16")) {
+  if (a.format == "png8" || packed) {
     out = md2::encode_png(png8(vat, texels, min, max));
     return {};
   }

@@ -1,5 +1,5 @@
 // bake-frames --format vat: one mesh's vertex animation texture set (docs/vat.md) written all
-// or nothing: <prefix>_pos.exr|png, <prefix>_nrm.exr|png, <prefix>.glb, <prefix>_vat.json.
+// or nothing: <prefix>_pos.exr|png, <prefix>_nrm.png, <prefix>.glb, <prefix>_vat.json.
 #pragma once
 
 #include <filesystem>
