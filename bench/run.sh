@@ -131,8 +131,8 @@ done
   echo
   echo "The sample and every 198-frame corpus model (bench/vat.sh): position texture + normal PNG +"
   echo "static .glb (with the skins, as the meshopt glTF has them; the JSON aside), × the MD2's bytes."
-  echo "At 10 fps the texture holds the MD2's own keyframes (one row each, plus each looping clip's"
-  echo "return), so it compares like with like; 30 fps is three rows a keyframe, for engines that play"
+  echo "At 10 fps the texture holds the MD2's own keyframes (one row each: a looping clip of n keyframes"
+  echo "is n rows), so it compares like with like; 30 fps is three rows a keyframe, for engines that play"
   echo "the rows without lerping. See docs/vat.md for each format's precision."
   echo
   bench/vat.sh "$md2tool" "$c"

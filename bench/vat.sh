@@ -2,7 +2,7 @@
 # The VAT figures (issue #14): for the sample and every 198-frame model of ../shared/corpus, the
 # bytes of bake-frames --format vat (position + normal textures + static .glb; the JSON aside)
 # in each texture format, beside the MD2 and the meshopt glTF of the same model. At --rate 10
-# the VAT holds the MD2's own keyframes (one row a keyframe, plus each looping clip's return),
+# the VAT holds the MD2's own keyframes (one row a keyframe: a looping clip of n keyframes is n rows),
 # so the sizes compare like with like; at --rate 30 (3 rows a keyframe) it is what an engine
 # that does not lerp would play. Markdown on stdout; make bench puts it into docs/performance.md.
 set -euo pipefail
@@ -28,7 +28,6 @@ row() {  # NAME FILE
     local b; b=$(set_bytes "$work/v")
     cells="$cells | $(kb "$b") ($(awk -v b="$b" -v m="$md2" 'BEGIN { printf "%.2f", b / m }')×)"
   done
-  local size; size=$(sed -n 's/.*"width": \([0-9]*\),.*/\1/p;' "$work/v_vat.json" | head -1)
   echo "| $name | $(kb "$md2") | $(kb "$glb") ($(awk -v b="$glb" -v m="$md2" 'BEGIN { printf "%.2f", b / m }')×)$cells |"
 }
 echo "| model | MD2 KB | meshopt glTF KB | VAT exr, 10 fps | png16, 10 fps | png8, 10 fps | exr, 30 fps | png16, 30 fps |"

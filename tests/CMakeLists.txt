@@ -80,7 +80,10 @@ set(MD2_VAT_SPECS ${MD2_CLIENT_OUT}/vat/sample.glb:0:0:1 ${MD2_CLIENT_OUT}/vat/s
   ${MD2_CLIENT_OUT}/vat/sample_png16.glb:0:0:1)
 add_test(NAME clients.validator.vat COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/vat)
 add_test(NAME clients.threejs.vat COMMAND node ${MD2_CLIENTS}/three_vat_check.mjs ${MD2_NODE_MODULES}
-  ${MD2_CLIENT_OUT}/vat/sample ${MD2_CLIENT_OUT}/vat/sample_offset ${MD2_CLIENT_OUT}/vat/robot ${MD2_CLIENT_OUT}/vat/robot_weapon)
+  ${MD2_CLIENT_OUT}/vat/sample ${MD2_CLIENT_OUT}/vat/sample_offset ${MD2_CLIENT_OUT}/vat/robot ${MD2_CLIENT_OUT}/vat/robot_weapon
+  ${MD2_CLIENT_OUT}/vat/sample=${MD2_CLIENT_OUT}/vat/sample_offset)
+# docs/vat.md's shaders compile and link as GLSL ES 3.00 behind three.js's declarations.
+add_test(NAME clients.glsl.vat COMMAND bash ${MD2_CLIENTS}/check_doc_glsl.sh ${PROJECT_SOURCE_DIR}/docs/vat.md)
 add_test(NAME clients.validator.corpus COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus)
 add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/corpus_meshopt)
 add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS}

@@ -64,8 +64,6 @@ TEST(Vat, TexelsAreTheBakedPositionsAndNormals) {
         if (mode == md2::VatMode::offset) want -= vertex_at(b.frames[0], v);
         const std::size_t t = vat.layout.texel(f, v);
         EXPECT_LT(max_abs(texel3(vat.positions, t) - want), 1e-6f) << "frame " << f << " vertex " << v;
-        EXPECT_GE(texel3(vat.positions, t).x, vat.min.x);
-        EXPECT_LE(texel3(vat.positions, t).y, vat.max.y);
         const glm::vec3 n = texel3(vat.normals, t) * 2.0f - 1.0f;
         EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
         if (glm::length(baked_normal(b.frames[f], v)) > 0) {
@@ -73,6 +71,33 @@ TEST(Vat, TexelsAreTheBakedPositionsAndNormals) {
         }
       }
   }
+}
+
+TEST(Vat, BoundsAreTheStoredValuesExtremes) {
+  const md2::Model m = md2::make_sample().model;
+  const Bake b = bake(m, 30.0);
+  for (const md2::VatMode mode : {md2::VatMode::absolute, md2::VatMode::offset}) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const md2::FloatFrame& f : b.frames)
+      for (uint32_t v = 0; v < m.num_xyz; ++v) {
+        const glm::vec3 p = vertex_at(f, v) - (mode == md2::VatMode::offset ? vertex_at(b.frames[0], v) : glm::vec3(0.0f));
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+      }
+    const md2::Vat vat = md2::make_vat(m, b.frames, {kScale, mode, 8192});
+    EXPECT_LT(max_abs(vat.min - lo), 1e-6f);
+    EXPECT_LT(max_abs(vat.max - hi), 1e-6f);
+  }
+}
+
+TEST(Vat, ALayoutPastTheLimitSaturatesAndHasNoTexels) {
+  const md2::VatLayout huge = md2::vat_layout(4096, 3000000, 2);  // 2048 rows a frame
+  EXPECT_EQ(huge.height, UINT32_MAX);
+  const md2::Model m = md2::make_sample().model;
+  const std::vector<md2::FloatFrame> frames(400, md2::decode_frame(m.frames[0]));
+  const md2::Vat vat = md2::make_vat(m, frames, {kScale, md2::VatMode::absolute, 1});  // 48 x 400 rows
+  EXPECT_GT(vat.layout.height, md2::kVatMaxSide);
+  EXPECT_TRUE(vat.positions.empty());
+  EXPECT_TRUE(vat.normals.empty());
 }
 
 TEST(Vat, QuantizedTexelsAreWithinHalfAStep) {
@@ -158,6 +183,9 @@ TEST(VatFiles, MeshTexcoordsPointAtEachVertexsTexel) {
     EXPECT_EQ(glb.g.j["nodes"][0]["extras"], vf.json) << "the node's extras repeat the JSON";
     EXPECT_FALSE(glb.g.j.contains("animations"));
     EXPECT_FALSE(glb.g.j["meshes"][0]["primitives"][0].contains("targets"));
+    const Bake b = bake(md2::make_sample().model, 30.0);
+    const md2::FloatFrame& last = b.frames.back();
+    const auto rows = vf.json["md2tool"]["rows_per_frame"].get<std::size_t>();
     for (std::size_t v = 0; v < glb.positions.size(); ++v) {
       const float cx = glb.uv1[v].x * static_cast<float>(pos.width), cy = glb.uv1[v].y * static_cast<float>(pos.height);
       EXPECT_NEAR(cx - std::floor(cx), 0.5f, 1e-3f);
@@ -165,6 +193,12 @@ TEST(VatFiles, MeshTexcoordsPointAtEachVertexsTexel) {
       const std::size_t t = static_cast<std::size_t>(cy) * pos.width + static_cast<std::size_t>(cx);
       const glm::vec3 want = offset ? glm::vec3(0.0f) : glb.positions[v];
       EXPECT_LE(max_abs(texel3(pos.texels, t) - want), half_tolerance(glb.positions[v])) << v;
+      // The last frame through the same texel (plus the mesh in offset mode) is that vertex's
+      // baked position: the glTF vertex at that column is the MD2 vertex of that column.
+      const std::size_t t_last = t + (b.frames.size() - 1) * rows * pos.width;
+      const glm::vec3 got = texel3(pos.texels, t_last) + (offset ? glb.positions[v] : glm::vec3(0.0f));
+      const uint32_t xyz = (static_cast<uint32_t>(cy) % rows) * pos.width + static_cast<uint32_t>(cx);
+      EXPECT_LE(max_abs(got - vertex_at(last, xyz)), 2.0f * half_tolerance(vertex_at(last, xyz))) << v;
     }
   }
 }
@@ -202,10 +236,21 @@ TEST(VatFiles, ATextureNoGpuSamplesIsRefusedAndNothingWritten) {
   const VatFiles vf = bake_vat(dir, {"--vat-max-width", "1"}, "300");  // 541 frames x 48 rows
   EXPECT_EQ(vf.code, 1);
   EXPECT_NE(vf.err.find("error[VAT_TOO_LARGE]"), std::string::npos) << vf.err;
-  EXPECT_TRUE(!fs::exists(dir / "out") || file_tree(dir / "out").empty());
-  const CliResult clash =
-      run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "vat", "-o", (dir / "x.glb").string()});
-  EXPECT_EQ(clash.code, 1) << clash.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "no folder left behind either";
+  // Usage errors: -o a .glb, a folder, a prefix ending like a texture; --vat-* without vat.
+  const std::string md2 = (dir / "sample.md2").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--format", "vat", "-o", (dir / "x.glb").string()},
+        std::vector<std::string>{"--format", "vat", "-o", (dir / "out" / "").string()},
+        std::vector<std::string>{"--format", "vat", "-o", (dir / "out" / "x.exr").string()},
+        std::vector<std::string>{"--vat-format", "png8", "-o", (dir / "x.glb").string()}}) {
+    std::vector<std::string> all = {"bake-frames", md2};
+    all.insert(all.end(), args.begin(), args.end());
+    const CliResult r = run_cli(all);
+    EXPECT_EQ(r.code, 1) << args.back() << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "x.glb"));
 }
 
 // png8 is written with stb: no OpenImageIO, so it works without the module; EXR
@@ -221,7 +266,7 @@ TEST(VatFiles, Png8NeedsNoModuleAndExrSaysItDoes) {
   const Shell exr = sh(tool + "-o " + q(dir / "exr" / "s"));
   EXPECT_EQ(exr.code, 3) << exr.out;
   EXPECT_NE(exr.out.find("error[IMAGEIO_UNAVAILABLE]"), std::string::npos) << exr.out;
-  EXPECT_TRUE(!fs::exists(dir / "exr") || file_tree(dir / "exr").empty());
+  EXPECT_FALSE(fs::exists(dir / "exr"));
 }
 
 TEST(VatFiles, APlayersWeaponGetsItsOwnSetFrameForFrame) {
@@ -237,6 +282,18 @@ TEST(VatFiles, APlayersWeaponGetsItsOwnSetFrameForFrame) {
   const auto weapon = nlohmann::json::parse(read_text(dir / "out" / "robot_weapon_vat.json"))[0];
   EXPECT_EQ(body["Frame Count"], weapon["Frame Count"]);
   EXPECT_EQ(body["md2tool"]["clips"], weapon["md2tool"]["clips"]);
+  // The sample's gun has the body's frame count, so it follows it frame for frame.
+  const md2::Model gun = md2::make_sample().weapon;
+  const Bake b = bake(gun, 30.0);
+  const Texels pos = read_texels(dir / "out" / "robot_weapon_pos.png");
+  const glm::vec3 min = json_bound(weapon, "Min"), max = json_bound(weapon, "Max"), step = (max - min) / 255.0f;
+  const md2::VatLayout l = md2::vat_layout(gun.num_xyz, static_cast<uint32_t>(b.frames.size()), 8192);
+  ASSERT_EQ(pos.height, l.height);
+  for (uint32_t f = 0; f < l.frames; ++f)
+    for (uint32_t v = 0; v < gun.num_xyz; ++v) {
+      const glm::vec3 err = glm::abs(min + texel3(pos.texels, l.texel(f, v)) * (max - min) - vertex_at(b.frames[f], v));
+      EXPECT_TRUE(err.x <= step.x + 1e-6f && err.y <= step.y + 1e-6f && err.z <= step.z + 1e-6f) << f << "/" << v;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

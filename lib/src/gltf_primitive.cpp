@@ -253,9 +253,10 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
   EncodedMesh out;
   // Draco cannot hold morph targets (its extension covers the base primitive only), so it is
   // used for a single frame and skipped, with a flag for the caller to report, otherwise.
-  out.draco = o.compression == GltfCompression::draco && mesh.frames.size() == 1 && mesh.texcoord1.empty();
+  const bool vat = mesh.texcoord1.size() == mesh.model->num_xyz && mesh.model->num_xyz > 0;
+  out.draco = o.compression == GltfCompression::draco && mesh.frames.size() == 1 && !vat;
   st.draco_skipped |= o.compression == GltfCompression::draco && !out.draco;
-  out.quantised = (o.quantize || o.compression == GltfCompression::meshopt) && !out.draco;
+  out.quantised = (o.quantize || o.compression == GltfCompression::meshopt) && !out.draco && !vat;
   Encoder en{b, mesh, geo, o, st, out.quantised ? quantisation_grid(mesh, geo, o.scale) : Grid{}, geo.vertices()};
   out.grid = en.grid;
   st.vertices_in += mesh.model->num_xyz;
@@ -275,7 +276,7 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
     st.draco_skipped = true;  // Draco refused the mesh: written uncompressed
   }
   if (!out.quantised && !out.draco) base_float(en, base, out.prim);
-  if (!mesh.texcoord1.empty()) second_texcoords(en, out.prim);
+  if (vat) second_texcoords(en, out.prim);
   if (out.prim.indices < 0) out.prim.indices = b.indices(geo.indices, en.nv);
   morph_targets(en, base, out);
   return out;

@@ -3,6 +3,7 @@
 // glTF writer's axes and scale, as SideFX Labs' soft-body VAT lays them out (docs/vat.md).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/common.hpp>
 
@@ -18,7 +19,8 @@ VatLayout vat_layout(uint32_t vertices, uint32_t frames, uint32_t max_width) {
   max_width = std::max(max_width, 1u);
   l.width = std::min(l.vertices, max_width);
   l.rows_per_frame = (l.vertices + l.width - 1) / l.width;
-  l.height = l.rows_per_frame * l.frames;
+  const uint64_t height = uint64_t{l.rows_per_frame} * l.frames;
+  l.height = height > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(height);
   return l;
 }
 
@@ -58,10 +60,11 @@ Vat make_vat(const Model& model, std::span<const FloatFrame> frames, const VatOp
   vat.mode = o.mode;
   vat.layout = vat_layout(model.num_xyz, static_cast<uint32_t>(frames.size()), o.max_width);
   const VatLayout& l = vat.layout;
+  if (l.width > kVatMaxSide || l.height > kVatMaxSide || frames.size() != l.frames) return vat;
   const std::size_t texels = std::size_t{l.width} * l.height;
   vat.positions.assign(texels * 4, 0.0f);
   vat.normals.assign(texels * 4, 0.0f);
-  if (frames.empty() || model.num_xyz == 0) return vat;
+  if (model.num_xyz == 0) return vat;
   vat.base = frames[0];
   const ExpandedMesh e = expand(model);
   for (uint32_t f = 0; f < l.frames; ++f) {

@@ -2,6 +2,8 @@
 // bake-frames: every baked frame in clip order, named <clip>NNN.
 #include "bake_out.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 
 #include "cli.hpp"
@@ -104,6 +106,9 @@ int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, co
 int write_vat_parts(const BakeOptions& o, const BakeParts& p, double frame_ms, const fs::path& dir, const std::string& prefix,
                     const Context& ctx, std::vector<fs::path>& outputs) {
   const VatArgs args{o.vat_mode, o.vat_format, o.vat_max_width, o.scale};
+  const auto total = static_cast<uint32_t>(std::min<std::size_t>(p.baked.total, UINT32_MAX));
+  for (const md2::Model* m : {&p.body, p.weapon ? &p.weapon->model() : nullptr})  // before baking: it can be huge
+    if (m && !vat_fits(md2::vat_layout(m->num_xyz, total, o.vat_max_width), dir / (prefix + "_pos"), ctx)) return kExitUsage;
   std::vector<VatFile> files;
   std::vector<md2::Clip> flip, weapon_flip;
   const std::vector<md2::FloatFrame> frames = flipbook(p.body, p.baked, frame_ms, flip);
@@ -116,6 +121,8 @@ int write_vat_parts(const BakeOptions& o, const BakeParts& p, double frame_ms, c
         s != kExitOk)
       return s;
   }
+  std::error_code ec;
+  fs::create_directories(dir, ec);  // only now: a refused bake leaves no folder behind
   OutputSet set(ctx);
   for (const VatFile& f : files)
     if (!set.put(f.path, f.bytes)) return kExitCannotWrite;

@@ -110,6 +110,7 @@ bool destination(const BakeOptions& o, const Input& input, const Context& ctx, D
   d.dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   d.prefix = o.format == "vat" ? out.filename().string() : out.stem().string();
   d.file = out;
+  if (o.format == "vat") return true;  // write_vat_parts makes the folder once all is encoded
   std::error_code ec;
   fs::create_directories(d.dir, ec);
   if (!ec) return true;
@@ -205,11 +206,23 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
   return kExitOk;
 }
 
+// --format vat's -o is a prefix: it must name files (not a folder), and not end like one of them.
+bool vat_prefix_ok(const std::string& output, const Context& ctx) {
+  const fs::path out(output);
+  const std::string name = out.filename().string(), ext = out.extension().string();
+  if (name.empty() || name == "." || name == ".." || ext == ".exr" || ext == ".png" || ext == ".json") {
+    ctx.err << "md2tool: -o " << output << ": with --format vat, -o is a prefix such as out/model (for out/model_pos.exr, "
+            << "out/model_nrm.png, out/model.glb, out/model_vat.json), not a folder nor one of those files\n";
+    return false;
+  }
+  return true;
+}
+
 // -o names its format by its extension; --format may say the same, never something else.
 bool check_output(const BakeOptions& o, const Context& ctx) {
   if (o.output.empty()) return true;
   const std::string implied = format_of(o.output);
-  if (o.format == "vat" && implied.empty()) return true;  // a prefix: out/model -> out/model_pos.exr, ...
+  if (o.format == "vat" && implied.empty()) return vat_prefix_ok(o.output, ctx);  // out/model -> out/model_pos.exr, ...
   if (implied.empty()) {
     ctx.err << "md2tool: -o " << o.output
             << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence), or be a prefix with --format vat\n";
@@ -240,9 +253,10 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
       ->capture_default_str()
       ->excludes(output);
   // Runs once parsing is done: only then is it known whether --format was given at all.
-  c->callback([&o, format] {
+  c->callback([&o, format, c] {
     const std::string implied = format_of(o.output);
     if (format->count() == 0 && !implied.empty()) o.format = implied;
+    o.vat_flags_given = c->count("--vat-mode") + c->count("--vat-format") + c->count("--vat-max-width") > 0;
   });
   auto* rate = c->add_option("--rate", o.rate, "Output frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
   c->add_option("--frame-time", o.frame_time, "Output frame time, e.g. 33ms or 0.033s")->excludes(rate);
@@ -253,7 +267,7 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   c->add_flag("--json", o.json, "Print a JSON report per input (frames per clip, files written); a batch ends with a summary object");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   add_batch_flags(c, o.batch, false);
-  c->add_option("--scale", o.scale, "Metres per Quake unit for obj/gltf (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
+  c->add_option("--scale", o.scale, "Metres per Quake unit for obj, gltf and vat (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
   c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
   c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
@@ -273,6 +287,11 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
 
 int run_bake(const BakeOptions& o, Context& ctx) {
   if (!check_output(o, ctx)) return kExitUsage;
+  if (o.vat_flags_given && o.format != "vat") {
+    ctx.err << "md2tool: --vat-mode, --vat-format and --vat-max-width are for --format vat (the format here is " << o.format
+            << ")\n";
+    return kExitUsage;
+  }
   double frame_ms = 1000.0 / 30.0;
   if (o.rate > 0) frame_ms = 1000.0 / o.rate;
   if (!o.frame_time.empty()) {

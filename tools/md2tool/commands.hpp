@@ -183,6 +183,7 @@ struct BakeOptions {
   std::string vat_mode = "absolute";  // --format vat: absolute, offset
   std::string vat_format = "exr";     // exr, png16, png8
   uint32_t vat_max_width = 8192;
+  bool vat_flags_given = false;  // any --vat-* flag (set once parsed; an error without --format vat)
 };
 CLI::App* register_bake(CLI::App& app, BakeOptions& o);
 int run_bake(const BakeOptions& o, Context& ctx);

@@ -113,17 +113,20 @@ std::vector<std::byte> base_glb(const VatArgs& a, const VatPart& p, const md2::V
 
 }  // namespace
 
+bool vat_fits(const md2::VatLayout& l, const fs::path& file, const Context& ctx) {
+  if (l.height <= md2::kVatMaxSide) return true;
+  ctx.err << file.string() << ": error[VAT_TOO_LARGE]: " << l.frames << " frames of " << l.rows_per_frame << " rows are "
+          << l.height << " rows, over " << md2::kVatMaxSide
+          << "; bake fewer clips (--clip), at a lower rate, or raise --vat-max-width\n";
+  return false;
+}
+
 int make_vat_files(const VatArgs& a, const VatPart& p, const fs::path& dir, const std::string& prefix, const Context& ctx,
                    std::vector<VatFile>& out) {
   const md2::VatMode mode = a.mode == "offset" ? md2::VatMode::offset : md2::VatMode::absolute;
   const md2::Vat vat = md2::make_vat(p.model, p.frames, {a.scale, mode, a.max_width});
   const Names n = names(a, prefix);
-  if (vat.layout.height > kVatMaxHeight) {
-    ctx.err << (dir / n.pos).string() << ": error[VAT_TOO_LARGE]: " << vat.layout.frames << " frames of "
-            << vat.layout.rows_per_frame << " rows are " << vat.layout.height << " rows, over " << kVatMaxHeight
-            << "; bake fewer clips (--clip), at a lower rate, or raise --vat-max-width\n";
-    return kExitUsage;
-  }
+  if (!vat_fits(vat.layout, dir / n.pos, ctx)) return kExitUsage;
   VatFile pos{dir / n.pos, {}}, nrm{dir / n.nrm, {}};
   for (auto [texels, packed, file] : {std::tuple{std::span<const float>(vat.positions), false, &pos},
                                       std::tuple{std::span<const float>(vat.normals), true, &nrm}}) {

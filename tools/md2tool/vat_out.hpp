@@ -28,15 +28,16 @@ struct VatPart {
   std::string name;  // the .glb's mesh name
 };
 
-// The tallest texture written: 16384 rows, what desktop GPUs sample (WebGL 2 guarantees 2048).
-constexpr uint32_t kVatMaxHeight = 16384;
+// False after printing error[VAT_TOO_LARGE] for `file`: the layout's texture would be over
+// md2::kVatMaxSide rows (checked before anything is baked).
+bool vat_fits(const md2::VatLayout& layout, const std::filesystem::path& file, const Context& ctx);
 
 struct VatFile {
   std::filesystem::path path;
   std::vector<std::byte> bytes;
 };
 // The part's four files, encoded in memory and appended to `out` (nothing is written); an exit
-// code: kExitUsage for a texture over kVatMaxHeight, kExitUnavailable when EXR or PNG16 need
+// code: kExitUsage for a texture over md2::kVatMaxSide, kExitUnavailable when EXR or PNG16 need
 // the missing OpenImageIO module, kExitCannotWrite when an encoder fails.
 int make_vat_files(const VatArgs& args, const VatPart& part, const std::filesystem::path& dir, const std::string& prefix,
                    const Context& ctx, std::vector<VatFile>& out);

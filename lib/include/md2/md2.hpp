@@ -505,7 +505,9 @@ struct GltfMesh {
   std::span<const GltfSkin> skins;  // materials; the first is the default
   std::string name;                 // node and mesh name
   // Optional: one per MD2 vertex (xyz index), written as float TEXCOORD_1 (a VAT's texel
-  // centres); a mesh with them is never Draco-compressed.
+  // centres); a mesh with them is written as float (never quantised nor Draco-compressed: a
+  // VAT's positions are the node's own, with no dequantisation transform). Ignored unless it
+  // holds exactly num_xyz.
   std::span<const glm::vec2> texcoord1;
   // Optional: a JSON object, the mesh node's extras (three.js userData, Blender's custom
   // properties). Must parse; an invalid text is dropped.
@@ -547,8 +549,10 @@ struct VatLayout {
   glm::vec2 texcoord(uint32_t vertex) const;
   std::size_t texel(uint32_t frame, uint32_t vertex) const;  // index of its texel, row-major
 };
-// vertices >= 1, frames >= 1, max_width >= 1.
+// vertices, frames and max_width count as at least 1; a height past uint32 saturates.
 VatLayout vat_layout(uint32_t vertices, uint32_t frames, uint32_t max_width);
+// The largest texture side make_vat fills: what desktop GPUs sample (WebGL 2 guarantees 2048).
+constexpr uint32_t kVatMaxSide = 16384;
 
 struct Vat {
   VatLayout layout;
@@ -562,6 +566,8 @@ struct Vat {
   FloatFrame base;                 // the static mesh: the first frame, Quake units
 };
 // frames: every baked frame in row order (at least one), each with model.num_xyz positions.
+// A layout taller or wider than kVatMaxSide gives a Vat with that layout and no texels: check
+// vat_layout first.
 Vat make_vat(const Model& model, std::span<const FloatFrame> frames, const VatOptions& options);
 
 // Texels remapped into [0, 1] per channel, (x - min) / (max - min) (0 where an axis has no
