@@ -41,7 +41,9 @@ case $shell in
     expect "meshopt" md2tool convert x.md2 --compress m
     expect "meshopt" md2tool convert --compress = m
     expect "glb gltf obj" md2tool convert --format ""
-    expect "obj gltf md2" md2tool bake-frames --format ""
+    expect "obj gltf md2 vat" md2tool bake-frames --format ""
+    expect "exr png16 png8" md2tool bake-frames --vat-format ""
+    expect "absolute offset" md2tool bake-frames --vat-mode ""
     expect "linear step" md2tool -v convert --interpolation ""
     expect "--compress" md2tool convert --compr
     expect "--verbose" md2tool info --verb
