@@ -1,5 +1,5 @@
 # The core (decode, validate, encode, expand, clips, sample) needs the standard library and
-# GLM alone. image.cpp is the one file that uses stb; the gltf*.cpp stage files the ones that use
+# GLM alone. image.cpp is the one file that uses stb, png_encode.cpp the one that uses libpng; the gltf*.cpp stage files the ones that use
 # tinygltf (gltf.cpp alone compiles it);
 # render.cpp, render_gl.cpp and render_vat.cpp the ones that use EGL and GL (through libepoxy,
 # which loads libEGL only when used).
@@ -32,6 +32,7 @@ add_library(md2_objects OBJECT
   src/pak.cpp
   src/pcx.cpp
   src/pcx_palette.cpp
+  src/png_encode.cpp
   src/render.cpp
   src/render_gl.cpp
   src/render_vat.cpp
@@ -39,7 +40,8 @@ add_library(md2_objects OBJECT
   src/vat.cpp
 )
 set_target_properties(md2_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+find_package(PNG REQUIRED)
+set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 target_include_directories(md2_objects PUBLIC include PRIVATE src)
 target_link_libraries(md2_objects PUBLIC glm::glm PRIVATE ${MD2_PRIVATE_DEPS})
 
@@ -59,7 +61,7 @@ target_link_libraries(md2_shared PRIVATE ${MD2_PRIVATE_DEPS})
 foreach(dep ${MD2_PRIVATE_DEPS})
   target_link_libraries(md2core INTERFACE $<BUILD_INTERFACE:$<LINK_ONLY:${dep}>>)
 endforeach()
-set(MD2_STATIC_LINK_LIBS stb epoxy meshoptimizer draco)
+set(MD2_STATIC_LINK_LIBS stb epoxy png meshoptimizer draco)
 foreach(lib ${MD2_STATIC_LINK_LIBS})
   target_link_libraries(md2core INTERFACE $<INSTALL_INTERFACE:${lib}>)
 endforeach()

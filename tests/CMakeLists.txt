@@ -27,6 +27,7 @@ add_executable(md2_tests
   test_imageio.cpp
   test_doc_images.cpp
   test_vat.cpp
+  test_png.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.

@@ -253,7 +253,7 @@ TEST(VatFiles, ATextureNoGpuSamplesIsRefusedAndNothingWritten) {
   EXPECT_FALSE(fs::exists(dir / "x.glb"));
 }
 
-// png8 is written with stb: no OpenImageIO, so it works without the module; EXR
+// png8 is written with libpng: no OpenImageIO, so it works without the module; EXR
 // does not.
 TEST(VatFiles, Png8NeedsNoModuleAndExrSaysItDoes) {
   const fs::path dir = temp_dir();

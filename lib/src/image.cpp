@@ -1,11 +1,10 @@
-// Image decode and PNG encode in memory. stb (Debian's libstb) covers the common formats
+// Image decode in memory (PNG encode is png_encode.cpp's). stb (Debian's libstb) covers the common formats
 // without OpenImageIO's start-up cost (261 shared libraries, ~0.45 s a process).
 #include <algorithm>
 #include <cstring>
 #include <string>
 
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include "md2/md2.hpp"
 
@@ -35,18 +34,6 @@ ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallba
   stbi_image_free(pixels);
   res.image = std::move(img);
   return res;
-}
-
-std::vector<std::byte> encode_png(const RgbaImage& img) {
-  std::vector<std::byte> out;
-  const auto sink = [](void* ctx, void* data, int size) {
-    auto* o = static_cast<std::vector<std::byte>*>(ctx);
-    const auto* p = static_cast<const std::byte*>(data);
-    o->insert(o->end(), p, p + size);
-  };
-  stbi_write_png_to_func(sink, &out, static_cast<int>(img.width), static_cast<int>(img.height), 4, img.pixels.data(),
-                         static_cast<int>(img.width * 4));
-  return out;
 }
 
 }  // namespace md2

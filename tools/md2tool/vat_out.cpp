@@ -1,4 +1,4 @@
-// The VAT set of one mesh: textures from md2::make_vat, encoded with stb (8-bit PNG) or the
+// The VAT set of one mesh: textures from md2::make_vat, encoded with libpng (8-bit PNG) or the
 // OpenImageIO module (EXR half, 16-bit PNG), the static mesh as a .glb with TEXCOORD_1, and the
 // real-time data JSON with the keys SideFX Labs' VAT 3 writes (docs/vat.md), repeated in the
 // .glb node's extras. The normals are an 8-bit PNG in every format.
@@ -88,7 +88,7 @@ std::string encode_texture(const VatArgs& a, const md2::Vat& vat, std::span<cons
                            std::vector<std::byte>& out) {
   const glm::vec3 min = packed ? glm::vec3(0.0f) : vat.min, max = packed ? glm::vec3(1.0f) : vat.max;
   if (a.format == "png8" || packed) {
-    out = md2::encode_png(png8(vat, texels, min, max));
+    out = md2::encode_png(png8(vat, texels, min, max), md2::PngLayout::rgba);
     return {};
   }
   std::string why;

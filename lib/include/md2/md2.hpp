@@ -420,7 +420,12 @@ inline constexpr uint32_t kMaxImageSize = 16384;  // width and height
 ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
 // PCX by its header, else PNG, TGA, JPEG, BMP (stb_image).
 ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
-std::vector<std::byte> encode_png(const RgbaImage& image);
+// PNG (libpng), exact. smallest: the smallest layout that holds the pixels, an 8-bit palette for
+// at most 256 distinct RGBA colours (every PCX skin), else RGB when opaque, else RGBA (for
+// pictures). rgba: always 8-bit RGBA (for data, such as a VAT, that loaders must not re-lay).
+// Empty when the image is empty or its pixels are not width * height * 4 bytes.
+enum class PngLayout : uint8_t { smallest, rgba };
+std::vector<std::byte> encode_png(const RgbaImage& image, PngLayout layout = PngLayout::smallest);
 
 // ---------------------------------------------------------------------------------------------
 // glTF 2.0 writer (tinygltf lives behind this one stage). Quake is Z-up with +X forward; glTF
