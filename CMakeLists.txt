@@ -23,7 +23,7 @@ if(MD2_SANITIZE)
   add_link_options(-fsanitize=${MD2_SANITIZE})
 endif()
 if(MD2_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/coverage-ignore.txt)
 endif()
 
 find_package(glm REQUIRED)

@@ -17,6 +17,10 @@ DEMO = $(BUILD)/demo
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# make fuzz FUZZ_TARGETS=md2 FUZZ_RUNS=10000000: one target, stopped after that many executions.
+FUZZ_TARGETS ?= md2 image clips pak oiio
+FUZZ_RUNS ?=
+FUZZ_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS))
 SMOKE_RUNS ?= 6000
 LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
@@ -87,30 +91,37 @@ fuzz-build: deps-test
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_oiio md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
-# Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600) from a random seed,
-# keeping what it finds in $(FUZZ_BUILD)/corpus; a crash, leak or sanitizer report fails it and
-# leaves the input as $(FUZZ_BUILD)/crash-* (and prints it in base64 when it is small, so a CI
-# log carries it). Copy such an input into fuzz/regressions/<target>/ once it is fixed.
+# Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600) or FUZZ_RUNS executions
+# from a random seed, starting from the corpus kept in fuzz/corpus/<target> (what past runs
+# grew), the seeds and the regressions; what it adds is merged back into fuzz/corpus/<target>,
+# minimised (libFuzzer -merge=1), so the next run starts where this one stopped. A crash, leak or
+# sanitizer report fails it and leaves the input as $(FUZZ_BUILD)/crash-* (and prints it in
+# base64 when it is small, so a CI log carries it). Copy such an input into
+# fuzz/regressions/<target>/ once it is fixed.
 FUZZ_REPORT = { tail -40 $(FUZZ_BUILD)/fuzz_$$t.log; for c in $(FUZZ_BUILD)/crash-* $(FUZZ_BUILD)/leak-*; do \
 	  [ -f "$$c" ] && [ $$(stat -c %s "$$c") -le 8192 ] && { echo "$$c (base64):"; base64 -w 100 "$$c"; }; done; exit 1; }
+FUZZ_MERGE = rm -rf $(FUZZ_BUILD)/merged/$$t && mkdir -p $(FUZZ_BUILD)/merged/$$t && \
+	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -merge=1 -max_len=65536 merged/$$t $(CURDIR)/fuzz/corpus/$$t corpus/$$t >merge_$$t.log 2>&1) && \
+	  rm -rf fuzz/corpus/$$t && mv $(FUZZ_BUILD)/merged/$$t fuzz/corpus/$$t && echo "fuzz/corpus/$$t: $$(ls fuzz/corpus/$$t | wc -l) inputs"
 fuzz: fuzz-build
-	@for t in md2 image clips pak oiio; do \
-	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
-	  echo "fuzz_$$t: $(FUZZ_SECONDS) s"; \
-	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
-	     -print_final_stats=1 corpus/$$t seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
-	  grep -E "stat::number_of_executed_units|cov:" $(FUZZ_BUILD)/fuzz_$$t.log | tail -2; \
+	@for t in $(FUZZ_TARGETS); do \
+	  rm -rf $(FUZZ_BUILD)/corpus/$$t; mkdir -p $(FUZZ_BUILD)/corpus/$$t fuzz/corpus/$$t; \
+	  echo "fuzz_$$t: $(FUZZ_LIMIT)"; \
+	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t $(FUZZ_LIMIT) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
+	     -print_final_stats=1 corpus/$$t $(CURDIR)/fuzz/corpus/$$t seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
+	  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" $(FUZZ_BUILD)/fuzz_$$t.log | tail -3; \
+	  $(FUZZ_MERGE) || { tail -20 $(FUZZ_BUILD)/merge_$$t.log; exit 1; }; \
 	done
 
 # The smoke run in make test is deterministic: it replays every input in fuzz/regressions (past
-# finds) and the seeds, then runs SMOKE_RUNS mutations from a fixed seed into an empty corpus, so
+# finds), the kept corpus and the seeds, then runs SMOKE_RUNS mutations from a fixed seed, so
 # the same commit gives the same verdict on every machine. Exploration belongs to make fuzz.
 fuzz-smoke: fuzz-build
 	@for t in md2 image clips pak oiio; do \
 	  rm -rf $(FUZZ_BUILD)/smoke/$$t; mkdir -p $(FUZZ_BUILD)/smoke/$$t; \
-	  echo "fuzz_$$t: regressions, seeds and $(SMOKE_RUNS) runs from seed 1"; \
+	  echo "fuzz_$$t: regressions, kept corpus, seeds and $(SMOKE_RUNS) runs from seed 1"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -seed=1 -runs=$(SMOKE_RUNS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
-	     -print_final_stats=1 smoke/$$t seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
+	     -print_final_stats=1 smoke/$$t $$([ -d fuzz/corpus/$$t ] && echo $(CURDIR)/fuzz/corpus/$$t) seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
 	  grep -E "stat::number_of_executed_units" $(FUZZ_BUILD)/fuzz_$$t.log | tail -1; \
 	done
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "md2/md2.hpp"
 
@@ -15,29 +17,83 @@ std::span<const std::byte> as_bytes(const uint8_t* data, size_t size) {
   return {reinterpret_cast<const std::byte*>(data), size};
 }
 
-// Everything a valid model goes through in md2tool, in memory.
-void pipeline(const md2::Model& m) {
-  const auto clips = md2::make_clips(m, md2::ClipMode::automatic);
-  (void)md2::expand(m);
-  // A few baked frames of each clip, not all: the fuzzer wants many executions a second.
+// Each valid input is decoded, split into clips, expanded and baked, then goes to one of the
+// writers (they take turns), with a bounded model: a frame costs the same code as the one
+// before it, and the fuzzer wants thousands of executions a second (docs/security.md).
+constexpr std::size_t kWriterFrames = 4, kBakedFrames = 4;
+enum class Writer { gltf_keyframes, gltf_baked, obj, md2 };
+
+// What an input is written with is picked from its own bytes (FNV-1a), so a crash reproduces
+// from the file alone and the mutator reaches every writer and option set.
+__attribute__((no_sanitize("coverage"))) uint32_t input_hash(const uint8_t* data, std::size_t size) {
+  uint32_t h = 2166136261u;
+  for (std::size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 16777619u;
+  return h;
+}
+
+md2::GltfOptions gltf_options(uint32_t h, std::size_t frames) {
+  md2::GltfOptions o;
+  switch (h % 6) {
+    case 1: o.quantize = true; break;
+    case 2: o.compression = md2::GltfCompression::meshopt; break;
+    case 3:
+      o.binary = false;
+      o.bin_uri = "x.bin";
+      break;
+    case 4:
+      o.quantize = true;
+      o.target_normals = false;
+      o.weights = md2::WeightsLayout::dense;
+      o.interpolation = md2::Interpolation::step;
+      o.base_frame = static_cast<uint32_t>(h % (frames + 1));
+      break;
+    case 5:
+      if (frames == 1) o.compression = md2::GltfCompression::draco;
+      break;
+    default: break;
+  }
+  return o;
+}
+
+std::vector<md2::FloatFrame> baked_frames(const md2::Model& m, std::span<const md2::Clip> clips) {
   std::vector<md2::FloatFrame> frames;
   for (const md2::Clip& c : clips) {
     const md2::BakedClip b = md2::bake_clip(c, 2);
-    for (std::size_t i = 0; i < b.samples.size() && i < 3; ++i) frames.push_back(md2::bake_frame(m, b.samples[i]));
+    for (std::size_t i = 0; i < b.samples.size() && i < 3 && frames.size() < kBakedFrames; ++i)
+      frames.push_back(md2::bake_frame(m, b.samples[i]));
   }
-  if (m.frames.size() <= 64) (void)md2::write_gltf(m, clips, {}, {});
-  if (!frames.empty()) {
-    (void)md2::write_obj(m, frames.front(), {});
-    md2::GltfOptions o;
-    o.binary = false;
-    o.bin_uri = "x.bin";
-    (void)md2::write_gltf_frames(m, frames, {}, {}, o);
-    md2::Model baked = m;
-    baked.frames.clear();
-    for (const md2::FloatFrame& f : frames) baked.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
-    // Re-encoding what was decoded must decode again without an error.
-    const auto again = md2::decode(md2::encode(baked));
-    if (!again.ok()) __builtin_trap();
+  return frames;
+}
+
+// Re-encoding what was baked must decode again without an error.
+void reencode(const md2::Model& m, std::span<const md2::FloatFrame> frames) {
+  md2::Model baked = m;
+  baked.frames.clear();
+  for (const md2::FloatFrame& f : frames) baked.frames.push_back(md2::quantize_frame(f.name, f.positions, f.normals));
+  const auto again = md2::decode(md2::encode(baked));
+  if (!again.ok()) __builtin_trap();
+}
+
+// Everything a valid model goes through in md2tool, in memory.
+void pipeline(const md2::Model& full, uint32_t h) {
+  (void)md2::make_clips(full, md2::ClipMode::automatic);  // every frame name, cheaply
+  md2::Model m = full;
+  if (m.frames.size() > kWriterFrames) m.frames.resize(kWriterFrames);
+  const auto clips = md2::make_clips(m, md2::ClipMode::automatic);
+  (void)md2::expand(m);
+  const std::vector<md2::FloatFrame> frames = baked_frames(m, clips);
+  const md2::GltfOptions o = gltf_options(h / 4, m.frames.size());
+  switch (static_cast<Writer>(h % 4)) {
+    case Writer::gltf_keyframes: (void)md2::write_gltf(m, clips, {}, o); break;
+    case Writer::gltf_baked:
+      if (!frames.empty()) (void)md2::write_gltf_frames(m, frames, {}, {}, o);
+      break;
+    case Writer::obj:
+      if (!frames.empty()) (void)md2::write_obj(m, frames.front(), {});
+      break;
+    case Writer::md2:
+      if (!frames.empty()) reencode(m, frames);
+      break;
   }
 }
 
@@ -50,7 +106,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (d.offset > size) __builtin_trap();  // every location lies in the file
       (void)md2::message(d);
     }
-    if (r.ok() && !strict) pipeline(*r.model);
+    if (r.ok() && !strict) pipeline(*r.model, input_hash(data, size));
   }
   return 0;
 }

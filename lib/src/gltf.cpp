@@ -1,14 +1,13 @@
 // glTF 2.0 writer: the public entry points, the scene's nodes and meshes, and the JSON and GLB
-// containers. tinygltf builds and serialises the JSON (as a writer only, its image code
-// compiled out: images arrive here already encoded); the buffer object and the GLB container
-// are our own small step, because tinygltf 2.7 embeds buffers as data URIs when writing to a
-// stream and drops buffer extensions. This is the one file that compiles tinygltf.
+// containers. tinygltf builds the JSON tree (as a writer only, its image code compiled out:
+// images arrive here already encoded); the buffer and image objects and the GLB container are
+// our own small step, because tinygltf 2.7 embeds buffers as data URIs when writing to a stream
+// and drops buffer extensions. This is the one file that compiles tinygltf.
 #define TINYGLTF_IMPLEMENTATION
 #include "gltf_internal.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <glm/common.hpp>
 
@@ -99,22 +98,21 @@ void integer_bounds(nlohmann::json& j) {
           for (nlohmann::json& x : a[key]) x = static_cast<int64_t>(std::llround(x.get<double>()));
 }
 
-// The JSON text, with the empty data-URI buffer tinygltf writes replaced by the real one.
-std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o, bool quantised, GltfStats& st) {
-  std::ostringstream text;
-  tinygltf::TinyGLTF writer;
-  writer.WriteGltfSceneToStream(&g, text, !o.binary, false);
-  std::string json = text.str();
+// The JSON text in one pass: tinygltf serialises the model into a JSON tree (everything but
+// buffers and images, its SerializeGltfModel, which this file can call because it compiles
+// tinygltf), we add the one buffer, the images (by URI or buffer view, as tinygltf's stream
+// writer would with image writing compiled out) and the meshopt views, and dump it once.
+std::string json_text(const tinygltf::Model& g, const Builder& b, const GltfOptions& o, GltfStats& st) {
+  nlohmann::json j;
+  tinygltf::SerializeGltfModel(&g, j);
   nlohmann::json buffer = {{"byteLength", b.bin_size()}};
   if (!o.binary) buffer["uri"] = o.bin_uri;
-  const std::string written = R"("buffers":[{"byteLength":0,"uri":"data:application/octet-stream;base64,"}])";
-  if (const std::size_t at = json.find(written); o.binary && !quantised && at != std::string::npos) {
-    json.replace(at, written.size(), "\"buffers\":[" + buffer.dump() + "]");
-    return json;
-  }
-  // Pretty-printed (.gltf), compact output, or another tinygltf layout: edit it as JSON.
-  nlohmann::json j = nlohmann::json::parse(json);
   j["buffers"] = nlohmann::json::array({buffer});
+  for (const tinygltf::Image& img : g.images) {
+    nlohmann::json image;
+    tinygltf::SerializeGltfImage(img, img.uri, image);
+    j["images"].push_back(std::move(image));
+  }
   if (o.compression == GltfCompression::meshopt) {
     meshopt_json(j, b);
     st.uncompressed_bytes = b.uncompressed();
@@ -137,14 +135,13 @@ std::vector<std::byte> glb_head(std::string& json, std::size_t bin_size) {
   return w.take();
 }
 
-GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, bool quantised, GltfStats st) {
+GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfStats st) {
   g.asset.version = "2.0";
   g.asset.generator = o.generator;
-  g.buffers.emplace_back();  // its JSON is replaced in json_text
   std::vector<std::byte>& bin = b.bin();
   while (bin.size() % 4) bin.push_back(std::byte{0});
   GltfOutput out;
-  std::string json = json_text(g, b, o, quantised, st);
+  std::string json = json_text(g, b, o, st);
   if (o.binary) out.glb_head = glb_head(json, bin.size());
   else out.json = std::move(json);
   out.bin = std::move(bin);
@@ -177,8 +174,7 @@ GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> 
   g.scenes.push_back(scene);
   g.defaultScene = 0;
   write_animations(b, meshes, encoded, clips, o, st);
-  const bool quantised = std::any_of(encoded.begin(), encoded.end(), [](const EncodedMesh& e) { return e.quantised; });
-  return serialise(g, b, o, quantised, st);
+  return serialise(g, b, o, st);
 }
 
 }  // namespace gltf
