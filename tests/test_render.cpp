@@ -4,6 +4,7 @@
 
 #include <glm/common.hpp>
 
+#include "gl.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;
@@ -11,18 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-md2::Renderer* renderer() {
-  static std::string why;
-  static std::unique_ptr<md2::Renderer> r = md2::Renderer::create(why);
-  return r.get();
-}
-const std::string& why_not() {
-  static std::string why;
-  if (!renderer()) md2::Renderer::create(why);
-  return why;
-}
-#define NEED_GL() \
-  if (!renderer()) GTEST_SKIP() << "no OpenGL context, render tests skipped: " << why_not()
+using md2test::renderer;
 
 std::array<uint8_t, 4> at(const md2::RgbaImage& img, uint32_t x, uint32_t y) {
   const std::size_t i = (static_cast<std::size_t>(y) * img.width + x) * 4;
@@ -98,6 +88,24 @@ TEST(Render, FrontViewShowsTheTexturedFigureOnTheBackground) {
   EXPECT_LT(covered, 128 * 128 * 3 / 4);
   EXPECT_GT(blue, 200);
   EXPECT_GT(plate, 50);
+}
+
+// Mesa gives every caller the same surfaceless EGLDisplay: a Renderer that goes away must not
+// end the display (and the contexts) of the others in the process.
+TEST(Render, ARendererOutlivesAnotherOne) {
+  NEED_GL();
+  Scene sc;
+  md2::RenderOptions o;
+  o.width = o.height = 64;
+  std::string why;
+  auto first = md2::Renderer::create(why);
+  auto second = md2::Renderer::create(why);
+  ASSERT_TRUE(first && second) << why;
+  first.reset();
+  const md2::RgbaImage img = second->render(sc.s.model, sc.frame, sc.fit, &sc.skin, o);
+  ASSERT_EQ(img.pixels.size(), 64u * 64u * 4u) << "the second renderer still draws";
+  const md2::RgbaImage shared = renderer()->render(sc.s.model, sc.frame, sc.fit, &sc.skin, o);
+  EXPECT_EQ(img.pixels, shared.pixels) << "and so does the suite's own";
 }
 
 TEST(Render, TransparentBackgroundAndUntexturedGrey) {

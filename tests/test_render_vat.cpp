@@ -13,6 +13,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "gl.hpp"
 #include "md2/md2.hpp"
 #include "pixels.hpp"
 
@@ -21,18 +22,7 @@ using md2test::Match;
 
 namespace {
 
-md2::Renderer* renderer() {
-  static std::string why;
-  static std::unique_ptr<md2::Renderer> r = md2::Renderer::create(why);
-  return r.get();
-}
-const std::string& why_not() {
-  static std::string why;
-  if (!renderer()) md2::Renderer::create(why);
-  return why;
-}
-#define NEED_GL() \
-  if (!renderer()) GTEST_SKIP() << "no OpenGL context, render tests skipped: " << why_not()
+using md2test::renderer;
 
 // Every clip's frames baked in order, two output frames a keyframe interval, as bake-frames
 // --format vat lays them out (the flipbook order).

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "gltf_reader.hpp"
+#include "gl.hpp"
 #include "helpers.hpp"
 #include "pixels.hpp"
 #include "shell.hpp"
@@ -303,12 +304,6 @@ TEST(VatFiles, APlayersWeaponGetsItsOwnSetFrameForFrame) {
 
 namespace {
 
-md2::Renderer* gl_renderer() {
-  static std::string why;
-  static std::unique_ptr<md2::Renderer> r = md2::Renderer::create(why);
-  return r.get();
-}
-
 struct Played {
   VatGlb glb;
   Texels pos, nrm;
@@ -370,8 +365,8 @@ void expect_plays_as_geometry(const fs::path& prefix, const md2::Model& m, doubl
   for (const auto& [a, c, t] : {std::tuple{0u, 0u, 0.0f}, {mid, mid, 0.0f}, {n - 1, n - 1, 0.0f}, {mid, mid + 1, 0.5f}}) {
     const md2::FloatFrame pose = lerp(b.frames[a], b.frames[c], t);
     const md2::Renderer::Mesh mesh{&m, &pose, &p.glb.skin};
-    const md2::RgbaImage want = gl_renderer()->render(std::span(&mesh, 1), std::span<const glm::vec3>(fit), o);
-    const md2::RgbaImage got = gl_renderer()->render_vat(vat_mesh(p, a, c, t), fit, o);
+    const md2::RgbaImage want = md2test::renderer()->render(std::span(&mesh, 1), std::span<const glm::vec3>(fit), o);
+    const md2::RgbaImage got = md2test::renderer()->render_vat(vat_mesh(p, a, c, t), fit, o);
     const Match r = compare(got, want);
     std::printf("    %s frames %u..%u t=%.1f: IoU %.4f, mean |diff| %.3f\n", prefix.filename().c_str(), a, c, double(t), r.iou,
                 r.mean_diff);
@@ -384,7 +379,7 @@ void expect_plays_as_geometry(const fs::path& prefix, const md2::Model& m, doubl
 }  // namespace
 
 TEST(RenderVatFiles, TheSamplesFilesPlayTheBakedFrames) {
-  if (!gl_renderer()) GTEST_SKIP() << "no OpenGL context";
+  if (!md2test::renderer()) GTEST_SKIP() << "no OpenGL context";
   const fs::path dir = temp_dir();
   const md2::Model m = md2::make_sample().model;
   for (const auto& [name, args] : {std::pair{"exr", std::vector<std::string>{}},
@@ -399,7 +394,7 @@ TEST(RenderVatFiles, TheSamplesFilesPlayTheBakedFrames) {
 TEST(RenderVatFiles, ACorpusPlayersFilesPlayTheBakedFrames) {
   const fs::path gekk = fs::path(MD2_CORPUS_DIR) / "adickin__Md2-Viewer/models-3/gekk";
   if (!fs::exists(gekk / "tris.md2")) GTEST_SKIP() << "../shared/corpus is absent: the corpus player is skipped";
-  if (!gl_renderer()) GTEST_SKIP() << "no OpenGL context";
+  if (!md2test::renderer()) GTEST_SKIP() << "no OpenGL context";
   const fs::path dir = temp_dir();
   const CliResult r = run_cli({"bake-frames", (gekk / "tris.md2").string(), "--format", "vat", "--rate", "30", "-o",
                                (dir / "gekk").string()});

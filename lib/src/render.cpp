@@ -5,6 +5,8 @@
 #include <array>
 #include <cassert>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -57,6 +59,30 @@ EGLDisplay open_display(std::string& error) {
   return d;
 }
 
+// Mesa hands every caller the same EGLDisplay for a platform, and eglTerminate ends it for all
+// of them, their contexts included: the Renderers of a process share the display, counted, and
+// the last one to go terminates it.
+std::mutex display_mutex;
+std::map<EGLDisplay, int> display_users;
+
+bool retain_display(EGLDisplay d) {
+  const std::lock_guard lock(display_mutex);
+  EGLint major = 0, minor = 0;
+  if (display_users[d] == 0 && !eglInitialize(d, &major, &minor)) {
+    display_users.erase(d);
+    return false;
+  }
+  ++display_users[d];
+  return true;
+}
+
+void release_display(EGLDisplay d) {
+  const std::lock_guard lock(display_mutex);
+  if (--display_users[d] > 0) return;
+  display_users.erase(d);
+  eglTerminate(d);
+}
+
 // An OpenGL 3.3 core context, current, with no surface.
 bool make_context(Renderer::State& st, std::string& error) {
   if (!eglBindAPI(EGL_OPENGL_API)) {
@@ -96,20 +122,20 @@ Renderer::~Renderer() {
     eglMakeCurrent(s_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(s_->display, s_->context);
   }
-  if (s_->display != EGL_NO_DISPLAY) eglTerminate(s_->display);
+  if (s_->display != EGL_NO_DISPLAY) release_display(s_->display);
 }
 
 std::string Renderer::description() const { return s_->description; }
 
 std::unique_ptr<Renderer> Renderer::create(std::string& error) {
   auto s = std::make_unique<State>();
-  s->display = open_display(error);
-  if (s->display == EGL_NO_DISPLAY) return nullptr;
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(s->display, &major, &minor)) {
+  const EGLDisplay display = open_display(error);
+  if (display == EGL_NO_DISPLAY) return nullptr;
+  if (!retain_display(display)) {
     error = "eglInitialize failed (no usable driver)";
     return nullptr;
   }
+  s->display = display;  // from here on the destructor releases it
   auto r = std::unique_ptr<Renderer>(new Renderer(std::move(s)));
   State& st = *r->s_;
   if (!make_context(st, error)) return nullptr;
