@@ -115,170 +115,230 @@ void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
   if (CLI::Option* files = c->get_option_no_throw("files")) files->required(false);
 }
 
-int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx,
-              const std::function<int(const Input&, Context&)>& job) {
-  const auto start = Clock::now();
-  const std::size_t n = list.inputs.size();
-  if (n == 0 && list.failed.empty()) {
-    if (list.status != kExitOk) return list.status;  // no inputs at all, or a list refused
-    // An empty folder or an archive without models (or an empty shard of a list): still a
-    // summary under --json, so every run's output merges the same way.
-    if (o.json && list.batch) ctx.out << summary_json(0, 0, 0, 0, 0, 0, 0, 0.0, kExitOk, {}) << '\n';
-    if (ctx.verbosity >= 0) ctx.err << "md2tool: no models found in the inputs\n";
-    return kExitOk;
-  }
-  std::vector<Done> done(n);
-  std::vector<char> ready(n, 0);
+namespace {
 
-  // Two inputs that would write the same files: the later ones fail before anything runs.
-  std::vector<std::optional<std::string>> collision(n);
-  if (spec.writes) {
-    std::map<std::string, std::size_t> first;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto [it, fresh] = first.emplace(list.inputs[i].rel.generic_string(), i);
-      if (!fresh)
-        collision[i] = list.inputs[i].name + ": error[OUTPUT_COLLISION]: its output (" + list.inputs[i].rel.generic_string() +
-                       ".*) is also " + list.inputs[it->second].name + "'s; convert them in separate runs or folders\n";
+// Two inputs that would write the same files: the later ones fail before anything runs.
+std::vector<std::optional<std::string>> collisions(const InputList& list, const BatchSpec& spec) {
+  std::vector<std::optional<std::string>> collision(list.inputs.size());
+  if (!spec.writes) return collision;
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < list.inputs.size(); ++i) {
+    const auto [it, fresh] = first.emplace(list.inputs[i].rel.generic_string(), i);
+    if (!fresh)
+      collision[i] = list.inputs[i].name + ": error[OUTPUT_COLLISION]: its output (" + list.inputs[i].rel.generic_string() +
+                     ".*) is also " + list.inputs[it->second].name + "'s; convert them in separate runs or folders\n";
+  }
+  return collision;
+}
+
+// The worker threads: each takes the next input and runs the job on streams of its own; the
+// main thread takes the results in input order (take), so output does not depend on -j.
+class Workers {
+ public:
+  using Job = std::function<int(const Input&, Context&)>;
+  Workers(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx, const Job& job)
+      : list_(list), o_(o), ctx_(ctx), job_(job), collision_(collisions(list, spec)), done_(list.inputs.size()),
+        ready_(list.inputs.size(), 0) {}
+  ~Workers() { join(); }
+
+  void start(unsigned threads) {
+    left_ = threads;
+    for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { work(); });
+  }
+  void join() {
+    for (std::thread& t : pool_)
+      if (t.joinable()) t.join();
+  }
+  // Input i's result, once ready; nothing when the batch stopped before it started. `idle`
+  // runs (with the lock held) before the first input and while waiting, for the progress bar.
+  std::optional<Done> take(std::size_t i, const std::function<void(std::unique_lock<std::mutex>&)>& idle) {
+    std::unique_lock lock(mu_);
+    if (i == 0) idle(lock);
+    while (!ready_[i] && left_ > 0) {
+      idle(lock);
+      cv_.wait_for(lock, std::chrono::milliseconds(200));
     }
+    if (!ready_[i]) return std::nullopt;
+    return std::move(done_[i]);
   }
+  std::size_t finished() const { return finished_.load(); }
+  const std::string& current() const { return current_; }  // under the lock take() holds
 
-  std::mutex mu;
-  std::condition_variable cv;
-  std::atomic<std::size_t> next{0}, finished{0};
-  std::atomic<bool> stop{false};
-  std::string current;  // the latest input started, for the progress bar
-  unsigned workers_left = 0;
-
-  const auto work = [&] {
-    for (;;) {
-      if (stop.load()) break;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) break;
-      Done d;
-      d.ran = true;
-      if (collision[i]) {
-        d.status = kExitUsage;
-        d.err = *collision[i];
-      } else {
-        {
-          std::lock_guard lock(mu);
-          current = list.inputs[i].name;
-        }
-        std::ostringstream out, err;
-        Context job_ctx{out, err, ctx.verbosity, ctx.max_output, &d.stats, false};
-        d.status = job(list.inputs[i], job_ctx);
-        d.out = std::move(out).str();
-        d.err = std::move(err).str();
-      }
-      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o.fail_fast && d.status != kExitOk)) stop.store(true);
+ private:
+  Done run_one(std::size_t i) {
+    Done d;
+    d.ran = true;
+    if (collision_[i]) {
+      d.status = kExitUsage;
+      d.err = *collision_[i];
+      return d;
+    }
+    {
+      std::lock_guard lock(mu_);
+      current_ = list_.inputs[i].name;
+    }
+    std::ostringstream out, err;
+    Context job_ctx{out, err, ctx_.verbosity, ctx_.max_output, &d.stats, false};
+    d.status = job_(list_.inputs[i], job_ctx);
+    d.out = std::move(out).str();
+    d.err = std::move(err).str();
+    return d;
+  }
+  void work() {
+    while (!stop_.load()) {
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= list_.inputs.size()) break;
+      Done d = run_one(i);
+      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o_.fail_fast && d.status != kExitOk)) stop_.store(true);
       {
-        std::lock_guard lock(mu);
-        done[i] = std::move(d);
-        ready[i] = 1;
-        finished.fetch_add(1);
+        std::lock_guard lock(mu_);
+        done_[i] = std::move(d);
+        ready_[i] = 1;
+        finished_.fetch_add(1);
       }
-      cv.notify_all();
+      cv_.notify_all();
     }
-    std::lock_guard lock(mu);
-    --workers_left;
-    cv.notify_all();
-  };
+    std::lock_guard lock(mu_);
+    --left_;
+    cv_.notify_all();
+  }
 
-  unsigned threads = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-  std::vector<std::thread> pool;
-  workers_left = threads;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  const InputList& list_;
+  const BatchOptions& o_;
+  Context& ctx_;
+  const Job& job_;
+  const std::vector<std::optional<std::string>> collision_;
+  std::vector<Done> done_;
+  std::vector<char> ready_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::atomic<std::size_t> next_{0}, finished_{0};
+  std::atomic<bool> stop_{false};
+  std::string current_;  // the latest input started, for the progress bar
+  unsigned left_ = 0;    // workers still running
+  std::vector<std::thread> pool_;
+};
 
-  const bool bar = ctx.progress && ctx.verbosity >= 0 && n > 1;
-  bool bar_shown = false;
-  const auto clear_bar = [&] {
-    if (bar_shown) ctx.err << "\r\033[K" << std::flush;
-    bar_shown = false;
-  };
-
-  int status = list.status;
+// What the inputs came to, in input order.
+struct Tally {
+  int status = kExitOk;
   std::vector<std::pair<std::string, std::string>> failures;  // name, first error
-  for (const std::string& f : list.failed) failures.emplace_back(f, std::string());
   std::size_t ok = 0, warned = 0, not_run = 0;
   uint64_t bytes_in = 0, bytes_out = 0;
-  const bool json_each = o.json && spec.generic_json;
 
-  const auto draw_bar = [&](std::unique_lock<std::mutex>& lock) {
-    if (!bar) return;
-    const std::string line = progress_line(finished.load(), n, std::chrono::duration<double>(Clock::now() - start).count(), current);
-    lock.unlock();
-    ctx.err << '\r' << line << "\033[K" << std::flush;
-    bar_shown = true;
-    lock.lock();
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    std::unique_lock lock(mu);
-    if (i == 0) draw_bar(lock);
-    while (!ready[i] && !(workers_left == 0)) {
-      draw_bar(lock);
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-    }
-    if (!ready[i]) {  // stopped before it started
-      ++not_run;
-      continue;
-    }
-    Done d = std::move(done[i]);
-    lock.unlock();
-    clear_bar();
-    ctx.out << d.out;
-    ctx.err << d.err;
+  void add(const std::string& name, const Done& d) {
     bytes_in += d.stats.bytes_in;
     bytes_out += d.stats.bytes_out;
     if (d.status == kExitOk) {
       ++ok;
       if (d.stats.warnings) ++warned;
-    } else {
-      failures.emplace_back(list.inputs[i].name, first_error(d.err));
-      if (status == kExitOk) status = d.status;
+      return;
     }
+    failures.emplace_back(name, first_error(d.err));
+    if (status == kExitOk) status = d.status;
+  }
+};
+
+// The generic per-input object under --json.
+std::string input_json(const std::string& name, const Done& d) {
+  nlohmann::json j = {{"file", name},      {"ok", d.status == kExitOk},         {"exit", d.status},
+                      {"outputs", d.stats.outputs}, {"bytes_in", d.stats.bytes_in}, {"bytes_out", d.stats.bytes_out},
+                      {"warnings", d.stats.warnings}};
+  const std::string e = first_error(d.err);
+  j["error"] = e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e);
+  return j.dump();
+}
+
+// The closing lines of a batch: the JSON summary, or the counts and the failures on stderr.
+void report(const InputList& list, const BatchOptions& o, Context& ctx, Tally& t, double seconds) {
+  std::sort(t.failures.begin(), t.failures.end());
+  const std::size_t total = list.inputs.size() + list.failed.size();
+  if (o.json && list.batch) {
+    ctx.out << summary_json(total, t.ok, t.warned, t.failures.size(), t.not_run, t.bytes_in, t.bytes_out, seconds, t.status,
+                            t.failures)
+            << '\n';
+    return;
+  }
+  if (!list.batch) return;
+  if (ctx.verbosity >= 0) {
+    ctx.err << "md2tool: " << total << " inputs: " << t.ok << " ok";
+    if (t.warned) ctx.err << " (" << t.warned << " with warnings)";
+    ctx.err << ", " << t.failures.size() << " failed";
+    if (t.not_run) ctx.err << ", " << t.not_run << " not run (stopped)";
+    char secs[32];
+    std::snprintf(secs, sizeof secs, "%.2f s", seconds);
+    ctx.err << "; " << megabytes(t.bytes_in) << " in, " << megabytes(t.bytes_out) << " out; " << secs << '\n';
+  }
+  if (t.failures.empty()) return;
+  ctx.err << t.failures.size() << " of " << total << " files failed:\n";
+  for (const auto& [name, e] : t.failures) {
+    ctx.err << "  " << name;
+    if (!e.empty()) ctx.err << (e.rfind(name, 0) == 0 ? e.substr(name.size()) : ": " + e);
+    ctx.err << '\n';
+  }
+}
+
+// No inputs at all: the list's own verdict, or, for an empty folder or archive (or an empty
+// shard of a list), still a summary under --json, so every run's output merges the same way.
+int run_empty(const InputList& list, const BatchOptions& o, Context& ctx) {
+  if (list.status != kExitOk) return list.status;
+  if (o.json && list.batch) ctx.out << summary_json(0, 0, 0, 0, 0, 0, 0, 0.0, kExitOk, {}) << '\n';
+  if (ctx.verbosity >= 0) ctx.err << "md2tool: no models found in the inputs\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx,
+              const std::function<int(const Input&, Context&)>& job) {
+  const auto start = Clock::now();
+  const std::size_t n = list.inputs.size();
+  if (n == 0 && list.failed.empty()) return run_empty(list, o, ctx);
+  Workers workers(list, o, spec, ctx, job);
+  unsigned threads = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  workers.start(static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1))));
+
+  const bool bar = ctx.progress && ctx.verbosity >= 0 && n > 1;
+  bool bar_shown = false;
+  const auto draw_bar = [&](std::unique_lock<std::mutex>& lock) {
+    if (!bar) return;
+    const double secs = std::chrono::duration<double>(Clock::now() - start).count();
+    const std::string line = progress_line(workers.finished(), n, secs, workers.current());
+    lock.unlock();
+    ctx.err << '\r' << line << "\033[K" << std::flush;
+    bar_shown = true;
+    lock.lock();
+  };
+  const auto clear_bar = [&] {
+    if (bar_shown) ctx.err << "\r\033[K" << std::flush;
+    bar_shown = false;
+  };
+
+  Tally tally;
+  tally.status = list.status;
+  for (const std::string& f : list.failed) tally.failures.emplace_back(f, std::string());
+  bool unavailable = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::optional<Done> d = workers.take(i, draw_bar);
+    if (!d) {  // stopped before it started
+      ++tally.not_run;
+      continue;
+    }
+    clear_bar();
+    ctx.out << d->out;
+    ctx.err << d->err;
+    tally.add(list.inputs[i].name, *d);
+    unavailable |= d->status == kExitUnavailable;
     // A command with JSON of its own prints nothing for an input that failed before its report
     // (bake-frames): the generic object stands in, so every input has its line to merge.
-    if (json_each || (o.json && d.status != kExitOk && d.out.empty())) {
-      nlohmann::json j = {{"file", list.inputs[i].name}, {"ok", d.status == kExitOk}, {"exit", d.status},
-                          {"outputs", d.stats.outputs},   {"bytes_in", d.stats.bytes_in}, {"bytes_out", d.stats.bytes_out},
-                          {"warnings", d.stats.warnings}};
-      const std::string e = first_error(d.err);
-      j["error"] = e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e);
-      ctx.out << j.dump() << '\n';
-    }
+    if ((o.json && spec.generic_json) || (o.json && d->status != kExitOk && d->out.empty()))
+      ctx.out << input_json(list.inputs[i].name, *d) << '\n';
   }
-  for (std::thread& t : pool) t.join();
+  workers.join();
   clear_bar();
-  // An unavailable feature (no OpenGL) is the batch's verdict, whatever failed before it.
-  for (std::size_t i = 0; i < n; ++i)
-    if (done[i].status == kExitUnavailable) status = kExitUnavailable;
-
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  std::sort(failures.begin(), failures.end());
-  const std::size_t total = n + list.failed.size();
-  if (o.json && list.batch) {
-    ctx.out << summary_json(total, ok, warned, failures.size(), not_run, bytes_in, bytes_out, seconds, status, failures) << '\n';
-  } else if (list.batch) {
-    if (ctx.verbosity >= 0) {
-      ctx.err << "md2tool: " << total << " inputs: " << ok << " ok";
-      if (warned) ctx.err << " (" << warned << " with warnings)";
-      ctx.err << ", " << failures.size() << " failed";
-      if (not_run) ctx.err << ", " << not_run << " not run (stopped)";
-      char t[32];
-      std::snprintf(t, sizeof t, "%.2f s", seconds);
-      ctx.err << "; " << megabytes(bytes_in) << " in, " << megabytes(bytes_out) << " out; " << t << '\n';
-    }
-    if (!failures.empty()) {
-      ctx.err << failures.size() << " of " << total << " files failed:\n";
-      for (const auto& [name, e] : failures) {
-        ctx.err << "  " << name;
-        if (!e.empty()) ctx.err << (e.rfind(name, 0) == 0 ? e.substr(name.size()) : ": " + e);
-        ctx.err << '\n';
-      }
-    }
-  }
-  return status;
+  if (unavailable) tally.status = kExitUnavailable;  // no OpenGL is the batch's verdict, whatever failed before
+  report(list, o, ctx, tally, std::chrono::duration<double>(Clock::now() - start).count());
+  return tally.status;
 }
 
 }  // namespace md2tool
