@@ -1,11 +1,27 @@
-// Comparing two renders on a transparent background: silhouettes (alpha > 0) and colours.
+// Comparing two renders on a transparent background: silhouettes (alpha > 0) and colours; and
+// the pose a render is compared against.
 #pragma once
 
 #include <cstdlib>
 
+#include <glm/geometric.hpp>
+
 #include "md2/md2.hpp"
 
 namespace md2test {
+
+// Two frames lerped as bake_frame lerps keyframes (normals renormalised), for the geometry a
+// VAT draw with row lerp is compared against.
+inline md2::FloatFrame lerp_frames(const md2::FloatFrame& fa, const md2::FloatFrame& fb, float t) {
+  md2::FloatFrame f = fa;
+  for (std::size_t v = 0; v < f.positions.size(); ++v) {
+    f.positions[v] = fa.positions[v] + (fb.positions[v] - fa.positions[v]) * t;
+    const glm::vec3 n = fa.normals[v] * (1.0f - t) + fb.normals[v] * t;
+    const float len = glm::length(n);
+    f.normals[v] = len > 1e-6f ? n / len : glm::vec3(0.0f);
+  }
+  return f;
+}
 
 // Silhouette intersection over union, and the mean absolute RGB difference (0..255 a channel)
 // over the pixels inside both.

@@ -123,17 +123,7 @@ md2::Renderer::VatMesh vat_mesh(const Scene& sc, const Texels& tx, Pose p) {
 }
 
 // The same pose as geometry: a baked frame, or two lerped as bake_frame lerps keyframes.
-md2::FloatFrame geometry(const Scene& sc, Pose p) {
-  const md2::FloatFrame &fa = sc.frames[p.a], &fb = sc.frames[p.b];
-  md2::FloatFrame f = fa;
-  for (std::size_t v = 0; v < f.positions.size(); ++v) {
-    f.positions[v] = fa.positions[v] + (fb.positions[v] - fa.positions[v]) * p.t;
-    const glm::vec3 n = fa.normals[v] * (1.0f - p.t) + fb.normals[v] * p.t;
-    const float len = glm::length(n);
-    f.normals[v] = len > 1e-6f ? n / len : glm::vec3(0.0f);
-  }
-  return f;
-}
+md2::FloatFrame geometry(const Scene& sc, Pose p) { return md2test::lerp_frames(sc.frames[p.a], sc.frames[p.b], p.t); }
 
 md2::RenderOptions render_options() {
   md2::RenderOptions o;

@@ -341,16 +341,6 @@ md2::Renderer::VatMesh vat_mesh(const Played& p, uint32_t a, uint32_t b, float t
   return v;
 }
 
-md2::FloatFrame lerp(const md2::FloatFrame& fa, const md2::FloatFrame& fb, float t) {
-  md2::FloatFrame f = fa;
-  for (std::size_t v = 0; v < f.positions.size(); ++v) {
-    f.positions[v] = fa.positions[v] + (fb.positions[v] - fa.positions[v]) * t;
-    const glm::vec3 n = fa.normals[v] * (1.0f - t) + fb.normals[v] * t;
-    f.normals[v] = glm::length(n) > 1e-6f ? glm::normalize(n) : glm::vec3(0.0f);
-  }
-  return f;
-}
-
 // Frames 0, the middle and the last, and halfway from the middle to the next: IoU and colour.
 void expect_plays_as_geometry(const fs::path& prefix, const md2::Model& m, double min_iou, double max_diff) {
   const Played p = read_played(prefix);
@@ -363,7 +353,7 @@ void expect_plays_as_geometry(const fs::path& prefix, const md2::Model& m, doubl
   o.background = {0, 0, 0, 0};
   const auto n = static_cast<uint32_t>(b.frames.size()), mid = n / 2;
   for (const auto& [a, c, t] : {std::tuple{0u, 0u, 0.0f}, {mid, mid, 0.0f}, {n - 1, n - 1, 0.0f}, {mid, mid + 1, 0.5f}}) {
-    const md2::FloatFrame pose = lerp(b.frames[a], b.frames[c], t);
+    const md2::FloatFrame pose = md2test::lerp_frames(b.frames[a], b.frames[c], t);
     const md2::Renderer::Mesh mesh{&m, &pose, &p.glb.skin};
     const md2::RgbaImage want = md2test::renderer()->render(std::span(&mesh, 1), std::span<const glm::vec3>(fit), o);
     const md2::RgbaImage got = md2test::renderer()->render_vat(vat_mesh(p, a, c, t), fit, o);
