@@ -1,6 +1,9 @@
 // Clips and skins for the commands that write models (convert, bake-frames).
+#include <algorithm>
 #include <filesystem>
+#include <future>
 #include <ostream>
+#include <thread>
 
 #include "cli.hpp"
 #include "commands.hpp"
@@ -134,12 +137,29 @@ md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const FileRef&
   return img;
 }
 
+// Each image as PNG, several at once: deflate is most of a skin's cost (gekk's three 320x200
+// PCX skins, ~5 ms each), and a model's skins do not depend on each other. In input order.
+std::vector<std::vector<std::byte>> encode_pngs(const std::vector<md2::RgbaImage>& images) {
+  std::vector<std::vector<std::byte>> png(images.size());
+  const std::size_t threads = std::min<std::size_t>(images.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::future<void>> workers;
+  for (std::size_t t = 1; t < threads; ++t)  // this thread is the first worker
+    workers.push_back(std::async(std::launch::async, [&, t] {
+      for (std::size_t i = t; i < images.size(); i += threads) png[i] = md2::encode_png(images[i]);
+    }));
+  for (std::size_t i = 0; i < images.size(); i += std::max<std::size_t>(threads, 1)) png[i] = md2::encode_png(images[i]);
+  for (auto& w : workers) w.get();
+  return png;
+}
+
 }  // namespace
 
 int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
                const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
   bool unavailable = false;
+  std::vector<const FoundSkin*> used;
+  std::vector<md2::RgbaImage> images;
   for (const FoundSkin& f : found) {
     const std::string& where = f.file.shown;
     ReadResult in = read_ref(f.file, kMaxImageFile);
@@ -161,9 +181,15 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
     report_diagnostics(ctx, where, d);
     if (has_error(d)) return kExitBadInput;
     if (!img.image) continue;
-    skins.push_back({f.name, md2::encode_png(*img.image)});
+    used.push_back(&f);
+    images.push_back(std::move(*img.image));
+  }
+  std::vector<std::vector<std::byte>> png = encode_pngs(images);
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    skins.push_back({used[i]->name, std::move(png[i])});
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << f.name << " from " << where << " (" << img.image->width << "x" << img.image->height << ")\n";
+      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << images[i].width << "x"
+              << images[i].height << ")\n";
   }
   return kExitOk;
 }
