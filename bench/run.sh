@@ -90,6 +90,17 @@ done
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   printf '%s\n' "${rows[@]}"
   echo
+  echo "## Where convert's time goes, against assimp's (bench/floor.sh)"
+  echo
+  echo "Start-up is each tool's process doing nothing (\`md2tool --version\`, \`assimp version\`);"
+  echo "writing the output alone is \`cp\` of the .glb md2tool wrote, over an existing copy, as a"
+  echo "repeated convert writes (cp's own start-up, ~3 ms, included). md2tool writes every frame as"
+  echo "float, assimp frame 0: on this virtual machine start-up plus writing md2tool's ~2.5 MB is"
+  echo "already about assimp's whole run, so a float convert of every frame cannot match assimp's"
+  echo "wall time here; \`--compress meshopt\` writes a quarter of the bytes."
+  echo
+  bench/floor.sh "$md2tool" "$work" "$RUNS" "${inputs[@]:1}"
+  echo
   echo "## md2tool alone (whole processes): start-up, and OpenImageIO kept off it"
   echo
   echo "OpenImageIO lives in md2tool-oiio.so, opened with dlopen only by what needs it (skins stb"
