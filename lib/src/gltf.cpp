@@ -27,14 +27,14 @@ namespace {
 // than the encoding itself (measured on faerie.md2).
 std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Geometry> geo, std::span<const Clip> clips,
                            const GltfOptions& o) {
-  std::size_t expected = 64 * 1024;
+  std::size_t geometry = 64 * 1024, images = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const std::size_t nv = geo[m].vertices(), frames = meshes[m].frames.size();
-    expected += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
-    for (const GltfSkin& s : meshes[m].skins) expected += s.png.size() + 4;
-    for (const Clip& c : clips) expected += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
+    geometry += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
+    for (const GltfSkin& s : meshes[m].skins) images += s.png.size() + 4;
+    for (const Clip& c : clips) geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
   }
-  return o.compression == GltfCompression::meshopt ? expected / 4 : expected;
+  return (o.compression == GltfCompression::meshopt ? geometry / 4 : geometry) + images;  // PNGs go in as they are
 }
 
 void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const MeshInput& in) {

@@ -3,6 +3,7 @@
 #include <meshoptimizer.h>
 
 #include <cstring>
+#include <memory>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -35,7 +36,15 @@ void pad4(std::vector<std::byte>& bin) {
   while (bin.size() % 4) bin.push_back(std::byte{0});
 }
 
-std::vector<unsigned char> encode_indices(const std::byte* p, std::size_t count, std::size_t index_size) {
+// Encoded bytes in a buffer of the encoder's bound, left uninitialised: the bound is about the
+// raw size, the output a third of it, and pages never written are never faulted in (zeroing
+// the bound first touched all of it: ~300 page faults for gekk's targets).
+struct Encoded {
+  std::unique_ptr<unsigned char[]> data;
+  std::size_t size = 0;
+};
+
+Encoded encode_indices(const std::byte* p, std::size_t count, std::size_t index_size) {
   std::vector<unsigned int> idx(count);
   for (std::size_t i = 0; i < count; ++i) {
     if (index_size == 2) {
@@ -46,15 +55,17 @@ std::vector<unsigned char> encode_indices(const std::byte* p, std::size_t count,
       std::memcpy(&idx[i], p + 4 * i, 4);
     }
   }
-  std::vector<unsigned char> enc(meshopt_encodeIndexBufferBound(count, count));
-  enc.resize(meshopt_encodeIndexBuffer(enc.data(), enc.size(), idx.data(), count));
-  return enc;
+  const std::size_t bound = meshopt_encodeIndexBufferBound(count, count);
+  Encoded e{std::make_unique_for_overwrite<unsigned char[]>(bound), 0};
+  e.size = meshopt_encodeIndexBuffer(e.data.get(), bound, idx.data(), count);
+  return e;
 }
 
-std::vector<unsigned char> encode_vertices(const std::byte* p, std::size_t count, std::size_t stride) {
-  std::vector<unsigned char> enc(meshopt_encodeVertexBufferBound(count, stride));
-  enc.resize(meshopt_encodeVertexBuffer(enc.data(), enc.size(), p, count, stride));
-  return enc;
+Encoded encode_vertices(const std::byte* p, std::size_t count, std::size_t stride) {
+  const std::size_t bound = meshopt_encodeVertexBufferBound(count, stride);
+  Encoded e{std::make_unique_for_overwrite<unsigned char[]>(bound), 0};
+  e.size = meshopt_encodeVertexBuffer(e.data.get(), bound, p, count, stride);
+  return e;
 }
 
 }  // namespace
@@ -92,7 +103,7 @@ void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::si
   fallback_ += size;
   MeshoptView m;
   m.view = static_cast<int>(g_.bufferViews.size());
-  std::vector<unsigned char> enc;
+  Encoded enc;
   if (kind == ViewKind::index) {
     m.mode = "TRIANGLES";
     m.stride = index_size;
@@ -106,9 +117,9 @@ void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::si
   }
   pad4(bin_);
   m.offset = bin_.size();
-  m.length = enc.size();
-  const auto* e = reinterpret_cast<const std::byte*>(enc.data());
-  bin_.insert(bin_.end(), e, e + enc.size());
+  m.length = enc.size;
+  const auto* e = reinterpret_cast<const std::byte*>(enc.data.get());
+  bin_.insert(bin_.end(), e, e + enc.size);
   meshopt_views_.push_back(m);
 }
 

@@ -151,9 +151,15 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
 template <typename T, std::size_t N>
 int Builder::int_view(const std::vector<std::array<T, N>>& v, std::size_t components, const char* filter) {
   constexpr std::size_t width = sizeof(T) * N, stride = (width + 3) / 4 * 4;
-  std::vector<std::byte> data(v.size() * stride, std::byte{0});
-  for (std::size_t i = 0; i < v.size(); ++i) std::memcpy(data.data() + i * stride, v[i].data(), width);
-  const int view_index = view(data.data(), data.size(), TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
+  static_assert(sizeof(std::array<T, N>) == width);
+  int view_index;
+  if constexpr (width == stride) {  // already the view's layout (I16x4, I8x4): no copy
+    view_index = view(v.data(), v.size() * stride, TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
+  } else {
+    std::vector<std::byte> data(v.size() * stride, std::byte{0});
+    for (std::size_t i = 0; i < v.size(); ++i) std::memcpy(data.data() + i * stride, v[i].data(), width);
+    view_index = view(data.data(), data.size(), TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
+  }
   if (stride != sizeof(T) * components) g_.bufferViews[static_cast<std::size_t>(view_index)].byteStride = stride;
   return view_index;
 }

@@ -231,6 +231,10 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
   const std::span<const FloatFrame> frames = en.mesh.frames;
   out.target_of_frame.assign(frames.size(), -1);
   Targets quantised;
+  if (out.quantised) {  // every target's deltas, one after another: grown once, not copied as it grows
+    quantised.qpos.reserve(std::size_t{en.nv} * frames.size());
+    if (en.o.target_normals) quantised.qnrm.reserve(std::size_t{en.nv} * frames.size());
+  }
   for (uint32_t f = 0; f < frames.size(); ++f) {
     if (f == en.geo.base) continue;
     const std::vector<glm::vec3> nrm = frame_normals(frames[f], en.geo.expanded, en.st.normals_repaired);

@@ -6,6 +6,7 @@
 #include <png.h>
 
 #include <cstring>
+#include <memory>
 #include <unordered_map>
 
 #include "md2/md2.hpp"
@@ -50,12 +51,13 @@ bool opaque(const RgbaImage& img) {
   return true;
 }
 
+// Into a buffer of libpng's bound, uninitialised (pages the encoder does not reach are never
+// touched), then copied at its real size.
 std::vector<std::byte> write(png_image& image, const void* pixels, const void* colormap) {
   png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(image);
-  std::vector<std::byte> out(size);
-  if (!png_image_write_to_memory(&image, out.data(), &size, 0, pixels, 0, colormap)) return {};
-  out.resize(size);
-  return out;
+  const auto buffer = std::make_unique_for_overwrite<std::byte[]>(size);
+  if (!png_image_write_to_memory(&image, buffer.get(), &size, 0, pixels, 0, colormap)) return {};
+  return {buffer.get(), buffer.get() + size};
 }
 
 }  // namespace
