@@ -182,13 +182,11 @@ GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> 
 namespace {
 
 // The MD2's own precision: half a quantisation step per axis.
-void decode_frames(const Model& m, std::vector<FloatFrame>& frames, std::vector<glm::vec3>& budgets) {
-  frames.reserve(m.frames.size());
+std::vector<glm::vec3> budgets_of(const Model& m) {
+  std::vector<glm::vec3> budgets;
   budgets.reserve(m.frames.size());
-  for (const Frame& f : m.frames) {
-    frames.push_back(decode_frame(f));
-    budgets.push_back(glm::abs(f.scale) * 0.5f);
-  }
+  for (const Frame& f : m.frames) budgets.push_back(glm::abs(f.scale) * 0.5f);
+  return budgets;
 }
 
 }  // namespace
@@ -200,20 +198,20 @@ GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<con
 
 GltfOutput write_gltf_frames(const Model& m, std::span<const FloatFrame> frames, std::span<const Clip> clips,
                              std::span<const GltfSkin> skins, const GltfOptions& o) {
-  const gltf::MeshInput mesh{&m, frames, {}, skins, o.name, {}, {}};
+  const gltf::MeshInput mesh{&m, gltf::FrameSource(frames), {}, skins, o.name, {}, {}};
   return gltf::write_scene(std::span(&mesh, 1), clips, o);
 }
 
 GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const Clip> clips, const GltfOptions& o) {
   if (meshes.empty()) return {};
-  std::vector<std::vector<FloatFrame>> decoded(meshes.size());
   std::vector<std::vector<glm::vec3>> budgets(meshes.size());
   std::vector<gltf::MeshInput> in;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const GltfMesh& m = meshes[i];
-    if (m.frames.empty()) decode_frames(*m.model, decoded[i], budgets[i]);
-    in.push_back({m.model, m.frames.empty() ? std::span<const FloatFrame>(decoded[i]) : m.frames, budgets[i], m.skins, m.name,
-                  m.texcoord1, m.extras});
+    if (m.frames.empty()) budgets[i] = budgets_of(*m.model);
+    const gltf::FrameSource frames = m.frames.empty() ? gltf::FrameSource(std::span<const Frame>(m.model->frames))
+                                                      : gltf::FrameSource(m.frames);
+    in.push_back({m.model, frames, budgets[i], m.skins, m.name, m.texcoord1, m.extras});
   }
   return gltf::write_scene(in, clips, o);
 }

@@ -19,8 +19,9 @@ glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale) {
   return gltf_direction(position(frame, vertex)) * scale;
 }
 
-FloatFrame decode_frame(const Frame& f) {
-  FloatFrame out;
+namespace {
+
+void decode_into(const Frame& f, FloatFrame& out) {
   out.name = f.name;
   out.positions.resize(f.verts.size());
   out.normals.resize(f.verts.size());
@@ -28,8 +29,25 @@ FloatFrame decode_frame(const Frame& f) {
     out.positions[i] = position(f, i);
     out.normals[i] = normal(f.verts[i].normal);
   }
+}
+
+}  // namespace
+
+FloatFrame decode_frame(const Frame& f) {
+  FloatFrame out;
+  decode_into(f, out);
   return out;
 }
+
+namespace gltf {
+
+const FloatFrame& FrameSource::get(std::size_t i, FloatFrame& scratch) const {
+  if (!is_packed_) return floats_[i];
+  decode_into(packed_[i], scratch);  // the scratch's vectors are reused: no new pages a frame
+  return scratch;
+}
+
+}  // namespace gltf
 
 namespace gltf {
 
@@ -95,7 +113,8 @@ Geometry build_geometry(const MeshInput& mesh, const GltfOptions& o, bool meshop
   geo.expanded = expand(*mesh.model);
   geo.base = base;
   geo.indices = counter_clockwise(geo.expanded.indices);
-  if (meshopt && !geo.indices.empty()) optimise_order(geo, mesh.frames[base]);
+  FloatFrame scratch;
+  if (meshopt && !geo.indices.empty()) optimise_order(geo, mesh.frames.get(base, scratch));
   texcoords(geo, *mesh.model, o.uv);
   return geo;
 }
@@ -121,13 +140,16 @@ double finest_frame_step(std::span<const glm::vec3> budgets, float scale) {
 Grid quantisation_grid(const MeshInput& mesh, const Geometry& geo, float scale) {
   glm::vec3 lo(0.0f), hi(0.0f);
   bool first = true;
-  for (const FloatFrame& f : mesh.frames)
+  FloatFrame scratch;
+  for (std::size_t i = 0; i < mesh.frames.size(); ++i) {
+    const FloatFrame& f = mesh.frames.get(i, scratch);
     for (uint32_t v = 0; v < geo.vertices(); ++v) {
       const glm::vec3 p = vertex_position(f, geo, v, scale);
       lo = first ? p : glm::min(lo, p);
       hi = first ? p : glm::max(hi, p);
       first = false;
     }
+  }
   Grid grid;
   grid.centre = (lo + hi) * 0.5f;
   const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});

@@ -32,11 +32,32 @@ using I8x4 = std::array<int8_t, 4>;
 // ---------------------------------------------------------------------------------------------
 // (a) The scene: what each mesh is made of, before any encoding.
 
+// A mesh's frames, handed out one at a time: an MD2's keyframes stay packed (4 bytes a vertex)
+// and are decoded into the caller's scratch frame when asked for, so the writer never holds
+// every frame as floats (faerie: 1.7 MB and ~300 page faults); float frames (baked) are handed
+// out as they are.
+class FrameSource {
+ public:
+  FrameSource() = default;
+  explicit FrameSource(std::span<const FloatFrame> f) : floats_(f) {}
+  explicit FrameSource(std::span<const Frame> f) : packed_(f), is_packed_(true) {}
+  std::size_t size() const { return is_packed_ ? packed_.size() : floats_.size(); }
+  // Frame i: the float frame itself, or the keyframe decoded into `scratch` (valid until the
+  // next get with the same scratch).
+  const FloatFrame& get(std::size_t i, FloatFrame& scratch) const;
+  const std::string& name(std::size_t i) const { return is_packed_ ? packed_[i].name : floats_[i].name; }
+
+ private:
+  std::span<const FloatFrame> floats_;
+  std::span<const Frame> packed_;
+  bool is_packed_ = false;
+};
+
 // One mesh as the writer takes it: frames with their error budgets (half the MD2 step per
 // axis, Quake units; empty for float frames, which have none).
 struct MeshInput {
   const Model* model = nullptr;
-  std::span<const FloatFrame> frames;
+  FrameSource frames;
   std::span<const glm::vec3> budgets;
   std::span<const GltfSkin> skins;
   std::string name;

@@ -39,8 +39,8 @@ struct Encoder {
   }
   // The error of a decoded position against the frame's own, in Quake units, and against its
   // budget (glTF axes are Quake's y, z, x).
-  void measure(uint32_t fi, uint32_t v, const std::array<int32_t, 3>& q) const {
-    const glm::vec3 exact = pos(mesh.frames[fi], v);
+  void measure(const FloatFrame& frame, uint32_t fi, uint32_t v, const std::array<int32_t, 3>& q) const {
+    const glm::vec3 exact = pos(frame, v);
     const glm::vec3 budget = mesh.budgets.empty() ? glm::vec3(0.0f) : gltf_direction(mesh.budgets[fi]);
     for (int k = 0; k < 3; ++k) {
       const double decoded = static_cast<double>(grid.centre[k]) + grid.step * q[static_cast<std::size_t>(k)];
@@ -108,10 +108,12 @@ int quantised_texcoords(Encoder& en) {
 
 void base_quantised(Encoder& en, Base& base, tinygltf::Primitive& prim) {
   const uint32_t bf = en.geo.base;
+  FloatFrame scratch;
+  const FloatFrame& frame = en.mesh.frames.get(bf, scratch);
   base.qpos.resize(en.nv);
   for (uint32_t v = 0; v < en.nv; ++v) {
-    base.qpos[v] = en.quantise(en.mesh.frames[bf], v);
-    en.measure(bf, v, {base.qpos[v][0], base.qpos[v][1], base.qpos[v][2]});
+    base.qpos[v] = en.quantise(frame, v);
+    en.measure(frame, bf, v, {base.qpos[v][0], base.qpos[v][1], base.qpos[v][2]});
   }
   prim.attributes["POSITION"] = en.b.ints(base.qpos, TINYGLTF_COMPONENT_TYPE_SHORT, false, TINYGLTF_TYPE_VEC3, 3, true);
   base.qnrm.resize(en.nv);
@@ -178,14 +180,15 @@ struct Targets {
 };
 
 // Frame f's quantised deltas from the base, appended to `t` unless all zero.
-bool quantised_target(Encoder& en, const Base& base, uint32_t f, const std::vector<glm::vec3>& nrm, Targets& t) {
+bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f, const std::vector<glm::vec3>& nrm,
+                      Targets& t) {
   std::vector<I16x4> qd(en.nv);
   std::vector<I8x4> qn(en.nv);
   bool nonzero = false;
   for (uint32_t v = 0; v < en.nv; ++v) {
-    const I16x4 q = en.quantise(en.mesh.frames[f], v);
+    const I16x4 q = en.quantise(frame, v);
     for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
-    en.measure(f, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
+    en.measure(frame, f, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
     if (en.o.target_normals)
       for (int k = 0; k < 3; ++k) qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
     nonzero |= qd[v][0] || qd[v][1] || qd[v][2] || qn[v][0] || qn[v][1] || qn[v][2];
@@ -197,12 +200,12 @@ bool quantised_target(Encoder& en, const Base& base, uint32_t f, const std::vect
 }
 
 // Frame f's float deltas from the base as the target's own accessors, unless all zero.
-bool float_target(Encoder& en, const Base& base, uint32_t f, const std::vector<glm::vec3>& nrm,
+bool float_target(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
                   std::map<std::string, int>& target) {
   std::vector<glm::vec3> dp(en.nv), dn(en.nv);
   bool nonzero = false;
   for (uint32_t v = 0; v < en.nv; ++v) {
-    dp[v] = en.pos(en.mesh.frames[f], v) - base.pos[v];
+    dp[v] = en.pos(frame, v) - base.pos[v];
     dn[v] = en.o.target_normals ? nrm[v] - base.nrm[v] : glm::vec3(0.0f);
     nonzero |= dp[v] != glm::vec3(0.0f) || dn[v] != glm::vec3(0.0f);
   }
@@ -228,8 +231,9 @@ void quantised_target_accessors(Encoder& en, const Targets& t, tinygltf::Primiti
 
 // One morph target per frame other than the base, unless it equals the base exactly.
 void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
-  const std::span<const FloatFrame> frames = en.mesh.frames;
+  const FrameSource& frames = en.mesh.frames;
   out.target_of_frame.assign(frames.size(), -1);
+  FloatFrame scratch;
   Targets quantised;
   if (out.quantised) {  // every target's deltas, one after another: grown once, not copied as it grows
     quantised.qpos.reserve(std::size_t{en.nv} * frames.size());
@@ -237,15 +241,16 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
   }
   for (uint32_t f = 0; f < frames.size(); ++f) {
     if (f == en.geo.base) continue;
-    const std::vector<glm::vec3> nrm = frame_normals(frames[f], en.geo.expanded, en.st.normals_repaired);
+    const FloatFrame& frame = frames.get(f, scratch);
+    const std::vector<glm::vec3> nrm = frame_normals(frame, en.geo.expanded, en.st.normals_repaired);
     std::map<std::string, int> target;
-    if (!(out.quantised ? quantised_target(en, base, f, nrm, quantised) : float_target(en, base, f, nrm, target))) {
+    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised) : float_target(en, base, frame, nrm, target))) {
       ++en.st.zero_targets_dropped;  // this frame shows as all weights zero
       continue;
     }
     out.target_of_frame[f] = static_cast<int>(out.prim.targets.size());
     out.prim.targets.push_back(std::move(target));
-    out.target_names.emplace_back(frames[f].name.empty() ? "frame" + std::to_string(f) : frames[f].name);
+    out.target_names.emplace_back(frames.name(f).empty() ? "frame" + std::to_string(f) : frames.name(f));
   }
   if (out.quantised) quantised_target_accessors(en, quantised, out.prim);
   en.st.targets += static_cast<uint32_t>(out.prim.targets.size());
@@ -271,8 +276,10 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
   out.prim.mode = TINYGLTF_MODE_TRIANGLES;
   Base base;
   base.pos.resize(en.nv);
-  for (uint32_t v = 0; v < en.nv; ++v) base.pos[v] = en.pos(mesh.frames[geo.base], v);
-  base.nrm = frame_normals(mesh.frames[geo.base], geo.expanded, st.normals_repaired);
+  FloatFrame scratch;
+  const FloatFrame& base_frame = mesh.frames.get(geo.base, scratch);
+  for (uint32_t v = 0; v < en.nv; ++v) base.pos[v] = en.pos(base_frame, v);
+  base.nrm = frame_normals(base_frame, geo.expanded, st.normals_repaired);
   if (out.quantised) {
     base_quantised(en, base, out.prim);
   } else if (out.draco && !base_draco(en, base, out.prim)) {
