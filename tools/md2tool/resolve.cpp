@@ -4,6 +4,7 @@
 #include <future>
 #include <ostream>
 #include <thread>
+#include <utility>
 
 #include "cli.hpp"
 #include "commands.hpp"
@@ -138,16 +139,18 @@ md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const FileRef&
 }
 
 // Each image as PNG, several at once: deflate is most of a skin's cost (gekk's three 320x200
-// PCX skins, ~5 ms each), and a model's skins do not depend on each other. In input order.
-std::vector<std::vector<std::byte>> encode_pngs(const std::vector<md2::RgbaImage>& images) {
+// PCX skins, ~5 ms each), and a model's skins do not depend on each other. In input order;
+// each image is freed once it is encoded, so the peak holds the encoder's working set only.
+std::vector<std::vector<std::byte>> encode_pngs(std::vector<md2::RgbaImage>& images) {
   std::vector<std::vector<std::byte>> png(images.size());
   const std::size_t threads = std::min<std::size_t>(images.size(), std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::future<void>> workers;
   for (std::size_t t = 1; t < threads; ++t)  // this thread is the first worker
     workers.push_back(std::async(std::launch::async, [&, t] {
-      for (std::size_t i = t; i < images.size(); i += threads) png[i] = md2::encode_png(images[i]);
+      for (std::size_t i = t; i < images.size(); i += threads) png[i] = md2::encode_png(std::exchange(images[i], {}));
     }));
-  for (std::size_t i = 0; i < images.size(); i += std::max<std::size_t>(threads, 1)) png[i] = md2::encode_png(images[i]);
+  for (std::size_t i = 0; i < images.size(); i += std::max<std::size_t>(threads, 1))
+    png[i] = md2::encode_png(std::exchange(images[i], {}));
   for (auto& w : workers) w.get();
   return png;
 }
@@ -160,6 +163,7 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
   bool unavailable = false;
   std::vector<const FoundSkin*> used;
   std::vector<md2::RgbaImage> images;
+  std::vector<std::string> sizes;  // "WxH", for -v
   for (const FoundSkin& f : found) {
     const std::string& where = f.file.shown;
     ReadResult in = read_ref(f.file, kMaxImageFile);
@@ -182,14 +186,14 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
     if (has_error(d)) return kExitBadInput;
     if (!img.image) continue;
     used.push_back(&f);
+    sizes.push_back(std::to_string(img.image->width) + "x" + std::to_string(img.image->height));
     images.push_back(std::move(*img.image));
   }
   std::vector<std::vector<std::byte>> png = encode_pngs(images);
   for (std::size_t i = 0; i < used.size(); ++i) {
     skins.push_back({used[i]->name, std::move(png[i])});
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << images[i].width << "x"
-              << images[i].height << ")\n";
+      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << sizes[i] << ")\n";
   }
   return kExitOk;
 }
