@@ -121,7 +121,7 @@ fuzz-smoke: fuzz-build
 	  rm -rf $(FUZZ_BUILD)/smoke/$$t; mkdir -p $(FUZZ_BUILD)/smoke/$$t; \
 	  echo "fuzz_$$t: regressions, kept corpus, seeds and $(SMOKE_RUNS) runs from seed 1"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -seed=1 -runs=$(SMOKE_RUNS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
-	     -print_final_stats=1 smoke/$$t $$([ -d fuzz/corpus/$$t ] && echo $(CURDIR)/fuzz/corpus/$$t) seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
+	     -print_final_stats=1 smoke/$$t $$([ -d $(CURDIR)/fuzz/corpus/$$t ] && echo $(CURDIR)/fuzz/corpus/$$t) seeds/$$t $(CURDIR)/fuzz/regressions/$$t >fuzz_$$t.log 2>&1) || $(FUZZ_REPORT); \
 	  grep -E "stat::number_of_executed_units" $(FUZZ_BUILD)/fuzz_$$t.log | tail -1; \
 	done
 
