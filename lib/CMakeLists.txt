@@ -27,6 +27,13 @@ add_library(md2_objects OBJECT
   src/gltf_materials.cpp
   src/gltf_primitive.cpp
   src/image.cpp
+  src/image_convert.cpp
+  src/import_build.cpp
+  src/import_gltf.cpp
+  src/import_gltf_accessor.cpp
+  src/import_gltf_anim.cpp
+  src/import_gltf_scene.cpp
+  src/import_obj.cpp
   src/normals.cpp
   src/obj.cpp
   src/pak.cpp
@@ -82,7 +89,7 @@ set_target_properties(md2_shared PROPERTIES OUTPUT_NAME md2 EXPORT_NAME md2
 # picked up at link time.
 # Draco's headers do not build cleanly under the project's warnings.
 set_source_files_properties(src/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
-set_source_files_properties(src/gltf.cpp src/gltf_animation.cpp src/gltf_buffer.cpp src/gltf_geometry.cpp
+set_source_files_properties(src/import_gltf.cpp src/import_gltf_accessor.cpp src/import_gltf_anim.cpp src/import_gltf_scene.cpp src/gltf.cpp src/gltf_animation.cpp src/gltf_buffer.cpp src/gltf_geometry.cpp
   src/gltf_materials.cpp src/gltf_primitive.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")
 
 # Installed as libmd2 (shared: runtime component "lib", namelink with the headers) and its one

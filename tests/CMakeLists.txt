@@ -28,6 +28,9 @@ add_executable(md2_tests
   test_doc_images.cpp
   test_vat.cpp
   test_png.cpp
+  test_image_convert.cpp
+  test_import_obj.cpp
+  test_import_gltf.cpp
 )
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.

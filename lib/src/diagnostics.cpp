@@ -118,9 +118,32 @@ constexpr CodeInfo kTable[] = {
     {Code::PAK_ENTRY_DUPLICATE, "PAK_ENTRY_DUPLICATE", warning,
      "entry {0} ({1}) repeats the name of entry {2}", "the first is used, as Quake 2 does"},
     {Code::PAK_ENTRY_NOT_FOUND, "PAK_ENTRY_NOT_FOUND", error, "no usable entry named {0}", "nothing is read"},
+    {Code::IMPORT_PARSE, "IMPORT_PARSE", error, "not a glTF 2.0 file that can be read: {0}", "refused"},
+    {Code::IMPORT_URI_REFUSED, "IMPORT_URI_REFUSED", error, "{0} {1} is refused: {2}",
+     "refused: buffers and images must lie inside the input's folder (no absolute path, '..' or link out of it)"},
+    {Code::IMPORT_RESOURCE_MISSING, "IMPORT_RESOURCE_MISSING", error, "{0} {1} cannot be read: {2}", "refused"},
+    {Code::IMPORT_ACCESSOR_BAD, "IMPORT_ACCESSOR_BAD", error, "accessor {0} ({1}): {2}", "refused"},
+    {Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS, "IMPORT_ACCESSOR_OUT_OF_BOUNDS", error,
+     "accessor {0} reads past its {1}: {2}", "refused before anything is allocated or read"},
+    {Code::IMPORT_NODE_CYCLE, "IMPORT_NODE_CYCLE", error, "node {0} is its own ancestor, or has two parents",
+     "refused"},
+    {Code::IMPORT_UNSUPPORTED, "IMPORT_UNSUPPORTED", error, "{0} is not supported: {1}", "refused"},
+    {Code::IMPORT_NO_GEOMETRY, "IMPORT_NO_GEOMETRY", error, "no triangles to convert{0}", "refused"},
+    {Code::IMPORT_OVER_LIMIT, "IMPORT_OVER_LIMIT", error, "{0} {1} is over the limit of {2}",
+     "refused (the MD2 format or this reader's bound)"},
+    {Code::IMPORT_OBJ_SYNTAX, "IMPORT_OBJ_SYNTAX", error, "{0} line {1}: {2}", "refused"},
+    {Code::IMPORT_OBJ_MISMATCH, "IMPORT_OBJ_MISMATCH", error, "{0}: {1} differs from the first frame's",
+     "refused: an OBJ sequence must keep its faces and texcoords, only positions and normals move"},
+    {Code::IMPORT_MATERIALS_MERGED, "IMPORT_MATERIALS_MERGED", warning,
+     "{0} materials with their own textures: an MD2 has one skin layout, the first texture ({1}) is used",
+     "the other primitives keep their texcoords on the first texture"},
+    {Code::IMPORT_ENGINE_REFUSES, "IMPORT_ENGINE_REFUSES", error, "no engine would load the result: {0}",
+     "nothing is written"},
+    {Code::IMPORT_ENGINE_WARNS, "IMPORT_ENGINE_WARNS", warning, "{0} would not load it: {1}",
+     "written; --strict refuses it"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::PAK_ENTRY_NOT_FOUND) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ENGINE_WARNS) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

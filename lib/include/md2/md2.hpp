@@ -116,6 +116,22 @@ enum class Code : uint16_t {
   PAK_ENTRY_OUT_OF_RANGE,
   PAK_ENTRY_DUPLICATE,
   PAK_ENTRY_NOT_FOUND,
+  // Import (glTF / OBJ -> MD2): the offset is the byte offset in the input file of what is
+  // wrong when it is known (an accessor's data, an OBJ line), else 0.
+  IMPORT_PARSE,
+  IMPORT_URI_REFUSED,
+  IMPORT_RESOURCE_MISSING,
+  IMPORT_ACCESSOR_BAD,
+  IMPORT_ACCESSOR_OUT_OF_BOUNDS,
+  IMPORT_NODE_CYCLE,
+  IMPORT_UNSUPPORTED,
+  IMPORT_NO_GEOMETRY,
+  IMPORT_OVER_LIMIT,
+  IMPORT_OBJ_SYNTAX,
+  IMPORT_OBJ_MISMATCH,
+  IMPORT_MATERIALS_MERGED,
+  IMPORT_ENGINE_REFUSES,
+  IMPORT_ENGINE_WARNS,
 };
 
 struct CodeInfo {
@@ -426,6 +442,15 @@ ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallba
 // Empty when the image is empty or its pixels are not width * height * 4 bytes.
 enum class PngLayout : uint8_t { smallest, rgba };
 std::vector<std::byte> encode_png(const RgbaImage& image, PngLayout layout = PngLayout::smallest);
+// Truecolour to a palette: each pixel the nearest palette colour (squared RGB distance, the
+// lowest index on a tie; alpha ignored), or with dither Floyd-Steinberg error diffusion in
+// serpentine order. The image's palette is `palette`.
+IndexedImage quantize_to_palette(const RgbaImage& image, const Palette& palette, bool dither);
+// Resampled to width x height (stb_image_resize, sRGB-aware, clamped edges); the same image when
+// the size is unchanged; empty when either side is 0 or over kMaxImageSize.
+RgbaImage resize_image(const RgbaImage& image, uint32_t width, uint32_t height);
+// Uncompressed 32-bit TGA, top row first (stb_image_write); empty for an empty image.
+std::vector<std::byte> encode_tga(const RgbaImage& image);
 
 // ---------------------------------------------------------------------------------------------
 // glTF 2.0 writer (tinygltf lives behind this one stage). Quake is Z-up with +X forward; glTF
@@ -578,6 +603,71 @@ Vat make_vat(const Model& model, std::span<const FloatFrame> frames, const VatOp
 // Texels remapped into [0, 1] per channel, (x - min) / (max - min) (0 where an axis has no
 // extent; alpha is 1), and rounded to `levels` steps: 255 for 8-bit, 65535 for 16-bit images.
 std::vector<uint16_t> vat_quantize(std::span<const float> texels, glm::vec3 min, glm::vec3 max, uint32_t levels);
+
+// ---------------------------------------------------------------------------------------------
+// Import: glTF 2.0 and OBJ sequences back to MD2 (docs/import.md). A reader gives an
+// ImportedMesh, the neutral form of an animated triangle mesh in Quake axes and units;
+// build_model welds, quantises and lays it out as an MD2.
+struct ImportedMesh {
+  std::vector<glm::vec2> texcoords;  // per vertex, (0, 0) the image's top-left as glTF's
+  std::vector<uint32_t> indices;     // three per triangle, in the source's (glTF) winding
+  // Per frame, one position per vertex (Quake units, Z up) and one normal per vertex, or no
+  // normals when the source has none (build_model computes them).
+  std::vector<FloatFrame> frames;
+  std::vector<Clip> clips;    // frame ranges, the frames named by build_model
+  std::vector<std::byte> image;  // the base colour texture's file bytes; empty: none
+  std::string image_name;        // its URI or name (messages, the default skin name)
+  std::vector<Diagnostic> notes;  // warnings on the way (e.g. IMPORT_MATERIALS_MERGED)
+};
+struct ImportResult {
+  std::optional<ImportedMesh> mesh;  // set when no error was found
+  std::vector<Diagnostic> diagnostics;
+};
+
+// The files a .gltf names (a buffer's or an image's URI, percent-decoded, already checked by
+// unsafe_path_reason): true with `bytes` filled, or false with `error` saying why. The caller
+// (tools/) opens them, inside the input's folder. Data URIs and GLB chunks never reach it.
+using ResourceReader = bool (*)(void* user, std::string_view uri, std::vector<std::byte>& bytes, std::string& error);
+
+enum class SampleMode : uint8_t { fps, keys };
+struct ImportOptions {
+  float scale = 1.0f / 32.0f;  // metres per Quake unit, as convert writes: positions / scale
+  float fps = 10.0f;           // samples per second of each animation (SampleMode::fps)
+  SampleMode sample = SampleMode::fps;  // keys: at each keyframe time of the animation's channels
+  std::string mesh;             // only nodes whose mesh has this name; empty: every mesh
+  uint32_t max_frames = 1u << 16;    // more samples than this in all: IMPORT_OVER_LIMIT
+  uint64_t max_vertices = 1u << 20;  // source vertices over all primitives
+};
+// glTF 2.0 (.glb or .gltf text). Every primitive of the default scene (triangles) is merged in
+// world space; each animation (morph weights: LINEAR, STEP, CUBICSPLINE, sparse; node TRS for
+// skins, linear blend skinning on the CPU) becomes a clip sampled at options.fps (or its keys);
+// a looping animation's closing key (equal to its first) is not sampled twice; no animation:
+// one frame. Hostile input is refused with a code: URIs outside the folder, counts, strides and
+// offsets past their buffers, node cycles.
+ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user, const ImportOptions& options);
+// An OBJ sequence, one text a frame in order (v, vt, vn, f; faces fanned into triangles): every
+// frame must have the same faces and texcoords, only positions and normals may change.
+// Y up and 1/scale as convert writes OBJ; `mtllib`'s first map_Kd is returned as image_name
+// (the caller reads it). One clip holds every frame, at options.fps.
+ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::span<const std::string_view> names,
+                                 const ImportOptions& options);
+
+struct BuildOptions {
+  int32_t skin_width = 256, skin_height = 256;  // st = texcoord * size, rounded
+  std::string skin_name;                        // empty: no skin name in the MD2
+};
+struct BuildResult {
+  std::optional<Model> model;
+  std::vector<Diagnostic> diagnostics;  // IMPORT_OVER_LIMIT past the format's own limits
+};
+// Welds vertices whose positions are equal in every frame into one MD2 vertex (in order of
+// first use) and texcoords into st pairs, takes each frame's normals as the nearest of the 162
+// (computed from the faces when the source has none), quantises each frame with its own
+// bounds (quantize_frame), names frames <clip><N> (N from 1; a '_' before N when the clip name
+// ends in a digit; at most 15 characters), and builds the glcmds.
+BuildResult build_model(const ImportedMesh& mesh, const BuildOptions& options);
+// The engines' verdicts on a model as encode() writes it.
+std::vector<EngineVerdict> engine_verdicts(const Model& model);
 
 // ---------------------------------------------------------------------------------------------
 // Render: offscreen OpenGL through EGL with no display (surfaceless Mesa, llvmpipe without a

@@ -1,0 +1,2 @@
+// In progress.
+#include "md2/md2.hpp"
