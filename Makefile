@@ -18,7 +18,7 @@ ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 # make fuzz FUZZ_TARGETS=md2 FUZZ_RUNS=10000000: one target, stopped after that many executions.
-FUZZ_TARGETS ?= md2 image clips pak oiio
+FUZZ_TARGETS ?= md2 image clips pak gltf oiio
 FUZZ_RUNS ?=
 FUZZ_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS))
 SMOKE_RUNS ?= 6000
@@ -88,7 +88,7 @@ test-asan: deps-test
 
 fuzz-build: deps-test
 	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DMD2_BUILD_TESTS=OFF $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_oiio md2-fuzz-seeds
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_gltf fuzz_oiio md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
 # Runs every fuzz target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=600) or FUZZ_RUNS executions

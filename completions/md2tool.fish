@@ -7,7 +7,7 @@ complete -c md2tool -f
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a info -d 'Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a render-thumbnail -d 'Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a bake-frames -d 'Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a convert -d 'Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a convert -d 'Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins), or glTF/OBJ back to MD2'
 complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a make-sample -d 'Write the built-in sample model (sample.md2 + skin.pcx)'
 
 # Global options, before or after the command.
@@ -99,7 +99,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -l vat-max-widt
 complete -c md2tool -n '__fish_seen_subcommand_from bake-frames' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
 
 # md2tool convert
-complete -c md2tool -n '__fish_seen_subcommand_from convert' -s o -l output -r -F -d 'Output file for one input: .glb, .gltf or .obj (default: <stem>.glb here)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -s o -l output -r -F -d 'Output file for one input: .glb, .gltf or .obj'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l out-dir -x -a '(__fish_complete_directories)' -d 'Output folder (created if missing)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l format -x -a 'glb gltf obj' -d 'Container when no -o names one'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l clips -r -F -a 'auto stem q2player none' -d 'auto (q2player for 198 frames, else stem), stem, q2player, none, or a clips file of name first last [fps] [loop|once] lines'
@@ -120,6 +120,12 @@ complete -c md2tool -n '__fish_seen_subcommand_from convert' -l target-normals -
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l strict -d 'Treat warnings as errors'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l frame -x -d 'One frame only: OBJ\'s frame (default 0)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l all-frames -d 'OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l sample -x -a 'fps keys' -d 'glTF input: sample each animation at --fps, or at its own keyframe times (keys)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l mesh -x -d 'glTF input: only the meshes (or nodes) of this name'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-format -x -a 'pcx png tga' -d 'MD2 output: the skin file, pcx (in the palette; default) or png/tga (for source ports that load them)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-size -x -d 'MD2 output: resample the skin to WxH (default: the texture\'s size)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-path -x -d 'MD2 output: the skin name stored in the MD2 (default: the output\'s path from its models/ or players/ folder, <stem>.pcx)'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l dither -d 'MD2 output: Floyd-Steinberg dithering into the palette (PCX skins)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -s r -l recursive -d 'Folders: take every subfolder\'s models too'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -s j -l jobs -x -d 'Worker threads (default: the number of cores)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l fail-fast -d 'Stop at the first failed input (default: keep going)'

@@ -15,11 +15,38 @@ static void put(const fs::path& p, std::span<const std::byte> b) {
 
 void write_oiio_seeds(const fs::path& dir);  // make_oiio_seeds.cpp
 
+// The reverse direction's seeds: md2tool's own glTF outputs of the sample and of a tiny model
+// (float, quantised, meshopt, text with a data URI, step weights on another base frame, a PNG
+// skin) and an OBJ sequence.
+static void write_gltf_seeds(const fs::path& dir, const md2::Model& tiny) {
+  const md2::Sample s = md2::make_sample();
+  const std::vector<md2::GltfSkin> skin = {{"skin", md2::encode_png(md2::to_rgba(s.skin))}};
+  const auto clips = md2::make_clips(s.model, md2::ClipMode::automatic);
+  md2::GltfOptions q, m, t, st;
+  q.quantize = true;
+  m.compression = md2::GltfCompression::meshopt;
+  t.binary = false;
+  t.bin_uri = "tiny.bin";
+  st.interpolation = md2::Interpolation::step;
+  st.base_frame = 2;
+  put(dir / "sample.glb", md2::write_gltf(s.model, clips, {}, {}).glb());
+  put(dir / "sample_q.glb", md2::write_gltf(s.model, clips, {}, q).glb());
+  put(dir / "sample_meshopt.glb", md2::write_gltf(s.model, clips, {}, m).glb());
+  put(dir / "sample_step.glb", md2::write_gltf(s.model, clips, {}, st).glb());
+  put(dir / "tiny_skin.glb", md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), skin, {}).glb());
+  const std::string text = md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, t).json;
+  put(dir / "tiny.gltf", std::as_bytes(std::span(text)));
+  std::string obj;
+  for (std::size_t f = 0; f < tiny.frames.size(); ++f)
+    obj += (f ? "\n#frame\n" : "") + md2::write_obj(tiny, md2::decode_frame(tiny.frames[f]), {});
+  put(dir / "tiny.obj", std::as_bytes(std::span(obj)));
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) return 1;
   const fs::path out = argv[1];
   write_oiio_seeds(out / "oiio");
-  for (const char* d : {"md2", "image", "clips", "pak"}) fs::create_directories(out / d);
+  for (const char* d : {"md2", "image", "clips", "pak", "gltf"}) fs::create_directories(out / d);
   const md2::Sample s = md2::make_sample();
   put(out / "md2" / "sample.md2", md2::encode(s.model));
   md2::Model tiny;
@@ -88,6 +115,7 @@ int main(int argc, char** argv) {
     put(out / "pak" / "game.pak", pak);
   }
   put(out / "image" / "skin.png", md2::encode_png(md2::to_rgba(s.skin)));
+  write_gltf_seeds(out / "gltf", tiny);
   const std::string clips = "\x13# name first last [fps] [loop|once]\nstand 0 3\nrun 4 9 15 loop\ndeath 14 18 once\n";
   put(out / "clips" / "clips.txt", std::as_bytes(std::span(clips)));
   return 0;

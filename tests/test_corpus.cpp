@@ -12,6 +12,7 @@
 
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
+#include "import_check.hpp"
 
 using namespace md2test;
 namespace fs = std::filesystem;
@@ -241,4 +242,32 @@ TEST(Corpus, ByteFlipMutantsNeverCrashAnyCommand) {
   }
   EXPECT_GT(runs, 300u);
   EXPECT_GT(accepted, 0u) << "some mutants should still be valid models";
+}
+
+// MD2 -> convert -> glTF -> convert -> MD2 on every valid model: the same drawn triangles and
+// st, the same clips and frame count, every frame within half of its own step (tests/import_check.hpp).
+TEST(Corpus, GltfRoundTripKeepsTrianglesClipsAndPositions) {
+  SKIP_WITHOUT_CORPUS();
+  int checked = 0;
+  for (const Row& row : manifest()) {
+    if (known_broken(row)) continue;
+    SCOPED_TRACE(row.path);
+    const md2::DecodeResult r = md2::decode(read(row.path));
+    ASSERT_TRUE(r.ok());
+    const md2::Model& m = *r.model;
+    const std::vector<md2::Clip> clips = md2::make_clips(m, md2::ClipMode::automatic);
+    const md2::ImportResult in = md2::import_gltf(md2::write_gltf(m, clips, {}, {}).glb(), nullptr, nullptr, {});
+    ASSERT_TRUE(in.mesh) << md2::message(in.diagnostics.at(0));
+    const md2::BuildResult b = md2::build_model(*in.mesh, {m.skinwidth, m.skinheight, "skin.pcx"});
+    ASSERT_TRUE(b.model) << md2::message(b.diagnostics.at(0));
+    // Frames equal to the base carry no morph target: a model whose every frame is the same
+    // has no animation in glTF and comes back as its one frame (docs/import.md).
+    const md2::FloatFrame first = md2::decode_frame(m.frames[0]);
+    const bool still = std::all_of(m.frames.begin(), m.frames.end(), [&](const md2::Frame& f) { return md2::decode_frame(f).positions == first.positions; });
+    md2::Model one = m;
+    if (still) one.frames.resize(1);
+    md2test::expect_same_model(one, *b.model, 1.0);
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
 }

@@ -232,7 +232,7 @@ TEST(Diagnostics, CodeNamesAreUniqueAndStable) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     const bool known_prefix = info.name.starts_with("MD2_") || info.name.starts_with("SKIN_") ||
                               info.name.starts_with("IMAGE_") || info.name.starts_with("CLIPS_") || info.name.starts_with("PAK_") ||
-                              info.name.starts_with("PALETTE_") || info.name.starts_with("PLAYER_");
+                              info.name.starts_with("PALETTE_") || info.name.starts_with("PLAYER_") || info.name.starts_with("IMPORT_");
     EXPECT_TRUE(known_prefix) << info.name;
   }
   EXPECT_EQ(md2::code_info(Code::MD2_SECTION_OUT_OF_BOUNDS).name, "MD2_SECTION_OUT_OF_BOUNDS");

@@ -1,2 +1,456 @@
-// In progress.
+// glTF -> MD2: md2tool's own glTF outputs read back (every option set) give the MD2's triangles,
+// st, clips and frames within half of each frame's step; a skinned glTF built here gives the
+// linear blend skinning formula at each sample; hostile files get their codes.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "helpers.hpp"
+#include "import_check.hpp"
+
+namespace {
+
+using nlohmann::json;
+using md2test::Bytes;
+
+md2::ImportResult import_bytes(const Bytes& b, const md2::ImportOptions& o = {}) { return md2::import_gltf(b, nullptr, nullptr, o); }
+
+// Serves one file: a text glTF's .bin.
+struct Served {
+  std::string uri;
+  const std::vector<std::byte>* bytes = nullptr;
+  int calls = 0;
+};
+bool serve(void* user, std::string_view uri, std::vector<std::byte>& bytes, std::string& error) {
+  auto* s = static_cast<Served*>(user);
+  ++s->calls;
+  if (uri != s->uri) return error = "not served", false;
+  bytes = *s->bytes;
+  return true;
+}
+
+struct Variant {
+  const char* name;
+  md2::GltfOptions options;
+};
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v;
+  v.push_back({"float", {}});
+  md2::GltfOptions q;
+  q.quantize = true;
+  v.push_back({"quantize", q});
+  md2::GltfOptions mo;
+  mo.compression = md2::GltfCompression::meshopt;
+  v.push_back({"meshopt", mo});
+  md2::GltfOptions st;
+  st.interpolation = md2::Interpolation::step;
+  st.weights = md2::WeightsLayout::dense;
+  st.base_frame = 3;
+  v.push_back({"step-dense-base3", st});
+  md2::GltfOptions dr;
+  dr.target_normals = false;
+  dr.binary = false;
+  dr.bin_uri = "model.bin";  // a text glTF with its buffer beside it
+  v.push_back({"text-no-target-normals", dr});
+  md2::GltfOptions sc;
+  sc.scale = 0.5f;
+  v.push_back({"scale", sc});
+  return v;
+}
+
+Bytes gltf_bytes(const md2::GltfOutput& out, bool binary) {
+  if (binary) return out.glb();
+  return Bytes(reinterpret_cast<const std::byte*>(out.json.data()), reinterpret_cast<const std::byte*>(out.json.data() + out.json.size()));
+}
+
+TEST(ImportGltf, EveryWriterOptionRoundTripsTheSample) {
+  const md2::Sample sample = md2::make_sample();
+  const md2::Model& m = sample.model;
+  const std::vector<md2::Clip> clips = md2::make_clips(m, md2::ClipMode::automatic);
+  for (const Variant& v : variants()) {
+    SCOPED_TRACE(v.name);
+    md2::GltfOptions o = v.options;
+    const md2::GltfOutput out = md2::write_gltf(m, clips, {}, o);
+    md2::ImportOptions io;
+    io.scale = o.scale;
+    Served served{"model.bin", &out.bin};
+    const md2::ImportResult r = md2::import_gltf(gltf_bytes(out, o.binary), &serve, &served, io);
+    EXPECT_EQ(served.calls, o.binary ? 0 : 1);
+    ASSERT_TRUE(r.mesh) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+    const md2::BuildResult b = md2::build_model(*r.mesh, {m.skinwidth, m.skinheight, "models/x/skin.pcx"});
+    ASSERT_TRUE(b.model);
+    // Quantised output is within the MD2's half step of the original, and the importer's
+    // quantisation adds its own half step of the new frame's range.
+    md2test::expect_same_model(m, *b.model, o.quantize || o.compression != md2::GltfCompression::none ? 2.0 : 1.0);
+  }
+}
+
+TEST(ImportGltf, SampleKeysTakesEachKeyframe) {
+  const md2::Model m = md2::make_sample().model;
+  const std::vector<md2::Clip> clips = md2::make_clips(m, md2::ClipMode::automatic);
+  const md2::GltfOutput out = md2::write_gltf(m, clips, {}, {});
+  md2::ImportOptions io;
+  io.sample = md2::SampleMode::keys;
+  const md2::ImportResult r = import_bytes(out.glb(), io);
+  ASSERT_TRUE(r.mesh);
+  EXPECT_EQ(r.mesh->frames.size(), m.frames.size());
+  ASSERT_EQ(r.mesh->clips.size(), clips.size());
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    EXPECT_EQ(r.mesh->clips[c].name, clips[c].name);
+    EXPECT_EQ(r.mesh->clips[c].first, clips[c].first);
+    EXPECT_EQ(r.mesh->clips[c].last, clips[c].last);
+    EXPECT_EQ(r.mesh->clips[c].loop, clips[c].loop);
+  }
+}
+
+TEST(ImportGltf, AHigherRateInterpolatesLikeTheEngine) {
+  const md2::Model m = md2::make_sample().model;
+  const std::vector<md2::Clip> clips = md2::make_clips(m, md2::ClipMode::automatic);
+  const md2::GltfOutput out = md2::write_gltf(m, clips, {}, {});
+  md2::ImportOptions io;
+  io.fps = 20.0f;  // one in-between per keyframe interval
+  const md2::ImportResult r = import_bytes(out.glb(), io);
+  ASSERT_TRUE(r.mesh);
+  const md2::Clip& c = clips[0];
+  const md2::Clip& got = r.mesh->clips[0];
+  const uint32_t n = c.last - c.first + 1;
+  ASSERT_EQ(got.last - got.first + 1, c.loop ? 2 * n : 2 * n - 1);
+  // Sample 1 lies halfway between keyframes 0 and 1: the lerp of their decoded positions.
+  const md2::FloatFrame a = md2::decode_frame(m.frames[c.first]), b = md2::decode_frame(m.frames[c.first + 1]);
+  const md2::FloatFrame& mid = r.mesh->frames[got.first + 1];
+  const md2::ExpandedMesh e = md2::expand(m);
+  for (std::size_t v = 0; v < e.xyz.size(); ++v) {
+    const glm::vec3 want = 0.5f * (a.positions[e.xyz[v]] + b.positions[e.xyz[v]]);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(mid.positions[v][k], want[k], 1e-3f);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A glTF built here: a GLB from JSON and a binary chunk.
+Bytes glb(const json& j, const std::vector<uint8_t>& bin) {
+  std::string text = j.dump();
+  while (text.size() % 4) text += ' ';
+  std::vector<uint8_t> b = bin;
+  while (b.size() % 4) b.push_back(0);
+  Bytes out(12 + 8 + text.size() + (b.empty() ? 0 : 8 + b.size()));
+  auto put = [&](std::size_t at, uint32_t v) { std::memcpy(out.data() + at, &v, 4); };
+  put(0, 0x46546C67u), put(4, 2), put(8, static_cast<uint32_t>(out.size())), put(12, static_cast<uint32_t>(text.size())), put(16, 0x4E4F534Au);
+  std::memcpy(out.data() + 20, text.data(), text.size());
+  if (!b.empty()) {
+    put(20 + text.size(), static_cast<uint32_t>(b.size())), put(24 + text.size(), 0x004E4942u);
+    std::memcpy(out.data() + 28 + text.size(), b.data(), b.size());
+  }
+  return out;
+}
+
+template <class T>
+std::size_t append(std::vector<uint8_t>& bin, const std::vector<T>& v) {
+  while (bin.size() % 4) bin.push_back(0);
+  const std::size_t at = bin.size();
+  bin.resize(at + v.size() * sizeof(T));
+  std::memcpy(bin.data() + at, v.data(), v.size() * sizeof(T));
+  return at;
+}
+
+// Two joints: a root at the origin and a child at y = 1 that turns 90 degrees about Z in one
+// second. Six vertices in a column: y = 0 on the root, y = 2 on the child, y = 1 half each.
+struct SkinnedScene {
+  json j;
+  std::vector<uint8_t> bin;
+  std::vector<glm::vec3> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}, {1, 2, 0}};
+  std::vector<glm::vec4> weights{{1, 0, 0, 0}, {1, 0, 0, 0}, {0.5f, 0.5f, 0, 0}, {0.5f, 0.5f, 0, 0}, {0, 1, 0, 0}, {0, 1, 0, 0}};
+
+  SkinnedScene() {
+    std::vector<float> p;
+    for (const glm::vec3& v : positions) p.insert(p.end(), {v.x, v.y, v.z});
+    std::vector<uint8_t> joints;
+    for (int v = 0; v < 6; ++v) joints.insert(joints.end(), {0, 1, 0, 0});
+    std::vector<float> w;
+    for (const glm::vec4& v : weights) w.insert(w.end(), {v.x, v.y, v.z, v.w});
+    const glm::mat4 ibm0(1.0f), ibm1 = glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0));
+    std::vector<float> ibm(32);
+    std::memcpy(ibm.data(), &ibm0[0][0], 64), std::memcpy(ibm.data() + 16, &ibm1[0][0], 64);
+    const std::vector<uint16_t> idx{0, 1, 3, 0, 3, 2, 2, 3, 5, 2, 5, 4};
+    const std::vector<float> times{0.0f, 1.0f};
+    const glm::quat q1 = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1));
+    const std::vector<float> rot{0, 0, 0, 1, q1.x, q1.y, q1.z, q1.w};
+    const std::size_t o_p = append(bin, p), o_j = append(bin, joints), o_w = append(bin, w), o_ibm = append(bin, ibm),
+                      o_i = append(bin, idx), o_t = append(bin, times), o_r = append(bin, rot);
+    auto view = [&](std::size_t at, std::size_t len) { return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}}; };
+    j = {{"asset", {{"version", "2.0"}}},
+         {"scene", 0},
+         {"scenes", {{{"nodes", {0, 2}}}}},
+         {"nodes", {{{"name", "root"}, {"children", {1}}}, {{"name", "arm"}, {"translation", {0, 1, 0}}},
+                    {{"name", "body"}, {"mesh", 0}, {"skin", 0}, {"translation", {50, 50, 50}}}}},
+         {"skins", {{{"joints", {0, 1}}, {"inverseBindMatrices", 3}}}},
+         {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}, {"indices", 4}}}}}}},
+         {"animations", {{{"name", "bend"}, {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}},
+                          {"samplers", {{{"input", 5}, {"output", 6}, {"interpolation", "LINEAR"}}}}}}},
+         {"accessors",
+          {{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 2, 0}}},
+           {{"bufferView", 1}, {"componentType", 5121}, {"count", 6}, {"type", "VEC4"}},
+           {{"bufferView", 2}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}},
+           {{"bufferView", 3}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}},
+           {{"bufferView", 4}, {"componentType", 5123}, {"count", 12}, {"type", "SCALAR"}},
+           {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+           {{"bufferView", 6}, {"componentType", 5126}, {"count", 2}, {"type", "VEC4"}}}},
+         {"bufferViews", {view(o_p, 72), view(o_j, 24), view(o_w, 96), view(o_ibm, 128), view(o_i, 24), view(o_t, 8), view(o_r, 32)}},
+         {"buffers", {{{"byteLength", 0}}}}};
+    while (bin.size() % 4) bin.push_back(0);
+    j["buffers"][0]["byteLength"] = bin.size();
+  }
+  Bytes bytes() const { return glb(j, bin); }
+};
+
+TEST(ImportGltf, SkinnedMeshFollowsLinearBlendSkinning) {
+  const SkinnedScene s;
+  md2::ImportOptions io;
+  io.scale = 1.0f;
+  io.fps = 4.0f;
+  const md2::ImportResult r = import_bytes(s.bytes(), io);
+  ASSERT_TRUE(r.mesh) << md2::message(r.diagnostics.at(0));
+  ASSERT_EQ(r.mesh->frames.size(), 5u);  // 0, 0.25, ..., 1 s: the end differs from the start
+  ASSERT_EQ(r.mesh->clips.size(), 1u);
+  EXPECT_EQ(r.mesh->clips[0].name, "bend");
+  EXPECT_FALSE(r.mesh->clips[0].loop);
+  for (std::size_t f = 0; f < 5; ++f) {
+    const float t = static_cast<float>(f) / 4.0f;
+    // The formula: joint matrices world * inverse bind; the mesh node's own transform is
+    // ignored for a skinned mesh (glTF 2.0, 3.7.3).
+    const glm::mat4 j0(1.0f);
+    const glm::mat4 j1 = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)) *
+                         glm::mat4_cast(glm::angleAxis(glm::radians(90.0f * t), glm::vec3(0, 0, 1))) *
+                         glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0));
+    for (std::size_t v = 0; v < s.positions.size(); ++v) {
+      const glm::mat4 skin = s.weights[v].x * j0 + s.weights[v].y * j1;
+      const glm::vec3 g = glm::vec3(skin * glm::vec4(s.positions[v], 1.0f));
+      const glm::vec3 quake(g.z, g.x, g.y);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.mesh->frames[f].positions[v][k], quake[k], 1e-5f) << "frame " << f << " vertex " << v;
+    }
+  }
+  const md2::BuildResult b = md2::build_model(*r.mesh, {});
+  ASSERT_TRUE(b.model);
+  EXPECT_EQ(b.model->frames.size(), 5u);
+  EXPECT_EQ(b.model->frames[0].name, "bend1");
+  EXPECT_EQ(b.model->num_xyz, 6u);
+  EXPECT_EQ(b.model->tris.size(), 4u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile input: each gets its code and no mesh, and no file is asked for.
+struct Asked {
+  int calls = 0;
+};
+bool count_reads(void* user, std::string_view, std::vector<std::byte>&, std::string& error) {
+  ++static_cast<Asked*>(user)->calls;
+  error = "refused in the test";
+  return false;
+}
+
+md2::Code code_of(const Bytes& b, int* calls = nullptr) {
+  Asked asked;
+  const md2::ImportResult r = md2::import_gltf(b, &count_reads, &asked, {});
+  if (calls) *calls = asked.calls;
+  EXPECT_FALSE(r.mesh);
+  return r.diagnostics.empty() ? md2::Code::MD2_BAD_IDENT : r.diagnostics[0].code;
+}
+
+TEST(ImportGltf, UriEscapesAreRefusedBeforeAnyRead) {
+  for (const char* uri : {"../outside.bin", "/etc/passwd", "sub/../../outside.bin", "%2e%2e/outside.bin", "file:///etc/passwd",
+                          "http://example.com/x.bin", "C:\\x.bin"}) {
+    SCOPED_TRACE(uri);
+    SkinnedScene s;
+    s.j["buffers"][0]["uri"] = uri;
+    const std::string text = s.j.dump();
+    int calls = -1;
+    EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size())), &calls),
+              md2::Code::IMPORT_URI_REFUSED);
+    EXPECT_EQ(calls, 0);
+  }
+}
+
+TEST(ImportGltf, AMissingBufferIsAskedForAndReported) {
+  SkinnedScene s;
+  s.j["buffers"][0]["uri"] = "model.bin";
+  const std::string text = s.j.dump();
+  int calls = 0;
+  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size())), &calls),
+            md2::Code::IMPORT_RESOURCE_MISSING);
+  EXPECT_EQ(calls, 1);
+}
+
+TEST(ImportGltf, AHugeCountIsRefused) {
+  SkinnedScene s;
+  s.j["accessors"][0]["count"] = 1000000000;
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);
+  s.j["accessors"][0]["count"] = 7;  // one past its view
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);
+}
+
+TEST(ImportGltf, AStridePastTheBufferIsRefused) {
+  SkinnedScene s;
+  s.j["bufferViews"][0]["byteStride"] = 64;
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);
+  s.j["bufferViews"][0]["byteStride"] = 8;  // smaller than a VEC3 of floats
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_BAD);
+  SkinnedScene t;
+  t.j["bufferViews"][0]["byteLength"] = 1 << 20;  // a view past its buffer
+  EXPECT_EQ(code_of(t.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);
+}
+
+TEST(ImportGltf, NodeCyclesAreRefused) {
+  SkinnedScene s;
+  s.j["nodes"][1]["children"] = {0};  // root -> arm -> root
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_NODE_CYCLE);
+  SkinnedScene self;
+  self.j["nodes"][1]["children"] = {1};
+  EXPECT_EQ(code_of(self.bytes()), md2::Code::IMPORT_NODE_CYCLE);
+  SkinnedScene two;
+  two.j["nodes"][2]["children"] = {1};  // arm has two parents
+  EXPECT_EQ(code_of(two.bytes()), md2::Code::IMPORT_NODE_CYCLE);
+}
+
+TEST(ImportGltf, IndicesPastTheVerticesAndBadFilesAreRefused) {
+  SkinnedScene s;
+  s.j["accessors"][4]["componentType"] = 5122;  // signed indices
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_BAD);
+  SkinnedScene joints;
+  joints.j["skins"][0]["joints"] = {0};  // JOINTS_0 names joint 1 of a one-joint skin
+  EXPECT_EQ(code_of(joints.bytes()), md2::Code::IMPORT_ACCESSOR_BAD);
+  const Bytes junk = md2test::sample_bytes();
+  EXPECT_EQ(code_of(junk), md2::Code::IMPORT_PARSE);
+  Bytes truncated = SkinnedScene().bytes();
+  truncated.resize(truncated.size() / 2);
+  EXPECT_EQ(code_of(truncated), md2::Code::IMPORT_PARSE);
+  SkinnedScene draco;
+  draco.j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  EXPECT_EQ(code_of(draco.bytes()), md2::Code::IMPORT_UNSUPPORTED);
+}
+
+TEST(ImportGltf, EveryTruncationIsRefusedOrRead) {
+  const md2::Model m = md2::make_sample().model;
+  const Bytes whole = md2::write_gltf(m, md2::make_clips(m, md2::ClipMode::automatic), {}, {}).glb();
+  for (std::size_t n = 0; n < whole.size(); n += 97) {
+    const md2::ImportResult r = import_bytes(Bytes(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(n)));
+    EXPECT_FALSE(r.mesh) << n;
+    EXPECT_EQ(r.diagnostics.size(), 1u) << n;
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The command line: convert model.glb -o tris.md2.
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ImportCli, GlbToMd2WritesTheModelAndItsSkinThatEveryEngineLoads) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  const fs::path out = dir / "baseq2" / "models" / "robot" / "tris.md2";
+  fs::create_directories(out.parent_path());
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const md2::DecodeResult d = md2::decode(md2test::read_bytes(out));
+  ASSERT_TRUE(d.ok());
+  for (const md2::EngineVerdict& e : d.engines) EXPECT_TRUE(e.loads) << e.engine << ": " << e.reason;
+  ASSERT_EQ(d.model->skins.size(), 1u);
+  EXPECT_EQ(d.model->skins[0], "models/robot/tris.pcx");
+  const md2::ImageResult skin = md2::decode_image(md2test::read_bytes(out.parent_path() / "tris.pcx"));
+  ASSERT_TRUE(skin.image);
+  EXPECT_EQ(static_cast<int32_t>(skin.image->width), d.model->skinwidth);
+  const md2::Model original = *md2::decode(md2test::read_bytes(dir / "sample.md2")).model;
+  md2test::expect_same_model(original, *d.model, 1.0);
+  // The skin's colours are the nearest palette colours of the sample's own skin.
+  const md2::RgbaImage want = md2::to_rgba(md2::quantize_to_palette(md2::to_rgba(md2::make_sample().skin), md2::quake2_palette(), false));
+  EXPECT_EQ(skin.image->pixels, want.pixels);
+}
+
+TEST(ImportCli, SkinFormatsSizesAndPaths) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  fs::create_directories(dir / "out");
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "m.md2").string(), "--skin-format",
+                                                 "png", "--skin-size", "64x32", "--skin-path", "models/x/skin.png"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const md2::Model m = *md2::decode(md2test::read_bytes(dir / "out" / "m.md2")).model;
+  EXPECT_EQ(m.skins.at(0), "models/x/skin.png");
+  EXPECT_EQ(m.skinwidth, 64);
+  EXPECT_EQ(m.skinheight, 32);
+  const md2::ImageResult png = md2::decode_image(md2test::read_bytes(dir / "out" / "skin.png"));
+  ASSERT_TRUE(png.image);
+  EXPECT_EQ(png.image->width, 64u);
+  EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-size", "0x3"}).code, 1);
+  EXPECT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "t.md2").string()}).code, 1);
+}
+
+TEST(ImportCli, ALinkOutOfTheFolderIsRefusedAndNothingIsWritten) {
+  const fs::path dir = md2test::temp_dir(), outside = md2test::temp_dir();
+  md2test::write_sample(dir);
+  md2::GltfOptions g;
+  g.binary = false;
+  g.bin_uri = "model.bin";
+  const md2::Model m = *md2::decode(md2test::read_bytes(dir / "sample.md2")).model;
+  const md2::GltfOutput out = md2::write_gltf(m, md2::make_clips(m, md2::ClipMode::automatic), {}, g);
+  fs::create_directories(dir / "in");
+  std::ofstream(dir / "in" / "model.gltf") << out.json;
+  md2test::write_bytes(outside / "model.bin", out.bin);
+  fs::create_symlink(outside / "model.bin", dir / "in" / "model.bin");
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error[IMPORT_URI_REFUSED]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.md2"));
+  // The same file beside it is read.
+  fs::remove(dir / "in" / "model.bin");
+  md2test::write_bytes(dir / "in" / "model.bin", out.bin);
+  EXPECT_EQ(md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()}).code, 0);
+}
+
+TEST(ImportCli, ObjSequenceBakesBackToTheSameVertices) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  // MD2 -> OBJ sequence -> MD2 -> OBJ sequence at the keyframe rate: the same vertices.
+  fs::create_directories(dir / "a");
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "--all-frames", "-o", (dir / "a" / "m.obj").string()}).code, 0);
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "a" / "m_0000.obj").string(), "-o", (dir / "m.md2").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const md2::Model back = *md2::decode(md2test::read_bytes(dir / "m.md2")).model;
+  const md2::Model original = *md2::decode(md2test::read_bytes(dir / "sample.md2")).model;
+  ASSERT_EQ(back.frames.size(), original.frames.size());
+  ASSERT_EQ(md2test::run_cli({"bake-frames", (dir / "m.md2").string(), "--rate", "10", "--clips", "none", "--out-dir", (dir / "b").string()}).code, 0);
+  std::vector<fs::path> objs;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "b"))
+    if (e.path().extension() == ".obj") objs.push_back(e.path());
+  std::sort(objs.begin(), objs.end());
+  ASSERT_GE(objs.size(), original.frames.size());
+  // Frame f's OBJ vertices: the original's positions within the two quantisations' half steps.
+  for (std::size_t f = 0; f < original.frames.size(); ++f) {
+    std::ifstream in(objs[f]);
+    std::vector<glm::vec3> v;
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("v ", 0) == 0) {
+        glm::vec3 p;
+        std::sscanf(line.c_str(), "v %f %f %f", &p.x, &p.y, &p.z);
+        v.push_back(glm::vec3(p.z, p.x, p.y) * 32.0f);
+      }
+    ASSERT_EQ(v.size(), back.num_xyz) << objs[f];
+    for (uint32_t i = 0; i < back.num_xyz; ++i) {
+      const glm::vec3 want = md2::position(back.frames[f], i);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(v[i][k], want[k], 1e-3f * (1.0f + std::fabs(want[k])));
+    }
+  }
+  md2test::expect_same_model(original, back, 1.0, false);  // an OBJ sequence is one clip
+}
+
+}  // namespace

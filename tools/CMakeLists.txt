@@ -7,6 +7,8 @@ add_library(md2cli STATIC
   md2tool/cmd_info.cpp
   md2tool/cmd_sample.cpp
   md2tool/cmd_convert.cpp
+  md2tool/cmd_import.cpp
+  md2tool/import_in.cpp
   md2tool/skins.cpp
   md2tool/gamefs.cpp
   md2tool/player.cpp

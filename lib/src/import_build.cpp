@@ -1,2 +1,163 @@
-// In progress.
-#include "md2/md2.hpp"
+// build_model: an ImportedMesh laid out as an MD2. Source vertices whose positions are equal in
+// every frame are one MD2 vertex (a texture seam splits a glTF vertex, never an MD2 one),
+// texcoords become st pairs on the skin's texel grid, each frame's normals the nearest of the
+// 162 and its positions quantised with its own bounds (quantize_frame), triangles wound
+// clockwise as Quake draws them, frames named after their clips, and glcmds built.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "internal.hpp"
+
+namespace md2 {
+namespace {
+
+Diagnostic over(const std::string& what, uint64_t n, uint64_t limit) {
+  return {Code::IMPORT_OVER_LIMIT, Severity::error, 0, {what, std::to_string(n), std::to_string(limit)}};
+}
+
+bool well_formed(const ImportedMesh& m, std::vector<Diagnostic>& out) {
+  const std::size_t n = m.texcoords.size();
+  const bool frames_ok = !m.frames.empty() && std::all_of(m.frames.begin(), m.frames.end(), [&](const FloatFrame& f) {
+    return f.positions.size() == n && (f.normals.empty() || f.normals.size() == n);
+  });
+  const bool indices_ok = m.indices.size() % 3 == 0 && std::all_of(m.indices.begin(), m.indices.end(), [&](uint32_t i) { return i < n; });
+  if (m.indices.empty() || !frames_ok || !indices_ok) {
+    out.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": the mesh's frames, texcoords and triangles do not agree"}});
+    return false;
+  }
+  if (m.frames.size() > Limits{}.max_frames) out.push_back(over("frames", m.frames.size(), Limits{}.max_frames));
+  if (m.indices.size() / 3 > static_cast<std::size_t>(Limits{}.max_tris)) out.push_back(over("triangles", m.indices.size() / 3, Limits{}.max_tris));
+  return out.empty();
+}
+
+// A source vertex's identity: its position in every frame (-0 and +0 alike).
+struct Track {
+  const ImportedMesh* m;
+  std::size_t hash(uint32_t v) const {
+    std::size_t h = 1469598103934665603ull;
+    for (const FloatFrame& f : m->frames)
+      for (int k = 0; k < 3; ++k) h = (h ^ std::bit_cast<uint32_t>(f.positions[v][k] + 0.0f)) * 1099511628211ull;
+    return h;
+  }
+  bool same(uint32_t a, uint32_t b) const {
+    return std::all_of(m->frames.begin(), m->frames.end(), [&](const FloatFrame& f) { return f.positions[a] == f.positions[b]; });
+  }
+};
+
+// The MD2 vertex of each source vertex, numbered in order of first use by a triangle.
+std::vector<uint32_t> weld_positions(const ImportedMesh& m, uint32_t& count) {
+  const Track track{&m};
+  std::vector<uint32_t> xyz(m.texcoords.size(), UINT32_MAX);
+  std::unordered_map<std::size_t, std::vector<uint32_t>> seen;  // hash -> first source vertex of each MD2 vertex
+  std::vector<uint32_t> index_of;                                // MD2 vertex -> its first source vertex
+  count = 0;
+  for (const uint32_t v : m.indices) {
+    if (xyz[v] != UINT32_MAX) continue;
+    std::vector<uint32_t>& bucket = seen[track.hash(v)];
+    for (const uint32_t other : bucket)
+      if (track.same(v, other)) xyz[v] = xyz[other];
+    if (xyz[v] == UINT32_MAX) xyz[v] = count++, bucket.push_back(v);
+  }
+  return xyz;
+}
+
+St to_st(glm::vec2 uv, int32_t w, int32_t h) {
+  auto one = [](float x, int32_t size) {
+    const double v = std::round(static_cast<double>(x) * size);
+    return static_cast<int16_t>(std::clamp(v, -32768.0, 32767.0));
+  };
+  return {one(uv.x, w), one(uv.y, h)};
+}
+
+// Each frame's normal per MD2 vertex: the sum of its source vertices' (normalised), or
+// area-weighted face normals when the source has none or they cancel.
+std::vector<glm::vec3> frame_normals(const FloatFrame& f, const std::vector<uint32_t>& xyz,
+                                     const std::vector<Triangle>& tris, const std::vector<glm::vec3>& pos) {
+  std::vector<glm::vec3> n(pos.size(), glm::vec3(0.0f)), faces(pos.size(), glm::vec3(0.0f));
+  if (!f.normals.empty())
+    for (std::size_t v = 0; v < xyz.size(); ++v)
+      if (xyz[v] != UINT32_MAX) n[xyz[v]] += f.normals[v];
+  for (const Triangle& t : tris) {  // MD2 triangles are clockwise seen from outside
+    const glm::vec3 a = pos[t.xyz[0]], b = pos[t.xyz[1]], c = pos[t.xyz[2]];
+    const glm::vec3 fn = glm::cross(c - a, b - a);
+    for (const uint16_t i : t.xyz) faces[i] += fn;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (glm::length(n[i]) < 1e-6f) n[i] = faces[i];
+    const float len = glm::length(n[i]);
+    n[i] = len > 0.0f && std::isfinite(len) ? n[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  return n;
+}
+
+// Frame names: the clip's name and a number from 1 ('_' between when the name ends in a
+// digit), cut so that the whole fits 15 characters.
+std::vector<std::string> frame_names(const ImportedMesh& m) {
+  std::vector<std::string> names(m.frames.size());
+  for (const Clip& c : m.clips) {
+    std::string stem = c.name.empty() ? "frame" : c.name;
+    for (char& ch : stem)
+      if (static_cast<unsigned char>(ch) < 0x21 || static_cast<unsigned char>(ch) > 0x7e) ch = '_';
+    for (uint32_t f = c.first; f <= c.last && f < names.size(); ++f) {
+      const std::string num = std::to_string(f - c.first + 1);
+      std::string s = stem.substr(0, 15 - std::min<std::size_t>(num.size() + 1, 15));
+      if (!s.empty() && std::isdigit(static_cast<unsigned char>(s.back()))) s += '_';
+      names[f] = s + num;
+    }
+  }
+  for (std::size_t f = 0; f < names.size(); ++f)
+    if (names[f].empty()) names[f] = "frame" + std::to_string(f + 1);
+  return names;
+}
+
+}  // namespace
+
+BuildResult build_model(const ImportedMesh& m, const BuildOptions& o) {
+  BuildResult r;
+  if (!well_formed(m, r.diagnostics)) return r;
+  Model md;
+  md.skinwidth = std::max(1, o.skin_width);
+  md.skinheight = std::max(1, o.skin_height);
+  if (!o.skin_name.empty()) md.skins.push_back(o.skin_name.substr(0, kSkinNameSize - 1));
+  const std::vector<uint32_t> xyz = weld_positions(m, md.num_xyz);
+  std::map<std::pair<int16_t, int16_t>, uint16_t> st_index;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    Triangle tri;
+    const uint32_t corners[3] = {m.indices[t], m.indices[t + 2], m.indices[t + 1]};  // clockwise
+    for (int k = 0; k < 3; ++k) {
+      const St st = to_st(m.texcoords[corners[k]], md.skinwidth, md.skinheight);
+      const auto [it, fresh] = st_index.try_emplace({st.s, st.t}, static_cast<uint16_t>(md.st.size()));
+      if (fresh) md.st.push_back(st);
+      tri.xyz[static_cast<std::size_t>(k)] = static_cast<uint16_t>(xyz[corners[k]]);
+      tri.st[static_cast<std::size_t>(k)] = it->second;
+    }
+    if (tri.xyz[0] != tri.xyz[1] && tri.xyz[1] != tri.xyz[2] && tri.xyz[0] != tri.xyz[2]) md.tris.push_back(tri);
+    if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) break;
+  }
+  if (md.num_xyz > static_cast<uint32_t>(Limits{}.max_xyz)) r.diagnostics.push_back(over("MD2 vertices", md.num_xyz, Limits{}.max_xyz));
+  if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) r.diagnostics.push_back(over("texcoord pairs", md.st.size(), Limits{}.max_st));
+  if (md.tris.empty()) r.diagnostics.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": every triangle is degenerate"}});
+  if (!r.diagnostics.empty()) return r;
+  const std::vector<std::string> names = frame_names(m);
+  std::vector<glm::vec3> pos(md.num_xyz);
+  for (std::size_t f = 0; f < m.frames.size(); ++f) {
+    for (std::size_t v = 0; v < xyz.size(); ++v)
+      if (xyz[v] != UINT32_MAX) pos[xyz[v]] = m.frames[f].positions[v];
+    md.frames.push_back(quantize_frame(names[f], pos, frame_normals(m.frames[f], xyz, md.tris, pos)));
+  }
+  md.glcmds = make_glcmds(md);
+  r.model = std::move(md);
+  return r;
+}
+
+std::vector<EngineVerdict> engine_verdicts(const Model& model) {
+  const std::vector<std::byte> bytes = encode(model);
+  return decode(bytes).engines;
+}
+
+}  // namespace md2

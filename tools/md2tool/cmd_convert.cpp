@@ -9,6 +9,7 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "import_in.hpp"
 #include "io.hpp"
 #include "obj_out.hpp"
 #include "parts.hpp"
@@ -157,12 +158,30 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   return convert_gltf(o, input, m, std::move(clips), skins, weapon, out_path, ctx);
 }
 
+void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
+  c->add_option("--sample", o.sample, "glTF input: sample each animation at --fps, or at its own keyframe times (keys)")
+      ->check(CLI::IsMember({"fps", "keys"}))
+      ->capture_default_str();
+  c->add_option("--mesh", o.mesh, "glTF input: only the meshes (or nodes) of this name; default: every mesh of the scene");
+  c->add_option("--skin-format", o.skin_format,
+                "MD2 output: the skin file, pcx (in the palette; default) or png/tga (for source ports that load them)")
+      ->check(CLI::IsMember({"pcx", "png", "tga"}));
+  c->add_option("--skin-size", o.skin_size, "MD2 output: resample the skin to WxH (default: the texture's size)");
+  c->add_option("--skin-path", o.skin_path,
+                "MD2 output: the skin name stored in the MD2 (default: the output's path from its models/ or players/ "
+                "folder, <stem>.pcx); the file is written beside the .md2");
+  c->add_flag("--dither", o.dither, "MD2 output: Floyd-Steinberg dithering into the palette (PCX skins)");
+}
+
+// An input that goes the reverse way: its output is an .md2.
+bool reverse(const Input& in) { return !in.pak && is_import_input(in.file); }
+
 }  // namespace
 
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
-  CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins)");
-  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
-  c->add_option("-o,--output", o.output, "Output file for one input: .glb, .gltf or .obj (default: <stem>.glb here)");
+  CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins), or glTF/OBJ back to MD2");
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY; .glb/.gltf/.obj files convert to MD2")->required();
+  c->add_option("-o,--output", o.output, "Output file for one input: .glb, .gltf or .obj; .md2 for a glTF/OBJ input (default: <stem>.glb, or <stem>.md2, here)");
   c->add_option("--out-dir", o.out_dir,
                 "Output folder (created if missing); folder and PAK inputs keep their structure below it");
   c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf", "obj"}))->capture_default_str();
@@ -207,6 +226,7 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   c->add_option("--frame", o.frame, "One frame only: OBJ's frame (default 0); for glTF a static mesh without animation")
       ->check(CLI::Range(int64_t{0}, int64_t{UINT32_MAX}));
   c->add_flag("--all-frames", o.all_frames, "OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)");
+  add_reverse_flags(c, o);
   add_batch_flags(c, o.batch, true);
   return c;
 }
@@ -218,8 +238,8 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
   }
   if (!o.output.empty()) {
     const std::string ext = fs::path(o.output).extension().string();
-    if (ext != ".glb" && ext != ".gltf" && ext != ".obj") {
-      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb, .gltf or .obj\n";
+    if (ext != ".glb" && ext != ".gltf" && ext != ".obj" && ext != ".md2") {
+      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb, .gltf, .obj or .md2\n";
       return kExitUsage;
     }
   }
@@ -227,12 +247,23 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
     ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
+  if (!valid_skin_size(o.skin_size)) {
+    ctx.err << "md2tool: --skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
+    return kExitUsage;
+  }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  const bool to_md2 = fs::path(o.output).extension() == ".md2";
+  for (const Input& in : inputs.inputs)
+    if (!o.output.empty() && reverse(in) != to_md2) {
+      ctx.err << "md2tool: -o " << o.output << ": " << in.name << (to_md2 ? " is not a glTF or OBJ file (an .md2 output needs one)\n" : " is a glTF or OBJ input: its output is an .md2\n");
+      return kExitUsage;
+    }
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {
-    if (!o.output.empty()) return convert_one(o, in, o.output, job);
+    if (!o.output.empty()) return reverse(in) ? convert_to_md2(o, in, o.output, job) : convert_one(o, in, o.output, job);
     const fs::path base = output_base(o.out_dir, in, job);
     if (base.empty()) return static_cast<int>(kExitCannotWrite);
+    if (reverse(in)) return convert_to_md2(o, in, fs::path(base) += ".md2", job);
     return convert_one(o, in, fs::path(base) += "." + o.format, job);
   });
 }

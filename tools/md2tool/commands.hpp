@@ -50,6 +50,9 @@ struct Context {
 // ---- shared helpers (common.cpp)
 // file:@offset: severity[CODE]: message, one line each.
 void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags);
+// --strict: warnings become errors.
+void promote(std::vector<md2::Diagnostic>& diags, bool strict);
+bool has_error(const std::vector<md2::Diagnostic>& diags);
 // The same to ctx.err, errors only under -q.
 void report_diagnostics(const Context& ctx, const std::string& file, const std::vector<md2::Diagnostic>& diags);
 const char* clip_mode_name(md2::ClipMode m);
@@ -156,9 +159,19 @@ struct ConvertOptions {
   bool all_frames = false;  // OBJ: every keyframe, unbaked
   std::string palette;      // --palette FILE
   WeaponArgs weapon;        // player folders: --no-weapon, --weapon NAME
+  // The reverse direction: glTF (.glb, .gltf) or OBJ sequence inputs -> MD2 (cmd_import.cpp).
+  std::string sample = "fps";  // fps: at --fps; keys: at each animation's keyframes
+  std::string mesh;            // --mesh NAME: only that mesh (or node)
+  std::string skin_format;     // pcx, png, tga; empty: --skin-path's extension, else pcx
+  std::string skin_size;       // WxH; empty: the texture's own size
+  std::string skin_path;       // the skin name stored in the MD2
+  bool dither = false;         // PCX: Floyd-Steinberg into the palette
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
 int run_convert(const ConvertOptions& o, Context& ctx);
+// One glTF or OBJ input to an MD2 (and its skin) at `out`; an exit code.
+int convert_to_md2(const ConvertOptions& o, const Input& input, const std::filesystem::path& out, Context& ctx);
+bool valid_skin_size(const std::string& s);  // empty or WxH within the image limits
 
 // ---- md2tool bake-frames
 struct BakeOptions {

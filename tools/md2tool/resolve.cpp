@@ -21,6 +21,8 @@ namespace {
 constexpr uint64_t kMaxImageFile = uint64_t{64} << 20;
 constexpr uint64_t kMaxClipsFile = uint64_t{1} << 20;
 
+}  // namespace
+
 void promote(std::vector<md2::Diagnostic>& diags, bool strict) {
   if (!strict) return;
   for (md2::Diagnostic& d : diags)
@@ -32,8 +34,6 @@ bool has_error(const std::vector<md2::Diagnostic>& diags) {
     if (d.severity == md2::Severity::error) return true;
   return false;
 }
-
-}  // namespace
 
 bool is_clip_mode(const std::string& s) {
   for (const std::string& m : clip_mode_names())

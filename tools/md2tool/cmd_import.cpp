@@ -1,0 +1,171 @@
+// convert's reverse direction: a glTF or an OBJ sequence -> MD2, with its skin (PCX in the
+// palette, or PNG/TGA for the source ports that load them) written beside it. The engines'
+// limits are judged on the finished file before anything is written: what no engine loads is
+// refused, what only some load is a warning naming the others (an error with --strict).
+#include <cstdio>
+#include <ostream>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "import_in.hpp"
+#include "io.hpp"
+
+namespace md2tool {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr uint64_t kMaxPaletteFile = uint64_t{1} << 20;
+
+struct Skin {
+  std::string name;  // as the MD2 stores it
+  fs::path file;     // written beside the .md2
+  std::vector<std::byte> bytes;
+  int32_t width = 256, height = 256;
+};
+
+std::string skin_format(const ConvertOptions& o) {
+  if (!o.skin_format.empty()) return o.skin_format;
+  const std::string ext = fs::path(o.skin_path).extension().string();
+  return ext == ".png" ? "png" : ext == ".tga" ? "tga" : "pcx";
+}
+
+// --skin-path, else the output's path from its models/ or players/ folder on (as the engine
+// names files from the game folder), with the output's stem and the format's extension.
+std::string skin_name(const ConvertOptions& o, const fs::path& out) {
+  if (!o.skin_path.empty()) return o.skin_path;
+  const std::string file = out.stem().string() + "." + skin_format(o);
+  const fs::path abs = fs::absolute(out).lexically_normal().parent_path();
+  fs::path from;
+  bool found = false;
+  for (const fs::path& part : abs) {
+    if (part == "models" || part == "players") found = true, from.clear();
+    if (found) from /= part;
+  }
+  return found ? (from / file).generic_string() : file;
+}
+
+md2::Palette palette(const ConvertOptions& o, const Context& ctx) {
+  std::string file = o.palette;
+  std::error_code ec;
+  if (file.empty() && !o.game_dir.empty() && fs::is_regular_file(fs::path(o.game_dir) / "pics/colormap.pcx", ec))
+    file = (fs::path(o.game_dir) / "pics/colormap.pcx").string();
+  if (file.empty()) return md2::quake2_palette();
+  const ReadResult r = read_file(file, kMaxPaletteFile);
+  const md2::PaletteResult p = r.error.empty() ? md2::parse_palette(r.bytes) : md2::PaletteResult{};
+  if (p.palette) return *p.palette;
+  ctx.err << file << ": warning[PALETTE_BAD]: not a palette; the built-in Quake 2 palette is used\n";
+  return md2::quake2_palette();
+}
+
+std::vector<std::byte> encode_skin(const ConvertOptions& o, const md2::RgbaImage& image, const Context& ctx) {
+  const std::string f = skin_format(o);
+  if (f == "png") return md2::encode_png(image);
+  if (f == "tga") return md2::encode_tga(image);
+  return md2::encode_pcx(md2::quantize_to_palette(image, palette(o, ctx), o.dither));
+}
+
+bool parse_size(const std::string& s, int32_t& w, int32_t& h) {
+  unsigned a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%u%c%u%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X')) return false;
+  if (a < 1 || b < 1 || a > md2::kMaxImageSize || b > md2::kMaxImageSize) return false;
+  w = static_cast<int32_t>(a), h = static_cast<int32_t>(b);
+  return true;
+}
+
+// The skin from the source's base colour texture; none (a warning) when it has none or it
+// cannot be decoded. Returns the diagnostics to report.
+std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::ImportedMesh& m, const fs::path& out, const Context& ctx, Skin& skin) {
+  if (!o.skin_size.empty()) parse_size(o.skin_size, skin.width, skin.height);
+  if (m.image.empty()) return {{md2::Code::SKIN_NONE, md2::Severity::warning, 0, {}}};
+  const md2::ImageResult img = md2::decode_image(m.image, &md2::quake2_palette());
+  if (!img.image) {
+    md2::Diagnostic d = *img.error;
+    d.severity = md2::Severity::warning;
+    return {d};
+  }
+  md2::RgbaImage rgba = *img.image;
+  if (o.skin_size.empty()) skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
+  else rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
+  skin.name = skin_name(o, out);
+  skin.file = out.parent_path() / fs::path(skin.name).filename();
+  skin.bytes = encode_skin(o, rgba, ctx);
+  return {};
+}
+
+std::vector<md2::Diagnostic> judge(const md2::Model& m, bool strict) {
+  std::vector<md2::Diagnostic> out;
+  const std::vector<md2::EngineVerdict> v = md2::engine_verdicts(m);
+  std::string all;
+  for (const md2::EngineVerdict& e : v) {
+    if (e.loads) continue;
+    out.push_back({md2::Code::IMPORT_ENGINE_WARNS, md2::Severity::warning, 0, {std::string(e.engine), e.reason}});
+    all += (all.empty() ? "" : "; ") + std::string(e.engine) + ": " + e.reason;
+  }
+  if (out.size() == v.size()) return {{md2::Code::IMPORT_ENGINE_REFUSES, md2::Severity::error, 0, {all}}};
+  promote(out, strict);
+  return out;
+}
+
+md2::ImportOptions import_options(const ConvertOptions& o) {
+  md2::ImportOptions io;
+  io.scale = o.scale;
+  io.fps = o.fps;
+  io.sample = o.sample == "keys" ? md2::SampleMode::keys : md2::SampleMode::fps;
+  io.mesh = o.mesh;
+  return io;
+}
+
+void report(const std::string& name, const fs::path& out, const md2::Model& m, const Skin& skin, const ImportSource& src, const Context& ctx) {
+  ctx.err << name << " -> " << out.string() << ": " << src.files.size() << " files read; " << m.num_xyz << " vertices, "
+          << m.st.size() << " st, " << m.tris.size() << " triangles, " << m.frames.size() << " frames, "
+          << md2::make_clips(m, md2::ClipMode::automatic).size() << " clips, " << m.glcmds.size() << " glcmds; skin "
+          << (skin.bytes.empty() ? std::string("none") : skin.name + " (" + std::to_string(skin.width) + "x" + std::to_string(skin.height) + ")") << '\n';
+}
+
+}  // namespace
+
+bool valid_skin_size(const std::string& s) {
+  int32_t w = 0, h = 0;
+  return s.empty() || parse_size(s, w, h);
+}
+
+int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& out, Context& ctx) {
+  const ImportSource src = read_import(input.file, import_options(o));
+  if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
+  if (!src.read_error.empty()) {
+    ctx.err << input.name << ": error[IO_READ]: " << src.read_error << '\n';
+    return kExitBadInput;
+  }
+  std::vector<md2::Diagnostic> diags = src.result.diagnostics;
+  if (src.result.mesh) diags.insert(diags.end(), src.result.mesh->notes.begin(), src.result.mesh->notes.end());
+  Skin skin;
+  std::optional<md2::Model> model;
+  if (src.result.mesh) {
+    const std::vector<md2::Diagnostic> s = make_skin(o, *src.result.mesh, out, ctx, skin);
+    diags.insert(diags.end(), s.begin(), s.end());
+    md2::BuildResult b = md2::build_model(*src.result.mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
+    diags.insert(diags.end(), b.diagnostics.begin(), b.diagnostics.end());
+    if (b.model && skin.name.size() >= md2::kSkinNameSize)
+      diags.push_back({md2::Code::IMPORT_OVER_LIMIT, md2::Severity::error, 0, {"the skin name's length", std::to_string(skin.name.size()), "63"}});
+    else if (b.model) model = std::move(b.model);
+  }
+  if (model) {
+    const std::vector<md2::Diagnostic> j = judge(*model, o.strict);
+    diags.insert(diags.end(), j.begin(), j.end());
+  }
+  promote(diags, o.strict);
+  report_diagnostics(ctx, input.name, diags);
+  for (const md2::Diagnostic& d : diags)
+    if (ctx.stats && d.severity == md2::Severity::warning) ++ctx.stats->warnings;
+  if (!model || has_error(diags)) return kExitBadInput;
+  const std::vector<std::byte> bytes = md2::encode(*model);
+  OutputSet set(ctx);
+  if (!skin.bytes.empty() && !set.put(skin.file, skin.bytes)) return kExitCannotWrite;
+  if (!set.put(out, bytes)) return kExitCannotWrite;
+  if (ctx.verbosity > 0) report(input.name, out, *model, skin, src, ctx);
+  return kExitOk;
+}
+
+}  // namespace md2tool
