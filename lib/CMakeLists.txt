@@ -1,6 +1,6 @@
 # The core (decode, validate, encode, expand, clips, sample) needs the standard library and
-# GLM alone. image.cpp is the one file that uses stb, png_encode.cpp the one that uses libpng; the gltf*.cpp stage files the ones that use
-# tinygltf (gltf.cpp alone compiles it);
+# GLM alone. image.cpp and image_convert.cpp are the files that use stb, png_encode.cpp the one that uses libpng; the gltf*.cpp
+# and import_gltf*.cpp stage files the ones that use tinygltf (gltf.cpp alone compiles it);
 # render.cpp, render_gl.cpp and render_vat.cpp the ones that use EGL and GL (through libepoxy,
 # which loads libEGL only when used).
 find_package(PkgConfig REQUIRED)

@@ -105,6 +105,13 @@ add_test(NAME clients.blender
 set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
   clients.blender clients.validator.player clients.threejs.player clients.blender.player clients.validator.vat
   clients.threejs.vat PROPERTIES FIXTURES_REQUIRED client_outputs)
+# glTF -> MD2 with a real exporter: Blender builds a shape-keyed, armature-bent model and exports
+# it; the MD2 loads in all three engines and its frame matches Blender's own evaluated geometry
+# (silhouette IoU >= 0.98). Self-contained (no fixture); it runs after make_outputs, which
+# empties client-out. Skipped (77) without OpenGL.
+add_test(NAME clients.blender.md2
+  COMMAND bash ${MD2_CLIENTS}/blender_md2_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_md2)
+set_tests_properties(clients.blender.md2 PROPERTIES SKIP_RETURN_CODE 77 DEPENDS clients.make_outputs)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

@@ -155,7 +155,8 @@ TEST(ImageConvert, ResizeKeepsTheCornerColours) {
     EXPECT_EQ(px[3], 255);
     for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(px[k], src[c][k], 40) << "corner " << c << " channel " << k;
     for (std::size_t other = 0; other < 4; ++other) {
-      if (other != c) EXPECT_LT(dist(px, src[c]), dist(px, src[other])) << "corner " << c;
+      if (other == c) continue;
+      EXPECT_LT(dist(px, src[c]), dist(px, src[other])) << "corner " << c;
     }
   }
 }

@@ -4,6 +4,7 @@
 // fallback buffers (no data, by design) are given an empty stand-in, since tinygltf would
 // otherwise read them from the BIN chunk. tinygltf reads external files only through the
 // caller's ResourceReader; images are never decoded here (the caller decodes the skin).
+#include <cmath>
 #include <cstring>
 
 #include "import_gltf_internal.hpp"
@@ -250,6 +251,10 @@ ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, 
   gltfin::Failure fail;
   ImportedMesh mesh;
   bool ok = false;
+  if (!(options.scale > 0.0f) || !(options.fps > 0.0f) || !std::isfinite(options.scale) || !std::isfinite(options.fps)) {
+    r.diagnostics.push_back({Code::IMPORT_UNSUPPORTED, Severity::error, 0, {"a scale or rate of 0 or less", "the options"}});
+    return r;
+  }
   try {
     ok = gltfin::import(bytes, reading, options, mesh, fail);
   } catch (const std::exception& e) {  // tinygltf throws on some malformed files (vector::at)

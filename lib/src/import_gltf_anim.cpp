@@ -108,6 +108,7 @@ bool read_animation(const tinygltf::Model& m, const Accessors& acc, int index, A
     Channel ch;
     if (!read_channel(m, acc, index, c, ch, fail)) return false;
     if (ch.width == 0) continue;
+    out.start = out.channels.empty() ? ch.times.front() : std::min(out.start, ch.times.front());
     out.duration = std::max(out.duration, ch.times.back());
     out.channels.push_back(std::move(ch));
   }
@@ -128,8 +129,10 @@ std::vector<float> sample_times(const Animation& a, const ImportOptions& o, bool
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
   } else {
-    const double keys = std::floor(static_cast<double>(a.duration) * o.fps + 1e-3);
-    for (double k = 0; k <= keys && times.size() <= o.max_frames; ++k) times.push_back(static_cast<float>(k) / o.fps);
+    // From the first key (Blender's exporter starts at frame 1's time, not 0); k / fps as the
+    // writer computes its key times, so that keys land on samples exactly.
+    const double keys = std::floor(static_cast<double>(a.duration - a.start) * o.fps + 1e-3);
+    for (double k = 0; k <= keys && times.size() <= o.max_frames; ++k) times.push_back(a.start + static_cast<float>(k) / o.fps);
   }
   if (times.empty()) times.push_back(0.0f);
   if (times.size() < 2) return times;

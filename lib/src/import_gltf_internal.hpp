@@ -109,13 +109,13 @@ struct Channel {
 struct Animation {
   std::string name;
   std::vector<Channel> channels;
-  float duration = 0.0f;
+  float start = 0.0f, duration = 0.0f;  // the first and the last key time over the channels
 };
 bool read_animation(const tinygltf::Model& m, const Accessors& acc, int index, Animation& out, Failure& fail);
 // The channels applied over a rest pose at time t.
 Pose pose_at(const Animation& a, const Pose& rest, float t);
-// The sample times: k / fps up to the duration, or the keys; the last dropped when every
-// channel there equals its value at 0 (a looping animation's closing key).
+// The sample times: start + k / fps up to the last key, or the keys; the last dropped when
+// every channel there equals its value at the first (a looping animation's closing key).
 std::vector<float> sample_times(const Animation& a, const ImportOptions& o, bool& closed);
 
 }  // namespace md2::gltfin

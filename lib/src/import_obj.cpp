@@ -373,6 +373,10 @@ ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::
     r.diagnostics.push_back(over_limit("frames", frames.size(), options.max_frames));
     return r;
   }
+  if (!(options.scale > 0.0f) || !std::isfinite(options.scale)) {
+    r.diagnostics.push_back(make(Code::IMPORT_UNSUPPORTED, 0, {"a scale of 0 or less", "the options"}));
+    return r;
+  }
   ImportedMesh mesh;
   if (Error e = import_frames(frames, names, options, mesh)) {
     r.diagnostics.push_back(std::move(*e));

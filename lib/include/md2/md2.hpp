@@ -634,7 +634,7 @@ struct ImportOptions {
   float scale = 1.0f / 32.0f;  // metres per Quake unit, as convert writes: positions / scale
   float fps = 10.0f;           // samples per second of each animation (SampleMode::fps)
   SampleMode sample = SampleMode::fps;  // keys: at each keyframe time of the animation's channels
-  std::string mesh;             // only nodes whose mesh has this name; empty: every mesh
+  std::string mesh{};           // only nodes whose mesh (or node) has this name; empty: every mesh
   uint32_t max_frames = 1u << 16;    // more samples than this in all: IMPORT_OVER_LIMIT
   uint64_t max_vertices = 1u << 20;  // source vertices over all primitives
 };
@@ -647,8 +647,9 @@ struct ImportOptions {
 ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user, const ImportOptions& options);
 // An OBJ sequence, one text a frame in order (v, vt, vn, f; faces fanned into triangles): every
 // frame must have the same faces and texcoords, only positions and normals may change.
-// Y up and 1/scale as convert writes OBJ; `mtllib`'s first map_Kd is returned as image_name
-// (the caller reads it). One clip holds every frame, at options.fps.
+// Y up and 1/scale as convert writes OBJ. image_name is the first `mtllib`'s file name (the
+// caller reads it and takes its map_Kd as the skin); image stays empty. One clip holds every
+// frame, at options.fps, named after names[0] without its _NNNN and extension.
 ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::span<const std::string_view> names,
                                  const ImportOptions& options);
 
