@@ -454,3 +454,62 @@ TEST(ImportCli, ObjSequenceBakesBackToTheSameVertices) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Engine limits, judged on the finished MD2 before anything is written.
+namespace {
+
+// A 40 x 40 grid (1600 vertices) whose 3042 triangles are each listed twice: 6084 triangles,
+// over q2pro's 4096 and inside Quake 2's and Yamagi's limits.
+md2::Model dense_grid() {
+  md2::Model m;
+  m.skinwidth = m.skinheight = 64;
+  const uint16_t n = 40;
+  m.num_xyz = n * n;
+  md2::Frame f;
+  f.name = "grid1";
+  f.scale = {1, 1, 1};
+  for (uint16_t y = 0; y < n; ++y)
+    for (uint16_t x = 0; x < n; ++x) {
+      f.verts.push_back({{static_cast<uint8_t>(x * 6), static_cast<uint8_t>(y * 6), static_cast<uint8_t>((x * y) % 50)}, 0});
+      m.st.push_back({static_cast<int16_t>(x), static_cast<int16_t>(y)});
+    }
+  m.frames = {f};
+  for (int copy = 0; copy < 2; ++copy)
+    for (uint16_t y = 0; y + 1 < n; ++y)
+      for (uint16_t x = 0; x + 1 < n; ++x) {
+        const uint16_t a = static_cast<uint16_t>(y * n + x), b = static_cast<uint16_t>(a + 1), c = static_cast<uint16_t>(a + n), d = static_cast<uint16_t>(c + 1);
+        m.tris.push_back({{a, c, b}, {a, c, b}});
+        m.tris.push_back({{b, c, d}, {b, c, d}});
+      }
+  m.glcmds = md2::make_glcmds(m);
+  return m;
+}
+
+TEST(ImportCli, WhatOnlySomeEnginesLoadIsAWarningAndStrictRefusesIt) {
+  const fs::path dir = md2test::temp_dir();
+  const md2::Model grid = dense_grid();
+  md2test::write_bytes(dir / "grid.glb", md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
+  md2test::CliResult r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: q2pro would not load it: num_tris"), std::string::npos) << r.err;
+  EXPECT_EQ(md2::decode(md2test::read_bytes(dir / "grid.md2")).model->tris.size(), grid.tris.size());
+  r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "strict.md2").string(), "--strict"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error[IMPORT_ENGINE_WARNS]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "strict.md2"));
+}
+
+TEST(ImportCli, WhatNoEngineLoadsIsRefusedAndNothingIsWritten) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  // A 512-texel-tall skin: Quake 2 and Yamagi allow 480, q2pro 640 x 480.
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error[IMPORT_ENGINE_REFUSES]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "tall.md2"));
+  EXPECT_FALSE(fs::exists(dir / "tall.pcx"));
+}
+
+}  // namespace
