@@ -513,3 +513,94 @@ TEST(ImportCli, WhatNoEngineLoadsIsRefusedAndNothingIsWritten) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Samplers: one triangle with one morph target (+1 along glTF x), its weight keyed 0 at t = 0
+// and 1 at t = 1 with the given interpolation; sampled at 2 fps (t = 0, 0.5, 1).
+namespace {
+
+Bytes morph_scene(const std::string& interpolation, bool sparse_target = false) {
+  std::vector<uint8_t> bin;
+  const std::vector<float> pos{0, 0, 0, 1, 0, 0, 0, 1, 0}, delta{1, 0, 0, 1, 0, 0, 1, 0, 0}, times{0, 1};
+  // CUBICSPLINE: in-tangent, value, out-tangent per key; key 0's out-tangent is 2.
+  const std::vector<float> w = interpolation == "CUBICSPLINE" ? std::vector<float>{0, 0, 2, 0, 1, 0} : std::vector<float>{0, 1};
+  const std::size_t o_p = append(bin, pos), o_d = append(bin, delta), o_t = append(bin, times), o_w = append(bin, w);
+  auto view = [&](std::size_t at, std::size_t len) { return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}}; };
+  json target = {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"bufferView", 1}};
+  if (sparse_target) {  // the same delta as a sparse accessor over zeros: indices 0, 1, 2
+    const std::vector<uint16_t> idx{0, 1, 2};
+    const std::size_t o_i = append(bin, idx);
+    target = {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+              {"sparse", {{"count", 3}, {"indices", {{"bufferView", 4}, {"componentType", 5123}}}, {"values", {{"bufferView", 1}}}}}};
+    (void)o_i;
+  }
+  json views = {view(o_p, 36), view(o_d, 36), view(o_t, 8), view(o_w, w.size() * 4)};
+  if (sparse_target) views.push_back(view(bin.size() - 6, 6));
+  while (bin.size() % 4) bin.push_back(0);
+  json j = {{"asset", {{"version", "2.0"}}},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"name", "tri"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}}}},
+            {"animations", {{{"name", "grow"}, {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}},
+                             {"samplers", {{{"input", 2}, {"output", 3}, {"interpolation", interpolation}}}}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                           target,
+                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+                           {{"bufferView", 3}, {"componentType", 5126}, {"count", w.size()}, {"type", "SCALAR"}}}},
+            {"bufferViews", views},
+            {"buffers", {{{"byteLength", bin.size()}}}}};
+  return glb(j, bin);
+}
+
+// The weight at each sample, read back as the x offset of vertex 0 (Quake y = glTF x).
+std::vector<float> weights_at_samples(const Bytes& b) {
+  md2::ImportOptions io;
+  io.scale = 1.0f;
+  io.fps = 2.0f;
+  const md2::ImportResult r = md2::import_gltf(b, nullptr, nullptr, io);
+  EXPECT_TRUE(r.mesh) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  std::vector<float> w;
+  if (r.mesh)
+    for (const md2::FloatFrame& f : r.mesh->frames) w.push_back(f.positions[0].y);
+  return w;
+}
+
+TEST(ImportGltf, SamplersInterpolateAsGltfDefines) {
+  const std::vector<float> linear = weights_at_samples(morph_scene("LINEAR"));
+  ASSERT_EQ(linear.size(), 3u);
+  EXPECT_FLOAT_EQ(linear[1], 0.5f);
+  EXPECT_FLOAT_EQ(linear[2], 1.0f);
+  const std::vector<float> step = weights_at_samples(morph_scene("STEP"));
+  ASSERT_EQ(step.size(), 3u);
+  EXPECT_FLOAT_EQ(step[1], 0.0f);
+  EXPECT_FLOAT_EQ(step[2], 1.0f);
+  // Hermite at u = 0.5 with p0 = 0, m0 = 2 (times dt = 1), p1 = 1, m1 = 0: 0.125 * 2 + 0.5 * 1.
+  const std::vector<float> cubic = weights_at_samples(morph_scene("CUBICSPLINE"));
+  ASSERT_EQ(cubic.size(), 3u);
+  EXPECT_FLOAT_EQ(cubic[1], 0.75f);
+  EXPECT_FLOAT_EQ(cubic[2], 1.0f);
+  const std::vector<float> sparse = weights_at_samples(morph_scene("LINEAR", true));
+  EXPECT_EQ(sparse, linear);
+}
+
+TEST(ImportGltf, MeshNameSelectsOneMeshOfAScene) {
+  const md2::Sample s = md2::make_sample();
+  const std::vector<md2::Clip> clips = md2::make_clips(s.model, md2::ClipMode::automatic);
+  const std::vector<md2::GltfMesh> meshes = {{&s.model, {}, {}, "body", {}, {}}, {&s.weapon, {}, {}, "weapon", {}, {}}};
+  const Bytes b = md2::write_gltf_meshes(meshes, clips, {}).glb();
+  md2::ImportOptions io;
+  const md2::ImportResult all = md2::import_gltf(b, nullptr, nullptr, io);
+  io.mesh = "weapon";
+  const md2::ImportResult weapon = md2::import_gltf(b, nullptr, nullptr, io);
+  io.mesh = "nothing";
+  const md2::ImportResult none = md2::import_gltf(b, nullptr, nullptr, io);
+  ASSERT_TRUE(all.mesh && weapon.mesh);
+  const std::size_t body_v = md2::expand(s.model).xyz.size(), weapon_v = md2::expand(s.weapon).xyz.size();
+  EXPECT_EQ(all.mesh->texcoords.size(), body_v + weapon_v);
+  EXPECT_EQ(weapon.mesh->texcoords.size(), weapon_v);
+  EXPECT_EQ(weapon.mesh->frames.size(), s.model.frames.size());
+  ASSERT_FALSE(none.mesh);
+  EXPECT_EQ(none.diagnostics.at(0).code, md2::Code::IMPORT_NO_GEOMETRY);
+}
+
+}  // namespace
