@@ -392,6 +392,9 @@ TEST(ImportCli, SkinFormatsSizesAndPaths) {
   ASSERT_TRUE(png.image);
   EXPECT_EQ(png.image->width, 64u);
   EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-size", "0x3"}).code, 1);
+  for (const char* bad : {"../skin.pcx", "/abs/skin.pcx", "models/..", "models/x/"})
+    EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-path", bad}).code, 1) << bad;
+  EXPECT_FALSE(fs::exists(dir / "t.md2"));
   EXPECT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "t.md2").string()}).code, 1);
 }
 

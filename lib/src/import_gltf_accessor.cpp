@@ -89,7 +89,9 @@ const tinygltf::Accessor* Accessors::get(int index) const {
 uint64_t Accessors::where(const tinygltf::Accessor& a) const {
   if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m_.bufferViews.size()) return 0;
   const tinygltf::BufferView& v = m_.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  return v.buffer == 0 && bin_offset_ ? bin_offset_ + v.byteOffset + a.byteOffset : 0;
+  if (v.buffer != 0 || !bin_offset_ || m_.buffers.empty()) return 0;
+  const uint64_t at = uint64_t{v.byteOffset} + a.byteOffset;  // inside the BIN chunk, or unknown
+  return at < m_.buffers[0].data.size() && at >= v.byteOffset ? bin_offset_ + at : 0;
 }
 
 std::optional<std::span<const unsigned char>> Accessors::view(int index, Failure& fail) const {
@@ -137,7 +139,7 @@ bool Accessors::decode_meshopt(Failure& fail) {
     std::vector<unsigned char> out(count * stride);
     const unsigned char* src = m_.buffers[static_cast<std::size_t>(buffer)].data.data() + offset;
     int rc = -1;
-    if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), count, stride, src, length);
+    if (mode == "ATTRIBUTES" && stride % 4 == 0) rc = meshopt_decodeVertexBuffer(out.data(), count, stride, src, length);
     else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0) rc = meshopt_decodeIndexBuffer(out.data(), count, stride, src, length);
     else if (mode == "INDICES" && (stride == 2 || stride == 4)) rc = meshopt_decodeIndexSequence(out.data(), count, stride, src, length);
     if (rc == 0) rc = meshopt_filter(filter, out.data(), count, stride);

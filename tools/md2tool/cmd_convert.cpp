@@ -251,6 +251,11 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
     ctx.err << "md2tool: --skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
     return kExitUsage;
   }
+  const std::string skin_file = fs::path(o.skin_path).filename().string();
+  if (!o.skin_path.empty() && (!md2::unsafe_path_reason(o.skin_path).empty() || skin_file.empty() || skin_file == "." || skin_file == "..")) {
+    ctx.err << "md2tool: --skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
+    return kExitUsage;
+  }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   const bool to_md2 = fs::path(o.output).extension() == ".md2";
