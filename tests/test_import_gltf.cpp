@@ -335,6 +335,17 @@ TEST(ImportGltf, IndicesPastTheVerticesAndBadFilesAreRefused) {
   EXPECT_EQ(code_of(draco.bytes()), md2::Code::IMPORT_UNSUPPORTED);
 }
 
+TEST(ImportGltf, AnImagePastItsBufferIsRefused) {
+  // tinygltf would hand the image loader bytes past the buffer (a fuzz_gltf find).
+  SkinnedScene s;
+  s.j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 16}, {"byteLength", 1 << 20}});
+  s.j["images"] = {{{"bufferView", 7}, {"mimeType", "image/png"}}};
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);
+  s.j["bufferViews"][7]["byteLength"] = 8;  // inside: read, and the skin is those bytes
+  const md2::ImportResult r = import_bytes(s.bytes());
+  ASSERT_TRUE(r.mesh);
+}
+
 TEST(ImportGltf, EveryTruncationIsRefusedOrRead) {
   const md2::Model m = md2::make_sample().model;
   const Bytes whole = md2::write_gltf(m, md2::make_clips(m, md2::ClipMode::automatic), {}, {}).glb();

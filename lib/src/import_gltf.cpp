@@ -99,6 +99,29 @@ bool prepare(json& j, bool glb, Failure& fail, bool& changed) {
   return true;
 }
 
+// tinygltf hands an image's buffer view to the image loader without checking it against its
+// buffer: checked here, on the JSON (a loaded buffer holds exactly its byteLength).
+bool check_image_views(const json& j, Failure& fail) {
+  if (!j.contains("images") || !j["images"].is_array()) return true;
+  auto number = [](const json& o, const char* key) -> uint64_t {
+    return o.is_object() && o.contains(key) && o[key].is_number_unsigned() ? o[key].get<uint64_t>() : 0;
+  };
+  for (std::size_t i = 0; i < j["images"].size(); ++i) {
+    const json& img = j["images"][i];
+    if (!img.is_object() || !img.contains("bufferView")) continue;
+    const json& views = j.value("bufferViews", json::array());
+    const json& buffers = j.value("buffers", json::array());
+    const uint64_t v = number(img, "bufferView");
+    const bool view_ok = img["bufferView"].is_number_unsigned() && views.is_array() && v < views.size();
+    const uint64_t b = view_ok ? number(views[v], "buffer") : 0;
+    const bool ok = view_ok && buffers.is_array() && b < buffers.size() &&
+                    number(views[v], "byteOffset") <= number(buffers[b], "byteLength") &&
+                    number(views[v], "byteLength") <= number(buffers[b], "byteLength") - number(views[v], "byteOffset");
+    if (!ok) return fail = {Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS, 0, {"image " + std::to_string(i), "buffer", "its buffer view lies outside its buffer"}}, false;
+  }
+  return true;
+}
+
 std::vector<std::byte> make_glb(const std::string& text, std::span<const std::byte> bin) {
   std::string js = text;
   while (js.size() % 4) js += ' ';
@@ -153,7 +176,7 @@ bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& 
   json j = json::parse(g.json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON does not parse"}}, false;
   bool changed = false;
-  if (!prepare(j, glb, fail, changed)) return false;
+  if (!prepare(j, glb, fail, changed) || !check_image_views(j, fail)) return false;
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fs_exists, &fs_expand, &fs_read, &fs_write, &reading});
   loader.SetImageLoader(&keep_image, nullptr);
