@@ -597,6 +597,24 @@ TEST(ImportGltf, SamplersInterpolateAsGltfDefines) {
   EXPECT_EQ(sparse, linear);
 }
 
+TEST(ImportGltf, WithoutAnimationTheNodesWeightsWinOverTheMeshs) {
+  const Bytes with_anim = morph_scene("LINEAR");
+  // Drop the animation: one frame at rest, posed by the default weights.
+  const std::size_t json_len = static_cast<std::size_t>(md2test::get_i32(with_anim, 12));
+  json j = json::parse(std::string(reinterpret_cast<const char*>(with_anim.data() + 20), json_len));
+  std::vector<uint8_t> bin(with_anim.size() - 28 - json_len);
+  std::memcpy(bin.data(), with_anim.data() + 28 + json_len, bin.size());
+  j.erase("animations");
+  j["meshes"][0]["weights"] = {0.5};
+  std::vector<float> w = weights_at_samples(glb(j, bin));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_FLOAT_EQ(w[0], 0.5f);
+  j["nodes"][0]["weights"] = {0.25};
+  w = weights_at_samples(glb(j, bin));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_FLOAT_EQ(w[0], 0.25f);
+}
+
 TEST(ImportGltf, MeshNameSelectsOneMeshOfAScene) {
   const md2::Sample s = md2::make_sample();
   const std::vector<md2::Clip> clips = md2::make_clips(s.model, md2::ClipMode::automatic);

@@ -177,7 +177,9 @@ bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const S
   return true;
 }
 
-bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh, Primitive& out, Failure& fail) {
+// Default weights: the node's, else the mesh's, else zeros (glTF 2.0, 3.7.2.2).
+bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh, const std::vector<double>& node_weights,
+                   Primitive& out, Failure& fail) {
   for (const auto& t : p.targets) {
     out.target_positions.emplace_back();
     out.target_normals.emplace_back();
@@ -186,7 +188,8 @@ bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tin
       return false;
   }
   out.default_weights.assign(p.targets.size(), 0.0f);
-  for (std::size_t i = 0; i < std::min(mesh.weights.size(), p.targets.size()); ++i) out.default_weights[i] = static_cast<float>(mesh.weights[i]);
+  const std::vector<double>& w = node_weights.empty() ? mesh.weights : node_weights;
+  for (std::size_t i = 0; i < std::min(w.size(), p.targets.size()); ++i) out.default_weights[i] = static_cast<float>(w[i]);
   return true;
 }
 
@@ -213,7 +216,7 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   if (!attribute(acc, p.attributes, "POSITION", SIZE_MAX, out.positions, fail)) return false;
   if (s.texcoords.size() + out.positions.size() > o.max_vertices)
     return fail = {Code::IMPORT_OVER_LIMIT, 0, {"source vertices", std::to_string(s.texcoords.size() + out.positions.size()), std::to_string(o.max_vertices)}}, false;
-  if (!attribute(acc, p.attributes, "NORMAL", out.positions.size(), out.normals, fail) || !morph_targets(acc, p, mesh, out, fail)) return false;
+  if (!attribute(acc, p.attributes, "NORMAL", out.positions.size(), out.normals, fail) || !morph_targets(acc, p, mesh, m.nodes[static_cast<std::size_t>(node_index)].weights, out, fail)) return false;
   if (out.normals.empty()) s.has_normals = false;
   int set = 0;
   const int image = base_color_image(m, p.material, set);
