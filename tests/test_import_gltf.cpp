@@ -330,6 +330,9 @@ TEST(ImportGltf, IndicesPastTheVerticesAndBadFilesAreRefused) {
   Bytes truncated = SkinnedScene().bytes();
   truncated.resize(truncated.size() / 2);
   EXPECT_EQ(code_of(truncated), md2::Code::IMPORT_PARSE);
+  Bytes short_length = SkinnedScene().bytes();
+  md2test::put_i32(short_length, 8, 12);  // a GLB length below its own header (a fuzz_gltf find)
+  EXPECT_EQ(code_of(short_length), md2::Code::IMPORT_PARSE);
   SkinnedScene draco;
   draco.j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   EXPECT_EQ(code_of(draco.bytes()), md2::Code::IMPORT_UNSUPPORTED);

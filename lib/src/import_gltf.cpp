@@ -32,7 +32,8 @@ bool split_glb(std::span<const std::byte> b, Glb& g, Failure& fail) {
   auto refuse = [&](uint64_t at, const std::string& why) { return fail = {Code::IMPORT_PARSE, at, {"GLB: " + why}}, false; };
   if (b.size() < 20) return refuse(0, "shorter than its header");
   if (u32(b, 4) != 2) return refuse(4, "version " + std::to_string(u32(b, 4)) + ", not 2");
-  if (u32(b, 8) > b.size()) return refuse(8, "length " + std::to_string(u32(b, 8)) + " past the file's " + std::to_string(b.size()));
+  if (u32(b, 8) > b.size() || u32(b, 8) < 20)
+    return refuse(8, "length " + std::to_string(u32(b, 8)) + " is not 20.." + std::to_string(b.size()) + " (the file's size)");
   const std::size_t end = u32(b, 8), json_len = u32(b, 12);
   if (u32(b, 16) != 0x4E4F534Au || json_len > end - 20) return refuse(12, "the first chunk is not JSON inside the file");
   g.json.assign(reinterpret_cast<const char*>(b.data() + 20), json_len);
