@@ -639,3 +639,65 @@ TEST(ImportGltf, MeshNameSelectsOneMeshOfAScene) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Bounds on work: a small file must not make the reader allocate or compute without bound.
+namespace {
+
+TEST(ImportGltf, DeepNestingIsRefusedBeforeTinygltfRecurses) {
+  SkinnedScene s;
+  std::string text = s.j.dump();
+  const std::string deep = std::string(30000, '[') + std::string(30000, ']');
+  text.insert(1, "\"extras\":" + deep + ",");
+  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size()))),
+            md2::Code::IMPORT_PARSE);
+}
+
+TEST(ImportGltf, ManyTargetsOnOneLargeAccessorAreRefused) {
+  // 200 morph targets all naming one accessor of a million zero vectors (no data in the file).
+  SkinnedScene s;
+  s.j["accessors"].push_back({{"componentType", 5126}, {"count", 1000000}, {"type", "VEC3"}});
+  json targets = json::array();
+  for (int t = 0; t < 200; ++t) targets.push_back({{"POSITION", 7}});
+  s.j["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 7}}}, {"indices", 4}, {"targets", targets}};
+  s.j["nodes"][2].erase("skin");
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS);  // the read budget
+}
+
+TEST(ImportGltf, ALongAnimationOfManyVerticesIsRefusedBeforeSampling) {
+  // 200,000 vertices of zeros (no data) sampled over 6,553 s: 13 billion vertex-frames.
+  SkinnedScene s;
+  s.j["accessors"].push_back({{"componentType", 5126}, {"count", 200000}, {"type", "VEC3"}});
+  s.j["meshes"][0]["primitives"][0] = {{"attributes", {{"POSITION", 7}}}};
+  s.j["nodes"][2].erase("skin");
+  std::vector<uint8_t> bin = s.bin;
+  const std::vector<float> times{0.0f, 6553.5f};
+  const std::size_t at = append(bin, times);
+  s.j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", 8}});
+  s.j["accessors"].push_back({{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}});
+  s.j["animations"][0]["samplers"][0]["input"] = 8;
+  s.j["buffers"][0]["byteLength"] = bin.size();
+  s.bin = bin;
+  EXPECT_EQ(code_of(s.bytes()), md2::Code::IMPORT_OVER_LIMIT);
+}
+
+TEST(ImportBuild, ClipNamesComeBackAsTheirClips) {
+  // A long clip name and two clips of one name keep their frame ranges through the names.
+  md2::ImportedMesh m;
+  m.texcoords = {{0, 0}, {1, 0}, {0, 1}};
+  m.indices = {0, 1, 2};
+  for (int f = 0; f < 30; ++f) m.frames.push_back({"", {{0, 0, 0}, {1, 0, static_cast<float>(f)}, {0, 1, 0}}, {}});
+  m.clips = {{"ArmatureAction_walk", 0, 11, 10, true}, {"mixamo.com", 12, 19, 10, true}, {"mixamo.com", 20, 24, 10, true}, {"pain1", 25, 29, 10, true}};
+  const md2::BuildResult b = md2::build_model(m, {});
+  ASSERT_TRUE(b.model);
+  for (const md2::Frame& f : b.model->frames) EXPECT_LE(f.name.size(), 15u) << f.name;
+  const std::vector<md2::Clip> clips = md2::clips_by_stem(*b.model);
+  ASSERT_EQ(clips.size(), 4u);
+  for (std::size_t c = 0; c < 4; ++c) {
+    EXPECT_EQ(clips[c].first, m.clips[c].first) << clips[c].name;
+    EXPECT_EQ(clips[c].last, m.clips[c].last) << clips[c].name;
+  }
+  EXPECT_EQ(b.model->frames[25].name, "pain1_1");
+}
+
+}  // namespace

@@ -5,6 +5,8 @@
 // clockwise as Quake draws them, frames named after their clips, and glcmds built.
 #include <algorithm>
 #include <bit>
+#include <cctype>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <unordered_map>
@@ -95,24 +97,42 @@ std::vector<glm::vec3> frame_normals(const FloatFrame& f, const std::vector<uint
   return n;
 }
 
-// Frame names: the clip's name and a number from 1 ('_' between when the name ends in a
-// digit), cut so that the whole fits 15 characters.
+// A clip's stem: printable, cut once so that its largest frame number still fits the MD2's 15
+// characters (with a '_' before the number when the stem ends in a digit), and unlike every
+// earlier clip's (a "_2", "_3", ... suffix), so md2tool's clip grouping finds each clip again.
+std::string clip_stem(const Clip& c, std::vector<std::string>& used) {
+  std::string name = c.name.empty() ? "frame" : c.name;
+  for (char& ch : name)
+    if (static_cast<unsigned char>(ch) < 0x21 || static_cast<unsigned char>(ch) > 0x7e) ch = '_';
+  const std::size_t digits = std::to_string(c.last - c.first + 1).size();
+  for (int n = 1;; ++n) {
+    const std::string suffix = n == 1 ? "" : "_" + std::to_string(n);
+    const std::size_t room = 15 - std::min<std::size_t>(digits + 1 + suffix.size(), 15);
+    std::string stem = name.substr(0, room) + suffix;
+    if (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back()))) stem += '_';
+    if (std::find(used.begin(), used.end(), stem) == used.end()) return used.push_back(stem), stem;
+  }
+}
+
+// Frame names: each clip's stem and a number from 1.
 std::vector<std::string> frame_names(const ImportedMesh& m) {
-  std::vector<std::string> names(m.frames.size());
+  std::vector<std::string> names(m.frames.size()), used;
   for (const Clip& c : m.clips) {
-    std::string stem = c.name.empty() ? "frame" : c.name;
-    for (char& ch : stem)
-      if (static_cast<unsigned char>(ch) < 0x21 || static_cast<unsigned char>(ch) > 0x7e) ch = '_';
-    for (uint32_t f = c.first; f <= c.last && f < names.size(); ++f) {
-      const std::string num = std::to_string(f - c.first + 1);
-      std::string s = stem.substr(0, 15 - std::min<std::size_t>(num.size() + 1, 15));
-      if (!s.empty() && std::isdigit(static_cast<unsigned char>(s.back()))) s += '_';
-      names[f] = s + num;
-    }
+    const std::string stem = clip_stem(c, used);
+    for (uint32_t f = c.first; f <= c.last && f < names.size(); ++f) names[f] = stem + std::to_string(f - c.first + 1);
   }
   for (std::size_t f = 0; f < names.size(); ++f)
     if (names[f].empty()) names[f] = "frame" + std::to_string(f + 1);
   return names;
+}
+
+// An upper bound of the bytes encode() writes: they must fit its int32 offsets.
+uint64_t file_bound(const Model& m, std::size_t frames) {
+  const uint64_t framesize = kFrameHeaderSize + uint64_t{m.num_xyz} * kVertexSize;
+  const uint64_t glcmd_bound = m.tris.size() * 3 * 12 + m.tris.size() * 8 + 4;  // at most a strip per triangle
+  const uint64_t total = kHeaderSize + m.skins.size() * kSkinNameSize + m.st.size() * kStSize + m.tris.size() * kTriangleSize +
+                         frames * framesize + glcmd_bound;
+  return total;
 }
 
 }  // namespace
@@ -142,6 +162,7 @@ BuildResult build_model(const ImportedMesh& m, const BuildOptions& o) {
   if (md.num_xyz > static_cast<uint32_t>(Limits{}.max_xyz)) r.diagnostics.push_back(over("MD2 vertices", md.num_xyz, Limits{}.max_xyz));
   if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) r.diagnostics.push_back(over("texcoord pairs", md.st.size(), Limits{}.max_st));
   if (md.tris.empty()) r.diagnostics.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": every triangle is degenerate"}});
+  else if (file_bound(md, m.frames.size()) > INT32_MAX) r.diagnostics.push_back(over("bytes of the MD2 file", file_bound(md, m.frames.size()), INT32_MAX));
   if (!r.diagnostics.empty()) return r;
   const std::vector<std::string> names = frame_names(m);
   std::vector<glm::vec3> pos(md.num_xyz);

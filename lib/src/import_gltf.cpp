@@ -15,6 +15,7 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxDataUri = uint64_t{512} << 20;
+constexpr uint64_t kMaxVertexFrames = uint64_t{1} << 24;  // ~400 MB of frames: Boss1 is 0.4 M
 
 struct Glb {
   std::string json;
@@ -123,6 +124,27 @@ bool check_image_views(const json& j, Failure& fail) {
   return true;
 }
 
+// tinygltf parses extras and extensions recursively: refuse a nesting it would overflow the
+// stack on, before anything parses it.
+bool nesting_ok(std::string_view text, std::size_t limit) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > limit) return false;
+    } else if ((c == '}' || c == ']') && depth > 0) {
+      --depth;
+    }
+  }
+  return true;
+}
+
 std::vector<std::byte> make_glb(const std::string& text, std::span<const std::byte> bin) {
   std::string js = text;
   while (js.size() % 4) js += ' ';
@@ -174,6 +196,7 @@ bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& 
   Glb g;
   if (glb && !split_glb(bytes, g, fail)) return false;
   if (!glb) g.json.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (!nesting_ok(g.json, 64)) return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON nests deeper than 64 levels"}}, false;
   json j = json::parse(g.json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON does not parse"}}, false;
   bool changed = false;
@@ -237,6 +260,9 @@ bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s
     const std::vector<float> times = sample_times(anim, o, loops);
     if (out.frames.size() + times.size() > o.max_frames)
       return fail = {Code::IMPORT_OVER_LIMIT, 0, {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}}, false;
+    const uint64_t vertex_frames = (out.frames.size() + times.size()) * uint64_t{s.texcoords.size()};
+    if (vertex_frames > kMaxVertexFrames)
+      return fail = {Code::IMPORT_OVER_LIMIT, 0, {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}}, false;
     const auto first = static_cast<uint32_t>(out.frames.size());
     for (const float t : times) out.frames.push_back(evaluate(m, s, pose_at(anim, rest, t), o.scale));
     out.clips.push_back({anim.name, first, static_cast<uint32_t>(out.frames.size() - 1), o.fps, loops});

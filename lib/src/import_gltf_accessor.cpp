@@ -12,6 +12,21 @@ namespace md2::gltfin {
 namespace {
 
 constexpr uint64_t kMaxCount = uint64_t{1} << 28;
+constexpr uint64_t kMaxValues = uint64_t{1} << 26;  // read over all accessors (256 MB of floats)
+constexpr uint64_t kMaxDecoded = uint64_t{1} << 28;  // EXT_meshopt_compression output, all views
+
+// An unsigned integer field of an extension object: absent is 0; a negative, fractional or
+// huge number is refused (tinygltf's GetNumberAsInt would convert it with undefined behaviour).
+bool uint_field(const tinygltf::Value& e, const char* key, uint64_t& out) {
+  out = 0;
+  if (!e.Has(key)) return true;
+  const tinygltf::Value& v = e.Get(key);
+  if (!v.IsNumber()) return false;
+  const double d = v.GetNumberAsDouble();
+  if (!(d >= 0.0) || d > 9007199254740992.0 || d != std::floor(d)) return false;
+  out = static_cast<uint64_t>(d);
+  return true;
+}
 
 Failure bad(int index, const std::string& what, const std::string& why, uint64_t offset = 0) {
   return {Code::IMPORT_ACCESSOR_BAD, offset, {std::to_string(index), what, why}};
@@ -116,28 +131,29 @@ std::optional<std::span<const unsigned char>> Accessors::view(int index, Failure
 }
 
 bool Accessors::decode_meshopt(Failure& fail) {
+  uint64_t decoded_total = 0;
   for (std::size_t i = 0; i < m_.bufferViews.size(); ++i) {
     const auto it = m_.bufferViews[i].extensions.find("EXT_meshopt_compression");
     if (it == m_.bufferViews[i].extensions.end()) continue;
     const tinygltf::Value& e = it->second;
-    const int buffer = e.Get("buffer").GetNumberAsInt();
-    const auto offset = static_cast<uint64_t>(std::max(0, e.Get("byteOffset").GetNumberAsInt()));
-    const auto length = static_cast<uint64_t>(std::max(0, e.Get("byteLength").GetNumberAsInt()));
-    const auto stride = static_cast<uint64_t>(std::max(0, e.Get("byteStride").GetNumberAsInt()));
-    const auto count = static_cast<uint64_t>(std::max(0, e.Get("count").GetNumberAsInt()));
-    const std::string mode = e.Get("mode").Get<std::string>(), filter = e.Get("filter").IsString() ? e.Get("filter").Get<std::string>() : "";
+    uint64_t buffer = 0, offset = 0, length = 0, stride = 0, count = 0;
+    const bool fields = uint_field(e, "buffer", buffer) && uint_field(e, "byteOffset", offset) && uint_field(e, "byteLength", length) &&
+                        uint_field(e, "byteStride", stride) && uint_field(e, "count", count);
+    const std::string mode = e.Get("mode").IsString() ? e.Get("mode").Get<std::string>() : "",
+                      filter = e.Get("filter").IsString() ? e.Get("filter").Get<std::string>() : "";
     const std::string name = "buffer view " + std::to_string(i);
-    if (buffer < 0 || static_cast<std::size_t>(buffer) >= m_.buffers.size() ||
+    if (!fields) return fail = {Code::IMPORT_PARSE, 0, {name + ": an EXT_meshopt_compression field is not an unsigned integer"}}, false;
+    if (buffer >= m_.buffers.size() ||
         !fits(offset, 1, 1, length, m_.buffers[static_cast<std::size_t>(buffer)].data.size())) {
       fail = past("compressed buffer", name, "its EXT_meshopt_compression data lies outside buffer " + std::to_string(buffer));
       return false;
     }
-    if (stride == 0 || stride > 256 || count > kMaxCount || count * stride > (uint64_t{1} << 30)) {
-      fail = {Code::IMPORT_UNSUPPORTED, 0, {name, "EXT_meshopt_compression count " + std::to_string(count) + " stride " + std::to_string(stride)}};
+    if (stride == 0 || stride > 256 || count > kMaxCount || (decoded_total += count * stride) > kMaxDecoded) {
+      fail = {Code::IMPORT_OVER_LIMIT, 0, {name + "'s EXT_meshopt_compression (count " + std::to_string(count) + ", stride " + std::to_string(stride) + ", decoded bytes of all views)", std::to_string(decoded_total), std::to_string(kMaxDecoded)}};
       return false;
     }
     std::vector<unsigned char> out(count * stride);
-    const unsigned char* src = m_.buffers[static_cast<std::size_t>(buffer)].data.data() + offset;
+    const unsigned char* src = m_.buffers[buffer].data.data() + offset;
     int rc = -1;
     if (mode == "ATTRIBUTES" && stride % 4 == 0) rc = meshopt_decodeVertexBuffer(out.data(), count, stride, src, length);
     else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0) rc = meshopt_decodeIndexBuffer(out.data(), count, stride, src, length);
@@ -224,10 +240,18 @@ bool Accessors::sparse(const tinygltf::Accessor& a, int index, std::vector<float
   return true;
 }
 
+bool Accessors::spend(uint64_t values, int index, Failure& fail) const {
+  spent_ += values;
+  if (spent_ <= kMaxValues) return true;
+  fail = past("limit", std::to_string(index), std::to_string(spent_) + " values read in all, over " + std::to_string(kMaxValues));
+  return false;
+}
+
 bool Accessors::floats(int index, std::initializer_list<int> types, std::vector<float>& out, Failure& fail) const {
   if (!check(index, types, fail)) return false;
   const tinygltf::Accessor& a = *get(index);
   const auto comps = static_cast<uint64_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
+  if (!spend(a.count * comps, index, fail)) return false;
   const auto csize = static_cast<uint64_t>(tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType)));
   if (a.bufferView < 0 && a.count * comps > (uint64_t{1} << 22)) {
     fail = past("limit", std::to_string(index), "a count of " + std::to_string(a.count) + " with no data");
@@ -262,6 +286,7 @@ bool Accessors::uints(int index, std::initializer_list<int> types, std::vector<u
   }
   const auto comps = static_cast<uint64_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
   const auto csize = static_cast<uint64_t>(tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(ct)));
+  if (!spend(a.count * comps, index, fail)) return false;
   const std::span<const unsigned char> v = *view(a.bufferView, fail);
   const tinygltf::BufferView& bv = m_.bufferViews[static_cast<std::size_t>(a.bufferView)];
   const uint64_t stride = bv.byteStride ? bv.byteStride : comps * csize;

@@ -47,9 +47,13 @@ class Accessors {
   bool check(int index, std::initializer_list<int> types, Failure& fail) const;
   bool sparse(const tinygltf::Accessor& a, int index, std::vector<float>& out, Failure& fail) const;
   uint64_t where(const tinygltf::Accessor& a) const;
+  bool spend(uint64_t values, int index, Failure& fail) const;
   const tinygltf::Model& m_;
   uint64_t bin_offset_ = 0;
   std::map<int, std::vector<unsigned char>> decoded_;
+  // Values read so far: every accessor read counts, so a file that points many targets,
+  // channels or nodes at one large accessor cannot multiply it without bound.
+  mutable uint64_t spent_ = 0;
 };
 
 // Node transforms as one sample sees them.

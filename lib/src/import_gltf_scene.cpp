@@ -30,11 +30,6 @@ bool node_tree(const Model& m, Scene& s, Failure& fail) {
       if (s.parent[static_cast<std::size_t>(c)] != -1 || static_cast<std::size_t>(c) == i) return fail = cycle(static_cast<std::size_t>(c)), false;
       s.parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
     }
-  for (std::size_t i = 0; i < n; ++i) {  // one parent each: a cycle has no root above it
-    std::size_t steps = 0;
-    for (int p = s.parent[i]; p >= 0; p = s.parent[static_cast<std::size_t>(p)])
-      if (++steps > n) return fail = cycle(i), false;
-  }
   std::vector<int> stack;
   for (std::size_t i = n; i-- > 0;)
     if (s.parent[i] < 0) stack.push_back(static_cast<int>(i));
@@ -45,6 +40,12 @@ bool node_tree(const Model& m, Scene& s, Failure& fail) {
     const auto& ch = m.nodes[static_cast<std::size_t>(at)].children;
     for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
   }
+  // One parent each: a node no root reaches lies on a cycle.
+  if (s.order.size() != n) {
+    std::vector<char> seen(n, 0);
+    for (const int i : s.order) seen[static_cast<std::size_t>(i)] = 1;
+    return fail = cycle(static_cast<std::size_t>(std::find(seen.begin(), seen.end(), 0) - seen.begin())), false;
+  }
   return true;
 }
 
@@ -52,7 +53,7 @@ bool node_tree(const Model& m, Scene& s, Failure& fail) {
 std::vector<int> scene_nodes(const Model& m, const Scene& s) {
   std::vector<char> in(m.nodes.size(), m.scenes.empty() ? 1 : 0);
   if (!m.scenes.empty()) {
-    const auto& sc = m.scenes[static_cast<std::size_t>(std::clamp(m.defaultScene, 0, static_cast<int>(m.scenes.size()) - 1))];
+    const auto& sc = m.scenes[static_cast<std::size_t>(m.defaultScene < 0 ? 0 : m.defaultScene)];
     for (const int r : sc.nodes)
       if (r >= 0 && static_cast<std::size_t>(r) < m.nodes.size()) in[static_cast<std::size_t>(r)] = 1;
   }
@@ -244,6 +245,8 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   const bool mirrored = out.skin < 0 && glm::determinant(rest[static_cast<std::size_t>(node_index)]) < 0.0f;
   for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
     for (const std::size_t c : {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2}) s.indices.push_back(out.first_vertex + tris[c]);
+  if (s.indices.size() / 3 > static_cast<std::size_t>(Limits{}.max_tris))
+    return fail = {Code::IMPORT_OVER_LIMIT, 0, {"triangles", std::to_string(s.indices.size() / 3), std::to_string(Limits{}.max_tris)}}, false;
   s.prims.push_back(std::move(out));
   return true;
 }
@@ -288,6 +291,8 @@ Pose rest_pose(const Model& m) {
 }
 
 bool build_scene(const Model& m, const Accessors& acc, const ImportOptions& o, Scene& s, Failure& fail) {
+  if (m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) >= m.scenes.size())
+    return fail = {Code::IMPORT_PARSE, 0, {"scene " + std::to_string(m.defaultScene) + " does not exist"}}, false;
   if (!node_tree(m, s, fail)) return false;
   Gather g{m, acc, o, s, fail, world_matrices(m, s, rest_pose(m)), {}, {}};
   for (const int n : scene_nodes(m, s))
@@ -324,14 +329,15 @@ FloatFrame evaluate(const Model& m, const Scene& s, const Pose& pose, float scal
   f.positions.resize(s.texcoords.size());
   if (s.has_normals) f.normals.resize(s.texcoords.size());
   std::vector<glm::vec3> pos, nrm;
+  std::vector<std::vector<glm::mat4>> skin_joints(s.skins.size());  // each skin's joint matrices
+  for (std::size_t k = 0; k < s.skins.size(); ++k)
+    for (std::size_t j = 0; j < s.skins[k].joints.size(); ++j)
+      skin_joints[k].push_back(world[static_cast<std::size_t>(s.skins[k].joints[j])] * s.skins[k].inverse_bind[j]);
   for (const Primitive& p : s.prims) {
     const auto wit = pose.weights.find(p.node);
     morph(p, wit != pose.weights.end() ? wit->second : p.default_weights, pos, nrm);
-    std::vector<glm::mat4> joints;
-    if (p.skin >= 0) {
-      const Skin& sk = s.skins[static_cast<std::size_t>(p.skin)];
-      for (std::size_t j = 0; j < sk.joints.size(); ++j) joints.push_back(world[static_cast<std::size_t>(sk.joints[j])] * sk.inverse_bind[j]);
-    }
+    static const std::vector<glm::mat4> kNone;
+    const std::vector<glm::mat4>& joints = p.skin >= 0 ? skin_joints[static_cast<std::size_t>(p.skin)] : kNone;
     const glm::mat4& node = world[static_cast<std::size_t>(p.node)];
     for (std::size_t v = 0; v < pos.size(); ++v) {
       glm::mat4 mm = node;

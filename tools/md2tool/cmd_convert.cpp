@@ -258,6 +258,10 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
   }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  if (!o.skin_path.empty() && inputs.inputs.size() > 1) {
+    ctx.err << "md2tool: --skin-path names one skin file: it takes one input\n";
+    return kExitUsage;
+  }
   const bool to_md2 = fs::path(o.output).extension() == ".md2";
   for (const Input& in : inputs.inputs)
     if (!o.output.empty() && reverse(in) != to_md2) {

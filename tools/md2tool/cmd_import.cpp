@@ -160,6 +160,10 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   for (const md2::Diagnostic& d : diags)
     if (ctx.stats && d.severity == md2::Severity::warning) ++ctx.stats->warnings;
   if (!model || has_error(diags)) return kExitBadInput;
+  if (!skin.bytes.empty() && fs::absolute(skin.file).lexically_normal() == fs::absolute(out).lexically_normal()) {
+    ctx.err << input.name << ": error[USAGE]: the skin " << skin.file.string() << " would overwrite the MD2\n";
+    return kExitUsage;
+  }
   const std::vector<std::byte> bytes = md2::encode(*model);
   OutputSet set(ctx);
   if (!skin.bytes.empty() && !set.put(skin.file, skin.bytes)) return kExitCannotWrite;

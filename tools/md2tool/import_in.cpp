@@ -18,6 +18,7 @@ namespace {
 
 constexpr uint64_t kMaxSourceFile = uint64_t{512} << 20;  // a .glb, .bin, image or OBJ frame
 constexpr std::size_t kMaxSequence = 100000;
+constexpr uint64_t kMaxResources = uint64_t{1} << 30;  // all the files one glTF names, together
 
 bool ends_with(std::string s, const char* tail) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -29,6 +30,7 @@ ReadResult read_inside(const fs::path& dir, std::string_view rel, bool& outside)
   outside = false;
   std::error_code ec;
   const fs::path root = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
+  if (ec || root.empty()) return {{}, "the input's folder cannot be resolved: " + ec.message()};
   const fs::path target = fs::weakly_canonical(root / fs::path(std::string(rel)), ec);
   if (ec) return {{}, ec.message()};
   const auto [r, t] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
@@ -41,6 +43,7 @@ struct Folder {
   fs::path dir;
   std::vector<fs::path>* files;
   std::string refused_uri, refused_why;  // a link out of the folder
+  uint64_t bytes = 0;                    // read so far: the same large file named 100 times is refused
 };
 
 bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& bytes, std::string& error) {
@@ -49,6 +52,7 @@ bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& byt
   ReadResult r = read_inside(f->dir, uri, outside);
   if (outside) f->refused_uri = uri, f->refused_why = r.error;
   if (!r.error.empty()) return error = r.error, false;
+  if ((f->bytes += r.bytes.size()) > kMaxResources) return error = "the files this glTF names exceed 1 GiB together", false;
   f->files->push_back(f->dir / std::string(uri));
   bytes = std::move(r.bytes);
   return true;
@@ -61,6 +65,7 @@ std::string next_in_sequence(const std::string& name) {
   while (i > 0 && std::isdigit(static_cast<unsigned char>(name[i - 1]))) --i;
   if (dot == std::string::npos || i == dot || i == 0 || name[i - 1] != '_') return {};
   const std::string digits = name.substr(i, dot - i);
+  if (digits.size() > 9) return {};
   std::string next = std::to_string(std::stoull(digits) + 1);
   if (next.size() < digits.size()) next.insert(0, digits.size() - next.size(), '0');
   return name.substr(0, i) + next + name.substr(dot);
@@ -89,7 +94,8 @@ ImportSource read_obj(const fs::path& file, const md2::ImportOptions& o) {
     const fs::path p = file.parent_path() / name;
     std::error_code ec;
     if (!texts.empty() && !fs::is_regular_file(p, ec)) break;
-    ReadResult r = read_file(p, kMaxSourceFile);
+    bool outside = false;  // the named file is the user's; the frames after it must lie beside it
+    ReadResult r = texts.empty() ? read_file(p, kMaxSourceFile) : read_inside(file.parent_path(), name, outside);
     if (!r.error.empty()) return src.read_error = p.string() + ": " + r.error, src;
     src.bytes_in += r.bytes.size();
     src.files.push_back(p);
@@ -107,10 +113,11 @@ ImportSource read_obj(const fs::path& file, const md2::ImportOptions& o) {
   const ReadResult r = read_inside(file.parent_path(), mtl, outside);
   const std::string tex = r.error.empty() ? map_kd(r.bytes) : "";
   if (tex.empty() || !md2::unsafe_path_reason(tex).empty()) return src;
-  ReadResult img = read_inside(file.parent_path(), tex, outside);
+  const std::string rel = (fs::path(mtl).parent_path() / tex).generic_string();  // map_Kd is relative to the .mtl
+  ReadResult img = read_inside(file.parent_path(), rel, outside);
   if (!img.error.empty()) return src;
   m.image = std::move(img.bytes);
-  m.image_name = tex;
+  m.image_name = rel;
   return src;
 }
 
