@@ -117,7 +117,7 @@ fuzz: fuzz-build
 # finds), the kept corpus and the seeds, then runs SMOKE_RUNS mutations from a fixed seed, so
 # the same commit gives the same verdict on every machine. Exploration belongs to make fuzz.
 fuzz-smoke: fuzz-build
-	@for t in md2 image clips pak oiio; do \
+	@for t in md2 image clips pak gltf oiio; do \
 	  rm -rf $(FUZZ_BUILD)/smoke/$$t; mkdir -p $(FUZZ_BUILD)/smoke/$$t; \
 	  echo "fuzz_$$t: regressions, kept corpus, seeds and $(SMOKE_RUNS) runs from seed 1"; \
 	  (cd $(FUZZ_BUILD) && ./fuzz/fuzz_$$t -seed=1 -runs=$(SMOKE_RUNS) -max_len=65536 -dict=$(CURDIR)/fuzz/md2.dict \
