@@ -19,18 +19,6 @@ namespace {
 const char* const kImageExtensions[] = {".pcx", ".png", ".tga", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff",
                                         ".dds", ".psd", ".webp", ".exr", ".hdr"};
 
-// True when `p` is a regular file whose real location is inside `root`.
-bool inside(const fs::path& root, const fs::path& p) {
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return false;
-  const fs::path real_root = fs::weakly_canonical(root, ec);
-  if (ec) return false;
-  const fs::path real = fs::weakly_canonical(p, ec);
-  if (ec) return false;
-  const auto [r, q] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
-  return r == real_root.end();
-}
-
 std::vector<std::string> components(const fs::path& p) {
   std::vector<std::string> out;
   for (const fs::path& c : p)
@@ -122,6 +110,17 @@ GameDir on_disk(const fs::path& dir, std::string reason, const Context& ctx) {
 }
 
 }  // namespace
+
+bool inside(const fs::path& root, const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;
+  const fs::path real_root = fs::weakly_canonical(root, ec);
+  if (ec) return false;
+  const fs::path real = fs::weakly_canonical(p, ec);
+  if (ec) return false;
+  const auto [r, q] = std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end());
+  return r == real_root.end();
+}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

@@ -28,6 +28,8 @@ struct FileRef {
   std::string identity() const;
 };
 FileRef disk_ref(const std::filesystem::path& p);
+// True when `p` is a regular file whose real location (links resolved) is inside `root`.
+bool inside(const std::filesystem::path& root, const std::filesystem::path& p);
 FileRef pak_ref(const std::shared_ptr<const PakArchive>& pak, const md2::PakEntry& e);
 ReadResult read_ref(const FileRef& f, uint64_t max_bytes);
 // An Input for a model found as a FileRef (a player's weapon).

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gamefs.hpp"
 #include "io.hpp"
 
 namespace md2tool {
@@ -27,19 +28,14 @@ bool ends_with(std::string s, const char* tail) {
 
 // `rel` below `dir`, or an error when it leaves it (through a link) or cannot be read.
 ReadResult read_inside(const fs::path& dir, std::string_view rel, bool& outside) {
-  outside = false;
+  const fs::path root = dir.empty() ? fs::path(".") : dir, p = root / fs::path(std::string(rel));
   std::error_code ec;
-  const fs::path root = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
-  if (ec || root.empty()) return {{}, "the input's folder cannot be resolved: " + ec.message()};
-  const fs::path target = fs::weakly_canonical(root / fs::path(std::string(rel)), ec);
-  if (ec) return {{}, ec.message()};
-  const auto [r, t] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
-  outside = r != root.end();
+  outside = fs::is_regular_file(p, ec) && !inside(root, p);
   if (outside) return {{}, "it lies outside the input's folder (" + root.string() + ") once links are resolved"};
-  return read_file(target, kMaxSourceFile);
+  return read_file(p, kMaxSourceFile);
 }
 
-struct Folder {
+struct Resources {
   fs::path dir;
   std::vector<fs::path>* files;
   std::string refused_uri, refused_why;  // a link out of the folder
@@ -47,7 +43,7 @@ struct Folder {
 };
 
 bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& bytes, std::string& error) {
-  auto* f = static_cast<Folder*>(user);
+  auto* f = static_cast<Resources*>(user);
   bool outside = false;
   ReadResult r = read_inside(f->dir, uri, outside);
   if (outside) f->refused_uri = uri, f->refused_why = r.error;
@@ -138,7 +134,7 @@ ImportSource read_import(const fs::path& file, const md2::ImportOptions& o) {
   if (!r.error.empty()) return src.read_error = r.error, src;
   src.bytes_in = r.bytes.size();
   src.files.push_back(file);
-  Folder folder{file.parent_path(), &src.files, {}, {}};
+  Resources folder{file.parent_path(), &src.files, {}, {}};
   src.result = md2::import_gltf(r.bytes, &read_resource, &folder, o);
   if (!src.result.mesh && !folder.refused_uri.empty())  // the library saw a read fail; this is why
     src.result.diagnostics = {{md2::Code::IMPORT_URI_REFUSED, md2::Severity::error, 0, {"file", folder.refused_uri, folder.refused_why}}};
