@@ -94,9 +94,10 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   return {};
 }
 
-std::vector<md2::Diagnostic> judge(const md2::Model& m, bool strict) {
+// The engines' verdicts on the bytes that will be written.
+std::vector<md2::Diagnostic> judge(std::span<const std::byte> bytes, bool strict) {
   std::vector<md2::Diagnostic> out;
-  const std::vector<md2::EngineVerdict> v = md2::engine_verdicts(m);
+  const std::vector<md2::EngineVerdict> v = md2::decode(bytes).engines;
   std::string all;
   for (const md2::EngineVerdict& e : v) {
     if (e.loads) continue;
@@ -151,8 +152,9 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
       diags.push_back({md2::Code::IMPORT_OVER_LIMIT, md2::Severity::error, 0, {"the skin name's length", std::to_string(skin.name.size()), "63"}});
     else if (b.model) model = std::move(b.model);
   }
+  const std::vector<std::byte> bytes = model ? md2::encode(*model) : std::vector<std::byte>{};
   if (model) {
-    const std::vector<md2::Diagnostic> j = judge(*model, o.strict);
+    const std::vector<md2::Diagnostic> j = judge(bytes, o.strict);
     diags.insert(diags.end(), j.begin(), j.end());
   }
   promote(diags, o.strict);
@@ -164,7 +166,6 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
     ctx.err << input.name << ": error[USAGE]: the skin " << skin.file.string() << " would overwrite the MD2\n";
     return kExitUsage;
   }
-  const std::vector<std::byte> bytes = md2::encode(*model);
   OutputSet set(ctx);
   if (!skin.bytes.empty() && !set.put(skin.file, skin.bytes)) return kExitCannotWrite;
   if (!set.put(out, bytes)) return kExitCannotWrite;
