@@ -149,12 +149,14 @@ deb:
 	@ls -1 $(BUILD)/*.deb
 	@lintian --fail-on error $(BUILD)/*.deb
 
-# Regenerates the generated documentation: docs/diagnostics.md, the man pages (docs/man/*.1),
+# Regenerates the generated documentation: docs/diagnostics.md, the engine rule tables in
+# docs/md2-format.md, the man pages (docs/man/*.1),
 # the shell completions (completions/*) and the pictures (docs/images/, drawn by md2tool); a test
 # fails when one is stale.
 docs: build
 	@$(BUILD)/tools/md2-gen-docs > docs/diagnostics.md
-	@echo "wrote docs/diagnostics.md"
+	@$(BUILD)/tools/md2-gen-docs --engine-rules docs/md2-format.md
+	@echo "wrote docs/diagnostics.md, the engine rules in docs/md2-format.md"
 	@$(BUILD)/tools/md2-gen-cli-docs $(CURDIR)
 	@$(BUILD)/tools/md2-gen-doc-images $(CURDIR)
 

@@ -18,6 +18,11 @@ add_library(md2_objects OBJECT
   src/diagnostics.cpp
   src/draco.cpp
   src/encode.cpp
+  src/engine_docs.cpp
+  src/engine_facts.cpp
+  src/engine_q2pro.cpp
+  src/engine_quake2.cpp
+  src/engine_yamagi.cpp
   src/engines.cpp
   src/expand.cpp
   src/gltf.cpp

@@ -6,6 +6,9 @@ set_source_files_properties(test_compact.cpp PROPERTIES COMPILE_OPTIONS "-Wno-co
 add_executable(md2_tests
   helpers.cpp
   test_decode.cpp
+  test_engines.cpp
+  test_engine_sweeps.cpp
+  test_engine_outputs.cpp
   test_diagnostics.cpp
   test_encode.cpp
   test_clips.cpp

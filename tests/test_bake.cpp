@@ -169,7 +169,7 @@ TEST(BakeCli, Md2OutputIsValidAndWithinItsQuantisation) {
   EXPECT_EQ(b.st, m.st);
   EXPECT_EQ(b.skins, m.skins);
   EXPECT_EQ(b.glcmds, m.glcmds);
-  for (const md2::EngineVerdict& e : d.engines) EXPECT_TRUE(e.loads) << e.engine;
+  for (const md2::EngineVerdict& e : d.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
   // Frame 13 is run keyframe 0 -> 1 at t = 1/3; each axis within half its quantisation step.
   const md2::FloatFrame want = md2::bake_frame(m, {4, 5, 1.0f / 3});
   for (uint32_t v = 0; v < m.num_xyz; ++v) {

@@ -46,7 +46,7 @@ TEST(Cli, InfoOnTheSample) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("frames 19"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("death"), std::string::npos);
-  EXPECT_NE(r.out.find("q2pro loads"), std::string::npos);
+  EXPECT_NE(r.out.find("    q2pro: loads\n"), std::string::npos) << r.out;
   EXPECT_EQ(r.err, "");
 }
 

@@ -123,7 +123,7 @@ TEST(Decode, SampleDecodesWithExpectedCounts) {
   EXPECT_EQ(r.model->tris.size(), 72u);
   EXPECT_EQ(r.model->frames.size(), 19u);
   EXPECT_FALSE(r.model->glcmds.empty());
-  for (const md2::EngineVerdict& e : r.engines) EXPECT_TRUE(e.loads) << e.engine << ": " << e.reason;
+  for (const md2::EngineVerdict& e : r.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
 }
 
 TEST(Decode, SampleIsAQuake2PlayerSizedFigure) {
@@ -159,36 +159,74 @@ TEST(Decode, StrictMakesWarningsErrors) {
   EXPECT_TRUE(md2::decode(b).ok());
   const md2::DecodeResult strict = md2::decode(b, {.strict = true});
   EXPECT_FALSE(strict.ok());
-  ASSERT_EQ(strict.diagnostics.size(), 1u);
+  ASSERT_GE(strict.diagnostics.size(), 1u);
   EXPECT_EQ(strict.diagnostics[0].severity, md2::Severity::error);
+  // The rest say that the engines load it all the same (trailing bytes are never read).
+  for (std::size_t i = 1; i < strict.diagnostics.size(); ++i)
+    EXPECT_EQ(strict.diagnostics[i].code, md2::Code::MD2_ENGINE_LOADS) << md2::message(strict.diagnostics[i]);
+  EXPECT_EQ(strict.count(md2::Severity::error), 1u);
 }
 
-TEST(Decode, EngineVerdictsFollowTheirLimits) {
+const md2::EngineVerdict& verdict(const md2::DecodeResult& r, std::string_view engine, std::string_view renderer = {}) {
+  for (const md2::EngineVerdict& e : r.engines)
+    if (e.engine == engine && (e.renderer.empty() || e.renderer == renderer)) return e;
+  static const md2::EngineVerdict none{};
+  ADD_FAILURE() << "no verdict for " << engine << " " << renderer;
+  return none;
+}
+
+TEST(Decode, EngineVerdictsFollowTheirLoaders) {
   md2::Model m = tiny_model();
-  m.skinheight = 512;  // over the original renderer's 480, and q2pro's 480
+  m.skinheight = 512;  // over MAX_LBM_HEIGHT (480) in id's and Yamagi's loaders; q2pro takes 8192
   const md2::DecodeResult r = md2::decode(md2::encode(m));
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.engines.size(), 3u);
-  EXPECT_FALSE(r.engines[0].loads);
-  EXPECT_NE(r.engines[0].reason.find("480"), std::string::npos);
-  EXPECT_FALSE(r.engines[2].loads);
+  EXPECT_EQ(verdict(r, "quake2").outcome, md2::EngineOutcome::refuses);
+  EXPECT_EQ(verdict(r, "quake2").reason, "has a skin taller than 480");
+  EXPECT_EQ(verdict(r, "quake2").source, "ref_gl/gl_model.c, ref_soft/r_model.c Mod_LoadAliasModel");
+  EXPECT_FALSE(verdict(r, "yamagi").loads);
+  EXPECT_EQ(verdict(r, "q2pro").outcome, md2::EngineOutcome::loads);
 
   md2::Model big = tiny_model();
   big.num_xyz = 2100;  // fine for our decoder, over every engine's 2048
   for (md2::Frame& f : big.frames) f.verts.resize(2100);
   const md2::DecodeResult rb = md2::decode(md2::encode(big));
   ASSERT_TRUE(rb.ok());
-  for (const md2::EngineVerdict& e : rb.engines) EXPECT_FALSE(e.loads) << e.engine;
+  for (const md2::EngineVerdict& e : rb.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::refuses) << e.engine;
 
-  // q2pro drops bad triangles and still loads; the original renderer does not check them.
+  // q2pro drops a bad triangle and still draws; id's and Yamagi's GL renderers never read
+  // triangles (they draw the glcmds), their software renderers read past the vertices.
   md2::Model bad = tiny_model();
   bad.tris.push_back({{0, 1, 9}, {0, 1, 2}});
   const md2::DecodeResult rd = md2::decode(md2::encode(bad));
   ASSERT_TRUE(rd.ok());
   EXPECT_EQ(rd.dropped_triangles, 1u);
-  EXPECT_FALSE(rd.engines[0].loads);
-  EXPECT_TRUE(rd.engines[2].loads);
-  EXPECT_NE(rd.engines[2].reason.find("dropping 1"), std::string::npos);
+  EXPECT_EQ(verdict(rd, "quake2", "gl").outcome, md2::EngineOutcome::loads);
+  EXPECT_EQ(verdict(rd, "quake2", "soft").outcome, md2::EngineOutcome::undefined);
+  EXPECT_EQ(verdict(rd, "q2pro").outcome, md2::EngineOutcome::loads_changed);
+  EXPECT_TRUE(verdict(rd, "q2pro").draws());
+  EXPECT_EQ(verdict(rd, "q2pro").reason, "drops 1 triangles with an index past num_xyz or num_st");
+}
+
+// What md2tool refuses but an engine loads is said in a note per engine, at the first error.
+TEST(Decode, ARefusedFileSaysWhichEnginesLoadItAllTheSame) {
+  Bytes b = sample_bytes();
+  put_i32(b, md2::field::ofs_end, static_cast<int32_t>(b.size()) + 100);  // q2pro never reads ofs_end
+  const md2::DecodeResult r = md2::decode(b);
+  ASSERT_FALSE(r.ok());
+  std::vector<std::string> notes;
+  for (const md2::Diagnostic& d : r.diagnostics)
+    if (d.code == md2::Code::MD2_ENGINE_LOADS) {
+      EXPECT_EQ(d.offset, md2::field::ofs_end);
+      notes.push_back(md2::message(d));
+    }
+  // id's loader sizes its hunk block by ofs_end and never compares it with the file.
+  EXPECT_EQ(notes, (std::vector<std::string>{
+                       "md2tool refuses this file, but quake2 loads it: its loader checks nothing md2tool refuses here "
+                       "(ref_gl/gl_model.c, ref_soft/r_model.c Mod_LoadAliasModel)",
+                       "md2tool refuses this file, but q2pro loads it: glcmds and ofs_end are bad but never read "
+                       "(src/refresh/models.c MOD_LoadMD2)"}));
+  EXPECT_EQ(verdict(r, "yamagi").outcome, md2::EngineOutcome::refuses);
 }
 
 // Found by fuzz_md2: a finite but huge scale made positions overflow to infinity, and a later

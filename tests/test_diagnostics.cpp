@@ -146,6 +146,8 @@ std::vector<Case> cases() {
          const std::size_t at = frame_at(1) + 24;
          return P{patched([&](Bytes& b) { std::copy_n(b.begin() + std::ptrdiff_t(frame_at(0) + 24), 16, b.begin() + std::ptrdiff_t(at)); }), at};
        }},
+      {Code::MD2_ENGINE_LOADS,  // refused here, loaded by q2pro: the note points at md2tool's error
+       [=] { return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_end, int32_t(L.size + 1)); }), 64}; }},
       {Code::MD2_ST_OUTSIDE_SKIN,
        [=] {
          const std::size_t at = std::size_t(L.h.ofs_st) + 4 * 2;
@@ -177,7 +179,8 @@ TEST(Diagnostics, EachDefectGivesItsCodeAndOffset) {
                           << (r.diagnostics.empty() ? "nothing" : std::string(md2::code_info(r.diagnostics[0].code).name));
     EXPECT_EQ(d->offset, offset);
     EXPECT_EQ(d->severity, info.severity);
-    EXPECT_EQ(r.ok(), info.severity != md2::Severity::error);
+    // A note about engines that load a file md2tool refuses comes with that refusal.
+    EXPECT_EQ(r.ok(), info.severity != md2::Severity::error && c.code != Code::MD2_ENGINE_LOADS);
     // The message fills every placeholder.
     EXPECT_EQ(md2::message(*d).find('?'), std::string::npos) << md2::message(*d);
     EXPECT_EQ(md2::message(*d).find('{'), std::string::npos) << md2::message(*d);
@@ -241,4 +244,16 @@ TEST(Diagnostics, CodeNamesAreUniqueAndStable) {
 TEST(Diagnostics, DocsPageIsUpToDate) {
   const std::string on_disk = read_text(std::filesystem::path(MD2_SOURCE_DIR) / "docs" / "diagnostics.md");
   EXPECT_EQ(on_disk, md2::diagnostics_markdown()) << "docs/diagnostics.md is stale: run `make docs`";
+}
+
+TEST(Diagnostics, EngineRuleTablesInTheFormatPageAreUpToDate) {
+  const std::string page = read_text(std::filesystem::path(MD2_SOURCE_DIR) / "docs" / "md2-format.md");
+  const std::string begin = "<!-- engine-rules:begin -->\n", end = "<!-- engine-rules:end -->";
+  const std::size_t a = page.find(begin), b = page.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(page.substr(a + begin.size(), b - a - begin.size()), md2::engine_rules_markdown())
+      << "docs/md2-format.md's engine rules are stale: run `make docs`";
+  for (const md2::EngineTableInfo& t : md2::engine_tables())
+    for (const md2::EngineRuleInfo& r : t.rules) EXPECT_FALSE(r.source.empty()) << t.engine << " " << r.rule;
 }

@@ -377,7 +377,7 @@ TEST(ImportCli, GlbToMd2WritesTheModelAndItsSkinThatEveryEngineLoads) {
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::DecodeResult d = md2::decode(md2test::read_bytes(out));
   ASSERT_TRUE(d.ok());
-  for (const md2::EngineVerdict& e : d.engines) EXPECT_TRUE(e.loads) << e.engine << ": " << e.reason;
+  for (const md2::EngineVerdict& e : d.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
   ASSERT_EQ(d.model->skins.size(), 1u);
   EXPECT_EQ(d.model->skins[0], "models/robot/tris.pcx");
   const md2::ImageResult skin = md2::decode_image(md2test::read_bytes(out.parent_path() / "tris.pcx"));
@@ -476,19 +476,17 @@ TEST(ImportCli, ObjSequenceBakesBackToTheSameVertices) {
 // Engine limits, judged on the finished MD2 before anything is written.
 namespace {
 
-// A 40 x 40 grid (1600 vertices) whose 3042 triangles are each listed twice: 6084 triangles,
-// over q2pro's 4096 and inside Quake 2's and Yamagi's limits.
-md2::Model dense_grid() {
+// An n x n grid whose triangles are each listed twice.
+md2::Model dense_grid(uint16_t n) {
   md2::Model m;
   m.skinwidth = m.skinheight = 64;
-  const uint16_t n = 40;
-  m.num_xyz = n * n;
+  m.num_xyz = uint32_t{n} * n;
   md2::Frame f;
   f.name = "grid1";
   f.scale = {1, 1, 1};
   for (uint16_t y = 0; y < n; ++y)
     for (uint16_t x = 0; x < n; ++x) {
-      f.verts.push_back({{static_cast<uint8_t>(x * 6), static_cast<uint8_t>(y * 6), static_cast<uint8_t>((x * y) % 50)}, 0});
+      f.verts.push_back({{static_cast<uint8_t>(x * 5), static_cast<uint8_t>(y * 5), static_cast<uint8_t>((x * y) % 50)}, 0});
       m.st.push_back({static_cast<int16_t>(x), static_cast<int16_t>(y)});
     }
   m.frames = {f};
@@ -503,30 +501,39 @@ md2::Model dense_grid() {
   return m;
 }
 
-TEST(ImportCli, WhatOnlySomeEnginesLoadIsAWarningAndStrictRefusesIt) {
+// A 512-texel-tall skin: id's and Yamagi's Mod_Load* refuse skins taller than MAX_LBM_HEIGHT
+// (480); q2pro's MOD_ValidateMD2 takes up to MAX_TEXTURE_SIZE (8192).
+TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
   const fs::path dir = md2test::temp_dir();
-  const md2::Model grid = dense_grid();
-  md2test::write_bytes(dir / "grid.glb", md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
-  md2test::CliResult r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: q2pro would not load it: num_tris"), std::string::npos) << r.err;
-  EXPECT_EQ(md2::decode(md2test::read_bytes(dir / "grid.md2")).model->tris.size(), grid.tris.size());
-  r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "strict.md2").string(), "--strict"});
+  EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: quake2 would not draw it: quake2: refuses: has a skin taller than 480"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: yamagi would not draw it"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("q2pro would not"), std::string::npos) << r.err;
+  const md2::DecodeResult d = md2::decode(md2test::read_bytes(dir / "tall.md2"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.header.skinheight, 512);
+  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "strict.md2").string(), "--skin-size", "256x512", "--strict"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_WARNS]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "strict.md2"));
 }
 
-TEST(ImportCli, WhatNoEngineLoadsIsRefusedAndNothingIsWritten) {
+// 50 x 50 = 2500 vertices: past MAX_VERTS (2048) in id's and Yamagi's loaders; its 9604
+// triangles are past q2pro's TESS_MAX_INDICES / 3 (6144), which MOD_ValidateMD2 checks first.
+TEST(ImportCli, WhatNoEngineDrawsIsRefusedAndNothingIsWritten) {
   const fs::path dir = md2test::temp_dir();
-  md2test::write_sample(dir);
-  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
-  // A 512-texel-tall skin: Quake 2 and Yamagi allow 480, q2pro 640 x 480.
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
+  const md2::Model grid = dense_grid(50);
+  md2test::write_bytes(dir / "grid.glb", md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_REFUSES]"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "tall.md2"));
-  EXPECT_FALSE(fs::exists(dir / "tall.pcx"));
+  EXPECT_NE(r.err.find("q2pro: refuses: Too many tris"), std::string::npos) << r.err;  // 9604 > 6144, checked first
+  EXPECT_NE(r.err.find("quake2: refuses: has too many vertices (2500 > 2048)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "grid.md2"));
+  EXPECT_FALSE(fs::exists(dir / "grid.pcx"));
 }
 
 }  // namespace

@@ -67,8 +67,29 @@ class Decoder {
 
   DecodeResult finish(std::optional<Model> m) {
     if (m && res_.count(Severity::error) == 0) res_.model = std::move(m);
-    if (res_.header_read) res_.engines = detail::judge_engines(res_);
+    res_.engines = judge_engines(r_.bytes());
+    if (!res_.model) note_engines_that_load();
     return std::move(res_);
+  }
+
+  // md2tool will not convert the file; say which engines register it all the same, and how.
+  void note_engines_that_load() {
+    uint64_t first_error = 0;
+    for (const Diagnostic& d : res_.diagnostics)
+      if (d.severity == Severity::error) {
+        first_error = d.offset;
+        break;
+      }
+    for (const EngineVerdict& e : res_.engines) {
+      if (!e.loads) continue;
+      std::string who(e.engine);
+      if (!e.renderer.empty()) who += " (" + std::string(e.renderer) + ")";
+      const std::string how = e.outcome == EngineOutcome::draws_nothing ? "registers it and draws nothing"
+                              : e.outcome == EngineOutcome::loads   ? "loads it"
+                                                                    : "loads it changed";
+      res_.diagnostics.push_back({Code::MD2_ENGINE_LOADS, Severity::note, first_error,
+                                  {who, how, e.reason.empty() ? "its loader checks nothing md2tool refuses here" : e.reason, std::string(e.source)}});
+    }
   }
 
   void read_header() {

@@ -72,6 +72,9 @@ constexpr CodeInfo kTable[] = {
     {Code::MD2_ST_OUTSIDE_SKIN, "MD2_ST_OUTSIDE_SKIN", note,
      "{0} texture coordinates lie outside the {1}x{2} skin; first is st {3} ({4}, {5})",
      "kept (the texture repeats)"},
+    {Code::MD2_ENGINE_LOADS, "MD2_ENGINE_LOADS", note,
+     "md2tool refuses this file, but {0} {1}: {2} ({3})",
+     "none (the file is still refused; the offset is that of md2tool's first error)"},
     {Code::SKIN_NOT_FOUND, "SKIN_NOT_FOUND", warning,
      "skin {0} ({1}) was not found in the model's folder or the game folder",
      "that skin is left out"},
@@ -137,13 +140,16 @@ constexpr CodeInfo kTable[] = {
     {Code::IMPORT_MATERIALS_MERGED, "IMPORT_MATERIALS_MERGED", warning,
      "{0} materials with their own textures: an MD2 has one skin layout, the first texture ({1}) is used",
      "the other primitives keep their texcoords on the first texture"},
-    {Code::IMPORT_ENGINE_REFUSES, "IMPORT_ENGINE_REFUSES", error, "no engine would load the result: {0}",
+    {Code::IMPORT_ENGINE_REFUSES, "IMPORT_ENGINE_REFUSES", error, "no engine would draw the result: {0}",
      "nothing is written"},
-    {Code::IMPORT_ENGINE_WARNS, "IMPORT_ENGINE_WARNS", warning, "{0} would not load it: {1}",
+    {Code::IMPORT_ENGINE_WARNS, "IMPORT_ENGINE_WARNS", warning, "{0} would not draw it: {1}",
      "written; --strict refuses it"},
+    {Code::IMPORT_SKIN_PLAIN, "IMPORT_SKIN_PLAIN", warning,
+     "the input has no usable base colour texture: a plain grey {0}x{1} skin is written",
+     "written (the software renderers draw nothing for a model with no skin)"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ENGINE_WARNS) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_SKIN_PLAIN) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

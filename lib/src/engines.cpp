@@ -1,74 +1,107 @@
-// Which engine would load a file. Limits are the engines' own (qfiles.h, r_model.c, q2pro's
-// MD2_Validate); each verdict gives the first reason it would refuse, or what it would do.
+// What each engine's own loader does with a file: the rule tables (engine_quake2.cpp,
+// engine_yamagi.cpp, engine_q2pro.cpp) evaluated in their loader's order over facts gathered
+// once from the raw bytes. Renderers of one engine that agree are reported as one verdict.
 #include <string>
 
+#include "engine_rules.hpp"
 #include "internal.hpp"
 
-namespace md2::detail {
+namespace md2 {
+namespace detail {
 namespace {
 
-bool has(const DecodeResult& r, Code c) {
-  for (const Diagnostic& d : r.diagnostics)
-    if (d.code == c) return true;
-  return false;
-}
-
-bool structural_error(const DecodeResult& r) {
-  for (const Diagnostic& d : r.diagnostics)
-    if (code_info(d.code).severity == Severity::error) return true;
-  return false;
-}
-
-// The checks the original Quake 2 GL renderer makes (Mod_LoadAliasModel). It checks no offset,
-// so a file that fails our structural checks would make it read outside the buffer.
-std::string quake2_refusal(const DecodeResult& r) {
-  const Header& h = r.header;
-  if (h.version != kVersion) return "wrong version";
-  if (structural_error(r)) return "malformed header or sections (it would read outside the file)";
-  if (h.skinheight > 480) return "skin height " + std::to_string(h.skinheight) + " > 480";
-  if (h.num_xyz < 1 || h.num_xyz > 2048) return "num_xyz " + std::to_string(h.num_xyz) + " outside 1..2048";
-  if (h.num_skins > 32) return "num_skins " + std::to_string(h.num_skins) + " > 32 overflows its skin table";
-  if (r.dropped_triangles > 0 || has(r, Code::MD2_GLCMD_INDEX_OUT_OF_RANGE) ||
-      has(r, Code::MD2_GLCMD_OVERRUN) || has(r, Code::MD2_GLCMD_UNTERMINATED))
-    return "out-of-range indices or glcmds (it does not check them)";
-  return {};
-}
-
-std::string q2pro_refusal(const DecodeResult& r) {
-  const Header& h = r.header;
-  if (h.version != kVersion) return "wrong version";
-  if (has(r, Code::MD2_NO_USABLE_TRIANGLES)) return "no triangle is left after dropping bad ones";
-  if (structural_error(r)) return "malformed header or sections";
-  if (h.num_tris > 4096) return "num_tris " + std::to_string(h.num_tris) + " > 4096";
-  if (h.num_xyz > 2048) return "num_xyz " + std::to_string(h.num_xyz) + " > 2048";
-  if (h.num_st > 2048) return "num_st " + std::to_string(h.num_st) + " > 2048";
-  if (h.num_frames > 1024) return "num_frames " + std::to_string(h.num_frames) + " > 1024";
-  if (h.num_skins > 32) return "num_skins " + std::to_string(h.num_skins) + " > 32";
-  if (h.skinwidth > 640 || h.skinheight > 480)
-    return "skin " + std::to_string(h.skinwidth) + "x" + std::to_string(h.skinheight) + " > 640x480";
-  return {};
+bool ends_loading(EngineOutcome o) {
+  return o == EngineOutcome::refuses || o == EngineOutcome::undefined || o == EngineOutcome::draws_nothing;
 }
 
 }  // namespace
 
-std::vector<EngineVerdict> judge_engines(const DecodeResult& r) {
-  std::vector<EngineVerdict> out;
-  std::string q2 = quake2_refusal(r);
-  EngineVerdict quake2{"quake2", q2.empty(), q2};
-  if (quake2.loads && has(r, Code::MD2_NO_GLCMDS)) quake2.reason = "loads, but draws nothing (no glcmds)";
-  out.push_back(quake2);
+EngineVerdict evaluate(const EngineTable& t, const EngineFacts& f) {
+  EngineVerdict v{t.engine, t.renderer, EngineOutcome::loads, true, {}, t.loader, {}};
+  for (const EngineRule& rule : t.rules) {
+    std::optional<std::string> reason = rule.check(f);
+    if (!reason) continue;
+    v.findings.push_back({rule.id, rule.outcome, std::move(*reason), rule.source});
+    if (ends_loading(rule.outcome)) break;
+  }
+  for (const EngineFinding& e : v.findings) {
+    if (ends_loading(e.outcome)) {
+      v.outcome = e.outcome, v.reason = e.reason, v.source = e.source;
+      break;
+    }
+    if (e.outcome != EngineOutcome::loads_changed) continue;
+    if (v.outcome == EngineOutcome::loads) v.source = e.source;
+    v.outcome = EngineOutcome::loads_changed;
+    v.reason += (v.reason.empty() ? "" : "; ") + e.reason;
+  }
+  if (v.outcome == EngineOutcome::loads)  // what it tolerates (bad fields it never reads)
+    for (const EngineFinding& e : v.findings) v.reason += (v.reason.empty() ? "" : "; ") + e.reason;
+  v.loads = v.outcome == EngineOutcome::loads || v.outcome == EngineOutcome::loads_changed ||
+            v.outcome == EngineOutcome::draws_nothing;
+  return v;
+}
 
-  // Yamagi Quake II makes the original checks plus ofs_end within the file, which our
-  // structural checks already cover.
-  EngineVerdict yamagi{"yamagi", q2.empty(), q2};
-  out.push_back(yamagi);
+namespace {
 
-  std::string qp = q2pro_refusal(r);
-  EngineVerdict q2pro{"q2pro", qp.empty(), qp};
-  if (q2pro.loads && r.dropped_triangles > 0)
-    q2pro.reason = "loads, dropping " + std::to_string(r.dropped_triangles) + " triangles";
-  out.push_back(q2pro);
+bool same(const EngineVerdict& a, const EngineVerdict& b) {
+  return a.outcome == b.outcome && a.reason == b.reason;
+}
+
+// One verdict per engine when its renderers agree, else one per renderer.
+void add_engine(std::vector<EngineVerdict>& out, std::span<const EngineTable> tables, const EngineFacts& f) {
+  std::vector<EngineVerdict> each;
+  for (const EngineTable& t : tables) each.push_back(evaluate(t, f));
+  bool agree = true;
+  for (const EngineVerdict& v : each) agree = agree && same(v, each.front());
+  if (agree) {
+    each.front().renderer = {};
+    out.push_back(std::move(each.front()));
+    return;
+  }
+  for (EngineVerdict& v : each) out.push_back(std::move(v));
+}
+
+std::span<const EngineTable> (*const kEngines[])() = {quake2_tables, yamagi_tables, q2pro_tables};
+
+}  // namespace
+
+std::vector<EngineRule> join(std::initializer_list<std::span<const EngineRule>> parts) {
+  std::vector<EngineRule> out;
+  for (std::span<const EngineRule> p : parts) out.insert(out.end(), p.begin(), p.end());
   return out;
 }
 
-}  // namespace md2::detail
+}  // namespace detail
+
+std::string_view to_string(EngineOutcome o) {
+  switch (o) {
+    case EngineOutcome::loads: return "loads";
+    case EngineOutcome::loads_changed: return "loads_changed";
+    case EngineOutcome::draws_nothing: return "draws_nothing";
+    case EngineOutcome::refuses: return "refuses";
+    case EngineOutcome::undefined: return "undefined";
+  }
+  return "?";
+}
+
+std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes) {
+  const detail::EngineFacts facts = detail::gather_engine_facts(bytes);
+  std::vector<EngineVerdict> out;
+  for (auto tables : detail::kEngines) detail::add_engine(out, tables(), facts);
+  return out;
+}
+
+std::vector<EngineTableInfo> engine_tables() {
+  std::vector<EngineTableInfo> out;
+  for (auto tables : detail::kEngines) {
+    for (const detail::EngineTable& t : tables()) {
+      EngineTableInfo info{t.engine, t.renderer, t.version, t.loader, {}};
+      for (const detail::EngineRule& r : t.rules)
+        info.rules.push_back({r.id, r.source, r.condition, to_string(r.outcome), r.message});
+      out.push_back(std::move(info));
+    }
+  }
+  return out;
+}
+
+}  // namespace md2

@@ -159,6 +159,9 @@ BuildResult build_model(const ImportedMesh& m, const BuildOptions& o) {
     if (tri.xyz[0] != tri.xyz[1] && tri.xyz[1] != tri.xyz[2] && tri.xyz[0] != tri.xyz[2]) md.tris.push_back(tri);
     if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) break;
   }
+  // q2pro registers a model with fewer than 3 st pairs as empty and draws nothing
+  // (src/refresh/models.c MOD_LoadMD2); an untextured mesh shares one pair, so pad with copies.
+  while (!md.st.empty() && md.st.size() < 3) md.st.push_back(md.st.back());
   if (md.num_xyz > static_cast<uint32_t>(Limits{}.max_xyz)) r.diagnostics.push_back(over("MD2 vertices", md.num_xyz, Limits{}.max_xyz));
   if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) r.diagnostics.push_back(over("texcoord pairs", md.st.size(), Limits{}.max_st));
   if (md.tris.empty()) r.diagnostics.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": every triangle is degenerate"}});

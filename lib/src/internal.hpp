@@ -10,9 +10,6 @@ namespace md2::detail {
 // frames past it and quantize_frame never writes one.
 inline constexpr double kMaxCoordinate = 1e30;
 
-// Which engines would load the file, from the header and what decode found.
-std::vector<EngineVerdict> judge_engines(const DecodeResult& result);
-
 // One static mesh for KHR_draco_mesh_compression (draco.cpp, the only file with Draco).
 struct DracoMesh {
   std::vector<float> positions, normals, uvs;  // 3, 3 and 2 per point

@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "import_in.hpp"
+#include "verdicts.hpp"
 #include "io.hpp"
 
 namespace md2tool {
@@ -74,24 +75,40 @@ bool parse_size(const std::string& s, int32_t& w, int32_t& h) {
   return true;
 }
 
-// The skin from the source's base colour texture; none (a warning) when it has none or it
-// cannot be decoded. Returns the diagnostics to report.
+// A flat grey skin for a source without a texture: the software renderers (id's ref_soft,
+// Yamagi's soft) draw nothing for a model with no skin (R_AliasSetupSkin: NULL skin found).
+md2::RgbaImage plain_skin(const Skin& skin) {
+  md2::RgbaImage img{static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height), {}};
+  img.pixels.assign(std::size_t{img.width} * img.height * 4, 160);
+  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
+  return img;
+}
+
+// The skin from the source's base colour texture, or a plain one (a warning) when it has none
+// or it cannot be decoded. Returns the diagnostics to report.
 std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::ImportedMesh& m, const fs::path& out, const Context& ctx, Skin& skin) {
   if (!o.skin_size.empty()) parse_size(o.skin_size, skin.width, skin.height);
-  if (m.image.empty()) return {{md2::Code::SKIN_NONE, md2::Severity::warning, 0, {}}};
-  const md2::ImageResult img = md2::decode_image(m.image, &md2::quake2_palette());
-  if (!img.image) {
+  std::vector<md2::Diagnostic> diags;
+  const md2::ImageResult img = m.image.empty() ? md2::ImageResult{} : md2::decode_image(m.image, &md2::quake2_palette());
+  if (!m.image.empty() && !img.image) {
     md2::Diagnostic d = *img.error;
     d.severity = md2::Severity::warning;
-    return {d};
+    diags.push_back(d);
   }
-  md2::RgbaImage rgba = *img.image;
-  if (o.skin_size.empty()) skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
-  else rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
+  md2::RgbaImage rgba;
+  if (img.image) {
+    rgba = *img.image;
+    if (o.skin_size.empty()) skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
+    else rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
+  } else {
+    if (o.skin_size.empty()) skin.width = skin.height = 64;
+    rgba = plain_skin(skin);
+    diags.push_back({md2::Code::IMPORT_SKIN_PLAIN, md2::Severity::warning, 0, {std::to_string(skin.width), std::to_string(skin.height)}});
+  }
   skin.name = skin_name(o, out);
   skin.file = out.parent_path() / fs::path(skin.name).filename();
   skin.bytes = encode_skin(o, rgba, ctx);
-  return {};
+  return diags;
 }
 
 // The engines' verdicts on the bytes that will be written.
@@ -100,9 +117,9 @@ std::vector<md2::Diagnostic> judge(std::span<const std::byte> bytes, bool strict
   const std::vector<md2::EngineVerdict> v = md2::decode(bytes).engines;
   std::string all;
   for (const md2::EngineVerdict& e : v) {
-    if (e.loads) continue;
-    out.push_back({md2::Code::IMPORT_ENGINE_WARNS, md2::Severity::warning, 0, {std::string(e.engine), e.reason}});
-    all += (all.empty() ? "" : "; ") + std::string(e.engine) + ": " + e.reason;
+    if (e.draws()) continue;  // drawn as a model: loads, or loads with a change it names
+    out.push_back({md2::Code::IMPORT_ENGINE_WARNS, md2::Severity::warning, 0, {verdict_engine(e), verdict_text(e)}});
+    all += (all.empty() ? "" : "; ") + verdict_text(e);
   }
   if (out.size() == v.size()) return {{md2::Code::IMPORT_ENGINE_REFUSES, md2::Severity::error, 0, {all}}};
   promote(out, strict);

@@ -12,6 +12,7 @@
 #include "gamefs.hpp"
 #include "io.hpp"
 #include "player.hpp"
+#include "verdicts.hpp"
 
 namespace md2tool {
 namespace {
@@ -83,8 +84,7 @@ ordered_json report_json(const std::string& file, const md2::DecodeResult& r, co
                      {"offset", d.offset}, {"message", md2::message(d)}, {"args", d.args}});
   j["diagnostics"] = diags;
   ordered_json engines = ordered_json::array();
-  for (const md2::EngineVerdict& e : r.engines)
-    engines.push_back({{"engine", e.engine}, {"loads", e.loads}, {"reason", e.reason}});
+  for (const md2::EngineVerdict& e : r.engines) engines.push_back(verdict_json(e));
   j["engines"] = engines;
   return j;
 }
@@ -125,13 +125,8 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
       }
     }
   }
-  os << "  engines:";
-  for (const md2::EngineVerdict& e : r.engines) {
-    os << ' ' << e.engine << ' ' << (e.loads ? "loads" : "refuses");
-    if (!e.reason.empty()) os << " (" << e.reason << ')';
-    os << (&e == &r.engines.back() ? "" : ";");
-  }
-  os << '\n';
+  os << "  engines:\n";
+  for (const md2::EngineVerdict& e : r.engines) os << "    " << verdict_text(e) << '\n';
 }
 
 // Where the model's skins and palette are looked up, and what a player folder holds.

@@ -91,6 +91,7 @@ enum class Code : uint16_t {
   MD2_EMPTY_FRAME_NAME,
   MD2_DUPLICATE_FRAME_NAME,
   MD2_ST_OUTSIDE_SKIN,
+  MD2_ENGINE_LOADS,  // md2tool refuses the file, an engine registers it
   // Skins (convert): the offset is the skin name's in the MD2, or 0 in an image file.
   SKIN_NOT_FOUND,
   SKIN_PATH_REFUSED,
@@ -132,6 +133,7 @@ enum class Code : uint16_t {
   IMPORT_MATERIALS_MERGED,
   IMPORT_ENGINE_REFUSES,
   IMPORT_ENGINE_WARNS,
+  IMPORT_SKIN_PLAIN,
 };
 
 struct CodeInfo {
@@ -229,12 +231,52 @@ Bounds frame_bounds(const Frame& frame);
 Bounds model_bounds(const Model& model);  // union over all frames
 
 // ---------------------------------------------------------------------------------------------
-// Engines: which engine would load the file as it is.
-struct EngineVerdict {
-  std::string_view engine;  // "quake2", "yamagi", "q2pro"
-  bool loads = false;
-  std::string reason;  // why not, or what it would do (e.g. drop triangles); empty when clean
+// Engines: what each engine's own MD2 loader does with the file, from reading that loader at a
+// pinned commit (docs/md2-format.md lists the rules and where each comes from).
+enum class EngineOutcome : uint8_t {
+  loads,          // registered and drawn as the file says
+  loads_changed,  // registered and drawn, with something changed (counts cut, triangles
+                  // dropped, frames read garbled)
+  draws_nothing,  // registered with no error, nothing drawn
+  refuses,        // an error the engine prints; the model is not used
+  undefined,      // the engine reads or writes outside the file or its own memory
 };
+std::string_view to_string(EngineOutcome);  // "loads", "loads_changed", ...
+
+// One rule of one engine that applies to the file.
+struct EngineFinding {
+  std::string_view rule;    // stable id, e.g. "skin_too_tall"
+  EngineOutcome outcome{};  // what this rule alone makes the engine do
+  std::string reason;       // the engine's message, or what it changes or reads
+  std::string_view source;  // the engine's file and function, e.g. "ref_gl/gl_model.c Mod_LoadAliasModel"
+};
+
+struct EngineVerdict {
+  std::string_view engine;    // "quake2", "yamagi", "q2pro"
+  std::string_view renderer;  // empty when every renderer of the engine agrees, else e.g. "gl"
+  EngineOutcome outcome{};    // the first rule that ends loading, else loads_changed or loads
+  bool loads = false;         // registered: loads, loads_changed or draws_nothing
+  std::string reason;         // the deciding finding's reason (changes joined); empty when clean
+  std::string_view source;    // where the deciding rule is (the loader when clean)
+  std::vector<EngineFinding> findings;  // every rule that applied, in the loader's order
+  // Drawn as a model: what every file md2tool writes must be for every engine.
+  bool draws() const { return outcome == EngineOutcome::loads || outcome == EngineOutcome::loads_changed; }
+};
+
+// Every engine on the raw bytes, whether or not md2tool's decoder accepts them (decode() fills
+// DecodeResult::engines with it; a file too short for a header is judged too).
+std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes);
+
+// The rule tables, for the docs: one per engine renderer, in the order its loader checks.
+struct EngineRuleInfo {
+  std::string_view rule, source, condition, outcome, message;
+};
+struct EngineTableInfo {
+  std::string_view engine, renderer, version, loader;
+  std::vector<EngineRuleInfo> rules;
+};
+std::vector<EngineTableInfo> engine_tables();
+std::string engine_rules_markdown();  // the generated part of docs/md2-format.md
 
 // ---------------------------------------------------------------------------------------------
 // Decode.
