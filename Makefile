@@ -13,8 +13,9 @@ NPM_DIR = $(BUILD)/npm
 NPM_STAMP = $(NPM_DIR)/node_modules/.md2tool-installed
 DEMO = $(BUILD)/demo
 
-# The sanitizer build of the test suite and the fuzz targets (both part of `make test`).
-ASAN_BUILD ?= build-asan
+# One clang build with AddressSanitizer + UndefinedBehaviorSanitizer and libFuzzer's coverage
+# (-fsanitize=fuzzer-no-link) serves both the sanitizer run of the test suite and the fuzz
+# targets (both part of `make test`): one sanitizer build instead of two.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 # make fuzz FUZZ_TARGETS=md2 FUZZ_RUNS=10000000: one target, stopped after that many executions.
@@ -80,14 +81,13 @@ test-unit: deps-test configure
 # allocations until exit, and the libraries they pull in (OpenVDB, TBB, LLVM) are unmapped before
 # LeakSanitizer reports, so their frames cannot be suppressed by name (tests/lsan.supp).
 NO_LEAK_CHECK = Render*:ImageIo*:DocImages*:VatFiles*
-test-asan: deps-test
-	@cmake -S . -B $(ASAN_BUILD) -DMD2_SANITIZE=address,undefined -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS) >$(ASAN_BUILD).configure.log 2>&1 || { cat $(ASAN_BUILD).configure.log; exit 1; }
-	@cmake --build $(ASAN_BUILD) -j $(JOBS) --target md2_tests md2tool
-	@cd $(ASAN_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
-	@cd $(ASAN_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
+test-asan: fuzz-build
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target md2_tests md2tool
+	@cd $(FUZZ_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
+	@cd $(FUZZ_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
 
 fuzz-build: deps-test
-	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DMD2_BUILD_TESTS=OFF $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
+	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_gltf fuzz_oiio md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
@@ -161,4 +161,4 @@ docs: build
 	@$(BUILD)/tools/md2-gen-doc-images $(CURDIR)
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) *.configure.log
+	rm -rf $(BUILD) $(FUZZ_BUILD) build-asan *.configure.log

@@ -17,7 +17,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/md2toolConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/md2toolConfig.cmake ${PROJECT_BINARY_DIR}/md2toolConfigVersion.cmake
   DESTINATION ${MD2_CMAKE_DIR} COMPONENT dev)
 
-# md2.pc is written at install time so that its prefix is the one installed to
+# md2.pc and md2-core.pc are written at install time so that its prefix is the one installed to
 # (cmake --install --prefix). GLM is header-only: Requires it where Debian ships glm.pc, else
 # the include path is enough. Libs.private lists what a static link of libmd2.a needs.
 find_file(MD2_GLM_PC glm.pc PATHS /usr/share/pkgconfig /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/pkgconfig
@@ -37,6 +37,8 @@ install(CODE "
   set(MD2_PC_LIBS_PRIVATE \"${MD2_PC_LIBS_PRIVATE}\")
   configure_file(\"${PROJECT_SOURCE_DIR}/cmake/md2.pc.in\" \"${PROJECT_BINARY_DIR}/pc/md2.pc\" @ONLY)
   file(INSTALL \"${PROJECT_BINARY_DIR}/pc/md2.pc\" DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig\")
+  configure_file(\"${PROJECT_SOURCE_DIR}/cmake/md2-core.pc.in\" \"${PROJECT_BINARY_DIR}/pc/md2-core.pc\" @ONLY)
+  file(INSTALL \"${PROJECT_BINARY_DIR}/pc/md2-core.pc\" DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig\")
 " COMPONENT dev)
 
 # Man pages (docs/man/*.1) and completions (completions/) are generated into the source tree;

@@ -1,66 +1,65 @@
-# The core (decode, validate, encode, expand, clips, sample) needs the standard library and
-# GLM alone. image.cpp and image_convert.cpp are the files that use stb, png_encode.cpp the one that uses libpng; the gltf*.cpp
-# and import_gltf*.cpp stage files the ones that use tinygltf (gltf.cpp alone compiles it);
-# render.cpp, render_gl.cpp and render_vat.cpp the ones that use EGL and GL (through libepoxy,
-# which loads libEGL only when used).
+# The library in four parts, each its own object library that sees only its own dependencies
+# (docs/architecture.md): core (std + GLM), image (+ stb, libpng), glTF (+ tinygltf,
+# nlohmann/json, meshoptimizer, Draco), render (+ EGL through libepoxy, which loads libEGL only
+# when used). tinygltf is compiled into gltf/gltf.cpp alone.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-
-# The sources compile once, position-independent, into md2_objects; the static md2core (which
-# the tools, tests, fuzzers and benchmarks link, installed as libmd2.a / md2tool::md2_static)
-# and the shared md2_shared (libmd2.so / md2tool::md2) are both made from those objects.
-add_library(md2_objects OBJECT
-  src/bake.cpp
-  src/camera.cpp
-  src/clips.cpp
-  src/decode.cpp
-  src/diagnostics.cpp
-  src/draco.cpp
-  src/encode.cpp
-  src/engine_docs.cpp
-  src/engine_facts.cpp
-  src/engine_q2pro.cpp
-  src/engine_quake2.cpp
-  src/engine_yamagi.cpp
-  src/engines.cpp
-  src/expand.cpp
-  src/gltf.cpp
-  src/gltf_animation.cpp
-  src/gltf_buffer.cpp
-  src/gltf_geometry.cpp
-  src/gltf_materials.cpp
-  src/gltf_primitive.cpp
-  src/image.cpp
-  src/image_convert.cpp
-  src/import_build.cpp
-  src/import_gltf.cpp
-  src/import_gltf_accessor.cpp
-  src/import_gltf_anim.cpp
-  src/import_gltf_scene.cpp
-  src/import_obj.cpp
-  src/normals.cpp
-  src/obj.cpp
-  src/pak.cpp
-  src/pcx.cpp
-  src/pcx_palette.cpp
-  src/png_encode.cpp
-  src/render.cpp
-  src/render_gl.cpp
-  src/render_vat.cpp
-  src/sample.cpp
-  src/vat.cpp
-)
-set_target_properties(md2_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(PNG REQUIRED)
+
+file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB MD2_IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.cpp)
+file(GLOB MD2_GLTF_SOURCES CONFIGURE_DEPENDS src/gltf/*.cpp)
+file(GLOB MD2_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+
+# The core may include the standard library, GLM, its own headers and md2/core.hpp, nothing
+# else: checked here, so a core file that reaches for another library fails the build.
+include(${PROJECT_SOURCE_DIR}/cmake/check_core_includes.cmake)
+md2_check_core_includes(${CMAKE_CURRENT_SOURCE_DIR}/include/md2/core.hpp ${MD2_CORE_SOURCES}
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/engine_rules.hpp ${CMAKE_CURRENT_SOURCE_DIR}/src/core/internal.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/reader.hpp)
+
+add_library(md2_core_objects OBJECT ${MD2_CORE_SOURCES})
+target_include_directories(md2_core_objects PUBLIC include PRIVATE src/core)
+target_link_libraries(md2_core_objects PUBLIC glm::glm)
+
+add_library(md2_image_objects OBJECT ${MD2_IMAGE_SOURCES})
+target_include_directories(md2_image_objects PUBLIC include PRIVATE src/image src/core)
+target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG)
+
+add_library(md2_gltf_objects OBJECT ${MD2_GLTF_SOURCES})
+target_include_directories(md2_gltf_objects PUBLIC include PRIVATE src/gltf src/core)
+target_link_libraries(md2_gltf_objects PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+# Draco's and tinygltf's headers do not build cleanly under the project's warnings.
+set_source_files_properties(src/gltf/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
+foreach(f ${MD2_GLTF_SOURCES})
+  if(NOT f MATCHES "draco.cpp$")
+    set_source_files_properties(${f} PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")
+  endif()
+endforeach()
+
+add_library(md2_render_objects OBJECT ${MD2_RENDER_SOURCES})
+target_include_directories(md2_render_objects PUBLIC include PRIVATE src/render src/core)
+target_link_libraries(md2_render_objects PUBLIC glm::glm PRIVATE PkgConfig::EPOXY)
+
+set(MD2_PARTS md2_core_objects md2_image_objects md2_gltf_objects md2_render_objects)
+foreach(part ${MD2_PARTS})
+  set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()
+set(MD2_OBJECTS $<TARGET_OBJECTS:md2_core_objects> $<TARGET_OBJECTS:md2_image_objects>
+  $<TARGET_OBJECTS:md2_gltf_objects> $<TARGET_OBJECTS:md2_render_objects>)
 set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
-target_include_directories(md2_objects PUBLIC include PRIVATE src)
-target_link_libraries(md2_objects PUBLIC glm::glm PRIVATE ${MD2_PRIVATE_DEPS})
 
 include(GNUInstallDirs)
-add_library(md2core STATIC $<TARGET_OBJECTS:md2_objects>)
-add_library(md2_shared SHARED $<TARGET_OBJECTS:md2_objects>)
-foreach(target md2core md2_shared)
+# The static md2core (which the tools, tests, fuzzers and benchmarks link, installed as
+# libmd2.a / md2tool::md2_static) and the shared md2_shared (libmd2.so / md2tool::md2) hold
+# all four parts; md2_core_static and md2_core_shared (libmd2-core.a / .so,
+# md2tool::md2_core_static / md2tool::md2_core) the core alone, linking GLM alone.
+add_library(md2core STATIC ${MD2_OBJECTS})
+add_library(md2_shared SHARED ${MD2_OBJECTS})
+add_library(md2_core_static STATIC $<TARGET_OBJECTS:md2_core_objects>)
+add_library(md2_core_shared SHARED $<TARGET_OBJECTS:md2_core_objects>)
+foreach(target md2core md2_shared md2_core_static md2_core_shared)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC glm::glm)
@@ -88,18 +87,16 @@ endif()
 set(MD2_SOVERSION ${MD2_SOVERSION} PARENT_SCOPE)
 set_target_properties(md2_shared PROPERTIES OUTPUT_NAME md2 EXPORT_NAME md2
   VERSION ${PROJECT_VERSION} SOVERSION ${MD2_SOVERSION})
-# tinygltf is compiled into gltf.cpp (writer only, image code off; the other gltf_*.cpp files
-# include its header through gltf_internal.hpp) rather than linked from
-# libtinygltf.so, so no other library's copy of its symbols (libdraco exports one) can be
-# picked up at link time.
-# Draco's headers do not build cleanly under the project's warnings.
-set_source_files_properties(src/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
-set_source_files_properties(src/import_gltf.cpp src/import_gltf_accessor.cpp src/import_gltf_anim.cpp src/import_gltf_scene.cpp src/gltf.cpp src/gltf_animation.cpp src/gltf_buffer.cpp src/gltf_geometry.cpp
-  src/gltf_materials.cpp src/gltf_primitive.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")
+set_target_properties(md2_core_static PROPERTIES OUTPUT_NAME md2-core EXPORT_NAME md2_core_static)
+set_target_properties(md2_core_shared PROPERTIES OUTPUT_NAME md2-core EXPORT_NAME md2_core
+  VERSION ${PROJECT_VERSION} SOVERSION ${MD2_SOVERSION})
+# A shared library with an undefined symbol fails to link: so libmd2-core.so cannot quietly
+# call into another part.
+target_link_options(md2_core_shared PRIVATE -Wl,--no-undefined)
 
-# Installed as libmd2 (shared: runtime component "lib", namelink with the headers) and its one
-# header; the CMake package and md2.pc are written at the top level (cmake/install.cmake).
-install(TARGETS md2_shared md2core EXPORT md2toolTargets
+# Installed as libmd2 and libmd2-core (shared: runtime component "lib", namelink with the
+# headers) and their headers; the CMake package and md2.pc are written at the top level (cmake/install.cmake).
+install(TARGETS md2_shared md2core md2_core_shared md2_core_static EXPORT md2toolTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT lib NAMELINK_COMPONENT dev
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 # `cmake --install --strip` and CPack strip executables and shared libraries; the archive's
@@ -110,4 +107,5 @@ install(CODE "
       \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:md2core>\" COMMAND_ERROR_IS_FATAL ANY)
   endif()
 " COMPONENT dev)
-install(FILES include/md2/md2.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/md2 COMPONENT dev)
+install(FILES include/md2/md2.hpp include/md2/core.hpp include/md2/gltf.hpp include/md2/image.hpp include/md2/render.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/md2 COMPONENT dev)

@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "../lib/src/camera.hpp"  // internal: the camera is tested without GL
+#include "../lib/src/render/camera.hpp"  // internal: the camera is tested without GL
 #include "helpers.hpp"
 
 namespace {

@@ -501,6 +501,67 @@ md2::Model dense_grid(uint16_t n) {
   return m;
 }
 
+// The skin's palette comes from the one resolver the MD2 direction uses: a game folder's
+// pics/colormap.pcx inside its pak0.pak counts (the import had its own copy that looked on disk
+// only), a --palette that is not one is an error, and --strict makes a broken colormap.pcx one.
+md2::Palette odd_palette() {
+  md2::Palette p{};
+  for (std::size_t i = 0; i < 256; ++i) p[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i / 2)};
+  return p;
+}
+
+TEST(ImportCli, TheSkinPaletteIsTheGameFoldersOneFromItsPak) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", "-q", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  md2::IndexedImage colormap{2, 2, {0, 1, 2, 3}, odd_palette()};
+  fs::create_directories(dir / "game");
+  fs::create_directories(dir / "out");
+  md2test::write_bytes(dir / "game" / "pak0.pak", md2test::make_pak({{"pics/colormap.pcx", md2::encode_pcx(colormap)}}));
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "tris.md2").string(),
+                                                 "--game-dir", (dir / "game").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  md2test::Bytes pcx = md2test::read_bytes(dir / "out" / "tris.pcx");
+  for (std::size_t i = 0; i < 256; ++i)
+    for (std::size_t c = 0; c < 3; ++c)
+      ASSERT_EQ(static_cast<uint8_t>(pcx[pcx.size() - 768 + 3 * i + c]), odd_palette()[i][c]) << i;
+}
+
+TEST(ImportCli, ABadPaletteIsAnErrorAndStrictRefusesABrokenColormap) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", "-q", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  std::ofstream(dir / "not.pal") << "not a palette";
+  md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "a.md2").string(), "--palette",
+                                           (dir / "not.pal").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("error[PALETTE_BAD]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "a.md2"));
+  fs::create_directories(dir / "game" / "pics");
+  std::ofstream(dir / "game" / "pics" / "colormap.pcx") << "broken";
+  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "b.md2").string(), "--game-dir", (dir / "game").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning[PALETTE_BAD]"), std::string::npos) << r.err;
+  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "c.md2").string(), "--game-dir", (dir / "game").string(), "--strict"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("error[PALETTE_BAD]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "c.md2"));
+}
+
+// Each warning of a glTF -> MD2 conversion is counted once in --json (it was counted twice).
+TEST(ImportCli, JsonCountsEachWarningOnce) {
+  const fs::path dir = md2test::temp_dir();
+  const md2::Model tiny = md2test::tiny_model();
+  md2test::write_bytes(dir / "plain.glb", md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
+  const md2test::CliResult r = md2test::run_cli({"convert", "--json", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::size_t printed = 0;
+  for (std::size_t at = r.err.find("warning["); at != std::string::npos; at = r.err.find("warning[", at + 1)) ++printed;
+  ASSERT_GT(printed, 0u) << r.err;
+  const json first = json::parse(r.out.substr(0, r.out.find('\n')));
+  EXPECT_EQ(first["warnings"], printed) << r.out;
+}
+
 // A 512-texel-tall skin: id's and Yamagi's Mod_Load* refuse skins taller than MAX_LBM_HEIGHT
 // (480); q2pro's MOD_ValidateMD2 takes up to MAX_TEXTURE_SIZE (8192).
 TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {

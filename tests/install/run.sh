@@ -18,11 +18,11 @@ fail() { echo "install test: $*" >&2; exit 1; }
 
 DESTDIR=$dest cmake --install "$build" --prefix /usr >"$work/install.log"
 test -x "$root/bin/md2tool" || fail "no bin/md2tool"
-test -f "$root/include/md2/md2.hpp" || fail "no include/md2/md2.hpp"
+for h in md2 core gltf image render; do test -f "$root/include/md2/$h.hpp" || fail "no include/md2/$h.hpp"; done
 test -f "$root/share/doc/md2tool/README.md" || fail "no share/doc/md2tool/README.md"
 libdir=$(dirname "$(find "$root" -name 'libmd2.so.*.*.*' -print -quit)")
 [ "$libdir" != . ] || fail "no libmd2.so.<version>"
-for f in libmd2.a libmd2.so pkgconfig/md2.pc cmake/md2tool/md2toolConfig.cmake; do
+for f in libmd2.a libmd2.so libmd2-core.a libmd2-core.so pkgconfig/md2.pc pkgconfig/md2-core.pc cmake/md2tool/md2toolConfig.cmake; do
   test -e "$libdir/$f" || fail "no $libdir/$f"
 done
 # What another helper's generated files become, when they are in the tree.
@@ -67,6 +67,16 @@ expect19 "$work/consumer/consumer_static"
 # The shared consumer loads libmd2.so.<soversion> from the install tree, not the build tree.
 grep -q "$libdir/libmd2.so" <<<"$(LD_LIBRARY_PATH=$libdir ldd "$work/consumer/consumer_shared")" || fail "consumer_shared does not load the installed libmd2"
 
+# The decode-only consumers link libmd2-core and nothing of the other parts: no image, GL or
+# glTF library appears in what they load.
+expect19 "$work/consumer/consumer_core_shared"
+expect19 "$work/consumer/consumer_core_static"
+core_libs=$(LD_LIBRARY_PATH=$libdir ldd "$work/consumer/consumer_core_shared")
+echo "$core_libs"
+grep -q "$libdir/libmd2-core.so" <<<"$core_libs" || fail "consumer_core_shared does not load the installed libmd2-core"
+! grep -Eq "libmd2\.so|png|epoxy|EGL|libGL|draco|meshoptimizer|stb|tinygltf|OpenImageIO|jpeg" <<<"$core_libs" \
+  || fail "consumer_core_shared loads a library of another part"
+
 # md2.pc names the prefix it was installed to (/usr); point it at the DESTDIR copy.
 pc() { PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --define-variable=prefix="$root" "$@" md2; }
 g++ -std=c++20 -O1 "$here/consumer/main.cpp" -o "$work/pc_shared" $(pc --cflags --libs)
@@ -76,4 +86,7 @@ g++ -std=c++20 -O1 "$here/consumer/main.cpp" -o "$work/pc_static" $(pc --cflags)
   -Wl,-Bstatic -lmd2 -Wl,-Bdynamic $(pc --static --libs-only-l | sed 's/-lmd2 //')
 ! grep -q libmd2 <<<"$(ldd "$work/pc_static")" || fail "pc_static loads libmd2.so"
 expect19 "$work/pc_static"
+pc_core() { PKG_CONFIG_PATH=$libdir/pkgconfig pkg-config --define-variable=prefix="$root" "$@" md2-core; }
+g++ -std=c++20 -O1 "$here/consumer/main_core.cpp" -o "$work/pc_core" $(pc_core --cflags --libs)
+expect19 "$work/pc_core"
 echo "install test: ok"

@@ -7,6 +7,7 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include "gamefs.hpp"
 #include "import_in.hpp"
 #include "verdicts.hpp"
 #include "io.hpp"
@@ -16,7 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr uint64_t kMaxPaletteFile = uint64_t{1} << 20;
 
 struct Skin {
   std::string name;  // as the MD2 stores it
@@ -46,24 +46,11 @@ std::string skin_name(const ConvertOptions& o, const fs::path& out) {
   return found ? (from / file).generic_string() : file;
 }
 
-md2::Palette palette(const ConvertOptions& o, const Context& ctx) {
-  std::string file = o.palette;
-  std::error_code ec;
-  if (file.empty() && !o.game_dir.empty() && fs::is_regular_file(fs::path(o.game_dir) / "pics/colormap.pcx", ec))
-    file = (fs::path(o.game_dir) / "pics/colormap.pcx").string();
-  if (file.empty()) return md2::quake2_palette();
-  const ReadResult r = read_file(file, kMaxPaletteFile);
-  const md2::PaletteResult p = r.error.empty() ? md2::parse_palette(r.bytes) : md2::PaletteResult{};
-  if (p.palette) return *p.palette;
-  ctx.err << file << ": warning[PALETTE_BAD]: not a palette; the built-in Quake 2 palette is used\n";
-  return md2::quake2_palette();
-}
-
-std::vector<std::byte> encode_skin(const ConvertOptions& o, const md2::RgbaImage& image, const Context& ctx) {
+std::vector<std::byte> encode_skin(const ConvertOptions& o, const md2::RgbaImage& image, const md2::Palette& palette) {
   const std::string f = skin_format(o);
   if (f == "png") return md2::encode_png(image);
   if (f == "tga") return md2::encode_tga(image);
-  return md2::encode_pcx(md2::quantize_to_palette(image, palette(o, ctx), o.dither));
+  return md2::encode_pcx(md2::quantize_to_palette(image, palette, o.dither));
 }
 
 bool parse_size(const std::string& s, int32_t& w, int32_t& h) {
@@ -86,7 +73,8 @@ md2::RgbaImage plain_skin(const Skin& skin) {
 
 // The skin from the source's base colour texture, or a plain one (a warning) when it has none
 // or it cannot be decoded. Returns the diagnostics to report.
-std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::ImportedMesh& m, const fs::path& out, const Context& ctx, Skin& skin) {
+std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::ImportedMesh& m, const fs::path& out,
+                                       const md2::Palette& palette, Skin& skin) {
   if (!o.skin_size.empty()) parse_size(o.skin_size, skin.width, skin.height);
   std::vector<md2::Diagnostic> diags;
   const md2::ImageResult img = m.image.empty() ? md2::ImageResult{} : md2::decode_image(m.image, &md2::quake2_palette());
@@ -107,7 +95,7 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   }
   skin.name = skin_name(o, out);
   skin.file = out.parent_path() / fs::path(skin.name).filename();
-  skin.bytes = encode_skin(o, rgba, ctx);
+  skin.bytes = encode_skin(o, rgba, palette);
   return diags;
 }
 
@@ -156,12 +144,18 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
     ctx.err << input.name << ": error[IO_READ]: " << src.read_error << '\n';
     return kExitBadInput;
   }
+  // The one palette resolver the MD2 direction uses (resolve.cpp): --palette, then the game
+  // folder's colormap.pcx, in its PAKs too.
+  const GameDir game = o.game_dir.empty() ? GameDir{} : find_game_dir(input, md2::Model{}, o.game_dir, ctx);
+  const std::optional<md2::Palette> palette =
+      skin_format(o) == "pcx" ? engine_palette({o.skins, o.game_dir, o.strict, &o.palette}, game, ctx) : md2::quake2_palette();
+  if (!palette) return kExitBadInput;
   std::vector<md2::Diagnostic> diags = src.result.diagnostics;
   if (src.result.mesh) diags.insert(diags.end(), src.result.mesh->notes.begin(), src.result.mesh->notes.end());
   Skin skin;
   std::optional<md2::Model> model;
   if (src.result.mesh) {
-    const std::vector<md2::Diagnostic> s = make_skin(o, *src.result.mesh, out, ctx, skin);
+    const std::vector<md2::Diagnostic> s = make_skin(o, *src.result.mesh, out, *palette, skin);
     diags.insert(diags.end(), s.begin(), s.end());
     md2::BuildResult b = md2::build_model(*src.result.mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
     diags.insert(diags.end(), b.diagnostics.begin(), b.diagnostics.end());
@@ -175,9 +169,7 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
     diags.insert(diags.end(), j.begin(), j.end());
   }
   promote(diags, o.strict);
-  report_diagnostics(ctx, input.name, diags);
-  for (const md2::Diagnostic& d : diags)
-    if (ctx.stats && d.severity == md2::Severity::warning) ++ctx.stats->warnings;
+  report_diagnostics(ctx, input.name, diags);  // counts the warnings too
   if (!model || has_error(diags)) return kExitBadInput;
   if (!skin.bytes.empty() && fs::absolute(skin.file).lexically_normal() == fs::absolute(out).lexically_normal()) {
     ctx.err << input.name << ": error[USAGE]: the skin " << skin.file.string() << " would overwrite the MD2\n";

@@ -7,6 +7,7 @@
 #include <functional>
 #include <span>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,12 @@ struct SkinArgs {
 // player's body takes every skin of its folder (player.hpp). -v says which game folder.
 // Each returns an exit code: kExitOk, kExitBadInput, or kExitUnavailable for a skin only
 // OpenImageIO reads when its module cannot be loaded.
+struct GameDir;
+// The palette a PCX without one of its own is drawn in, and a truecolour skin quantised to:
+// --palette, else the game folder's pics/colormap.pcx (its pak*.pak first, as id's file system
+// searches), else the built-in Quake 2 palette. A --palette that is not a palette is an error
+// (reported; nullopt: the input fails); a broken colormap.pcx a warning (an error with --strict).
+std::optional<md2::Palette> engine_palette(const SkinArgs& args, const GameDir& game, const Context& ctx);
 int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
                   const Context& ctx, std::vector<md2::GltfSkin>& out);
 // A player's weapon: the folder's weapon.* image, else the skins its MD2 names.

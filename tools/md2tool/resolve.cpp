@@ -98,6 +98,17 @@ void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& 
   fb.source = "the built-in Quake 2 palette";
 }
 
+}  // namespace
+
+std::optional<md2::Palette> engine_palette(const SkinArgs& args, const GameDir& game, const Context& ctx) {
+  Fallback fb;
+  resolve_fallback(args, game, ctx, fb);
+  if (!fb.ok) return std::nullopt;
+  return fb.palette;
+}
+
+namespace {
+
 // TIFF, DDS, EXR, WebP, PSD and HDR (needs_imageio) go to OpenImageIO (loaded now, on first
 // need), so that float images all take one linear-to-sRGB path. Without the module, PSD and HDR
 // fall back to stb; `unavailable` is set, with the reason printed, when stb cannot read the file

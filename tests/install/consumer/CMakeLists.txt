@@ -8,3 +8,8 @@ add_executable(consumer_shared main.cpp)
 target_link_libraries(consumer_shared PRIVATE md2tool::md2)
 add_executable(consumer_static main.cpp)
 target_link_libraries(consumer_static PRIVATE md2tool::md2_static)
+# A decode-only program against the core alone.
+add_executable(consumer_core_shared main_core.cpp)
+target_link_libraries(consumer_core_shared PRIVATE md2tool::md2_core)
+add_executable(consumer_core_static main_core.cpp)
+target_link_libraries(consumer_core_static PRIVATE md2tool::md2_core_static)

@@ -1,0 +1,33 @@
+// md2tool library, image part: skins of any format decoded (stb_image), PNG (libpng) and TGA
+// encoded, truecolour quantised to a palette, resized, contact sheets. Builds on the core.
+#pragma once
+
+#include "md2/core.hpp"
+
+namespace md2 {
+
+// ---------------------------------------------------------------------------------------------
+// Images (stb_image, libpng): decoding skins of any format, PNG/TGA encoding, palettes, resizing.
+// PCX by its header, else PNG, TGA, JPEG, BMP (stb_image).
+ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
+// PNG (libpng), exact. smallest: the smallest layout that holds the pixels, an 8-bit palette for
+// at most 256 distinct RGBA colours (every PCX skin), else RGB when opaque, else RGBA (for
+// pictures). rgba: always 8-bit RGBA (for data, such as a VAT, that loaders must not re-lay).
+// Empty when the image is empty or its pixels are not width * height * 4 bytes.
+enum class PngLayout : uint8_t { smallest, rgba };
+std::vector<std::byte> encode_png(const RgbaImage& image, PngLayout layout = PngLayout::smallest);
+// Truecolour to a palette: each pixel the nearest palette colour (squared RGB distance, the
+// lowest index on a tie; alpha ignored), or with dither Floyd-Steinberg error diffusion in
+// serpentine order. The image's palette is `palette`.
+IndexedImage quantize_to_palette(const RgbaImage& image, const Palette& palette, bool dither);
+// Resampled to width x height (stb_image_resize, sRGB-aware, clamped edges); the same image when
+// the size is unchanged; empty when either side is 0 or over kMaxImageSize.
+RgbaImage resize_image(const RgbaImage& image, uint32_t width, uint32_t height);
+// Uncompressed 32-bit TGA, top row first (stb_image_write); empty for an empty image.
+std::vector<std::byte> encode_tga(const RgbaImage& image);
+
+// Cells laid out in rows of `columns`, each labelled with its number in the top-left corner.
+RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const uint32_t> labels,
+                        std::array<uint8_t, 4> background);
+
+}  // namespace md2

@@ -1,0 +1,227 @@
+// The glTF writer's stages, shared by its files and private to them. As in gltfpack, a scene
+// is built first (gltf_geometry.cpp: each mesh's vertex order, texcoords, normals and
+// quantisation grid), then each stream is encoded (gltf_buffer.cpp: buffer views, raw or
+// EXT_meshopt_compression; gltf_primitive.cpp: attributes and morph targets as float,
+// KHR_mesh_quantization or Draco), then each glTF element is written by its own function
+// (gltf_materials.cpp, gltf_animation.cpp, gltf.cpp: nodes, JSON and the GLB container).
+// tinygltf is the writer's model; gltf.cpp alone compiles its implementation.
+#pragma once
+
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#define TINYGLTF_NO_INCLUDE_JSON
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include <array>
+#include <cstring>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "md2/gltf.hpp"
+
+namespace md2::gltf {
+
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+
+using I16x4 = std::array<int16_t, 4>;  // xyz and padding
+using I8x4 = std::array<int8_t, 4>;
+
+// ---------------------------------------------------------------------------------------------
+// (a) The scene: what each mesh is made of, before any encoding.
+
+// A mesh's frames, handed out one at a time: an MD2's keyframes stay packed (4 bytes a vertex)
+// and are decoded into the caller's scratch frame when asked for, so the writer never holds
+// every frame as floats (faerie: 1.7 MB and ~300 page faults); float frames (baked) are handed
+// out as they are.
+class FrameSource {
+ public:
+  FrameSource() = default;
+  explicit FrameSource(std::span<const FloatFrame> f) : floats_(f) {}
+  explicit FrameSource(std::span<const Frame> f) : packed_(f), is_packed_(true) {}
+  std::size_t size() const { return is_packed_ ? packed_.size() : floats_.size(); }
+  // Frame i: the float frame itself, or the keyframe decoded into `scratch` (valid until the
+  // next get with the same scratch).
+  const FloatFrame& get(std::size_t i, FloatFrame& scratch) const;
+  const std::string& name(std::size_t i) const { return is_packed_ ? packed_[i].name : floats_[i].name; }
+
+ private:
+  std::span<const FloatFrame> floats_;
+  std::span<const Frame> packed_;
+  bool is_packed_ = false;
+};
+
+// One mesh as the writer takes it: frames with their error budgets (half the MD2 step per
+// axis, Quake units; empty for float frames, which have none).
+struct MeshInput {
+  const Model* model = nullptr;
+  FrameSource frames;
+  std::span<const glm::vec3> budgets;
+  std::span<const GltfSkin> skins;
+  std::string name;
+  std::span<const glm::vec2> texcoord1;  // GltfMesh's
+  std::string extras;
+};
+
+// A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the
+// normal repair walks; `indices` are the written (counter-clockwise, maybe reordered) ones.
+struct Geometry {
+  ExpandedMesh expanded;
+  std::vector<uint32_t> indices;
+  std::vector<float> uv;  // two per vertex
+  bool uv_unit = true;    // every texcoord in [0, 1]: quantisable
+  uint32_t base = 0;      // the frame the base attributes show
+  uint32_t vertices() const { return static_cast<uint32_t>(expanded.xyz.size()); }
+};
+Geometry build_geometry(const MeshInput& mesh, const GltfOptions& o, bool meshopt, uint32_t base);
+
+// KHR_mesh_quantization: positions are centre + step * q, q int16; the node carries the
+// dequantisation.
+struct Grid {
+  glm::vec3 centre{0.0f};
+  double step = 1.0;
+};
+Grid quantisation_grid(const MeshInput& mesh, const Geometry& geo, float scale);
+double finest_frame_step(std::span<const glm::vec3> budgets, float scale);
+
+glm::vec3 vertex_position(const FloatFrame& f, const Geometry& geo, uint32_t v, float scale);
+std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired);
+int16_t to_i16(double v);
+int8_t to_i8(double v, uint64_t* clamped = nullptr);
+
+// ---------------------------------------------------------------------------------------------
+// (b) Streams: buffer views and accessors.
+
+// EXT_meshopt_compression of one buffer view, recorded while building and written into the
+// JSON afterwards (tinygltf 2.7 drops bufferView extensions).
+struct MeshoptView {
+  int view = -1;
+  std::size_t offset = 0, length = 0, stride = 0, count = 0;
+  const char* mode = "ATTRIBUTES";
+  const char* filter = nullptr;
+};
+
+enum class ViewKind { vertex, index, other, image };
+
+class Builder {
+ public:
+  Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt);
+
+  // A buffer view of `size` bytes of elements `stride` apart (0: tightly packed scalars of 4
+  // bytes or indices). With meshopt, the data is compressed into buffer 0 and the view points
+  // at its place in the fallback buffer 1; images stay uncompressed in buffer 0.
+  int view(const void* data, std::size_t size, int target, std::size_t stride = 0, ViewKind kind = ViewKind::other,
+           const char* filter = nullptr, std::size_t index_size = 4);
+
+  // A view of integer elements, each an N-wide array (so with padding: the stride rounded up
+  // to 4 bytes, as vertex attributes need), for accessors of `components` each.
+  template <typename T, std::size_t N>
+  int int_view(const std::vector<std::array<T, N>>& v, std::size_t components, const char* filter = nullptr);
+
+  // An integer accessor of `count` elements from element `first` of an int_view; min and max
+  // (of the first `components`) when asked.
+  template <typename T, std::size_t N>
+  int int_accessor(int view_index, const std::vector<std::array<T, N>>& v, std::size_t first, std::size_t count,
+                   int component, bool normalized, int type, std::size_t components, bool minmax);
+
+  template <typename T, std::size_t N>
+  int ints(const std::vector<std::array<T, N>>& v, int component, bool normalized, int type, std::size_t components,
+           bool minmax, const char* filter = nullptr) {
+    return int_accessor(int_view(v, components, filter), v, 0, v.size(), component, normalized, type, components, minmax);
+  }
+
+  // A float accessor of VEC3/VEC2/SCALAR; min and max when asked (POSITION and animation input).
+  int floats(std::span<const float> v, int type, int components, int target, bool minmax);
+  int indices(const std::vector<uint32_t>& idx, uint32_t vertex_count);
+  // An accessor with no view (Draco's: the extension holds the data).
+  int bare_accessor(int type, int component, uint32_t count);
+
+  tinygltf::Model& model() { return g_; }
+  std::vector<std::byte>& bin() { return bin_; }
+  std::size_t bin_size() const { return bin_.size(); }
+  const std::vector<MeshoptView>& meshopt_views() const { return meshopt_views_; }
+  std::size_t fallback_size() const { return (fallback_ + 3) / 4 * 4; }
+  uint64_t uncompressed() const { return uncompressed_; }
+
+ private:
+  void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
+                    const char* filter, std::size_t index_size);
+  int push_accessor(const tinygltf::Accessor& a);
+
+  tinygltf::Model& g_;
+  bool meshopt_;
+  std::vector<std::byte> bin_;
+  std::vector<MeshoptView> meshopt_views_;
+  std::size_t fallback_ = 0;
+  uint64_t uncompressed_ = 0;
+};
+
+// A mesh's primitive with its morph targets, and which target shows each frame (-1: the base,
+// or a frame equal to it).
+struct EncodedMesh {
+  tinygltf::Primitive prim;
+  std::vector<int> target_of_frame;
+  std::vector<tinygltf::Value> target_names;
+  Grid grid;
+  bool quantised = false, draco = false;
+};
+EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, const GltfOptions& o, GltfStats& st);
+
+template <typename T, std::size_t N>
+int Builder::int_view(const std::vector<std::array<T, N>>& v, std::size_t components, const char* filter) {
+  constexpr std::size_t width = sizeof(T) * N, stride = (width + 3) / 4 * 4;
+  static_assert(sizeof(std::array<T, N>) == width);
+  int view_index;
+  if constexpr (width == stride) {  // already the view's layout (I16x4, I8x4): no copy
+    view_index = view(v.data(), v.size() * stride, TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
+  } else {
+    std::vector<std::byte> data(v.size() * stride, std::byte{0});
+    for (std::size_t i = 0; i < v.size(); ++i) std::memcpy(data.data() + i * stride, v[i].data(), width);
+    view_index = view(data.data(), data.size(), TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
+  }
+  if (stride != sizeof(T) * components) g_.bufferViews[static_cast<std::size_t>(view_index)].byteStride = stride;
+  return view_index;
+}
+
+template <typename T, std::size_t N>
+int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>>& v, std::size_t first, std::size_t count,
+                          int component, bool normalized, int type, std::size_t components, bool minmax) {
+  constexpr std::size_t stride = (sizeof(T) * N + 3) / 4 * 4;
+  tinygltf::Accessor a;
+  a.bufferView = view_index;
+  a.byteOffset = first * stride;
+  a.componentType = component;
+  a.normalized = normalized;
+  a.type = type;
+  a.count = count;
+  if (minmax) {
+    a.minValues.assign(components, 0.0);
+    a.maxValues.assign(components, 0.0);
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t c = 0; c < components; ++c) {
+        const double x = v[first + i][c];
+        if (i == 0 || x < a.minValues[c]) a.minValues[c] = x;
+        if (i == 0 || x > a.maxValues[c]) a.maxValues[c] = x;
+      }
+  }
+  return push_accessor(a);
+}
+
+// ---------------------------------------------------------------------------------------------
+// (c) glTF elements.
+
+// One material per skin of every mesh (an untextured one for a mesh without skins), each
+// primitive's default its mesh's first; KHR_materials_variants when the first mesh has several.
+void write_materials(Builder& b, std::span<const MeshInput> meshes, std::span<EncodedMesh> encoded,
+                                 const GltfOptions& o, GltfStats& st);
+// One animation per clip, with a weights channel for every mesh that has targets.
+void write_animations(Builder& b, std::span<const MeshInput> meshes, std::span<const EncodedMesh> encoded,
+                      std::span<const Clip> clips, const GltfOptions& o, GltfStats& st);
+
+tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygltf::Value>> kv);
+
+GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> clips, const GltfOptions& o);
+
+}  // namespace md2::gltf
