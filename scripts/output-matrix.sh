@@ -38,11 +38,12 @@ for f in "${inputs[@]}"; do
   run render-thumbnail -q "$f" -o "$d/thumb.png" --size 96
   run render-thumbnail -q "$f" -o "$d/sheet.png" --sheet --size 64
   # Back to MD2 from the glTF and the OBJ sequence this tool wrote.
+  mkdir -p "$d/back" "$d/back_obj"
   [ -f "$d/float.glb" ] && run convert -q "$d/float.glb" -o "$d/back/tris.md2"
   first_obj=$(ls "$d/obj"/*_0000.obj 2>/dev/null | head -1)
   [ -n "$first_obj" ] && run convert -q "$first_obj" -o "$d/back_obj/tris.md2"
 done
 # Paths in messages name the output folder; make them relative so two folders compare.
-find "$out" -name stderr.txt -exec sed -i "s|$out/||g" {} +
+find "$out" -name stderr.txt -exec sed -i -e "s|$out/||g" -e 's|\.md2tool-\([^ ]*\)\.[0-9]*\.tmp|.md2tool-\1.N.tmp|g' {} +
 find "$out" -name info.json -exec sed -i "s|$out/||g" {} +
 echo "$n inputs, $(find "$out" -type f | wc -l) files in $out"
