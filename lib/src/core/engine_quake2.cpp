@@ -12,24 +12,22 @@ namespace {
 
 using enum EngineOutcome;
 
-constexpr int32_t kMaxVerts = 2048, kMaxSkins = 32, kMaxLbmHeight = 480;  // qfiles.h, gl_local.h
+constexpr int32_t kMaxSkins = 32;  // qfiles.h MAX_MD2SKINS
 constexpr int64_t kAliasHunk = 0x200000;  // gl_model.c / r_model.c Mod_ForName: Hunk_Begin
 constexpr int32_t kSoftMaxVerts = 2002;   // r_alias.c R_AliasPreparePoints: finalverts[2003], aligned
 constexpr const char* kLoad = "ref_gl/gl_model.c, ref_soft/r_model.c Mod_LoadAliasModel";
 
 const EngineRule kLoader[] = {
     {"ident_past_file", "ref_gl/gl_model.c Mod_ForName", undefined, "file shorter than 4 bytes", "",
-     [](const EngineFacts& f) { return when(f.size < 4, "reads the ident past the end of the file"); }},
+     id_family::ident_past_file},
     {"not_idp2", "ref_gl/gl_model.c Mod_ForName", refuses, "ident not IDP2", "Mod_NumForName: unknown fileid for NAME",
      [](const EngineFacts& f) { return when(f.h.ident != kIdent, "Mod_NumForName: unknown fileid"); }},
     {"version_past_file", kLoad, undefined, "file shorter than 8 bytes", "",
-     [](const EngineFacts& f) { return when(f.size < 8, "reads the version past the end of the file"); }},
+     id_family::version_past_file},
     {"bad_version", kLoad, refuses, "version != 8", "NAME has wrong version number (V should be 8)",
-     [](const EngineFacts& f) {
-       return when(f.h.version != kVersion, "has wrong version number (" + num(f.h.version) + " should be 8)");
-     }},
+     id_family::bad_version},
     {"header_past_file", kLoad, undefined, "file shorter than the 68-byte header", "",
-     [](const EngineFacts& f) { return when(f.size < kHeaderSize, "reads the header past the end of the file"); }},
+     id_family::header_past_file},
     {"hunk_round_overflow", "linux/q_shlinux.c, win32/q_shwin.c Hunk_Alloc", undefined, "ofs_end > 0x7FFFFFE0 (size + 31 overflows an int)", "",
      [](const EngineFacts& f) {
        return when(f.h.ofs_end > 0x7FFFFFE0, "Hunk_Alloc's (ofs_end + 31) & ~31 overflows an int (ofs_end " + num(f.h.ofs_end) + ")");
@@ -44,37 +42,31 @@ const EngineRule kLoader[] = {
        return when(f.h.ofs_end <= 0, "Hunk_Alloc(" + num(f.h.ofs_end) + "): every byte is written outside the block");
      }},
     {"header_past_block", kLoad, undefined, "ofs_end <= 64 (the header is written past the block)", "",
-     [](const EngineFacts& f) {
-       return when(hunk_block(f.h) < static_cast<int64_t>(kHeaderSize), "writes the 68-byte header into a " + num(hunk_block(f.h)) + "-byte hunk block");
-     }},
+     id_family::header_past_block},
     {"skin_too_tall", kLoad, refuses, "skinheight > MAX_LBM_HEIGHT (480)", "model NAME has a skin taller than 480",
-     [](const EngineFacts& f) { return when(f.h.skinheight > kMaxLbmHeight, "has a skin taller than 480"); }},
+     id_family::skin_too_tall},
     {"no_vertices", kLoad, refuses, "num_xyz <= 0", "model NAME has no vertices",
-     [](const EngineFacts& f) { return when(f.h.num_xyz <= 0, "has no vertices"); }},
+     id_family::no_vertices},
     {"too_many_vertices", kLoad, refuses, "num_xyz > MAX_VERTS (2048)", "model NAME has too many vertices",
-     [](const EngineFacts& f) { return when(f.h.num_xyz > kMaxVerts, "has too many vertices (" + num(f.h.num_xyz) + " > 2048)"); }},
+     id_family::too_many_vertices},
     {"no_st", kLoad, refuses, "num_st <= 0", "model NAME has no st vertices",
-     [](const EngineFacts& f) { return when(f.h.num_st <= 0, "has no st vertices"); }},
+     id_family::no_st},
     {"no_triangles", kLoad, refuses, "num_tris <= 0", "model NAME has no triangles",
-     [](const EngineFacts& f) { return when(f.h.num_tris <= 0, "has no triangles"); }},
+     id_family::no_triangles},
     {"no_frames", kLoad, refuses, "num_frames <= 0", "model NAME has no frames",
-     [](const EngineFacts& f) { return when(f.h.num_frames <= 0, "has no frames"); }},
+     id_family::no_frames},
     {"st_copy", kLoad, undefined, "st section outside the file or the hunk block (ofs_end rounded up to 32)", "",
-     [](const EngineFacts& f) { return copy_outside(f, st_extent(f.h), "st"); }},
+     id_family::st_copy},
     {"tris_copy", kLoad, undefined, "tris section outside the file or the hunk block", "",
-     [](const EngineFacts& f) { return copy_outside(f, tris_extent(f.h), "triangles"); }},
+     id_family::tris_copy},
     {"frames_copy", kLoad, undefined, "a frame (ofs_frames + i * framesize, 40 + 4 * num_xyz bytes) outside the file or the hunk block", "",
-     [](const EngineFacts& f) { return copy_outside(f, frames_extent(f.h), "frames"); }},
+     id_family::frames_copy},
     {"frames_overlap", kLoad, loads_changed, "framesize < 40 + 4 * num_xyz (never checked; the stride)", "",
-     [](const EngineFacts& f) {
-       const int64_t need = 40 + int64_t{4} * f.h.num_xyz;
-       return when(f.h.framesize < need && f.h.num_frames > 1,
-                   "framesize " + num(f.h.framesize) + " < " + num(need) + ": frames overlap and are read garbled");
-     }},
+     id_family::frames_overlap},
     {"glcmds_copy", kLoad, undefined, "num_glcmds > 0 and the glcmds outside the file or the hunk block", "",
-     [](const EngineFacts& f) { return f.h.num_glcmds > 0 ? copy_outside(f, glcmds_extent(f.h), "glcmds") : std::nullopt; }},
+     id_family::glcmds_copy},
     {"skins_negative", kLoad, undefined, "num_skins < 0", "",
-     [](const EngineFacts& f) { return when(f.h.num_skins < 0, "memcpy of num_skins * 64 < 0 bytes of skin names"); }},
+     id_family::skins_negative},
     {"skins_copy", kLoad, undefined, "skins section outside the file or the hunk block", "",
      [](const EngineFacts& f) { return copy_outside(f, skins_extent(f.h, f.h.num_skins), "skin names"); }},
     {"skins_array_overflow", "ref_gl/gl_model.c Mod_LoadAliasModel (mod->skins[MAX_MD2SKINS])", undefined, "num_skins > MAX_MD2SKINS (32)", "",
@@ -102,18 +94,11 @@ const EngineRule kGl[] = {
     {"glcmds_none", kGlDraw, draws_nothing, "num_glcmds <= 0, or the first count is 0", "",
      [](const EngineFacts& f) { return when(f.h.num_glcmds <= 0 || f.glcmds_empty, "no glcmds: draws nothing"); }},
     {"glcmds_unterminated", kGlDraw, undefined, "no 0 count within num_glcmds ints", "",
-     [](const EngineFacts& f) { return when(!f.glcmds_terminated, "the glcmd walk runs past num_glcmds (no 0 count)"); }},
+     id_family::glcmds_unterminated},
     {"glcmd_index", kGlDraw, undefined, "a glcmd vertex index < 0 or >= num_xyz", "",
-     [](const EngineFacts& f) {
-       return when(f.glcmd_negative_index || f.glcmd_max_index >= f.h.num_xyz,
-                   "a glcmd vertex index outside 0.." + num(int64_t{f.h.num_xyz} - 1) + " reads past s_lerped / the frame");
-     }},
+     id_family::glcmd_index},
     {"normal_index_shell", "ref_gl/gl_mesh.c GL_LerpVerts", loads_changed, "a vertex normal index >= 162", "",
-     [](const EngineFacts& f) {
-       return when(f.bad_normals > 0, num(static_cast<int64_t>(f.bad_normals)) +
-                                          " normal indices >= 162: lit from the shadedots padding; read past r_avertexnormals[162] "
-                                          "when drawn with a powerup shell");
-     }},
+     id_family::normal_index_shell},
 };
 
 // ref_soft draws the triangles (r_alias.c R_AliasPreparePoints) into a stack array of 2003
@@ -130,9 +115,7 @@ const EngineRule kSoft[] = {
                    "triangles with an index past num_xyz or num_st read and write outside finalverts / st");
      }},
     {"normal_index", "ref_soft/r_alias.c R_AliasTransformFinalVerts", undefined, "a vertex normal index >= 162", "",
-     [](const EngineFacts& f) {
-       return when(f.bad_normals > 0, num(static_cast<int64_t>(f.bad_normals)) + " normal indices >= 162 read past r_avertexnormals[162]");
-     }},
+     id_family::normal_index_soft},
     {"frame_not_finite", "ref_soft/r_alias.c R_AliasProjectAndClipTestFinalVert", undefined, "a frame scale or translate not finite", "",
      [](const EngineFacts& f) { return when(!f.frames_finite, "a non-finite scale or translate is converted to int"); }},
     {"st_outside_skin", "ref_soft/r_polyse.c (texel address, unclamped)", undefined,
@@ -142,7 +125,7 @@ const EngineRule kSoft[] = {
      }},
     {"no_skins", "ref_soft/r_alias.c R_AliasSetupSkin, R_AliasDrawModel", draws_nothing,
      "num_skins 0 (and no skin given by the entity, as players have)", "R_AliasDrawModel NAME: NULL skin found",
-     [](const EngineFacts& f) { return when(f.h.num_skins == 0, "no skins: NULL skin found, draws nothing (unless the entity names a skin, as players do)"); }},
+     id_family::no_skins},
 };
 
 }  // namespace

@@ -109,6 +109,32 @@ std::vector<EngineRule> join(std::initializer_list<std::span<const EngineRule>> 
 // Evaluates one table: its rules in order until one ends loading (engines.cpp).
 EngineVerdict evaluate(const EngineTable& t, const EngineFacts& f);
 
+// The checks id's and Yamagi's tables share (engine_id_family.cpp), one function each.
+namespace id_family {
+std::optional<std::string> ident_past_file(const EngineFacts& f);
+std::optional<std::string> version_past_file(const EngineFacts& f);
+std::optional<std::string> bad_version(const EngineFacts& f);
+std::optional<std::string> header_past_file(const EngineFacts& f);
+std::optional<std::string> header_past_block(const EngineFacts& f);
+std::optional<std::string> skin_too_tall(const EngineFacts& f);
+std::optional<std::string> no_vertices(const EngineFacts& f);
+std::optional<std::string> too_many_vertices(const EngineFacts& f);
+std::optional<std::string> no_st(const EngineFacts& f);
+std::optional<std::string> no_triangles(const EngineFacts& f);
+std::optional<std::string> no_frames(const EngineFacts& f);
+std::optional<std::string> st_copy(const EngineFacts& f);
+std::optional<std::string> tris_copy(const EngineFacts& f);
+std::optional<std::string> frames_copy(const EngineFacts& f);
+std::optional<std::string> frames_overlap(const EngineFacts& f);
+std::optional<std::string> glcmds_copy(const EngineFacts& f);
+std::optional<std::string> skins_negative(const EngineFacts& f);
+std::optional<std::string> glcmds_unterminated(const EngineFacts& f);
+std::optional<std::string> glcmd_index(const EngineFacts& f);
+std::optional<std::string> normal_index_shell(const EngineFacts& f);
+std::optional<std::string> normal_index_soft(const EngineFacts& f);
+std::optional<std::string> no_skins(const EngineFacts& f);
+}  // namespace id_family
+
 std::span<const EngineTable> quake2_tables();  // id 3.21: ref_gl, ref_soft
 std::span<const EngineTable> yamagi_tables();
 std::span<const EngineTable> q2pro_tables();   // GPU lerp and CPU (legacy) pipelines

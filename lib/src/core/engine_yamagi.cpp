@@ -13,7 +13,7 @@ namespace {
 
 using enum EngineOutcome;
 
-constexpr int32_t kMaxVerts = 2048, kMaxSkins = 32, kMaxLbmHeight = 480;  // files.h, ref_shared.h
+constexpr int32_t kMaxSkins = 32;  // files.h MAX_MD2SKINS
 constexpr const char* kLoad = "src/client/refresh/files/models.c Mod_LoadMD2";
 
 int64_t skins_kept(const Header& h) { return std::min(h.num_skins, kMaxSkins); }
@@ -22,18 +22,16 @@ bool covers_num_skins(const Extent& e) { return e.begin < 24 && e.end > 20; }
 
 const EngineRule kLoader[] = {
     {"ident_past_file", "src/client/refresh/gl1/gl1_model.c Mod_ForName", undefined, "file shorter than 4 bytes", "",
-     [](const EngineFacts& f) { return when(f.size < 4, "reads the ident past the end of the file"); }},
+     id_family::ident_past_file},
     {"not_idp2", "src/client/refresh/gl1/gl1_model.c Mod_ForName", refuses, "ident not IDP2",
      "Mod_ForName: unknown fileid for NAME",
      [](const EngineFacts& f) { return when(f.h.ident != kIdent, "Mod_ForName: unknown fileid"); }},
     {"version_past_file", kLoad, undefined, "file shorter than 8 bytes", "",
-     [](const EngineFacts& f) { return when(f.size < 8, "reads the version past the end of the file"); }},
+     id_family::version_past_file},
     {"bad_version", kLoad, refuses, "version != 8", "Mod_LoadMD2: NAME has wrong version number (V should be 8)",
-     [](const EngineFacts& f) {
-       return when(f.h.version != kVersion, "has wrong version number (" + num(f.h.version) + " should be 8)");
-     }},
+     id_family::bad_version},
     {"header_past_file", kLoad, undefined, "file shorter than the 68-byte header", "",
-     [](const EngineFacts& f) { return when(f.size < kHeaderSize, "reads the header past the end of the file"); }},
+     id_family::header_past_file},
     {"ofs_end_out_of_file", kLoad, refuses, "ofs_end < 0 or ofs_end > file length",
      "Mod_LoadMD2: model NAME file size(N) too small, should be OFS_END",
      [](const EngineFacts& f) {
@@ -41,44 +39,35 @@ const EngineRule kLoader[] = {
                    "file size(" + num(static_cast<int64_t>(f.size)) + ") too small, should be " + num(f.h.ofs_end));
      }},
     {"header_past_block", kLoad, undefined, "ofs_end <= 64 (the header is written past the block)", "",
-     [](const EngineFacts& f) {
-       return when(hunk_block(f.h) < static_cast<int64_t>(kHeaderSize),
-                   "writes the 68-byte header into a " + num(hunk_block(f.h)) + "-byte hunk block");
-     }},
+     id_family::header_past_block},
     {"skin_too_tall", kLoad, refuses, "skinheight > MAX_LBM_HEIGHT (480)", "Mod_LoadMD2: model NAME has a skin taller than 480",
-     [](const EngineFacts& f) { return when(f.h.skinheight > kMaxLbmHeight, "has a skin taller than 480"); }},
+     id_family::skin_too_tall},
     {"no_vertices", kLoad, refuses, "num_xyz <= 0", "Mod_LoadMD2: model NAME has no vertices",
-     [](const EngineFacts& f) { return when(f.h.num_xyz <= 0, "has no vertices"); }},
+     id_family::no_vertices},
     {"too_many_vertices", kLoad, refuses, "num_xyz > MAX_VERTS (2048)", "Mod_LoadMD2: model NAME has too many vertices",
-     [](const EngineFacts& f) { return when(f.h.num_xyz > kMaxVerts, "has too many vertices (" + num(f.h.num_xyz) + " > 2048)"); }},
+     id_family::too_many_vertices},
     {"no_st", kLoad, refuses, "num_st <= 0", "Mod_LoadMD2: model NAME has no st vertices",
-     [](const EngineFacts& f) { return when(f.h.num_st <= 0, "has no st vertices"); }},
+     id_family::no_st},
     {"no_tris", kLoad, refuses, "num_tris <= 0", "Mod_LoadMD2: model NAME has no triangles",
-     [](const EngineFacts& f) { return when(f.h.num_tris <= 0, "has no triangles"); }},
+     id_family::no_triangles},
     {"no_frames", kLoad, refuses, "num_frames <= 0", "Mod_LoadMD2: model NAME has no frames",
-     [](const EngineFacts& f) { return when(f.h.num_frames <= 0, "has no frames"); }},
+     id_family::no_frames},
     {"too_many_skins", kLoad, loads_changed, "num_skins > MAX_MD2SKINS (32)",
      "NAME has too many skins (N > 32), extra sprites will be ignored",
      [](const EngineFacts& f) {
        return when(f.h.num_skins > kMaxSkins, "num_skins " + num(f.h.num_skins) + " cut to 32 (too many skins, extra sprites will be ignored)");
      }},
     {"st_copy", kLoad, undefined, "st section outside the file or the hunk block (ofs_end rounded up to 32)", "",
-     [](const EngineFacts& f) { return copy_outside(f, st_extent(f.h), "st"); }},
+     id_family::st_copy},
     {"tris_copy", kLoad, undefined, "tris section outside the file or the hunk block", "",
-     [](const EngineFacts& f) { return copy_outside(f, tris_extent(f.h), "triangles"); }},
+     id_family::tris_copy},
     {"frames_copy", kLoad, undefined,
      "a frame (ofs_frames + i * framesize, 40 + 4 * num_xyz bytes) outside the file or the hunk block", "",
-     [](const EngineFacts& f) { return copy_outside(f, frames_extent(f.h), "frames"); }},
+     id_family::frames_copy},
     {"frames_overlap", kLoad, loads_changed, "framesize < 40 + 4 * num_xyz (never checked; the stride)", "",
-     [](const EngineFacts& f) {
-       const int64_t need = 40 + int64_t{4} * f.h.num_xyz;
-       return when(f.h.framesize < need && f.h.num_frames > 1,
-                   "framesize " + num(f.h.framesize) + " < " + num(need) + ": frames overlap and are read garbled");
-     }},
+     id_family::frames_overlap},
     {"glcmds_copy", kLoad, undefined, "num_glcmds > 0 and the glcmds outside the file or the hunk block", "",
-     [](const EngineFacts& f) {
-       return f.h.num_glcmds > 0 ? copy_outside(f, glcmds_extent(f.h), "glcmds") : std::nullopt;
-     }},
+     id_family::glcmds_copy},
     {"glcmds_last_read", kLoad, undefined, "the int at ofs_glcmds + 4 * (num_glcmds - 1) outside the file or the hunk block", "",
      [](const EngineFacts& f) {
        const Extent last{f.h.ofs_glcmds + 4 * (int64_t{f.h.num_glcmds} - 1), f.h.ofs_glcmds + 4 * int64_t{f.h.num_glcmds}};
@@ -92,7 +81,7 @@ const EngineRule kLoader[] = {
                    "warns: possible last element issues");
      }},
     {"skins_negative", kLoad, undefined, "num_skins < 0", "",
-     [](const EngineFacts& f) { return when(f.h.num_skins < 0, "memcpy of num_skins * 64 < 0 bytes of skin names"); }},
+     id_family::skins_negative},
     {"skins_copy", kLoad, undefined, "skins section (at most 32 names) outside the file or the hunk block", "",
      [](const EngineFacts& f) { return copy_outside(f, skins_extent(f.h, skins_kept(f.h)), "skin names"); }},
     {"skins_clamp_undone", kLoad, undefined, "num_skins > 32 and st, tris, a frame or glcmds copied over header bytes 20..23", "",
@@ -124,18 +113,11 @@ const EngineRule kGlDraw[] = {
        return when(f.h.num_glcmds == 0 || (f.glcmds_known && f.glcmds_empty), "no glcmds: draws nothing");
      }},
     {"glcmds_unterminated", "src/client/refresh/gl1/gl1_mesh.c R_DrawAliasFrameLerp", undefined, "no 0 count within num_glcmds ints", "",
-     [](const EngineFacts& f) { return when(!f.glcmds_terminated, "the glcmd walk runs past num_glcmds (no 0 count)"); }},
+     id_family::glcmds_unterminated},
     {"glcmd_index", "src/client/refresh/gl1/gl1_mesh.c R_DrawAliasFrameLerp", undefined, "a glcmd vertex index < 0 or >= num_xyz", "",
-     [](const EngineFacts& f) {
-       return when(f.glcmd_negative_index || f.glcmd_max_index >= f.h.num_xyz,
-                   "a glcmd vertex index outside 0.." + num(int64_t{f.h.num_xyz} - 1) + " reads past s_lerped / the frame");
-     }},
+     id_family::glcmd_index},
     {"normal_index_shell", "src/client/refresh/gl1/gl1_mesh.c R_LerpVerts", loads_changed, "a vertex normal index >= 162", "",
-     [](const EngineFacts& f) {
-       return when(f.bad_normals > 0, num(static_cast<int64_t>(f.bad_normals)) +
-                                          " normal indices >= 162: lit from the shadedots padding; read past r_avertexnormals[162] "
-                                          "when drawn with a powerup shell");
-     }},
+     id_family::normal_index_shell},
 };
 
 const EngineRule kGl1Draw[] = {
@@ -173,12 +155,10 @@ const EngineRule kSoftDraw[] = {
        return when(f.st_outside_skin > 0, num(f.st_outside_skin) + " st pairs outside the skin are read as texels outside it (unclamped)");
      }},
     {"normal_index_soft", "src/client/refresh/soft/sw_alias.c R_AliasTransformFinalVerts", undefined, "a vertex normal index >= 162", "",
-     [](const EngineFacts& f) {
-       return when(f.bad_normals > 0, num(static_cast<int64_t>(f.bad_normals)) + " normal indices >= 162 read past r_avertexnormals[162]");
-     }},
+     id_family::normal_index_soft},
     {"no_skins_soft", "src/client/refresh/soft/sw_alias.c R_AliasSetupSkin, R_DrawAliasModel", draws_nothing,
      "num_skins 0 (and no skin given by the entity, as players have)", "R_DrawAliasModel NAME: NULL skin found",
-     [](const EngineFacts& f) { return when(f.h.num_skins == 0, "no skins: NULL skin found, draws nothing (unless the entity names a skin, as players do)"); }},
+     id_family::no_skins},
 };
 
 }  // namespace
