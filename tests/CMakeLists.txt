@@ -14,6 +14,7 @@ add_executable(md2_tests
   test_clips.cpp
   test_cli.cpp
   test_cli_docs.cpp
+  test_cli_codes.cpp
   test_batch.cpp
   test_files_from.cpp
   test_compact.cpp

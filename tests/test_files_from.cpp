@@ -71,6 +71,7 @@ TEST(FilesFrom, ReadsNulSeparatedLists) {
   const md2tool::PathList wrong = list_of("a.md2\0b.md2\0"s, false);
   EXPECT_TRUE(wrong.paths.empty());
   EXPECT_NE(wrong.error.find("-0"), std::string::npos) << wrong.error;
+  EXPECT_EQ(wrong.offset, 5u) << "the NUL byte's offset";
 }
 
 TEST(FilesFrom, BoundsEachEntry) {
@@ -80,6 +81,7 @@ TEST(FilesFrom, BoundsEachEntry) {
   const md2tool::PathList l = list_of("a.md2\n" + longest + "y\nb.md2\n");
   EXPECT_TRUE(l.paths.empty());
   EXPECT_NE(l.error.find("entry 2 is longer than 4096 bytes"), std::string::npos) << l.error;
+  EXPECT_EQ(l.offset, 6u) << "where entry 2 starts";
   EXPECT_FALSE(list_of(longest + "y").error.empty());
   EXPECT_FALSE(list_of(longest + "yy", true).error.empty());
 }
@@ -150,7 +152,8 @@ TEST(FilesFrom, ATooLongLineIsAnError) {
   write_text(dir / "list.txt", (dir / "a.md2").string() + "\n" + std::string(5000, 'x') + "\n");
   const CliResult r = run_cli({"info", "--files-from", (dir / "list.txt").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("list.txt: error[INPUT_LIST]: entry 2 is longer than 4096 bytes"), std::string::npos) << r.err;
+  const std::string at = ":@" + std::to_string((dir / "a.md2").string().size() + 1);
+  EXPECT_NE(r.err.find("list.txt" + at + ": error[INPUT_LIST]: entry 2 is longer than 4096 bytes"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 

@@ -1,6 +1,7 @@
 # The command line: everything that touches files, flags, stdout/stderr and exit codes.
 add_library(md2cli STATIC
   md2tool/cli.cpp
+  md2tool/cli_codes.cpp
   md2tool/batch.cpp
   md2tool/inputs.cpp
   md2tool/io.cpp

@@ -1,11 +1,14 @@
 // Writes the man pages (docs/man/*.1) and the shell completions (completions/*) generated from
-// md2tool's command line below the folder given (`make docs` gives the source tree).
+// md2tool's command line below the folder given (`make docs` gives the source tree), and the
+// table of the command line's own codes into docs/cli.md (between its cli-codes markers).
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "cli_codes.hpp"
 #include "clidocs.hpp"
+#include "splice.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -28,5 +31,8 @@ int main(int argc, char** argv) {
     std::cerr << "md2-gen-cli-docs: " << e.what() << '\n';
     return 1;
   }
+  const std::string cli_md = (std::filesystem::path(argv[1]) / "docs" / "cli.md").string();
+  if (!md2tool::splice_section(cli_md.c_str(), "cli-codes", md2tool::cli_codes_markdown())) return 1;
+  std::cout << "wrote the codes in docs/cli.md\n";
   return 0;
 }

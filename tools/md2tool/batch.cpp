@@ -40,7 +40,7 @@ std::string first_error(const std::string& err) {
   std::istringstream lines(err);
   std::string line;
   while (std::getline(lines, line))
-    if (line.find("error[") != std::string::npos) return line;
+    if (is_error_line(line)) return line;
   return {};
 }
 
@@ -124,9 +124,12 @@ std::vector<std::optional<std::string>> collisions(const InputList& list, const 
   std::map<std::string, std::size_t> first;
   for (std::size_t i = 0; i < list.inputs.size(); ++i) {
     const auto [it, fresh] = first.emplace(list.inputs[i].rel.generic_string(), i);
-    if (!fresh)
-      collision[i] = list.inputs[i].name + ": error[OUTPUT_COLLISION]: its output (" + list.inputs[i].rel.generic_string() +
-                     ".*) is also " + list.inputs[it->second].name + "'s; convert them in separate runs or folders\n";
+    if (fresh) continue;
+    std::ostringstream line;
+    report_code(line, list.inputs[i].name, CliCode::OUTPUT_COLLISION)
+        << "its output (" << list.inputs[i].rel.generic_string() << ".*) is also " << list.inputs[it->second].name
+        << "'s; convert them in separate runs or folders\n";
+    collision[i] = line.str();
   }
   return collision;
 }

@@ -33,7 +33,7 @@ Loaded load_md2(const Input& input, bool strict, const Context& ctx) {
 
 void report_load(const Context& ctx, const std::string& file, const Loaded& l) {
   if (!l.read_error.empty()) {
-    ctx.err << file << ": error[IO_READ]: " << l.read_error << '\n';
+    report_code(ctx.err, file, CliCode::IO_READ) << l.read_error << '\n';
     return;
   }
   report_diagnostics(ctx, file, l.result.diagnostics);
@@ -50,7 +50,7 @@ void report_diagnostics(const Context& ctx, const std::string& file, const std::
 
 bool one_output(const std::string& output, std::size_t inputs, const Context& ctx) {
   if (output.empty() || inputs <= 1) return true;
-  ctx.err << "md2tool: -o names one output; use --out-dir for " << inputs << " inputs\n";
+  report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o names one output; use --out-dir for " << inputs << " inputs\n";
   return false;
 }
 
@@ -59,7 +59,7 @@ fs::path output_base(const std::string& out_dir, const Input& in, const Context&
   std::error_code ec;
   if (base.has_parent_path()) fs::create_directories(base.parent_path(), ec);
   if (ec) {
-    ctx.err << base.parent_path().string() << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
+    report_code(ctx.err, base.parent_path().string(), CliCode::IO_WRITE) << "cannot create folder: " << ec.message() << '\n';
     return {};
   }
   return base;
@@ -119,7 +119,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     out << e.what() << '\n';
     return kExitOk;
   } catch (const CLI::ParseError& e) {
-    err << "md2tool: " << e.what() << '\n';
+    report_code(err, "md2tool", CliCode::USAGE) << e.what() << '\n';
     err << "Run 'md2tool --help' or 'md2tool COMMAND --help' for usage.\n";
     return kExitUsage;
   }

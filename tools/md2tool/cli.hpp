@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_codes.hpp"
 #include "commands.hpp"
 #include "io.hpp"
 
@@ -15,15 +16,6 @@ class App;
 }
 
 namespace md2tool {
-
-// Documented exit codes (docs/cli.md).
-enum Exit : int {
-  kExitOk = 0,
-  kExitUsage = 1,        // bad flags or arguments
-  kExitBadInput = 2,     // an input could not be read or is not a valid MD2 (or failed --strict)
-  kExitUnavailable = 3,  // a feature this build or machine lacks (e.g. no OpenGL)
-  kExitCannotWrite = 4,  // an output could not be written
-};
 
 // Every value the command line sets: the global flags and each command's options struct.
 struct AllOptions {

@@ -58,7 +58,7 @@ bool keep_named_clips(const std::vector<std::string>& only, const std::string& f
     for (const md2::Clip& c : clips)
       if (c.name == name) kept.push_back(c), found = true;
     if (!found) {
-      ctx.err << file << ": error[USAGE]: no clip named " << name << " (clips:";
+      report_code(ctx.err, file, CliCode::USAGE) << "no clip named " << name << " (clips:";
       for (const md2::Clip& c : clips) ctx.err << ' ' << c.name;
       ctx.err << ")\n";
       return false;
@@ -82,7 +82,7 @@ Baked bake_clips(const std::vector<md2::Clip>& clips, bool from_file, double ani
 bool within_frame_limit(const BakeOptions& o, const std::string& file, std::size_t total, const Context& ctx) {
   const uint32_t limit = o.q2pro ? kQ2proMaxFrames : kQuake2MaxFrames;
   if (total <= limit) return true;
-  ctx.err << file << ": error[BAKE_TOO_MANY_FRAMES]: " << total << " baked frames are over the "
+  report_code(ctx.err, file, CliCode::BAKE_TOO_MANY_FRAMES) << total << " baked frames are over the "
           << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
           << "; bake fewer clips (--clip) or at a lower rate\n";
   return false;
@@ -114,7 +114,7 @@ bool destination(const BakeOptions& o, const Input& input, const Context& ctx, D
   std::error_code ec;
   fs::create_directories(d.dir, ec);
   if (!ec) return true;
-  ctx.err << d.dir.string() << ": error[IO_WRITE]: cannot create folder: " << ec.message() << '\n';
+  report_code(ctx.err, d.dir.string(), CliCode::IO_WRITE) << "cannot create folder: " << ec.message() << '\n';
   return false;
 }
 
@@ -211,7 +211,7 @@ bool vat_prefix_ok(const std::string& output, const Context& ctx) {
   const fs::path out(output);
   const std::string name = out.filename().string(), ext = out.extension().string();
   if (name.empty() || name == "." || name == ".." || ext == ".exr" || ext == ".png" || ext == ".json") {
-    ctx.err << "md2tool: -o " << output << ": with --format vat, -o is a prefix such as out/model (for out/model_pos.exr, "
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << output << ": with --format vat, -o is a prefix such as out/model (for out/model_pos.exr, "
             << "out/model_nrm.png, out/model.glb, out/model_vat.json), not a folder nor one of those files\n";
     return false;
   }
@@ -224,12 +224,12 @@ bool check_output(const BakeOptions& o, const Context& ctx) {
   const std::string implied = format_of(o.output);
   if (o.format == "vat" && implied.empty()) return vat_prefix_ok(o.output, ctx);  // out/model -> out/model_pos.exr, ...
   if (implied.empty()) {
-    ctx.err << "md2tool: -o " << o.output
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output
             << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence), or be a prefix with --format vat\n";
     return false;
   }
   if (implied == o.format) return true;
-  ctx.err << "md2tool: --format " << o.format << " conflicts with -o " << o.output << ": its extension means --format "
+  report_code(ctx.err, "md2tool", CliCode::USAGE) << "--format " << o.format << " conflicts with -o " << o.output << ": its extension means --format "
           << implied << "; drop --format or change the extension\n";
   return false;
 }
@@ -288,7 +288,7 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
 int run_bake(const BakeOptions& o, Context& ctx) {
   if (!check_output(o, ctx)) return kExitUsage;
   if (o.vat_flags_given && o.format != "vat") {
-    ctx.err << "md2tool: --vat-mode, --vat-format and --vat-max-width are for --format vat (the format here is " << o.format
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--vat-mode, --vat-format and --vat-max-width are for --format vat (the format here is " << o.format
             << ")\n";
     return kExitUsage;
   }
@@ -297,17 +297,17 @@ int run_bake(const BakeOptions& o, Context& ctx) {
   if (!o.frame_time.empty()) {
     frame_ms = parse_ms(o.frame_time);
     if (!(frame_ms > 0.0) || frame_ms > 60000.0) {
-      ctx.err << "md2tool: --frame-time " << o.frame_time << ": expected a duration such as 33ms or 0.033s\n";
+      report_code(ctx.err, "md2tool", CliCode::USAGE) << "--frame-time " << o.frame_time << ": expected a duration such as 33ms or 0.033s\n";
       return kExitUsage;
     }
   }
   const double anim_ms = parse_ms(o.anim_time);
   if (!(anim_ms > 0.0) || anim_ms > 60000.0) {
-    ctx.err << "md2tool: --anim-time " << o.anim_time << ": expected a duration such as 100ms or 0.5s\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--anim-time " << o.anim_time << ": expected a duration such as 100ms or 0.5s\n";
     return kExitUsage;
   }
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);

@@ -112,7 +112,7 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
   if (out.stats.draco_skipped) {
-    ctx.err << input.name << ": warning[GLTF_DRACO_SKIPPED]: KHR_draco_mesh_compression cannot hold morph targets, so the "
+    report_code(ctx.err, input.name, CliCode::GLTF_DRACO_SKIPPED) << "KHR_draco_mesh_compression cannot hold morph targets, so the "
             << out.stats.targets << " targets were written without it; use --frame N for a static Draco mesh, or "
             << "--compress meshopt for the animation\n";
     if (ctx.stats) ++ctx.stats->warnings;
@@ -129,11 +129,11 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
 
 bool check_frames(const ConvertOptions& o, const md2::Model& m, const std::string& file, const Context& ctx) {
   if (o.base_frame >= m.frames.size()) {
-    ctx.err << file << ": error[USAGE]: --base-frame " << o.base_frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(ctx.err, file, CliCode::USAGE) << "--base-frame " << o.base_frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return false;
   }
   if (o.frame >= 0 && static_cast<uint64_t>(o.frame) >= m.frames.size()) {
-    ctx.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(ctx.err, file, CliCode::USAGE) << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return false;
   }
   return true;
@@ -233,39 +233,39 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
 
 int run_convert(const ConvertOptions& o, Context& ctx) {
   if (!o.output.empty() && !o.out_dir.empty()) {
-    ctx.err << "md2tool: -o and --out-dir cannot be used together\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o and --out-dir cannot be used together\n";
     return kExitUsage;
   }
   if (!o.output.empty()) {
     const std::string ext = fs::path(o.output).extension().string();
     if (ext != ".glb" && ext != ".gltf" && ext != ".obj" && ext != ".md2") {
-      ctx.err << "md2tool: -o " << o.output << ": the output must end in .glb, .gltf, .obj or .md2\n";
+      report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output << ": the output must end in .glb, .gltf, .obj or .md2\n";
       return kExitUsage;
     }
   }
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   if (!valid_skin_size(o.skin_size)) {
-    ctx.err << "md2tool: --skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
     return kExitUsage;
   }
   const std::string skin_file = fs::path(o.skin_path).filename().string();
   if (!o.skin_path.empty() && (!md2::unsafe_path_reason(o.skin_path).empty() || skin_file.empty() || skin_file == "." || skin_file == "..")) {
-    ctx.err << "md2tool: --skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
     return kExitUsage;
   }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   if (!o.skin_path.empty() && inputs.inputs.size() > 1) {
-    ctx.err << "md2tool: --skin-path names one skin file: it takes one input\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-path names one skin file: it takes one input\n";
     return kExitUsage;
   }
   const bool to_md2 = fs::path(o.output).extension() == ".md2";
   for (const Input& in : inputs.inputs)
     if (!o.output.empty() && reverse(in) != to_md2) {
-      ctx.err << "md2tool: -o " << o.output << ": " << in.name << (to_md2 ? " is not a glTF or OBJ file (an .md2 output needs one)\n" : " is a glTF or OBJ input: its output is an .md2\n");
+      report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output << ": " << in.name << (to_md2 ? " is not a glTF or OBJ file (an .md2 output needs one)\n" : " is a glTF or OBJ input: its output is an .md2\n");
       return kExitUsage;
     }
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {

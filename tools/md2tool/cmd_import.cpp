@@ -141,7 +141,7 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   const ImportSource src = read_import(input.file, import_options(o));
   if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
   if (!src.read_error.empty()) {
-    ctx.err << input.name << ": error[IO_READ]: " << src.read_error << '\n';
+    report_code(ctx.err, input.name, CliCode::IO_READ) << src.read_error << '\n';
     return kExitBadInput;
   }
   // The one palette resolver the MD2 direction uses (resolve.cpp): --palette, then the game
@@ -172,7 +172,7 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   report_diagnostics(ctx, input.name, diags);  // counts the warnings too
   if (!model || has_error(diags)) return kExitBadInput;
   if (!skin.bytes.empty() && fs::absolute(skin.file).lexically_normal() == fs::absolute(out).lexically_normal()) {
-    ctx.err << input.name << ": error[USAGE]: the skin " << skin.file.string() << " would overwrite the MD2\n";
+    report_code(ctx.err, input.name, CliCode::USAGE) << "the skin " << skin.file.string() << " would overwrite the MD2\n";
     return kExitUsage;
   }
   OutputSet set(ctx);

@@ -83,7 +83,7 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
     if (pick == skins.size()) {
       std::string have;
       for (const md2::GltfSkin& k : skins) have += (have.empty() ? "" : ", ") + k.name;
-      ctx.err << file << ": error[USAGE]: --variant " << o.variant << ": the skins are " << (have.empty() ? "none" : have) << '\n';
+      report_code(ctx.err, file, CliCode::USAGE) << "--variant " << o.variant << ": the skins are " << (have.empty() ? "none" : have) << '\n';
       return false;
     }
   }
@@ -108,7 +108,7 @@ struct SharedRenderer {
       renderer = md2::Renderer::create(why);
       if (!renderer) {
         failed = true;
-        job.err << "md2tool: error[GL_UNAVAILABLE]: cannot render: " << why << '\n';
+        report_code(job.err, "md2tool", CliCode::GL_UNAVAILABLE) << "cannot render: " << why << '\n';
         return nullptr;  // nothing was written, and no later input can be
       }
       if (job.verbosity > 0) job.err << "md2tool: rendering with " << renderer->description() << '\n';
@@ -122,11 +122,11 @@ int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std:
   for (const md2::Clip& c : clips)
     if (c.name == o.clip) clip = &c;
   if (!o.clip.empty() && !clip) {
-    job.err << file << ": error[USAGE]: no clip named " << o.clip << '\n';
+    report_code(job.err, file, CliCode::USAGE) << "no clip named " << o.clip << '\n';
     return kExitUsage;
   }
   if (o.frame >= m.frames.size()) {
-    job.err << file << ": error[USAGE]: --frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(job.err, file, CliCode::USAGE) << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return kExitUsage;
   }
   return kExitOk;
@@ -178,8 +178,8 @@ int render_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewF
   for (const md2::Clip& c : clips) first = std::min(first, c.first), last = std::max(last, c.last);
   const AnimPlan plan = plan_animation(clips, o.rate);
   if (!plan.error.empty()) {
-    job.err << input.name << ": error[ANIMATE_TOO_MANY_FRAMES]: " << plan.error << '\n';
-    return kExitBadInput;
+    report_code(job.err, input.name, CliCode::ANIMATE_TOO_MANY_FRAMES) << plan.error << '\n';
+    return kExitUsage;
   }
   fit_frames(p.scene, first, last);  // one camera for the whole animation
   return write_animation(r, o, f, ro, p.scene, skin, plan, input, job);
@@ -249,17 +249,17 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
 int run_render(const RenderCmdOptions& o, Context& ctx) {
   md2::RenderOptions ro;
   if (!parse_size(o.size, ro.width, ro.height)) {
-    ctx.err << "md2tool: --size " << o.size << ": expected WxH (8 to 8192), e.g. 256x256\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--size " << o.size << ": expected WxH (8 to 8192), e.g. 256x256\n";
     return kExitUsage;
   }
   if (!parse_colour(o.background, ro.background)) {
-    ctx.err << "md2tool: --background " << o.background << ": expected #rrggbb, black, white or transparent\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--background " << o.background << ": expected #rrggbb, black, white or transparent\n";
     return kExitUsage;
   }
   PreviewFormat format;
   if (int status = 0; !preview_format(o, ro.background[3] < 1.0f, format, status, ctx)) return status;
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    ctx.err << "md2tool: --clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   ro.yaw = o.yaw;

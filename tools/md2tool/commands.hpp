@@ -48,7 +48,7 @@ struct Context {
   bool progress = false;      // stderr is a terminal: a batch may draw a progress bar
 };
 
-// ---- shared helpers (common.cpp)
+// ---- shared helpers (cli.cpp; promote and has_error in resolve.cpp)
 // file:@offset: severity[CODE]: message, one line each.
 void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags);
 // --strict: warnings become errors.

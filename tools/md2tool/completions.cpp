@@ -109,15 +109,9 @@ std::vector<std::string> all_names(const std::vector<OptionDoc>& a, const std::v
   return out;
 }
 
-}  // namespace
-
-std::string bash_completion(const CliDoc& cli) {
-  std::ostringstream os;
-  std::vector<std::string> commands;
-  for (const CommandDoc& c : cli.commands) commands.push_back(c.name);
-  const std::string fn = "_" + cli.program;
-  os << "# bash completion for " << cli.program << "\n# " << kHeader << "\n\n"
-     << "# Adds the names below $cur that end in one of the suffixes given (any case), and folders;\n"
+// The file and folder helpers the completion function calls: $fn_files SUFFIX..., $fn_dirs.
+void bash_file_helpers(std::ostream& os, const std::string& fn) {
+  os << "# Adds the names below $cur that end in one of the suffixes given (any case), and folders;\n"
      << "# with no suffix, every file.\n"
      << fn << "_files() {\n"
      << "    local f lower ext\n"
@@ -134,8 +128,19 @@ std::string bash_completion(const CliDoc& cli) {
      << "    local f\n"
      << "    compopt -o filenames 2>/dev/null\n"
      << "    while IFS= read -r f; do COMPREPLY+=(\"$f\"); done < <(compgen -d -- \"$cur\")\n"
-     << "}\n\n"
-     << fn << "() {\n"
+     << "}\n\n";
+}
+
+}  // namespace
+
+std::string bash_completion(const CliDoc& cli) {
+  std::ostringstream os;
+  std::vector<std::string> commands;
+  for (const CommandDoc& c : cli.commands) commands.push_back(c.name);
+  const std::string fn = "_" + cli.program;
+  os << "# bash completion for " << cli.program << "\n# " << kHeader << "\n\n";
+  bash_file_helpers(os, fn);
+  os << fn << "() {\n"
      << "    local cword=$COMP_CWORD cur=${COMP_WORDS[COMP_CWORD]} prev= cmd= i\n"
      << "    (( cword > 0 )) && prev=${COMP_WORDS[cword-1]}\n"
      << "    # --flag=value: bash splits the word at '=' (COMP_WORDBREAKS).\n"

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "cli_codes.hpp"
 #include "commands.hpp"
 
 namespace md2tool {
@@ -79,7 +80,7 @@ std::shared_ptr<PakArchive> open_game_pak(const fs::path& p, const Context& ctx)
   std::shared_ptr<PakArchive> pak = open_pak(p, p.string(), false, quiet);
   if (!pak) {
     std::string first = why.str().substr(0, why.str().find('\n'));
-    ctx.err << p.string() << ": warning[GAME_PAK_SKIPPED]: the game folder's archive is not used: " << first << '\n';
+    report_code(ctx.err, p.string(), CliCode::GAME_PAK_SKIPPED) << "the game folder's archive is not used: " << first << '\n';
     if (ctx.stats) ++ctx.stats->warnings;
   }
   return pak;

@@ -56,7 +56,7 @@ struct Collector {
   std::optional<fs::path> below_base(const fs::path& p, const std::string& shown) {
     const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(base);
     if (!rel.empty() && *rel.begin() != "..") return rel;
-    ctx.err << shown << ": error[USAGE]: not below --relative-to " << base.string() << '\n';
+    report_code(ctx.err, shown, CliCode::USAGE) << "not below --relative-to " << base.string() << '\n';
     fail(shown, kExitUsage);
     return std::nullopt;
   }
@@ -119,7 +119,7 @@ struct Collector {
         if (it->is_regular_file(ec)) files.push_back(it->path());
     }
     if (ec) {
-      ctx.err << shown << ": error[IO_READ]: cannot list the folder: " << ec.message() << '\n';
+      report_code(ctx.err, shown, CliCode::IO_READ) << "cannot list the folder: " << ec.message() << '\n';
       return fail(shown, kExitBadInput);
     }
     std::sort(files.begin(), files.end());
@@ -174,12 +174,12 @@ std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& sh
   std::error_code ec;
   const uint64_t size = fs::file_size(path, ec);
   if (ec) {
-    ctx.err << shown << ": error[IO_READ]: cannot read size: " << ec.message() << '\n';
+    report_code(ctx.err, shown, CliCode::IO_READ) << "cannot read size: " << ec.message() << '\n';
     return nullptr;
   }
   ReadResult head = read_range(path, 0, std::min<uint64_t>(size, md2::kPakHeaderSize));
   if (!head.error.empty()) {
-    ctx.err << shown << ": error[IO_READ]: " << head.error << '\n';
+    report_code(ctx.err, shown, CliCode::IO_READ) << head.error << '\n';
     return nullptr;
   }
   const md2::PakHeaderResult h = md2::parse_pak_header(head.bytes, size);
@@ -189,7 +189,7 @@ std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& sh
   }
   ReadResult dir = read_range(path, h.directory->offset, h.directory->length, kMaxModel);
   if (!dir.error.empty()) {
-    ctx.err << shown << ": error[IO_READ]: " << dir.error << '\n';
+    report_code(ctx.err, shown, CliCode::IO_READ) << dir.error << '\n';
     return nullptr;
   }
   auto pak = std::make_shared<PakArchive>();
@@ -226,14 +226,16 @@ PathList read_path_list(std::istream& in, bool nul_separated) {
   const char sep = nul_separated ? '\0' : '\n';
   PathList list;
   std::string entry;
-  uint64_t total = 0;
-  const auto refuse = [&](std::string why) {
+  uint64_t total = 0, entry_start = 0;
+  const auto refuse = [&](std::string why, uint64_t at) {
     list.paths.clear();
     list.error = std::move(why);
+    list.offset = at;
     return list;
   };
   const auto too_long = [&] {
-    return refuse("entry " + std::to_string(list.paths.size() + 1) + " is longer than " + std::to_string(kMaxListEntry) + " bytes");
+    return refuse("entry " + std::to_string(list.paths.size() + 1) + " is longer than " + std::to_string(kMaxListEntry) + " bytes",
+                  entry_start);
   };
   // One entry ends: a CRLF line's '\r' is not part of the path.
   const auto take = [&] {
@@ -246,20 +248,23 @@ PathList read_path_list(std::istream& in, bool nul_separated) {
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     const auto got = static_cast<std::size_t>(in.gcount());
+    const uint64_t base = total;
     total += got;
-    if (total > kMaxListBytes) return refuse("the list is larger than " + std::to_string(kMaxListBytes >> 20) + " MiB; split it");
+    if (total > kMaxListBytes)
+      return refuse("the list is larger than " + std::to_string(kMaxListBytes >> 20) + " MiB; split it", kMaxListBytes);
     for (std::size_t i = 0; i < got; ++i) {
       if (buf[i] == sep) {
         if (!take()) return too_long();
+        entry_start = base + i + 1;
       } else if (buf[i] == '\0') {  // a path cannot hold one; find -print0 wrote this list
-        return refuse("entry " + std::to_string(list.paths.size() + 1) + " holds a NUL byte: a NUL-separated list needs -0");
+        return refuse("entry " + std::to_string(list.paths.size() + 1) + " holds a NUL byte: a NUL-separated list needs -0", base + i);
       } else {
         if (entry.size() > kMaxListEntry) return too_long();  // the room for a '\r' is used up
         entry.push_back(buf[i]);
       }
     }
   }
-  if (in.bad()) return refuse("cannot read the list");
+  if (in.bad()) return refuse("cannot read the list", total);
   if (!take()) return too_long();
   return list;
 }
@@ -279,18 +284,18 @@ static bool read_files_from(const BatchOptions& b, std::vector<std::string>& pat
   } else {
     std::error_code ec;
     if (fs::is_directory(shown, ec)) {
-      ctx.err << shown << ": error[IO_READ]: --files-from needs a list file, not a folder (give the folder as an argument)\n";
+      report_code(ctx.err, shown, CliCode::IO_READ) << "--files-from needs a list file, not a folder (give the folder as an argument)\n";
       return false;
     }
     std::ifstream in(shown, std::ios::binary);
     if (!in) {
-      ctx.err << shown << ": error[IO_READ]: cannot open the list: " << std::error_code(errno, std::generic_category()).message() << '\n';
+      report_code(ctx.err, shown, CliCode::IO_READ) << "cannot open the list: " << std::error_code(errno, std::generic_category()).message() << '\n';
       return false;
     }
     list = read_path_list(in, b.null_separated);
   }
   if (!list.error.empty()) {
-    ctx.err << (shown == "-" ? std::string("<stdin>") : shown) << ": error[INPUT_LIST]: " << list.error << '\n';
+    report_code(ctx.err, (shown == "-" ? std::string("<stdin>") : shown), CliCode::INPUT_LIST, list.offset) << list.error << '\n';
     return false;
   }
   paths.insert(paths.end(), std::make_move_iterator(list.paths.begin()), std::make_move_iterator(list.paths.end()));
@@ -301,7 +306,7 @@ InputList collect_inputs(const std::vector<std::string>& args, const BatchOption
   std::vector<std::string> all = args;
   if (!b.files_from.empty() && !read_files_from(b, all, ctx)) return {{}, {}, kExitBadInput, true};
   if (args.empty() && b.files_from.empty()) {
-    ctx.err << "md2tool: no inputs: name MD2 files, folders or archives, or a list of them with --files-from LIST\n"
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "no inputs: name MD2 files, folders or archives, or a list of them with --files-from LIST\n"
                "Run 'md2tool COMMAND --help' for usage.\n";
     return {{}, {}, kExitUsage, false};
   }

@@ -56,7 +56,8 @@ constexpr uint64_t kMaxListBytes = uint64_t{64} << 20;
 constexpr std::size_t kMaxListEntry = 4096;  // PATH_MAX on Linux
 struct PathList {
   std::vector<std::string> paths;
-  std::string error;  // why the list was refused (then paths is empty)
+  std::string error;     // why the list was refused (then paths is empty)
+  uint64_t offset = 0;   // the byte of the list where it was refused
 };
 // One path a line (a trailing '\r' dropped: lists written on Windows), or NUL-separated (find
 // -print0, names holding newlines); empty entries skipped.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cli.hpp"
+#include "cli_codes.hpp"
 #include "clidocs.hpp"
 
 namespace md2tool {
@@ -220,6 +221,13 @@ std::string page_name(const CliDoc& cli, const std::string& command) {
   return command.empty() ? cli.program : cli.program + "-" + command;
 }
 
+// The command line's own codes, from their table (cli_codes.cpp).
+std::string own_codes() {
+  std::string out;
+  for (const CliCodeInfo& c : cli_codes()) out += (out.empty() ? "" : ", ") + std::string(c.name);
+  return out;
+}
+
 void write_see_also(std::ostream& os, const CliDoc& cli, const std::string& command) {
   os << ".SH \"SEE ALSO\"\n";
   std::vector<std::string> pages;
@@ -232,7 +240,8 @@ void write_see_also(std::ostream& os, const CliDoc& cli, const std::string& comm
      << roff("Diagnostics are printed as `file.md2:@OFFSET: error[CODE]: message`; every code, its severity and "
              "its repair are listed in diagnostics.md: docs/diagnostics.md in the source tree, "
              "share/doc/md2tool/diagnostics.md below the installation prefix. The command line as a whole, "
-             "inputs, batches and output paths are described in docs/cli.md.")
+             "inputs, batches and output paths are described in docs/cli.md, with the command line's own codes: " +
+             own_codes() + ".")
      << '\n';
 }
 

@@ -26,7 +26,7 @@ const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::strin
     if (lower(f.stem()) == lower(w.weapon) || lower(f.filename()) == lower(w.weapon)) return &f;
   std::string have;
   for (const FileRef& f : p.vweps) have += (have.empty() ? "" : ", ") + f.stem();
-  ctx.err << body << ": error[USAGE]: --weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
+  report_code(ctx.err, body, CliCode::USAGE) << "--weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
   bad = true;
   return nullptr;
 }

@@ -95,14 +95,14 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
   std::string why;
   const ImageIo* io = ImageIo::get(why);
   if (!io) {
-    job.err << input.name << ": error[IMAGEIO_UNAVAILABLE]: --animate needs " << why << '\n';
+    report_code(job.err, input.name, CliCode::IMAGEIO_UNAVAILABLE) << "--animate needs " << why << '\n';
     return kExitUnavailable;
   }
   const std::filesystem::path out = preview_path(o, input, f, "", job);
   if (out.empty()) return kExitCannotWrite;
   auto anim = io->begin(f.ext, ro.width, ro.height, plan.loop, why);
   if (!anim) {
-    job.err << out.string() << ": error[IO_WRITE]: " << why << '\n';
+    report_code(job.err, out.string(), CliCode::IO_WRITE) << why << '\n';
     return kExitCannotWrite;
   }
   const std::vector<uint16_t> delays = frame_delays(plan);
@@ -121,7 +121,7 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
   std::vector<std::byte> bytes;
   if (encode_error.empty()) encode_error = anim->finish(bytes);
   if (!encode_error.empty()) {
-    job.err << out.string() << ": error[IO_WRITE]: " << encode_error << '\n';
+    report_code(job.err, out.string(), CliCode::IO_WRITE) << encode_error << '\n';
     return kExitCannotWrite;
   }
   return put_preview(out, input, bytes, std::to_string(plan.frames.size()) + " frames, " + std::to_string(plan.length) + " s", job);

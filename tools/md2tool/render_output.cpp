@@ -22,7 +22,7 @@ std::string lower_ext(const std::string& path) {
 }
 
 bool usage(const Context& ctx, const std::string& what, int& status) {
-  ctx.err << "md2tool: " << what << '\n';
+  report_code(ctx.err, "md2tool", CliCode::USAGE) << what << '\n';
   status = kExitUsage;
   return false;
 }
@@ -45,7 +45,7 @@ bool preview_format(const RenderCmdOptions& o, bool transparent, PreviewFormat& 
     return usage(ctx, "--background transparent: " + ext + " has no alpha here; use .png, .webp, .tif or .exr, or a colour", status);
   if (o.animate && ext != "gif") {
     if (ext != "webp") return usage(ctx, "--animate writes .gif (or .webp where OpenImageIO can), not ." + ext, status);
-    ctx.err << "md2tool: error[IMAGEIO_NO_ANIMATED_WEBP]: --animate: the OpenImageIO of this build writes WebP stills only; use .gif\n";
+    report_code(ctx.err, "md2tool", CliCode::IMAGEIO_NO_ANIMATED_WEBP) << "--animate: the OpenImageIO of this build writes WebP stills only; use .gif\n";
     status = kExitUnavailable;
     return false;
   }
@@ -84,11 +84,11 @@ int write_preview(const RenderCmdOptions& o, const PreviewFormat& f, const Input
     std::string why;
     const ImageIo* io = ImageIo::get(why);
     if (!io) {
-      job.err << out.string() << ": error[IMAGEIO_UNAVAILABLE]: writing ." << f.ext << " needs " << why << '\n';
+      report_code(job.err, out.string(), CliCode::IMAGEIO_UNAVAILABLE) << "writing ." << f.ext << " needs " << why << '\n';
       return kExitUnavailable;
     }
     if (why = io->encode(image, f.ext, o.quality, bytes); !why.empty()) {
-      job.err << out.string() << ": error[IO_WRITE]: " << io->library() << " cannot write it: " << why << '\n';
+      report_code(job.err, out.string(), CliCode::IO_WRITE) << io->library() << " cannot write it: " << why << '\n';
       return kExitCannotWrite;
     }
   }

@@ -50,7 +50,7 @@ bool resolve_clips(const std::string& clips, float fps, const md2::Model& m, con
   }
   ReadResult in = read_file(clips, kMaxClipsFile);
   if (!in.error.empty()) {
-    ctx.err << clips << ": error[IO_READ]: " << in.error << '\n';
+    report_code(ctx.err, clips, CliCode::IO_READ) << in.error << '\n';
     return false;
   }
   const std::string text(reinterpret_cast<const char*>(in.bytes.data()), in.bytes.size());
@@ -121,15 +121,14 @@ md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const 
   if (!io) {
     stb = md2::decode_image(bytes);
     if (stb.image) return stb;
-    ctx.err << file.shown << ": error[IMAGEIO_UNAVAILABLE]: " << why << '\n';
+    report_code(ctx.err, file.shown, CliCode::IMAGEIO_UNAVAILABLE) << why << '\n';
     unavailable = true;
     return stb;
   }
   md2::RgbaImage img;
   why = io->decode(bytes, img);
   if (!why.empty()) {
-    stb.error = md2::Diagnostic{md2::Code::IMAGE_UNSUPPORTED, md2::code_info(md2::Code::IMAGE_UNSUPPORTED).severity, 0,
-                                {io->library() + " cannot read it (" + why + ")"}};
+    stb.error = md2::diagnostic(md2::Code::IMAGE_UNSUPPORTED, 0, {io->library() + " cannot read it (" + why + ")"});
     return stb;
   }
   if (ctx.verbosity > 0) ctx.err << file.shown << ": read with " << io->library() << '\n';
@@ -218,7 +217,7 @@ GameDir model_game_dir(const SkinArgs& args, const Input& model, const md2::Mode
 
 int finish_skins(const SkinArgs& args, const std::string& model_file, std::vector<md2::Diagnostic> diags, bool none,
                  const Context& ctx) {
-  if (none) diags.push_back({md2::Code::SKIN_NONE, md2::code_info(md2::Code::SKIN_NONE).severity, md2::field::num_skins, {}});
+  if (none) diags.push_back(md2::diagnostic(md2::Code::SKIN_NONE, md2::field::num_skins));
   promote(diags, args.strict);
   report_diagnostics(ctx, model_file, diags);
   return has_error(diags) ? kExitBadInput : kExitOk;
@@ -255,7 +254,7 @@ int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::D
 
 bool OutputSet::put(const fs::path& path, std::span<const std::span<const std::byte>> pieces) {
   if (std::string e = write_file_atomic(path, pieces, ctx_.max_output); !e.empty()) {
-    ctx_.err << path.string() << ": error[IO_WRITE]: " << e << '\n';
+    report_code(ctx_.err, path.string(), CliCode::IO_WRITE) << e << '\n';
     std::error_code ignored;
     for (const fs::path& w : written_) fs::remove(w, ignored);
     written_.clear();

@@ -10,10 +10,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-md2::Diagnostic skin_diag(md2::Code c, uint64_t at, std::vector<std::string> args) {
-  return {c, md2::code_info(c).severity, at, std::move(args)};
-}
-
 // An image beside the model with this stem, in the order of preference of image_rank.
 const FileRef* by_stem(const Folder& beside, const std::string& stem) {
   const FileRef* best = nullptr;
@@ -89,21 +85,21 @@ SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in
     if (name.empty()) continue;  // ignored at decode, with its own warning
     const uint64_t at = static_cast<uint64_t>(h.ofs_skins) + md2::kSkinNameSize * i;
     if (!md2::unsafe_path_reason(name).empty()) {
-      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_PATH_REFUSED, at, {std::to_string(i), name}));
+      out.diagnostics.push_back(md2::diagnostic(md2::Code::SKIN_PATH_REFUSED, at, {std::to_string(i), name}));
       continue;
     }
     bool refused = false;
     const std::optional<FileRef> f = resolve_one(name, in, beside, game, refused);
     if (!f) {
-      out.diagnostics.push_back(skin_diag(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
+      out.diagnostics.push_back(md2::diagnostic(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
     } else if (!add_skin(out.skins, *f)) {
-      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_DUPLICATE, at, {std::to_string(i), name}));
+      out.diagnostics.push_back(md2::diagnostic(md2::Code::SKIN_DUPLICATE, at, {std::to_string(i), name}));
     }
   }
   if (out.skins.empty()) {
     const std::string stem = in.pak ? fs::path(game_path(in.entry->name)).stem().string() : in.file.stem().string();
     if (const FileRef* g = guess(beside, stem)) {
-      out.diagnostics.push_back(skin_diag(md2::Code::SKIN_GUESSED, md2::field::num_skins, {g->filename()}));
+      out.diagnostics.push_back(md2::diagnostic(md2::Code::SKIN_GUESSED, md2::field::num_skins, {g->filename()}));
       add_skin(out.skins, *g);
     }
   }

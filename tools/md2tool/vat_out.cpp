@@ -115,7 +115,7 @@ std::vector<std::byte> base_glb(const VatArgs& a, const VatPart& p, const md2::V
 
 bool vat_fits(const md2::VatLayout& l, const fs::path& file, const Context& ctx) {
   if (l.height <= md2::kVatMaxSide) return true;
-  ctx.err << file.string() << ": error[VAT_TOO_LARGE]: " << l.frames << " frames of " << l.rows_per_frame << " rows are "
+  report_code(ctx.err, file.string(), CliCode::VAT_TOO_LARGE) << l.frames << " frames of " << l.rows_per_frame << " rows are "
           << l.height << " rows, over " << md2::kVatMaxSide
           << "; bake fewer clips (--clip), at a lower rate, or raise --vat-max-width\n";
   return false;
@@ -132,12 +132,12 @@ int make_vat_files(const VatArgs& a, const VatPart& p, const fs::path& dir, cons
                                       std::tuple{std::span<const float>(vat.normals), true, &nrm}}) {
     const std::string why = encode_texture(a, vat, texels, packed, file->bytes);
     if (why.rfind("IMAGEIO_UNAVAILABLE:", 0) == 0) {
-      ctx.err << file->path.string() << ": error[IMAGEIO_UNAVAILABLE]: writing --vat-format " << a.format << " needs "
+      report_code(ctx.err, file->path.string(), CliCode::IMAGEIO_UNAVAILABLE) << "writing --vat-format " << a.format << " needs "
               << why.substr(20) << " (--vat-format png8 needs no module)\n";
       return kExitUnavailable;
     }
     if (!why.empty()) {
-      ctx.err << file->path.string() << ": error[IO_WRITE]: cannot encode it: " << why << '\n';
+      report_code(ctx.err, file->path.string(), CliCode::IO_WRITE) << "cannot encode it: " << why << '\n';
       return kExitCannotWrite;
     }
   }

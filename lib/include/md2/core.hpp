@@ -155,6 +155,8 @@ struct Diagnostic {
   bool operator==(const Diagnostic&) const = default;
 };
 std::string message(const Diagnostic& d);  // the table's template with the arguments filled in
+// A diagnostic of `code` at `offset` with the table's severity for it.
+Diagnostic diagnostic(Code code, uint64_t offset = 0, std::vector<std::string> args = {});
 
 // ---------------------------------------------------------------------------------------------
 // The decoded model. Plain values linked by uint32 indices.

@@ -51,8 +51,7 @@ std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, u
   for (std::size_t i = 0; i < n; ++i) {
     if (f.normals[i] != glm::vec3(0.0f)) continue;
     ++repaired;
-    const float len = glm::length(face[i]);
-    out[i] = len > 0.0f ? face[i] / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    out[i] = detail::normalize_or(face[i], glm::vec3(0.0f, 1.0f, 0.0f));
   }
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "internal.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {
@@ -45,9 +46,8 @@ FloatFrame bake_frame(const Model& m, const BakeSample& s) {
     const glm::vec3 pa = position(fa, v), pb = position(fb, v);
     out.positions[v] = pa + (pb - pa) * s.t;
     const glm::vec3 n = normal(fa.verts[v].normal) * (1.0f - s.t) + normal(fb.verts[v].normal) * s.t;
-    const float len = glm::length(n);
     // Opposite normals (or an unknown one) can cancel: keep it zero, which writers repair.
-    out.normals[v] = len > 1e-6f ? n / len : glm::vec3(0.0f);
+    out.normals[v] = detail::normalize_or(n, glm::vec3(0.0f), 1e-6f);
   }
   return out;
 }

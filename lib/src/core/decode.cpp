@@ -102,20 +102,33 @@ class Decoder {
     for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = r_.at<int32_t>(4 * i);
   }
 
-  // Counts against limits, framesize, section extents, ofs_end. True when all hold.
+  // Ident, version, counts against limits, skin size, framesize, section extents, ofs_end, in
+  // that order. True when all hold.
   bool check_header() {
+    if (!check_ident()) return false;  // not an MD2 at all: the rest would only be noise
+    bool ok = check_version();
+    const bool counts_ok = check_counts();
+    ok = check_skin_size() && ok;
+    if (!counts_ok || !check_framesize()) return false;  // extents below need sane counts
+    return check_sections() && ok;
+  }
+
+  bool check_ident() {
+    if (h().ident == kIdent) return true;
+    char shown[16];
+    std::snprintf(shown, sizeof shown, "0x%08X", static_cast<uint32_t>(h().ident));
+    add(Code::MD2_BAD_IDENT, field::ident, {shown});
+    return false;
+  }
+
+  bool check_version() {
+    if (h().version == kVersion) return true;
+    add(Code::MD2_BAD_VERSION, field::version, {str(h().version)});
+    return false;
+  }
+
+  bool check_counts() {
     const Header& hd = h();
-    if (hd.ident != kIdent) {
-      char shown[16];
-      std::snprintf(shown, sizeof shown, "0x%08X", static_cast<uint32_t>(hd.ident));
-      add(Code::MD2_BAD_IDENT, field::ident, {shown});
-      return false;  // not an MD2 at all: the rest would only be noise
-    }
-    bool ok = true;
-    if (hd.version != kVersion) {
-      add(Code::MD2_BAD_VERSION, field::version, {str(hd.version)});
-      ok = false;
-    }
     const Limits& lim = opt_.limits;
     struct CountField {
       const char* name;
@@ -132,28 +145,34 @@ class Decoder {
         {"num_glcmds", hd.num_glcmds, field::num_glcmds, lim.max_glcmds, true},
         {"num_frames", hd.num_frames, field::num_frames, lim.max_frames, false},
     };
-    bool counts_ok = true;
+    bool ok = true;
     for (const CountField& c : counts) {
       if (c.value < 0) {
         add(Code::MD2_NEGATIVE_COUNT, c.at, {c.name, str(c.value)});
-        counts_ok = false;
+        ok = false;
       } else if (c.value > c.limit) {
         add(Code::MD2_COUNT_OVER_LIMIT, c.at, {c.name, str(c.value), str(c.limit)});
-        counts_ok = false;
+        ok = false;
       } else if (c.value == 0 && !c.may_be_zero) {
         add(Code::MD2_EMPTY_SECTION, c.at, {c.name});
-        counts_ok = false;
+        ok = false;
       }
     }
-    if (hd.skinwidth < 1 || hd.skinwidth > lim.max_skin_size || hd.skinheight < 1 ||
-        hd.skinheight > lim.max_skin_size) {
-      const bool width_bad = hd.skinwidth < 1 || hd.skinwidth > lim.max_skin_size;
-      add(Code::MD2_BAD_SKIN_SIZE, width_bad ? field::skinwidth : field::skinheight,
-          {str(hd.skinwidth), str(hd.skinheight), str(lim.max_skin_size)});
-      ok = false;
-    }
-    if (!counts_ok) return false;  // extents below need sane counts
+    return ok;
+  }
 
+  bool check_skin_size() {
+    const Header& hd = h();
+    const int32_t most = opt_.limits.max_skin_size;
+    const bool width_bad = hd.skinwidth < 1 || hd.skinwidth > most;
+    if (!width_bad && hd.skinheight >= 1 && hd.skinheight <= most) return true;
+    add(Code::MD2_BAD_SKIN_SIZE, width_bad ? field::skinwidth : field::skinheight,
+        {str(hd.skinwidth), str(hd.skinheight), str(most)});
+    return false;
+  }
+
+  bool check_framesize() {
+    const Header& hd = h();
     const int64_t min_framesize =
         static_cast<int64_t>(kFrameHeaderSize) + static_cast<int64_t>(kVertexSize) * hd.num_xyz;
     if (hd.framesize < min_framesize) {
@@ -163,7 +182,11 @@ class Decoder {
     if (hd.framesize > min_framesize) {
       add(Code::MD2_FRAMESIZE_PADDED, field::framesize, {str(hd.framesize), str(min_framesize)});
     }
+    return true;
+  }
 
+  bool check_sections() {
+    const Header& hd = h();
     struct Section {
       const char* name;
       int32_t ofs;
@@ -179,6 +202,7 @@ class Decoder {
         {"glcmds", hd.ofs_glcmds, field::ofs_glcmds, hd.num_glcmds, 4},
     };
     const int64_t file_size = static_cast<int64_t>(r_.size());
+    bool ok = true;
     for (const Section& s : sections) {
       if (s.count == 0) continue;  // an empty section may point anywhere
       if (s.ofs < static_cast<int64_t>(kHeaderSize)) {
@@ -291,80 +315,99 @@ class Decoder {
     }
   }
 
-  bool read_frames(Model& m) {
-    const auto n = static_cast<std::size_t>(h().num_frames);
-    const auto nv = static_cast<std::size_t>(h().num_xyz);
-    m.frames.resize(n);
+  // What the frames share, counted while they are read and reported once at the first.
+  struct FrameTally {
     uint32_t bad_normals = 0, empty_names = 0, duplicates = 0;
     int64_t first_bad_normal = -1, first_empty = -1, first_duplicate = -1;
     int64_t first_bad_normal_frame = -1, first_bad_normal_vertex = -1;
     std::unordered_set<std::string> seen;
-    bool finite = true;
+  };
+
+  uint64_t frame_at(std::size_t i) const {
+    return static_cast<uint64_t>(h().ofs_frames) + static_cast<uint64_t>(h().framesize) * i;
+  }
+
+  bool read_frames(Model& m) {
+    const auto n = static_cast<std::size_t>(h().num_frames);
+    m.frames.resize(n);
+    FrameTally t;
     for (std::size_t i = 0; i < n; ++i) {
-      const uint64_t at = static_cast<uint64_t>(h().ofs_frames) + static_cast<uint64_t>(h().framesize) * i;
       Frame& f = m.frames[i];
-      for (int k = 0; k < 3; ++k) {
-        f.scale[k] = r_.at<float>(at + 4 * k);
-        f.translate[k] = r_.at<float>(at + 12 + 4 * k);
-        // Positions run from translate to 255 * scale + translate. Keep both ends (and so the
-        // differences between frames) far inside float range so no later stage overflows to
-        // infinity (found by fuzzing). The bound is on positions, not on |scale| and
-        // |translate|, because interpolating and re-quantising keep positions inside it.
-        const double t = f.translate[k], end = t + 255.0 * static_cast<double>(f.scale[k]);
-        if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k]) ||
-            !(std::fabs(t) <= kMaxCoordinate && std::fabs(end) <= kMaxCoordinate))
-          finite = false;
-      }
-      if (!finite) {
-        add(Code::MD2_FRAME_NOT_FINITE, at, {str(static_cast<int64_t>(i))});
+      if (!read_placement(f, frame_at(i))) {
+        add(Code::MD2_FRAME_NOT_FINITE, frame_at(i), {str(static_cast<int64_t>(i))});
         return false;
       }
-      const uint64_t name_at = at + 24;
-      for (std::size_t k = 0; k < kFrameNameSize; ++k) {
-        // A 16-character name fills the field with no terminator; engines accept that.
-        const auto u = r_.at<uint8_t>(name_at + k);
-        if (u == 0) break;
-        if (u < 0x20 || u > 0x7E) {
-          add(Code::MD2_FRAME_NAME_NOT_PRINTABLE, name_at + k,
-              {str(static_cast<int64_t>(i)), hex2(u)});
-          break;
-        }
-        f.name += static_cast<char>(u);
-      }
-      if (f.name.empty()) {
-        if (empty_names++ == 0) first_empty = static_cast<int64_t>(i);
-      } else if (!seen.insert(f.name).second) {
-        if (duplicates++ == 0) first_duplicate = static_cast<int64_t>(i);
-      }
-      f.verts.resize(nv);
-      const uint64_t verts_at = at + kFrameHeaderSize;
-      for (std::size_t v = 0; v < nv; ++v) {
-        Vertex& vx = f.verts[v];
-        const uint64_t va = verts_at + kVertexSize * v;
-        vx.v = {r_.at<uint8_t>(va), r_.at<uint8_t>(va + 1), r_.at<uint8_t>(va + 2)};
-        vx.normal = r_.at<uint8_t>(va + 3);
-        if (vx.normal >= kNumNormals && bad_normals++ == 0) {
-          first_bad_normal = static_cast<int64_t>(va + 3);
-          first_bad_normal_frame = static_cast<int64_t>(i);
-          first_bad_normal_vertex = static_cast<int64_t>(v);
-        }
-      }
+      read_frame_name(f, i, t);
+      read_frame_verts(f, i, t);
     }
-    const auto frame_name_at = [&](int64_t i) {
-      return static_cast<uint64_t>(h().ofs_frames) + static_cast<uint64_t>(h().framesize) * i + 24;
-    };
-    if (bad_normals > 0) {
-      add(Code::MD2_NORMAL_INDEX_OUT_OF_RANGE, static_cast<uint64_t>(first_bad_normal),
-          {str(bad_normals), str(first_bad_normal_frame), str(first_bad_normal_vertex)});
-    }
-    if (empty_names > 0) {
-      add(Code::MD2_EMPTY_FRAME_NAME, frame_name_at(first_empty), {str(empty_names), str(first_empty)});
-    }
-    if (duplicates > 0) {
-      add(Code::MD2_DUPLICATE_FRAME_NAME, frame_name_at(first_duplicate),
-          {str(duplicates), str(first_duplicate), m.frames[first_duplicate].name});
-    }
+    report_frames(m, t);
     return true;
+  }
+
+  // Scale and translate. Positions run from translate to 255 * scale + translate. Keep both
+  // ends (and so the differences between frames) far inside float range so no later stage
+  // overflows to infinity (found by fuzzing). The bound is on positions, not on |scale| and
+  // |translate|, because interpolating and re-quantising keep positions inside it.
+  bool read_placement(Frame& f, uint64_t at) const {
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      f.scale[k] = r_.at<float>(at + 4 * k);
+      f.translate[k] = r_.at<float>(at + 12 + 4 * k);
+      const double t = f.translate[k], end = t + 255.0 * static_cast<double>(f.scale[k]);
+      if (!std::isfinite(f.scale[k]) || !std::isfinite(f.translate[k]) ||
+          !(std::fabs(t) <= kMaxCoordinate && std::fabs(end) <= kMaxCoordinate))
+        finite = false;
+    }
+    return finite;
+  }
+
+  void read_frame_name(Frame& f, std::size_t i, FrameTally& t) {
+    const uint64_t name_at = frame_at(i) + 24;
+    for (std::size_t k = 0; k < kFrameNameSize; ++k) {
+      // A 16-character name fills the field with no terminator; engines accept that.
+      const auto u = r_.at<uint8_t>(name_at + k);
+      if (u == 0) break;
+      if (u < 0x20 || u > 0x7E) {
+        add(Code::MD2_FRAME_NAME_NOT_PRINTABLE, name_at + k, {str(static_cast<int64_t>(i)), hex2(u)});
+        break;
+      }
+      f.name += static_cast<char>(u);
+    }
+    if (f.name.empty()) {
+      if (t.empty_names++ == 0) t.first_empty = static_cast<int64_t>(i);
+    } else if (!t.seen.insert(f.name).second) {
+      if (t.duplicates++ == 0) t.first_duplicate = static_cast<int64_t>(i);
+    }
+  }
+
+  void read_frame_verts(Frame& f, std::size_t i, FrameTally& t) const {
+    const auto nv = static_cast<std::size_t>(h().num_xyz);
+    f.verts.resize(nv);
+    const uint64_t verts_at = frame_at(i) + kFrameHeaderSize;
+    for (std::size_t v = 0; v < nv; ++v) {
+      Vertex& vx = f.verts[v];
+      const uint64_t va = verts_at + kVertexSize * v;
+      vx.v = {r_.at<uint8_t>(va), r_.at<uint8_t>(va + 1), r_.at<uint8_t>(va + 2)};
+      vx.normal = r_.at<uint8_t>(va + 3);
+      if (vx.normal >= kNumNormals && t.bad_normals++ == 0) {
+        t.first_bad_normal = static_cast<int64_t>(va + 3);
+        t.first_bad_normal_frame = static_cast<int64_t>(i);
+        t.first_bad_normal_vertex = static_cast<int64_t>(v);
+      }
+    }
+  }
+
+  void report_frames(const Model& m, const FrameTally& t) {
+    const auto name_at = [&](int64_t i) { return frame_at(static_cast<std::size_t>(i)) + 24; };
+    if (t.bad_normals > 0) {
+      add(Code::MD2_NORMAL_INDEX_OUT_OF_RANGE, static_cast<uint64_t>(t.first_bad_normal),
+          {str(t.bad_normals), str(t.first_bad_normal_frame), str(t.first_bad_normal_vertex)});
+    }
+    if (t.empty_names > 0) add(Code::MD2_EMPTY_FRAME_NAME, name_at(t.first_empty), {str(t.empty_names), str(t.first_empty)});
+    if (t.duplicates > 0) {
+      add(Code::MD2_DUPLICATE_FRAME_NAME, name_at(t.first_duplicate),
+          {str(t.duplicates), str(t.first_duplicate), m.frames[static_cast<std::size_t>(t.first_duplicate)].name});
+    }
   }
 
   void read_glcmds(Model& m) {

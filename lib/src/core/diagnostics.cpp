@@ -174,6 +174,10 @@ std::span<const CodeInfo> diagnostic_table() { return kTable; }
 
 const CodeInfo& code_info(Code code) { return kTable[static_cast<std::size_t>(code)]; }
 
+Diagnostic diagnostic(Code code, uint64_t offset, std::vector<std::string> args) {
+  return {code, code_info(code).severity, offset, std::move(args)};
+}
+
 std::string message(const Diagnostic& d) {
   const std::string_view t = code_info(d.code).message;
   std::string out;

@@ -13,20 +13,21 @@
 
 namespace md2 {
 
-std::vector<std::byte> encode(const Model& m) {
-  detail::Writer w;
-  const auto n32 = [](std::size_t n) { return static_cast<int32_t>(n); };
+namespace {
+
+int32_t n32(std::size_t n) { return static_cast<int32_t>(n); }
+
+// The header of the sections in id's order, framesize = 40 + 4 * num_xyz.
+Header header_for(const Model& m) {
   int32_t num_glcmds = 0;
   for (const GlCmd& c : m.glcmds) num_glcmds += n32(1 + 3 * c.verts.size());
   if (!m.glcmds.empty()) num_glcmds += 1;  // the terminating 0
-  const int32_t framesize = n32(kFrameHeaderSize + kVertexSize * m.num_xyz);
-
   Header h;
   h.ident = kIdent;
   h.version = kVersion;
   h.skinwidth = m.skinwidth;
   h.skinheight = m.skinheight;
-  h.framesize = framesize;
+  h.framesize = n32(kFrameHeaderSize + kVertexSize * m.num_xyz);
   h.num_skins = n32(m.skins.size());
   h.num_xyz = n32(m.num_xyz);
   h.num_st = n32(m.st.size());
@@ -37,9 +38,44 @@ std::vector<std::byte> encode(const Model& m) {
   h.ofs_st = h.ofs_skins + n32(kSkinNameSize * m.skins.size());
   h.ofs_tris = h.ofs_st + n32(kStSize * m.st.size());
   h.ofs_frames = h.ofs_tris + n32(kTriangleSize * m.tris.size());
-  h.ofs_glcmds = h.ofs_frames + framesize * h.num_frames;
+  h.ofs_glcmds = h.ofs_frames + h.framesize * h.num_frames;
   h.ofs_end = h.ofs_glcmds + 4 * num_glcmds;
+  return h;
+}
 
+void put_frames(detail::Writer& w, const Model& m) {
+  for (const Frame& f : m.frames) {
+    for (int k = 0; k < 3; ++k) w.put(f.scale[k]);
+    for (int k = 0; k < 3; ++k) w.put(f.translate[k]);
+    // A 16-character name fills the field without a terminator, which decode accepts.
+    w.put_fixed_string(f.name.substr(0, kFrameNameSize), kFrameNameSize);
+    for (const Vertex& v : f.verts) {
+      w.put(v.v[0]);
+      w.put(v.v[1]);
+      w.put(v.v[2]);
+      w.put(v.normal);
+    }
+  }
+}
+
+void put_glcmds(detail::Writer& w, const Model& m) {
+  for (const GlCmd& c : m.glcmds) {
+    const int32_t n = n32(c.verts.size());
+    w.put(c.fan ? -n : n);
+    for (const GlVertex& v : c.verts) {
+      w.put(v.s);
+      w.put(v.t);
+      w.put(static_cast<int32_t>(v.xyz));
+    }
+  }
+  if (!m.glcmds.empty()) w.put(int32_t{0});
+}
+
+}  // namespace
+
+std::vector<std::byte> encode(const Model& m) {
+  detail::Writer w;
+  const Header h = header_for(m);
   for (int32_t v : {h.ident, h.version, h.skinwidth, h.skinheight, h.framesize, h.num_skins,
                     h.num_xyz, h.num_st, h.num_tris, h.num_glcmds, h.num_frames, h.ofs_skins,
                     h.ofs_st, h.ofs_tris, h.ofs_frames, h.ofs_glcmds, h.ofs_end})
@@ -53,28 +89,8 @@ std::vector<std::byte> encode(const Model& m) {
     for (uint16_t i : t.xyz) w.put(i);
     for (uint16_t i : t.st) w.put(i);
   }
-  for (const Frame& f : m.frames) {
-    for (int k = 0; k < 3; ++k) w.put(f.scale[k]);
-    for (int k = 0; k < 3; ++k) w.put(f.translate[k]);
-    // A 16-character name fills the field without a terminator, which decode accepts.
-    w.put_fixed_string(f.name.substr(0, kFrameNameSize), kFrameNameSize);
-    for (const Vertex& v : f.verts) {
-      w.put(v.v[0]);
-      w.put(v.v[1]);
-      w.put(v.v[2]);
-      w.put(v.normal);
-    }
-  }
-  for (const GlCmd& c : m.glcmds) {
-    const int32_t n = n32(c.verts.size());
-    w.put(c.fan ? -n : n);
-    for (const GlVertex& v : c.verts) {
-      w.put(v.s);
-      w.put(v.t);
-      w.put(static_cast<int32_t>(v.xyz));
-    }
-  }
-  if (!m.glcmds.empty()) w.put(int32_t{0});
+  put_frames(w, m);
+  put_glcmds(w, m);
   return w.take();
 }
 

@@ -91,8 +91,7 @@ std::vector<glm::vec3> frame_normals(const FloatFrame& f, const std::vector<uint
   }
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (glm::length(n[i]) < 1e-6f) n[i] = faces[i];
-    const float len = glm::length(n[i]);
-    n[i] = len > 0.0f && std::isfinite(len) ? n[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    n[i] = detail::normalize_or(n[i], glm::vec3(0.0f, 0.0f, 1.0f));
   }
   return n;
 }

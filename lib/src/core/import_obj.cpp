@@ -66,20 +66,16 @@ struct ObjText {
   std::optional<std::string> mtllib;
 };
 
-Diagnostic make(Code code, uint64_t offset, std::vector<std::string> args) {
-  return {code, code_info(code).severity, offset, std::move(args)};
-}
-
 Diagnostic syntax(std::string_view name, const Line& line, std::string what) {
-  return make(Code::IMPORT_OBJ_SYNTAX, line.offset, {std::string(name), std::to_string(line.number), std::move(what)});
+  return diagnostic(Code::IMPORT_OBJ_SYNTAX, line.offset, {std::string(name), std::to_string(line.number), std::move(what)});
 }
 
 Diagnostic mismatch(std::string_view name, uint64_t offset, std::string what) {
-  return make(Code::IMPORT_OBJ_MISMATCH, offset, {std::string(name), std::move(what)});
+  return diagnostic(Code::IMPORT_OBJ_MISMATCH, offset, {std::string(name), std::move(what)});
 }
 
 Diagnostic over_limit(std::string what, uint64_t count, uint64_t limit) {
-  return make(Code::IMPORT_OVER_LIMIT, 0, {std::move(what), std::to_string(count), std::to_string(limit)});
+  return diagnostic(Code::IMPORT_OVER_LIMIT, 0, {std::move(what), std::to_string(count), std::to_string(limit)});
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
@@ -256,11 +252,6 @@ bool every_corner_has_normal(const std::vector<Corner>& corners) {
 // ---------------------------------------------------------------------------------------------
 // glTF axes (x, y, z) = scale * Quake (y, z, x), as write_obj writes them (gltf_direction).
 
-glm::vec3 unit_or_zero(glm::vec3 n) {
-  const float len = glm::length(n);
-  return len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f);
-}
-
 FloatFrame frame_of(const ObjText& obj, const Welded& w, bool normals, float scale, std::string_view name) {
   FloatFrame f;
   f.name = std::string(name);
@@ -268,7 +259,7 @@ FloatFrame frame_of(const ObjText& obj, const Welded& w, bool normals, float sca
   for (const Corner& c : w.vertices) f.positions.push_back(quake_direction(obj.v[c.v]) / scale);
   if (!normals) return f;
   f.normals.reserve(w.vertices.size());
-  for (const Corner& c : w.vertices) f.normals.push_back(unit_or_zero(quake_direction(obj.vn[c.vn])));
+  for (const Corner& c : w.vertices) f.normals.push_back(detail::normalize_or(quake_direction(obj.vn[c.vn]), glm::vec3(0.0f)));
   return f;
 }
 
@@ -335,7 +326,7 @@ std::string_view name_at(std::span<const std::string_view> names, std::size_t i)
 // The first frame: parsed, welded, checked against the bounds.
 Error read_first(std::string_view text, std::string_view name, const ImportOptions& options, ObjText& obj, Welded& w) {
   if (Error e = parse_obj(text, name, obj)) return e;
-  if (obj.corners.empty()) return make(Code::IMPORT_NO_GEOMETRY, 0, {": " + std::string(name) + " has no faces"});
+  if (obj.corners.empty()) return diagnostic(Code::IMPORT_NO_GEOMETRY, 0, {": " + std::string(name) + " has no faces"});
   w = weld(obj.corners);
   if (w.vertices.size() > options.max_vertices) return over_limit("vertices", w.vertices.size(), options.max_vertices);
   return std::nullopt;
@@ -366,7 +357,7 @@ ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::
                                  const ImportOptions& options) {
   ImportResult r;
   if (frames.empty()) {
-    r.diagnostics.push_back(make(Code::IMPORT_NO_GEOMETRY, 0, {": no OBJ files were given"}));
+    r.diagnostics.push_back(diagnostic(Code::IMPORT_NO_GEOMETRY, 0, {": no OBJ files were given"}));
     return r;
   }
   if (frames.size() > options.max_frames) {
@@ -374,7 +365,7 @@ ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::
     return r;
   }
   if (!(options.scale > 0.0f) || !std::isfinite(options.scale)) {
-    r.diagnostics.push_back(make(Code::IMPORT_UNSUPPORTED, 0, {"a scale of 0 or less", "the options"}));
+    r.diagnostics.push_back(diagnostic(Code::IMPORT_UNSUPPORTED, 0, {"a scale of 0 or less", "the options"}));
     return r;
   }
   ImportedMesh mesh;

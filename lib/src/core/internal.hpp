@@ -2,9 +2,20 @@
 // use too); not part of the public API.
 #pragma once
 
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
 #include "md2/core.hpp"
 
 namespace md2::detail {
+
+// n / |n|, or `fallback` where |n| is not above `min_length` or not finite (a zero normal, one
+// that opposite normals cancelled, an overflow): the one normalise of the library.
+inline glm::vec3 normalize_or(glm::vec3 n, glm::vec3 fallback, float min_length = 0.0f) {
+  const float len = glm::length(n);
+  return len > min_length && std::isfinite(len) ? n / len : fallback;
+}
 
 // The largest |position| a decoded frame may have: far inside float range, so that no stage
 // (differences between frames, interpolation, bounds) overflows to infinity. decode refuses

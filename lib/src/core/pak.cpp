@@ -18,10 +18,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-Diagnostic diag(Code c, uint64_t at, std::vector<std::string> args) {
-  return {c, code_info(c).severity, at, std::move(args)};
-}
-
 // Shown in a message: control characters as \xNN.
 std::string printable(std::string_view s) {
   std::string out;
@@ -73,13 +69,13 @@ PakHeaderResult parse_pak_header(std::span<const std::byte> head, uint64_t file_
   PakHeaderResult r;
   const Reader in(head);
   if (!in.has(0, kPakHeaderSize) || file_size < kPakHeaderSize) {
-    r.error = diag(Code::PAK_TRUNCATED_HEADER, 0, {std::to_string(std::min<uint64_t>(file_size, head.size()))});
+    r.error = diagnostic(Code::PAK_TRUNCATED_HEADER, 0, {std::to_string(std::min<uint64_t>(file_size, head.size()))});
     return r;
   }
   std::string ident(4, '\0');
   for (std::size_t i = 0; i < 4; ++i) ident[i] = static_cast<char>(in.at<uint8_t>(i));
   if (ident != "PACK") {
-    r.error = diag(Code::PAK_BAD_IDENT, 0, {'"' + printable(ident) + '"'});
+    r.error = diagnostic(Code::PAK_BAD_IDENT, 0, {'"' + printable(ident) + '"'});
     return r;
   }
   const int32_t offset = in.at<int32_t>(4), length = in.at<int32_t>(8);
@@ -87,7 +83,7 @@ PakHeaderResult parse_pak_header(std::span<const std::byte> head, uint64_t file_
                     static_cast<uint64_t>(offset) + static_cast<uint64_t>(length) <= file_size &&
                     (length == 0 || static_cast<uint64_t>(offset) >= kPakHeaderSize);
   if (!fits) {
-    r.error = diag(Code::PAK_DIRECTORY_OUT_OF_RANGE, 4,
+    r.error = diagnostic(Code::PAK_DIRECTORY_OUT_OF_RANGE, 4,
                    {std::to_string(offset), std::to_string(length), std::to_string(file_size)});
     return r;
   }
@@ -104,17 +100,17 @@ PakIndex parse_pak_directory(std::span<const std::byte> directory, const PakDire
     const std::string index = std::to_string(i);
     const std::string raw = name_at(in, at, kPakNameSize);
     if (raw.size() > kPakNameSize) {
-      out.diagnostics.push_back(diag(Code::PAK_ENTRY_NAME_REFUSED, record,
+      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record,
                                      {index, printable(raw.substr(0, kPakNameSize)), "the name has no terminator"}));
       continue;
     }
     if (const std::string_view why = unsafe_path_reason(raw); !why.empty()) {
-      out.diagnostics.push_back(diag(Code::PAK_ENTRY_NAME_REFUSED, record, {index, printable(raw), std::string(why)}));
+      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record, {index, printable(raw), std::string(why)}));
       continue;
     }
     const int32_t offset = in.at<int32_t>(at + kPakNameSize), length = in.at<int32_t>(at + kPakNameSize + 4);
     if (offset < 0 || length < 0 || static_cast<uint64_t>(offset) + static_cast<uint64_t>(length) > file_size) {
-      out.diagnostics.push_back(diag(Code::PAK_ENTRY_OUT_OF_RANGE, record,
+      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_OUT_OF_RANGE, record,
                                      {index, raw, std::to_string(offset), std::to_string(length), std::to_string(file_size)}));
       continue;
     }
@@ -131,7 +127,7 @@ PakIndex parse_pak_directory(std::span<const std::byte> directory, const PakDire
     while (first > 0 && named[first - 1].first == named[k].first) --first;
     const PakEntry& e = out.entries[named[k].second];
     const uint64_t first_index = (out.entries[named[first].second].record - where.offset) / kPakRecordSize;
-    out.diagnostics.push_back(diag(Code::PAK_ENTRY_DUPLICATE, e.record,
+    out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_DUPLICATE, e.record,
                                    {std::to_string((e.record - where.offset) / kPakRecordSize), e.name,
                                     std::to_string(first_index)}));
     drop[named[k].second] = true;

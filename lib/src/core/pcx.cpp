@@ -54,7 +54,7 @@ constexpr std::size_t kHeader = 128, kPalette = 768;
 
 ImageResult failure(Code c, uint64_t at, std::vector<std::string> args) {
   ImageResult res;
-  res.error = Diagnostic{c, code_info(c).severity, at, std::move(args)};
+  res.error = diagnostic(c, at, std::move(args));
   return res;
 }
 
@@ -144,8 +144,7 @@ ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback
   if (size - e.end >= kPalette) {
     read_palette(r, size - kPalette, img.palette);
     if (!marked || e.end > size - kPalette - 1)
-      res.notes.push_back(Diagnostic{Code::IMAGE_PCX_PALETTE_UNMARKED,
-                                     code_info(Code::IMAGE_PCX_PALETTE_UNMARKED).severity, size - kPalette, {}});
+      res.notes.push_back(diagnostic(Code::IMAGE_PCX_PALETTE_UNMARKED, size - kPalette));
   } else if (fallback) {
     img.palette = *fallback;  // the caller says which palette it was (IMAGE_PCX_FALLBACK_PALETTE)
     res.used_fallback_palette = true;

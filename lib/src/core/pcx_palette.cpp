@@ -51,7 +51,7 @@ namespace {
 
 PaletteResult bad(std::string why) {
   PaletteResult res;
-  res.error = Diagnostic{Code::PALETTE_BAD, code_info(Code::PALETTE_BAD).severity, 0, {std::move(why)}};
+  res.error = diagnostic(Code::PALETTE_BAD, 0, {std::move(why)});
   return res;
 }
 

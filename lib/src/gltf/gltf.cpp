@@ -4,6 +4,8 @@
 // our own small step, because tinygltf 2.7 embeds buffers as data URIs when writing to a stream
 // and drops buffer extensions. This is the one file that compiles tinygltf.
 #define TINYGLTF_IMPLEMENTATION
+#include "tinygltf.hpp"
+
 #include "glb.hpp"
 #include "gltf_internal.hpp"
 

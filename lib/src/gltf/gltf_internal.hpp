@@ -4,15 +4,8 @@
 // EXT_meshopt_compression; gltf_primitive.cpp: attributes and morph targets as float,
 // KHR_mesh_quantization or Draco), then each glTF element is written by its own function
 // (gltf_materials.cpp, gltf_animation.cpp, gltf.cpp: nodes, JSON and the GLB container).
-// tinygltf is the writer's model; gltf.cpp alone compiles its implementation.
+// tinygltf is the writer's model (tinygltf.hpp configures it).
 #pragma once
-
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#define TINYGLTF_NO_INCLUDE_JSON
-#include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
 
 #include <array>
 #include <cstring>
@@ -21,6 +14,7 @@
 #include <vector>
 
 #include "md2/gltf.hpp"
+#include "tinygltf.hpp"
 
 namespace md2::gltf {
 

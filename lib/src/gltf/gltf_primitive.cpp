@@ -85,7 +85,7 @@ void second_texcoords(Encoder& en, tinygltf::Primitive& prim) {
 int octahedral_normals(Encoder& en, Base& base) {
   std::vector<float> f4(4 * std::size_t{en.nv}, 0.0f);
   for (uint32_t v = 0; v < en.nv; ++v) {
-    const glm::vec3 n = glm::length(base.nrm[v]) > 0 ? glm::normalize(base.nrm[v]) : glm::vec3(0, 0, 1);
+    const glm::vec3 n = detail::normalize_or(base.nrm[v], glm::vec3(0, 0, 1));
     f4[4 * v] = n.x, f4[4 * v + 1] = n.y, f4[4 * v + 2] = n.z;
   }
   std::vector<I8x4> encoded(en.nv);

@@ -95,7 +95,7 @@ int meshopt_filter(const std::string& f, unsigned char* data, std::size_t count,
 
 }  // namespace
 
-Diagnostic to_diagnostic(const Failure& f) { return {f.code, code_info(f.code).severity, f.offset, f.args}; }
+Diagnostic to_diagnostic(const Failure& f) { return diagnostic(f.code, f.offset, f.args); }
 
 const tinygltf::Accessor* Accessors::get(int index) const {
   if (index < 0 || static_cast<std::size_t>(index) >= m_.accessors.size()) return nullptr;

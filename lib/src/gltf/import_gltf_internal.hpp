@@ -9,13 +9,16 @@
 // - import_gltf.cpp: parsing, the checks on the whole file, and import_gltf itself.
 #pragma once
 
-#include "gltf_internal.hpp"
-
 #include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
+
+#include "md2/gltf.hpp"
+#include "tinygltf.hpp"
 
 namespace md2::gltfin {
 

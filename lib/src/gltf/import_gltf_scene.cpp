@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "import_gltf_internal.hpp"
+#include "internal.hpp"
 
 namespace md2::gltfin {
 namespace {
@@ -348,8 +349,7 @@ FloatFrame evaluate(const Model& m, const Scene& s, const Pose& pose, float scal
       f.positions[p.first_vertex + v] = quake_direction(glm::vec3(mm * glm::vec4(pos[v], 1.0f))) / scale;
       if (!s.has_normals) continue;
       const glm::vec3 n = glm::inverseTranspose(glm::mat3(mm)) * nrm[v];
-      const float len = glm::length(n);
-      f.normals[p.first_vertex + v] = len > 0.0f && std::isfinite(len) ? quake_direction(n / len) : glm::vec3(0.0f);
+      f.normals[p.first_vertex + v] = quake_direction(detail::normalize_or(n, glm::vec3(0.0f)));
     }
   }
   return f;

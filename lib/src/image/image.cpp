@@ -14,7 +14,7 @@ ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallba
   if (!bytes.empty() && bytes[0] == std::byte{0x0A}) return decode_pcx(bytes, fallback);
   ImageResult res;
   const auto fail = [&](std::string why) {
-    res.error = Diagnostic{Code::IMAGE_UNSUPPORTED, code_info(Code::IMAGE_UNSUPPORTED).severity, 0, {std::move(why)}};
+    res.error = diagnostic(Code::IMAGE_UNSUPPORTED, 0, {std::move(why)});
     return res;
   };
   if (bytes.size() > static_cast<std::size_t>(INT32_MAX)) return fail("file too large");
