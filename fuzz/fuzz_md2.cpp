@@ -34,8 +34,12 @@ __attribute__((no_sanitize("coverage"))) uint32_t input_hash(const uint8_t* data
 md2::GltfOptions gltf_options(uint32_t h, std::size_t frames) {
   md2::GltfOptions o;
   switch (h % 6) {
-    case 1: o.quantize = true; break;
-    case 2: o.compression = md2::GltfCompression::meshopt; break;
+    case 1:
+      o.quantize = true;
+      break;
+    case 2:
+      o.compression = md2::GltfCompression::meshopt;
+      break;
     case 3:
       o.binary = false;
       o.bin_uri = "x.bin";
@@ -50,7 +54,8 @@ md2::GltfOptions gltf_options(uint32_t h, std::size_t frames) {
     case 5:
       if (frames == 1) o.compression = md2::GltfCompression::draco;
       break;
-    default: break;
+    default:
+      break;
   }
   return o;
 }
@@ -84,7 +89,9 @@ void pipeline(const md2::Model& full, uint32_t h) {
   const std::vector<md2::FloatFrame> frames = baked_frames(m, clips);
   const md2::GltfOptions o = gltf_options(h / 4, m.frames.size());
   switch (static_cast<Writer>(h % 4)) {
-    case Writer::gltf_keyframes: (void)md2::write_gltf(m, clips, {}, o); break;
+    case Writer::gltf_keyframes:
+      (void)md2::write_gltf(m, clips, {}, o);
+      break;
     case Writer::gltf_baked:
       if (!frames.empty()) (void)md2::write_gltf_frames(m, frames, {}, {}, o);
       break;

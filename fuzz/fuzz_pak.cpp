@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   if (h.directory->offset + h.directory->length > size) __builtin_trap();
-  const md2::PakIndex index = md2::parse_pak_directory(bytes.subspan(h.directory->offset, h.directory->length), *h.directory, size);
+  const md2::PakIndex index =
+      md2::parse_pak_directory(bytes.subspan(h.directory->offset, h.directory->length), *h.directory, size);
   for (const md2::PakEntry& e : index.entries) {
     if (e.offset + e.length > size || !md2::unsafe_path_reason(e.name).empty()) __builtin_trap();
     const md2::PakEntry* found = index.find(e.name);

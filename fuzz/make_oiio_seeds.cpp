@@ -41,6 +41,7 @@ void write_oiio_seeds(const fs::path& dir) {
     std::vector<char> b = image_bytes(dir / (std::string("tmp.") + s.ext), s.type, s.channels);
     if (b.empty()) continue;
     b.insert(b.begin(), s.hint);
-    std::ofstream(dir / ("seed" + std::to_string(n++) + "." + s.ext), std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    std::ofstream(dir / ("seed" + std::to_string(n++) + "." + s.ext), std::ios::binary)
+        .write(b.data(), static_cast<std::streamsize>(b.size()));
   }
 }

@@ -10,7 +10,8 @@
 namespace fs = std::filesystem;
 
 static void put(const fs::path& p, std::span<const std::byte> b) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }
 
 void write_oiio_seeds(const fs::path& dir);  // make_oiio_seeds.cpp
@@ -90,8 +91,10 @@ int main(int argc, char** argv) {
   {
     std::vector<std::byte> pak(12);
     std::vector<std::pair<std::string, std::vector<std::byte>>> files = {
-        {"models/sample/tris.md2", md2::encode(s.model)}, {"models/sample/skin.pcx", md2::encode_pcx(s.skin)},
-        {"models/tiny/tris.md2", md2::encode(tiny)}, {"../escape.md2", md2::encode(tiny)}};
+        {"models/sample/tris.md2", md2::encode(s.model)},
+        {"models/sample/skin.pcx", md2::encode_pcx(s.skin)},
+        {"models/tiny/tris.md2", md2::encode(tiny)},
+        {"../escape.md2", md2::encode(tiny)}};
     std::vector<std::byte> dir;
     const auto le32 = [](std::vector<std::byte>& v, uint32_t x) {
       for (int i = 0; i < 4; ++i) v.push_back(static_cast<std::byte>(x >> (8 * i)));

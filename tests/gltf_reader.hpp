@@ -25,11 +25,13 @@ struct Gltf {
       std::memcpy(&v, b.data() + at, 4);
       return v;
     };
-    if (b.size() < 20 || u32(0) != 0x46546C67 || u32(4) != 2 || u32(8) != b.size()) throw std::runtime_error("bad GLB header");
+    if (b.size() < 20 || u32(0) != 0x46546C67 || u32(4) != 2 || u32(8) != b.size())
+      throw std::runtime_error("bad GLB header");
     const uint32_t json_len = u32(12);
     if (u32(16) != 0x4E4F534A || json_len % 4) throw std::runtime_error("bad JSON chunk");
     Gltf g;
-    g.j = nlohmann::json::parse(reinterpret_cast<const char*>(b.data()) + 20, reinterpret_cast<const char*>(b.data()) + 20 + json_len);
+    g.j = nlohmann::json::parse(reinterpret_cast<const char*>(b.data()) + 20,
+                                reinterpret_cast<const char*>(b.data()) + 20 + json_len);
     const std::size_t bin_at = 20 + json_len;
     if (bin_at < b.size()) {
       const uint32_t bin_len = u32(bin_at);
@@ -51,12 +53,34 @@ struct Gltf {
   // One component; a normalised integer as glTF defines it (signed: max(c / MAX, -1)).
   static double read_component(const std::byte* p, int type, bool normalized = false) {
     switch (type) {
-      case 5126: { float f; std::memcpy(&f, p, 4); return f; }
-      case 5125: { uint32_t v; std::memcpy(&v, p, 4); return v; }
-      case 5123: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-      case 5122: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-      case 5121: { const auto v = std::to_integer<uint8_t>(*p); return normalized ? v / 255.0 : v; }
-      case 5120: { const auto v = static_cast<int8_t>(std::to_integer<uint8_t>(*p)); return normalized ? std::max(v / 127.0, -1.0) : v; }
+      case 5126: {
+        float f;
+        std::memcpy(&f, p, 4);
+        return f;
+      }
+      case 5125: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      case 5123: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0 : v;
+      }
+      case 5122: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      case 5121: {
+        const auto v = std::to_integer<uint8_t>(*p);
+        return normalized ? v / 255.0 : v;
+      }
+      case 5120: {
+        const auto v = static_cast<int8_t>(std::to_integer<uint8_t>(*p));
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+      }
     }
     throw std::runtime_error("unexpected component type");
   }
@@ -76,7 +100,8 @@ struct Gltf {
       const auto& bv = j["bufferViews"][a["bufferView"].get<std::size_t>()];
       const std::size_t stride = bv.value("byteStride", cs * comps);  // elements may be padded
       const std::byte* p = view_data(a["bufferView"], a.value("byteOffset", std::size_t{0}));
-      for (std::size_t i = 0; i < n; ++i) out[i] = read_component(p + (i / comps) * stride + (i % comps) * cs, ct, normalized);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = read_component(p + (i / comps) * stride + (i % comps) * cs, ct, normalized);
     }
     if (a.contains("sparse")) {
       const auto& s = a["sparse"];
@@ -86,7 +111,8 @@ struct Gltf {
       const std::byte* vp = view_data(s["values"]["bufferView"], s["values"].value("byteOffset", std::size_t{0}));
       for (std::size_t k = 0; k < count; ++k) {
         const auto i = static_cast<std::size_t>(read_component(ip + k * component_size(ict), ict));
-        for (std::size_t c = 0; c < comps; ++c) out[i * comps + c] = read_component(vp + (k * comps + c) * component_size(ct), ct);
+        for (std::size_t c = 0; c < comps; ++c)
+          out[i * comps + c] = read_component(vp + (k * comps + c) * component_size(ct), ct);
       }
     }
     return out;

@@ -24,13 +24,15 @@ inline bool together(const md2::Model& m, uint16_t a, uint16_t b) {
 inline std::vector<md2::Triangle> drawn(const md2::Model& m) {
   std::vector<md2::Triangle> out;
   for (const md2::Triangle& t : m.tris)
-    if (!together(m, t.xyz[0], t.xyz[1]) && !together(m, t.xyz[1], t.xyz[2]) && !together(m, t.xyz[0], t.xyz[2])) out.push_back(t);
+    if (!together(m, t.xyz[0], t.xyz[1]) && !together(m, t.xyz[1], t.xyz[2]) && !together(m, t.xyz[0], t.xyz[2]))
+      out.push_back(t);
   return out;
 }
 
 // The largest per-axis distance between triangle ta of a and tb of b over every frame, in
 // units of each original frame's half step times half_steps (<= 1: within budget).
-inline double corner_error(const md2::Model& a, const md2::Triangle& ta, const md2::Model& b, const md2::Triangle& tb, double half_steps) {
+inline double corner_error(const md2::Model& a, const md2::Triangle& ta, const md2::Model& b, const md2::Triangle& tb,
+                           double half_steps) {
   double worst = 0;
   for (std::size_t f = 0; f < a.frames.size(); ++f)
     for (std::size_t k = 0; k < 3; ++k) {
@@ -48,12 +50,12 @@ inline double corner_error(const md2::Model& a, const md2::Triangle& ta, const m
 inline void expect_same_model(const md2::Model& a, const md2::Model& b, double half_steps, bool clips = true) {
   ASSERT_EQ(a.frames.size(), b.frames.size());
   if (clips) {
-  const auto ca = md2::make_clips(a, md2::ClipMode::automatic), cb = md2::make_clips(b, md2::ClipMode::automatic);
-  ASSERT_EQ(ca.size(), cb.size());
-  for (std::size_t c = 0; c < ca.size(); ++c) {
-    EXPECT_EQ(ca[c].first, cb[c].first) << ca[c].name;
-    EXPECT_EQ(ca[c].last, cb[c].last) << ca[c].name;
-  }
+    const auto ca = md2::make_clips(a, md2::ClipMode::automatic), cb = md2::make_clips(b, md2::ClipMode::automatic);
+    ASSERT_EQ(ca.size(), cb.size());
+    for (std::size_t c = 0; c < ca.size(); ++c) {
+      EXPECT_EQ(ca[c].first, cb[c].first) << ca[c].name;
+      EXPECT_EQ(ca[c].last, cb[c].last) << ca[c].name;
+    }
   }
   const std::vector<md2::Triangle> ta = drawn(a);
   ASSERT_EQ(ta.size(), b.tris.size());

@@ -31,7 +31,8 @@ inline Frames read_frames(const std::filesystem::path& p) {
     const OIIO::ImageSpec& spec = in->spec();
     md2::RgbaImage img{static_cast<uint32_t>(spec.width), static_cast<uint32_t>(spec.height), {}};
     img.pixels.assign(std::size_t(spec.width) * spec.height * 4, 255);
-    EXPECT_TRUE(in->read_image(s, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::UINT8, img.pixels.data(), 4)) << p.string();
+    EXPECT_TRUE(in->read_image(s, 0, 0, std::min(spec.nchannels, 4), OIIO::TypeDesc::UINT8, img.pixels.data(), 4))
+        << p.string();
     f.images.push_back(std::move(img));
     const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond");
     f.delays.push_back(fps && fps->type() == OIIO::TypeRational ? static_cast<const int*>(fps->data())[1] : -1);

@@ -33,10 +33,20 @@ Obj parse_obj(const std::string& text) {
   for (std::string line; std::getline(in, line);) {
     std::istringstream l(line);
     l >> tag;
-    if (tag == "v") { glm::vec3 p; l >> p.x >> p.y >> p.z; o.v.push_back(p); }
-    else if (tag == "vn") { glm::vec3 p; l >> p.x >> p.y >> p.z; o.vn.push_back(p); }
-    else if (tag == "vt") { glm::vec2 p; l >> p.x >> p.y; o.vt.push_back(p); }
-    else if (tag == "mtllib") l >> o.mtllib;
+    if (tag == "v") {
+      glm::vec3 p;
+      l >> p.x >> p.y >> p.z;
+      o.v.push_back(p);
+    } else if (tag == "vn") {
+      glm::vec3 p;
+      l >> p.x >> p.y >> p.z;
+      o.vn.push_back(p);
+    } else if (tag == "vt") {
+      glm::vec2 p;
+      l >> p.x >> p.y;
+      o.vt.push_back(p);
+    } else if (tag == "mtllib")
+      l >> o.mtllib;
     else if (tag == "f") {
       std::array<glm::ivec3, 3> face;
       for (auto& c : face) {
@@ -120,7 +130,8 @@ TEST(Obj, OneFrameWithTheMd2sOwnIndexing) {
 TEST(BakeCli, ObjSequenceAtThirtyFps) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--rate", "30", "--out-dir", (dir / "o").string(), "--json"});
+  const CliResult r = run_cli(
+      {"bake-frames", (dir / "sample.md2").string(), "--rate", "30", "--out-dir", (dir / "o").string(), "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frames"], 55);  // stand 4*3 + run 6*3 + attack 4*3 + death 4*3+1
@@ -135,22 +146,24 @@ TEST(BakeCli, ObjSequenceAtThirtyFps) {
   const md2::Model m = md2::make_sample().model;
   const md2::FloatFrame want = md2::bake_frame(m, {5, 6, 1.0f / 3});
   for (uint32_t i = 0; i < m.num_xyz; ++i)
-    EXPECT_LE(glm::length(o.v[i] - glm::vec3(want.positions[i].y, want.positions[i].z, want.positions[i].x) / 32.0f), 1e-5f);
+    EXPECT_LE(glm::length(o.v[i] - glm::vec3(want.positions[i].y, want.positions[i].z, want.positions[i].x) / 32.0f),
+              1e-5f);
 }
 
 TEST(BakeCli, ClassicRateExampleAndOneClip) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--anim-time", "500ms", "--frame-time", "33ms",
-                               "--clip", "run", "--out-dir", (dir / "o").string(), "--json"});
+  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--anim-time", "500ms", "--frame-time",
+                               "33ms", "--clip", "run", "--out-dir", (dir / "o").string(), "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["clips"].size(), 1u);
   EXPECT_EQ(j["clips"][0]["steps"], 15);
   EXPECT_EQ(j["clips"][0]["frames"], 90);
   EXPECT_EQ(count_files(dir / "o", ".obj"), 90u);
-  EXPECT_EQ(run_cli({"bake-frames", (dir / "sample.md2").string(), "--clip", "nope", "--out-dir", (dir / "p").string()}).code,
-            1);
+  EXPECT_EQ(
+      run_cli({"bake-frames", (dir / "sample.md2").string(), "--clip", "nope", "--out-dir", (dir / "p").string()}).code,
+      1);
   EXPECT_EQ(run_cli({"bake-frames", (dir / "sample.md2").string(), "--rate", "30", "--frame-time", "33ms"}).code, 1);
   EXPECT_EQ(run_cli({"bake-frames", (dir / "sample.md2").string(), "--frame-time", "fast"}).code, 1);
 }
@@ -158,7 +171,8 @@ TEST(BakeCli, ClassicRateExampleAndOneClip) {
 TEST(BakeCli, Md2OutputIsValidAndWithinItsQuantisation) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "md2", "-o", (dir / "baked.md2").string()});
+  const CliResult r =
+      run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "md2", "-o", (dir / "baked.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::DecodeResult d = md2::decode(read_bytes(dir / "baked.md2"));
   ASSERT_TRUE(d.ok());
@@ -169,7 +183,8 @@ TEST(BakeCli, Md2OutputIsValidAndWithinItsQuantisation) {
   EXPECT_EQ(b.st, m.st);
   EXPECT_EQ(b.skins, m.skins);
   EXPECT_EQ(b.glcmds, m.glcmds);
-  for (const md2::EngineVerdict& e : d.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
+  for (const md2::EngineVerdict& e : d.engines)
+    EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
   // Frame 13 is run keyframe 0 -> 1 at t = 1/3; each axis within half its quantisation step.
   const md2::FloatFrame want = md2::bake_frame(m, {4, 5, 1.0f / 3});
   for (uint32_t v = 0; v < m.num_xyz; ++v) {
@@ -201,7 +216,8 @@ TEST(BakeCli, Md2FrameLimitOfTheOriginalEngineUnlessQ2pro) {
 TEST(BakeCli, GltfFlipbookHasStepWeightsAtTheOutputRate) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "gltf", "-o", (dir / "f.glb").string()});
+  const CliResult r =
+      run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "gltf", "-o", (dir / "f.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "f.glb"));
   EXPECT_EQ(g.j["meshes"][0]["primitives"][0]["targets"].size(), 54u);
@@ -217,7 +233,8 @@ TEST(ConvertObj, OneFrameOrEveryKeyframe) {
   const auto dir = temp_dir();
   write_sample(dir);
   fs::create_directories(dir / "o");
-  CliResult r = run_cli({"convert", (dir / "sample.md2").string(), "--frame", "3", "-o", (dir / "o" / "robot.obj").string()});
+  CliResult r =
+      run_cli({"convert", (dir / "sample.md2").string(), "--frame", "3", "-o", (dir / "o" / "robot.obj").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "o" / "robot.mtl"));
   EXPECT_TRUE(fs::exists(dir / "o" / "robot_skin.png"));
@@ -232,14 +249,16 @@ TEST(ConvertObj, OneFrameOrEveryKeyframe) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(count_files(dir / "all", ".obj"), 19u);
   EXPECT_TRUE(fs::exists(dir / "all" / "robot_0018.obj"));
-  EXPECT_EQ(run_cli({"convert", (dir / "sample.md2").string(), "--frame", "99", "-o", (dir / "x.obj").string()}).code, 1);
+  EXPECT_EQ(run_cli({"convert", (dir / "sample.md2").string(), "--frame", "99", "-o", (dir / "x.obj").string()}).code,
+            1);
 }
 
 TEST(BakeCli, GltfFlipbookFilesAreAllOrNothing) {
   const auto dir = temp_dir();
   write_sample(dir);
   fs::create_directories(dir / "o" / "flip.gltf");  // the last file cannot be renamed into place
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "--format", "gltf", "-o", (dir / "o" / "flip.gltf").string()});
+  const CliResult r = run_cli(
+      {"bake-frames", (dir / "sample.md2").string(), "--format", "gltf", "-o", (dir / "o" / "flip.gltf").string()});
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("error[IO_WRITE]"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "o" / "flip.bin"));  // the side files it wrote are gone again
@@ -279,7 +298,8 @@ TEST(BakeCli, OutputExtensionChoosesTheFormat) {
 TEST(BakeCli, ObjOutputNamesTheSequence) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"bake-frames", (dir / "sample.md2").string(), "-o", (dir / "seq" / "robot.obj").string()});
+  const CliResult r =
+      run_cli({"bake-frames", (dir / "sample.md2").string(), "-o", (dir / "seq" / "robot.obj").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(count_files(dir / "seq", ".obj"), 55u);
   EXPECT_TRUE(fs::exists(dir / "seq" / "robot_run_0004.obj"));
@@ -294,8 +314,9 @@ TEST(BakeCli, FormatAndOutputThatDisagreeAreUsageErrors) {
   const std::string in = (dir / "sample.md2").string();
   CliResult r = run_cli({"bake-frames", in, "--format", "obj", "-o", (dir / "x.glb").string()});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--format obj conflicts with -o " + (dir / "x.glb").string() + ": its extension means --format gltf"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("--format obj conflicts with -o " + (dir / "x.glb").string() + ": its extension means --format gltf"),
+      std::string::npos)
       << r.err;
   r = run_cli({"bake-frames", in, "--format", "md2", "-o", (dir / "x.gltf").string()});
   EXPECT_EQ(r.code, 1);

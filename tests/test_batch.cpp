@@ -17,7 +17,6 @@ using md2::Code;
 
 namespace {
 
-
 const Bytes kSample = sample_bytes();
 const Bytes kTiny = md2::encode(tiny_model());
 
@@ -29,14 +28,14 @@ Bytes game_pak() {
   tank.skins = {"models/monsters/tank/skin.pcx"};
   return make_pak(
       {
-          {"models/monsters/tank/tris.md2", md2::encode(tank)},   // 0
+          {"models/monsters/tank/tris.md2", md2::encode(tank)},        // 0
           {"models/monsters/tank/skin.pcx", md2::encode_pcx(s.skin)},  // 1
-          {"models/items/box/tris.md2", kTiny},                   // 2
-          {"../../evil.md2", kSample},                            // 3: traversal
-          {"/abs/evil.md2", kSample},                             // 4: absolute
-          {"models/ctl\x01.md2", kSample},                        // 5: control character
-          {"MODELS/Monsters/Tank/TRIS.md2", kTiny},               // 6: repeats entry 0's name
-          {"pics/readme.txt", Bytes(5, std::byte{'x'})},          // 7: not a model
+          {"models/items/box/tris.md2", kTiny},                        // 2
+          {"../../evil.md2", kSample},                                 // 3: traversal
+          {"/abs/evil.md2", kSample},                                  // 4: absolute
+          {"models/ctl\x01.md2", kSample},                             // 5: control character
+          {"MODELS/Monsters/Tank/TRIS.md2", kTiny},                    // 6: repeats entry 0's name
+          {"pics/readme.txt", Bytes(5, std::byte{'x'})},               // 7: not a model
       },
       {
           {"models/far/tris.md2", 1 << 20, 100},  // 8: past the end of the file
@@ -132,7 +131,8 @@ TEST(Batch, InfoListsAnArchiveAndAddressesOneEntry) {
   write_bytes(pak, bytes);
   CliResult r = run_cli({"info", pak.string()});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find(pak.string() + ": PAK archive, " + std::to_string(bytes.size()) + " bytes, 4 usable entries, 2 models, 6 entries refused"),
+  EXPECT_NE(r.out.find(pak.string() + ": PAK archive, " + std::to_string(bytes.size()) +
+                       " bytes, 4 usable entries, 2 models, 6 entries refused"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find(pak.string() + ":models/monsters/tank/tris.md2: "), std::string::npos);
@@ -162,7 +162,8 @@ TEST(Batch, InfoListsAnArchiveAndAddressesOneEntry) {
   for (const std::string entry : {"../../evil.md2", "models/far/tris.md2", "models/none.md2"}) {
     r = run_cli({"info", pak.string() + ":" + entry});
     EXPECT_EQ(r.code, 2) << entry;
-    EXPECT_NE(r.err.find(pak.string() + ":@0: error[PAK_ENTRY_NOT_FOUND]: no usable entry named " + entry), std::string::npos)
+    EXPECT_NE(r.err.find(pak.string() + ":@0: error[PAK_ENTRY_NOT_FOUND]: no usable entry named " + entry),
+              std::string::npos)
         << r.err;
   }
 
@@ -180,9 +181,12 @@ TEST(Batch, ConvertingAnArchiveMirrorsItAndWritesNothingOutside) {
   write_bytes(dir / "pak0.pak", game_pak());
   const CliResult r = run_cli({"-v", "convert", (dir / "pak0.pak").string(), "--out-dir", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(file_tree(dir), (std::vector<std::string>{"out/models/items/box/tris.glb", "out/models/monsters/tank/tris.glb", "pak0.pak"}));
+  EXPECT_EQ(file_tree(dir), (std::vector<std::string>{"out/models/items/box/tris.glb",
+                                                      "out/models/monsters/tank/tris.glb", "pak0.pak"}));
   // The tank's skin came from inside the archive (the archive is its game folder).
-  EXPECT_NE(r.err.find("skin skin from " + (dir / "pak0.pak").string() + ":models/monsters/tank/skin.pcx (128x64)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skin skin from " + (dir / "pak0.pak").string() + ":models/monsters/tank/skin.pcx (128x64)"),
+            std::string::npos)
+      << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "out/models/monsters/tank/tris.glb"));
   ASSERT_EQ(g.j["images"].size(), 1u);
   EXPECT_EQ(g.j["images"][0]["mimeType"], "image/png");
@@ -195,8 +199,8 @@ TEST(Batch, FoldersFindModelsByContentAndMirrorTheirStructure) {
   const fs::path in = dir / "in";
   fs::create_directories(in / "sub" / "deeper");
   write_bytes(in / "a.md2", kSample);
-  write_bytes(in / "sub" / "noext", kTiny);               // a model without the extension
-  write_bytes(in / "sub" / "notes.txt", Bytes(100));      // not a model: skipped
+  write_bytes(in / "sub" / "noext", kTiny);           // a model without the extension
+  write_bytes(in / "sub" / "notes.txt", Bytes(100));  // not a model: skipped
   write_bytes(in / "sub" / "deeper" / "b.MD2", kTiny);
   write_bytes(in / "sub" / "deeper" / "game.pak", make_pak({{"models/c/tris.md2", kTiny}}));
 
@@ -206,8 +210,8 @@ TEST(Batch, FoldersFindModelsByContentAndMirrorTheirStructure) {
 
   r = run_cli({"convert", "-r", in.string(), "--out-dir", (dir / "deep").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(file_tree(dir / "deep"), (std::vector<std::string>{"a.glb", "sub/deeper/b.glb", "sub/deeper/models/c/tris.glb",
-                                                          "sub/noext.glb"}));
+  EXPECT_EQ(file_tree(dir / "deep"),
+            (std::vector<std::string>{"a.glb", "sub/deeper/b.glb", "sub/deeper/models/c/tris.glb", "sub/noext.glb"}));
   EXPECT_NE(r.err.find("md2tool: 4 inputs: 4 ok"), std::string::npos) << r.err;
 }
 
@@ -223,14 +227,16 @@ TEST(Batch, OutputsDoNotDependOnTheThreadCount) {
   write_bytes(in / "m9_broken.md2", Bytes(30));
   std::vector<CliResult> runs;
   for (const char* jobs : {"1", "2", "4"}) {
-    runs.push_back(run_cli({"convert", in.string(), "-j", jobs, "--out-dir", (dir / (std::string("j") + jobs)).string()}));
+    runs.push_back(
+        run_cli({"convert", in.string(), "-j", jobs, "--out-dir", (dir / (std::string("j") + jobs)).string()}));
     EXPECT_EQ(runs.back().code, 2);
   }
   const auto files = file_tree(dir / "j1");
   ASSERT_EQ(files.size(), 9u);
   for (const char* other : {"j2", "j4"}) {
     ASSERT_EQ(file_tree(dir / other), files);
-    for (const std::string& f : files) EXPECT_EQ(read_bytes(dir / "j1" / f), read_bytes(dir / other / f)) << other << '/' << f;
+    for (const std::string& f : files)
+      EXPECT_EQ(read_bytes(dir / "j1" / f), read_bytes(dir / other / f)) << other << '/' << f;
   }
   // The messages too, in input order, save the summary's timing and folder names.
   const auto without_summary = [&](std::string s, const char* jobs) {
@@ -240,7 +246,8 @@ TEST(Batch, OutputsDoNotDependOnTheThreadCount) {
   };
   EXPECT_EQ(without_summary(runs[0].err, "1"), without_summary(runs[1].err, "2"));
   EXPECT_EQ(without_summary(runs[0].err, "1"), without_summary(runs[2].err, "4"));
-  EXPECT_NE(runs[1].err.find("1 of 10 files failed:\n  " + (in / "m9_broken.md2").string() + ":@30: error[MD2_TRUNCATED_HEADER]"),
+  EXPECT_NE(runs[1].err.find("1 of 10 files failed:\n  " + (in / "m9_broken.md2").string() +
+                             ":@30: error[MD2_TRUNCATED_HEADER]"),
             std::string::npos)
       << runs[1].err;
 }
@@ -270,8 +277,8 @@ TEST(Batch, TwoInputsWithOneOutputAreRefused) {
   fs::create_directories(dir / "y");
   write_bytes(dir / "x" / "tris.md2", kSample);
   write_bytes(dir / "y" / "tris.md2", kTiny);
-  const CliResult r = run_cli({"convert", (dir / "x" / "tris.md2").string(), (dir / "y" / "tris.md2").string(), "--out-dir",
-                               (dir / "out").string()});
+  const CliResult r = run_cli({"convert", (dir / "x" / "tris.md2").string(), (dir / "y" / "tris.md2").string(),
+                               "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find((dir / "y" / "tris.md2").string() + ": error[OUTPUT_COLLISION]"), std::string::npos) << r.err;
   // The first keeps its output; the second never overwrote it.
@@ -283,8 +290,8 @@ TEST(Batch, JsonIsOneObjectPerInputThenASummary) {
   const auto dir = temp_dir();
   write_bytes(dir / "a.md2", kSample);
   write_bytes(dir / "b.md2", Bytes(3));
-  const CliResult r = run_cli({"convert", "--json", (dir / "a.md2").string(), (dir / "b.md2").string(), "--out-dir",
-                               (dir / "out").string()});
+  const CliResult r = run_cli(
+      {"convert", "--json", (dir / "a.md2").string(), (dir / "b.md2").string(), "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 2);
   std::istringstream lines(r.out);
   std::vector<nlohmann::json> docs;

@@ -113,8 +113,8 @@ std::vector<glm::vec3> cloud() {
 TEST(Camera, FitsTheSilhouetteTightlyInEveryView) {
   const md2::Sample sample = md2::make_sample();
   const auto tracer = md2::detail::box_corners(kTracer);
-  const std::vector<std::vector<glm::vec3>> sets = {
-      to_gltf(tracer), to_gltf(md2::frame_points(sample.model, 0, 18)), cloud()};
+  const std::vector<std::vector<glm::vec3>> sets = {to_gltf(tracer), to_gltf(md2::frame_points(sample.model, 0, 18)),
+                                                    cloud()};
   for (std::size_t s = 0; s < sets.size(); ++s)
     for (const View& v : views({0, 35, 90, -120, 200}, {-45, 0, 20, 60, 89}, {{256, 256}, {320, 160}, {160, 320}})) {
       const md2::detail::CameraFit c = md2::detail::fit_camera(sets[s], options(v));
@@ -147,11 +147,11 @@ TEST(Camera, LooksFromYawAndPitchAsBefore) {
 
 TEST(Camera, DegenerateInputsGiveAFiniteCamera) {
   const std::vector<std::vector<glm::vec3>> sets = {
-      {},                                                    // nothing to fit
-      {glm::vec3(3, -2, 7)},                                 // one point
-      std::vector<glm::vec3>(5, glm::vec3(-1, 1, 4)),        // one point, repeated
+      {},                                                               // nothing to fit
+      {glm::vec3(3, -2, 7)},                                            // one point
+      std::vector<glm::vec3>(5, glm::vec3(-1, 1, 4)),                   // one point, repeated
       {glm::vec3(0, 0, -50), glm::vec3(0, 0, 0), glm::vec3(0, 0, 80)},  // a line seen end on at yaw 0
-      {glm::vec3(-1e30f), glm::vec3(1e30f)},                 // decode's largest coordinates
+      {glm::vec3(-1e30f), glm::vec3(1e30f)},                            // decode's largest coordinates
       {glm::vec3(1e30f), glm::vec3(1e30f) + glm::vec3(0, 0, 1e25f)},
   };
   for (std::size_t s = 0; s < sets.size(); ++s)
@@ -172,7 +172,8 @@ TEST(Camera, FramePointsAreTheDecodedPositionsOfTheFrames) {
   const md2::Model m = md2::make_sample().model;
   const std::vector<glm::vec3> pts = md2::frame_points(m, 4, 9);
   ASSERT_EQ(pts.size(), 6u * m.num_xyz);
-  for (uint32_t k = 0; k < pts.size(); ++k) EXPECT_EQ(pts[k], md2::position(m.frames[4 + k / m.num_xyz], k % m.num_xyz));
+  for (uint32_t k = 0; k < pts.size(); ++k)
+    EXPECT_EQ(pts[k], md2::position(m.frames[4 + k / m.num_xyz], k % m.num_xyz));
   EXPECT_EQ(md2::frame_points(m, 18, 18).size(), std::size_t{m.num_xyz});
 }
 
@@ -194,7 +195,9 @@ struct Drawn {
   uint32_t h() const { return y1 - y0 + 1; }
   // The larger of the two spans as a share of the image's side: the binding axis.
   double fill(const md2::RgbaImage& img) const { return std::max(double(w()) / img.width, double(h()) / img.height); }
-  bool touches_edge(const md2::RgbaImage& img) const { return x0 == 0 || y0 == 0 || x1 + 1 == img.width || y1 + 1 == img.height; }
+  bool touches_edge(const md2::RgbaImage& img) const {
+    return x0 == 0 || y0 == 0 || x1 + 1 == img.width || y1 + 1 == img.height;
+  }
 };
 Drawn drawn(const md2::RgbaImage& img) {
   Drawn d;

@@ -95,8 +95,8 @@ TEST(Cli, ManyFilesKeepGoingAndListFailuresSorted) {
   const auto dir = temp_dir();
   write_bytes(dir / "good.md2", sample_bytes());
   write_bytes(dir / "z_short.md2", Bytes(10));
-  const Result r = run({"info", (dir / "z_short.md2").string(), (dir / "good.md2").string(),
-                        (dir / "missing.md2").string()});
+  const Result r =
+      run({"info", (dir / "z_short.md2").string(), (dir / "good.md2").string(), (dir / "missing.md2").string()});
   EXPECT_EQ(r.code, md2tool::kExitBadInput);
   EXPECT_NE(r.out.find("good.md2: "), std::string::npos);  // still inspected
   EXPECT_NE(r.err.find("z_short.md2:@10: error[MD2_TRUNCATED_HEADER]"), std::string::npos) << r.err;

@@ -26,7 +26,8 @@ TEST(CliCodes, EveryCodeHasOneRowWithAUniqueNameAndADocumentedExit) {
     EXPECT_LE(c.exit, 4);
     EXPECT_FALSE(c.meaning.empty()) << c.name;
   }
-  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::GAME_PAK_SKIPPED) + 1) << "a code without a row";
+  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::GAME_PAK_SKIPPED) + 1)
+      << "a code without a row";
   EXPECT_EQ(md2tool::cli_code_info(CliCode::GAME_PAK_SKIPPED).name, "GAME_PAK_SKIPPED");
 }
 
@@ -73,7 +74,8 @@ TEST(CliCodes, NoToolSourcePrintsACodeByHand) {
 TEST(CliCodes, UsageErrorsCarryTheirCode) {
   const CliResult both = run_cli({"convert", "a.md2", "-o", "a.glb", "--out-dir", "x"});
   EXPECT_EQ(both.code, md2tool::kExitUsage);
-  EXPECT_NE(both.err.find("md2tool: error[USAGE]: -o and --out-dir cannot be used together"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("md2tool: error[USAGE]: -o and --out-dir cannot be used together"), std::string::npos)
+      << both.err;
   const CliResult flag = run_cli({"info", "--no-such-flag"});
   EXPECT_EQ(flag.code, md2tool::kExitUsage);
   EXPECT_NE(flag.err.find("md2tool: error[USAGE]: "), std::string::npos) << flag.err;

@@ -67,7 +67,8 @@ TEST(Clips, Quake2PlayerPresetCoversAll198FramesInOrder) {
 TEST(Clips, AutomaticPicksThePresetFor198Frames) {
   std::vector<std::string> names;
   // Names that stem grouping would merge (pain1..pain12 over three animations).
-  for (int i = 0; i < 198; ++i) names.push_back(i >= 54 && i < 66 ? "pain" + std::to_string(i - 53) : "f" + std::to_string(i));
+  for (int i = 0; i < 198; ++i)
+    names.push_back(i >= 54 && i < 66 ? "pain" + std::to_string(i - 53) : "f" + std::to_string(i));
   const md2::Model m = with_frame_names(names);
   const auto autoc = md2::make_clips(m, md2::ClipMode::automatic);
   EXPECT_EQ(autoc, md2::q2player_clips());

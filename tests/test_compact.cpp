@@ -151,8 +151,10 @@ TEST(Compact, MeshoptOutputDecodesWithinTheBudget) {
     SCOPED_TRACE(mode);
     const fs::path out = dir / (std::string(mode[0] == '-' ? "q" : "m") + ".glb");
     std::vector<std::string> args = {"convert", (dir / "sample.md2").string(), "-o", out.string()};
-    if (mode[0] == '-') args.push_back(mode);
-    else args.insert(args.end(), {"--compress", mode});
+    if (mode[0] == '-')
+      args.push_back(mode);
+    else
+      args.insert(args.end(), {"--compress", mode});
     const CliResult r = run_cli(args);
     ASSERT_EQ(r.code, 0) << r.err;
     Gltf g = Gltf::from_glb(read_bytes(out));
@@ -245,10 +247,12 @@ TEST(Compact, DracoStaticFrameDecodesWithinTheBudget) {
   const auto& ext = prim["extensions"]["KHR_draco_mesh_compression"];
   const auto& bv = g.j["bufferViews"][ext["bufferView"].get<std::size_t>()];
   const std::byte* data = g.view_data(ext["bufferView"], 0);
-  const std::vector<double> decoded_positions = decode_draco_positions(data, bv["byteLength"], ext["attributes"]["POSITION"]);
+  const std::vector<double> decoded_positions =
+      decode_draco_positions(data, bv["byteLength"], ext["attributes"]["POSITION"]);
   const std::size_t points = decoded_positions.size() / 3;
   EXPECT_EQ(points, g.j["accessors"][prim["attributes"]["POSITION"].get<int>()]["count"].get<std::size_t>());
-  EXPECT_EQ(draco_face_count(data, bv["byteLength"]) * 3, g.j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>());
+  EXPECT_EQ(draco_face_count(data, bv["byteLength"]) * 3,
+            g.j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>());
   EXPECT_EQ(draco_face_count(data, bv["byteLength"]), m.tris.size());
   const glm::dvec3 budget = glm::dvec3(md2::gltf_direction(glm::abs(m.frames[f].scale))) * 0.5;
   for (std::size_t p = 0; p < points; ++p) {
@@ -257,7 +261,8 @@ TEST(Compact, DracoStaticFrameDecodesWithinTheBudget) {
       const glm::dvec3 exact(md2::gltf_direction(md2::position(m.frames[f], x)));
       double worst = 0;
       for (int k = 0; k < 3; ++k)
-        worst = std::max(worst, std::fabs(decoded_positions[3 * p + static_cast<std::size_t>(k)] / o.scale - exact[k]) / budget[k]);
+        worst = std::max(
+            worst, std::fabs(decoded_positions[3 * p + static_cast<std::size_t>(k)] / o.scale - exact[k]) / budget[k]);
       best = std::min(best, worst);
     }
     EXPECT_LE(best, 1.0) << "point " << p;
@@ -271,10 +276,12 @@ TEST(Compact, DracoStaticFrameDecodesWithinTheBudget) {
 TEST(Compact, ConvertWarnsWhenDracoMeetsMorphTargets) {
   const auto dir = temp_dir();
   write_sample(dir);
-  CliResult r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "a.glb").string(), "--compress", "draco"});
+  CliResult r =
+      run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "a.glb").string(), "--compress", "draco"});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.err.find("warning[GLTF_DRACO_SKIPPED]"), std::string::npos) << r.err;
-  r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string(), "--compress", "draco", "--frame", "2"});
+  r = run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string(), "--compress", "draco",
+               "--frame", "2"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err.find("GLTF_DRACO_SKIPPED"), std::string::npos);
   const Gltf g = Gltf::from_glb(read_bytes(dir / "s.glb"));

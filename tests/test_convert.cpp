@@ -59,7 +59,8 @@ TEST(Convert, OutDirForSeveralInputs) {
   const auto dir = temp_dir();
   write_sample(dir);
   fs::copy_file(dir / "sample.md2", dir / "second.md2");
-  const Result r = run({"convert", (dir / "sample.md2").string(), (dir / "second.md2").string(), "--out-dir", (dir / "o").string()});
+  const Result r =
+      run({"convert", (dir / "sample.md2").string(), (dir / "second.md2").string(), "--out-dir", (dir / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(files_in(dir / "o"), (std::vector<std::string>{"sample.glb", "second.glb"}));
 }
@@ -70,7 +71,8 @@ TEST(Convert, SkinFoundUnderGameDirAndByOtherExtension) {
   // Named players/robot/red.pcx; the game folder has it.
   fs::create_directories(dir / "game" / "players" / "robot");
   fs::create_directories(dir / "model");
-  write_bytes(dir / "model" / "tris.md2", md2::encode(model_with_skins({"players/robot/red.pcx", "players/robot/blue.pcx"})));
+  write_bytes(dir / "model" / "tris.md2",
+              md2::encode(model_with_skins({"players/robot/red.pcx", "players/robot/blue.pcx"})));
   write_bytes(dir / "game" / "players" / "robot" / "red.pcx", md2::encode_pcx(s.skin));
   // blue.pcx exists only beside the model, as BLUE.PNG.
   md2::IndexedImage blue = s.skin;
@@ -97,7 +99,9 @@ TEST(Convert, SkinNamesLeavingTheRootsAreRefusedAndNeverRead) {
   const Result r = run({"convert", (dir / "model" / "tris.md2").string(), "-o", (dir / "t.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   std::size_t refused = 0;
-  for (std::size_t at = r.err.find("SKIN_PATH_REFUSED"); at != std::string::npos; at = r.err.find("SKIN_PATH_REFUSED", at + 1)) ++refused;
+  for (std::size_t at = r.err.find("SKIN_PATH_REFUSED"); at != std::string::npos;
+       at = r.err.find("SKIN_PATH_REFUSED", at + 1))
+    ++refused;
   EXPECT_EQ(refused, 3u) << r.err;
   EXPECT_NE(r.err.find("warning[SKIN_NONE]"), std::string::npos);
   EXPECT_NE(r.err.find("tris.md2:@68: warning[SKIN_PATH_REFUSED]"), std::string::npos) << r.err;
@@ -105,7 +109,8 @@ TEST(Convert, SkinNamesLeavingTheRootsAreRefusedAndNeverRead) {
   EXPECT_FALSE(g.j.contains("images"));
   // --strict makes the refusal an error: nothing is written.
   fs::remove(dir / "t.glb");
-  const Result strict = run({"convert", "--strict", (dir / "model" / "tris.md2").string(), "-o", (dir / "t.glb").string()});
+  const Result strict =
+      run({"convert", "--strict", (dir / "model" / "tris.md2").string(), "-o", (dir / "t.glb").string()});
   EXPECT_EQ(strict.code, md2tool::kExitBadInput);
   EXPECT_FALSE(fs::exists(dir / "t.glb"));
 }
@@ -155,22 +160,25 @@ TEST(Convert, ClipsFile) {
   const auto dir = temp_dir();
   write_sample(dir);
   std::ofstream(dir / "clips.txt") << "# name first last [fps] [loop|once]\nidle 0 3 5\nfall 14 18 once\n";
-  Result r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "clips.txt").string(), "-o", (dir / "a.glb").string()});
+  Result r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "clips.txt").string(), "-o",
+                  (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "a.glb"));
   ASSERT_EQ(g.j["animations"].size(), 2u);
   EXPECT_EQ(g.j["animations"][0]["name"], "idle");
   const auto times = g.read(g.j["animations"][0]["samplers"][0]["input"]);
-  EXPECT_EQ(times.size(), 5u);  // 4 frames + closing key
-  EXPECT_NEAR(times[1], 0.2, 1e-6);  // 5 fps
+  EXPECT_EQ(times.size(), 5u);                                                 // 4 frames + closing key
+  EXPECT_NEAR(times[1], 0.2, 1e-6);                                            // 5 fps
   EXPECT_EQ(g.read(g.j["animations"][1]["samplers"][0]["input"]).size(), 5u);  // once: no closing key
 
   std::ofstream(dir / "bad.txt") << "idle 0 3\nwalk 5\n";
-  r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "bad.txt").string(), "-o", (dir / "b.glb").string()});
+  r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "bad.txt").string(), "-o",
+           (dir / "b.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitBadInput);
   EXPECT_NE(r.err.find("bad.txt:@9: error[CLIPS_SYNTAX]: line 2"), std::string::npos) << r.err;
   std::ofstream(dir / "range.txt") << "idle 0 30\n";
-  r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "range.txt").string(), "-o", (dir / "b.glb").string()});
+  r = run({"convert", (dir / "sample.md2").string(), "--clips", (dir / "range.txt").string(), "-o",
+           (dir / "b.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitBadInput);
   EXPECT_NE(r.err.find("error[CLIPS_RANGE]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "b.glb"));
@@ -212,7 +220,8 @@ TEST(Convert, UsageErrors) {
 TEST(Convert, OutputOverTheCapIsRefusedBeforeWriting) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const Result r = run({"--max-output", "1000", "convert", (dir / "sample.md2").string(), "-o", (dir / "big.glb").string()});
+  const Result r =
+      run({"--max-output", "1000", "convert", (dir / "sample.md2").string(), "-o", (dir / "big.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitCannotWrite);
   EXPECT_NE(r.err.find("over the --max-output cap of 1000"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{"sample.md2", "skin.pcx"}));
@@ -235,15 +244,17 @@ TEST(Convert, InterruptedConversionLeavesNoFile) {
   write_sample(dir);
   fs::create_directories(dir / "out");
   for (const int sig : {SIGINT, SIGTERM}) {
-    const std::string cmd = "MD2TOOL_TEST_SIGNAL_BEFORE_RENAME=" + std::to_string(sig) + " '" MD2TOOL_BINARY "' -q convert '" +
-                            (dir / "sample.md2").string() + "' -o '" + (dir / "out" / "s.glb").string() + "' 2>/dev/null";
+    const std::string cmd = "MD2TOOL_TEST_SIGNAL_BEFORE_RENAME=" + std::to_string(sig) +
+                            " '" MD2TOOL_BINARY "' -q convert '" + (dir / "sample.md2").string() + "' -o '" +
+                            (dir / "out" / "s.glb").string() + "' 2>/dev/null";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig) << "the shell reports the child's death by the signal";
     EXPECT_TRUE(fs::is_empty(dir / "out")) << "a temporary or partial file was left behind";
   }
   // Without the injection the same command writes the file.
-  const std::string ok = "'" MD2TOOL_BINARY "' -q convert '" + (dir / "sample.md2").string() + "' -o '" + (dir / "out" / "s.glb").string() + "'";
+  const std::string ok = "'" MD2TOOL_BINARY "' -q convert '" + (dir / "sample.md2").string() + "' -o '" +
+                         (dir / "out" / "s.glb").string() + "'";
   EXPECT_EQ(std::system(ok.c_str()), 0);
   EXPECT_TRUE(fs::exists(dir / "out" / "s.glb"));
 }

@@ -48,9 +48,9 @@ std::vector<Row> manifest() {
     const std::string owner_repo = c[2];
     std::string dir = owner_repo;
     dir.replace(dir.find('/'), 1, "__");
-    rows.push_back({(kCorpus / dir / c[4]).string(), std::stoi(c[5]), std::stoi(c[6]), std::stoi(c[7]),
-                    std::stoi(c[8]), std::stoi(c[9]), std::stoi(c[10]), std::stoi(c[11]), std::stoi(c[12]),
-                    c[13], c[14], c.size() > 16 ? c[16] : ""});
+    rows.push_back({(kCorpus / dir / c[4]).string(), std::stoi(c[5]), std::stoi(c[6]), std::stoi(c[7]), std::stoi(c[8]),
+                    std::stoi(c[9]), std::stoi(c[10]), std::stoi(c[11]), std::stoi(c[12]), c[13], c[14],
+                    c.size() > 16 ? c[16] : ""});
   }
   return rows;
 }
@@ -67,10 +67,9 @@ bool known_broken(const Row& r) {
   return r.path.ends_with("malformed_zero_numvertices.md2") || r.path.ends_with("ratamahatta.md2");
 }
 
-#define SKIP_WITHOUT_CORPUS()                                                                 \
-  if (!fs::exists(kCorpus / "MANIFEST.tsv"))                                                  \
-  GTEST_SKIP() << "../shared/corpus is absent: real-world model tests skipped (" << kCorpus \
-               << ")"
+#define SKIP_WITHOUT_CORPUS()                \
+  if (!fs::exists(kCorpus / "MANIFEST.tsv")) \
+  GTEST_SKIP() << "../shared/corpus is absent: real-world model tests skipped (" << kCorpus << ")"
 
 }  // namespace
 
@@ -194,7 +193,8 @@ TEST(Corpus, TruncationSweepOverEveryModel) {
     SCOPED_TRACE(row.path);
     const Bytes full = read(row.path);
     const md2::DecodeResult whole = md2::decode(full);
-    const std::size_t end = whole.header_read && whole.header.ofs_end > 0 ? static_cast<std::size_t>(whole.header.ofs_end) : full.size();
+    const std::size_t end =
+        whole.header_read && whole.header.ofs_end > 0 ? static_cast<std::size_t>(whole.header.ofs_end) : full.size();
     for (std::size_t n = 0; n < full.size(); ++n) {
       const md2::DecodeResult r = md2::decode(std::span<const std::byte>(full.data(), n));
       if (n < end || !whole.ok()) {
@@ -227,14 +227,15 @@ TEST(Corpus, ByteFlipMutantsNeverCrashAnyCommand) {
       SCOPED_TRACE(row.path + " mutant " + std::to_string(k));
       const CliResult info = run_cli({"-q", "info", in.string()});
       EXPECT_TRUE(info.code == 0 || info.code == 2) << info.code;
-      const CliResult conv = run_cli({"-q", "convert", in.string(), "-o", (dir / "m.glb").string(), "--compress", "meshopt"});
+      const CliResult conv =
+          run_cli({"-q", "convert", in.string(), "-o", (dir / "m.glb").string(), "--compress", "meshopt"});
       EXPECT_TRUE(conv.code == 0 || conv.code == 2) << conv.code << conv.err;
       if (conv.code == 0) {
         EXPECT_NO_THROW((void)Gltf::from_glb(read_bytes(dir / "m.glb")));
         ++accepted;
       }
-      const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro", "-o",
-                                      (dir / "b.md2").string()});
+      const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro",
+                                      "-o", (dir / "b.md2").string()});
       EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
       fs::remove(dir / "m.glb");
       runs += 3;
@@ -263,7 +264,9 @@ TEST(Corpus, GltfRoundTripKeepsTrianglesClipsAndPositions) {
     // Frames equal to the base carry no morph target: a model whose every frame is the same
     // has no animation in glTF and comes back as its one frame (docs/import.md).
     const md2::FloatFrame first = md2::decode_frame(m.frames[0]);
-    const bool still = std::all_of(m.frames.begin(), m.frames.end(), [&](const md2::Frame& f) { return md2::decode_frame(f).positions == first.positions; });
+    const bool still = std::all_of(m.frames.begin(), m.frames.end(), [&](const md2::Frame& f) {
+      return md2::decode_frame(f).positions == first.positions;
+    });
     md2::Model one = m;
     if (still) one.frames.resize(1);
     md2test::expect_same_model(one, *b.model, 1.0);

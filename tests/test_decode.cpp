@@ -36,11 +36,12 @@ Bytes hand_made() {
   const int32_t ofs_skins = 68, ofs_st = ofs_skins + 64, ofs_tris = ofs_st + 4 * num_st,
                 ofs_frames = ofs_tris + 12 * num_tris, ofs_glcmds = ofs_frames + framesize * num_frames,
                 ofs_end = ofs_glcmds + 4 * num_glcmds;
-  for (int32_t v : {0x32504449, 8, 64, 32, framesize, num_skins, num_xyz, num_st, num_tris, num_glcmds,
-                    num_frames, ofs_skins, ofs_st, ofs_tris, ofs_frames, ofs_glcmds, ofs_end})
+  for (int32_t v : {0x32504449, 8, 64, 32, framesize, num_skins, num_xyz, num_st, num_tris, num_glcmds, num_frames,
+                    ofs_skins, ofs_st, ofs_tris, ofs_frames, ofs_glcmds, ofs_end})
     r.put(v);
   r.name("models/hand/skin.pcx", 64);
-  for (int16_t v : {int16_t(-3), int16_t(0), int16_t(64), int16_t(0), int16_t(64), int16_t(32), int16_t(0), int16_t(32)})
+  for (int16_t v :
+       {int16_t(-3), int16_t(0), int16_t(64), int16_t(0), int16_t(64), int16_t(32), int16_t(0), int16_t(32)})
     r.put(v);
   for (int v : {0, 2, 1, 0, 2, 1, 0, 3, 2, 0, 3, 2}) r.put(static_cast<uint16_t>(v));
   for (int f = 0; f < num_frames; ++f) {
@@ -123,7 +124,8 @@ TEST(Decode, SampleDecodesWithExpectedCounts) {
   EXPECT_EQ(r.model->tris.size(), 72u);
   EXPECT_EQ(r.model->frames.size(), 19u);
   EXPECT_FALSE(r.model->glcmds.empty());
-  for (const md2::EngineVerdict& e : r.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
+  for (const md2::EngineVerdict& e : r.engines)
+    EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
 }
 
 TEST(Decode, SampleIsAQuake2PlayerSizedFigure) {

@@ -43,19 +43,50 @@ std::vector<Case> cases() {
     return b;
   };
   return {
-      {Code::MD2_TRUNCATED_HEADER, [=] { return P{Bytes(base.begin(), base.begin() + 40), 40}; }},
-      {Code::MD2_BAD_IDENT, [=] { return P{patched([](Bytes& b) { b[3] = std::byte{'3'}; }), 0}; }},
-      {Code::MD2_BAD_VERSION, [=] { return P{patched([](Bytes& b) { put_i32(b, 4, 7); }), 4}; }},
-      {Code::MD2_NEGATIVE_COUNT, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::num_skins, -1); }), 20}; }},
-      {Code::MD2_COUNT_OVER_LIMIT, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::num_frames, 1 << 20); }), 40}; }},
-      {Code::MD2_EMPTY_SECTION, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::num_frames, 0); }), 40}; }},
-      {Code::MD2_BAD_SKIN_SIZE, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::skinheight, 0); }), 12}; }},
-      {Code::MD2_BAD_FRAMESIZE, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::framesize, 40); }), 16}; }},
-      {Code::MD2_SECTION_INSIDE_HEADER, [=] { return P{patched([](Bytes& b) { put_i32(b, md2::field::ofs_st, 10); }), 48}; }},
+      {Code::MD2_TRUNCATED_HEADER,
+       [=] {
+         return P{Bytes(base.begin(), base.begin() + 40), 40};
+       }},
+      {Code::MD2_BAD_IDENT,
+       [=] {
+         return P{patched([](Bytes& b) { b[3] = std::byte{'3'}; }), 0};
+       }},
+      {Code::MD2_BAD_VERSION,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, 4, 7); }), 4};
+       }},
+      {Code::MD2_NEGATIVE_COUNT,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::num_skins, -1); }), 20};
+       }},
+      {Code::MD2_COUNT_OVER_LIMIT,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::num_frames, 1 << 20); }), 40};
+       }},
+      {Code::MD2_EMPTY_SECTION,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::num_frames, 0); }), 40};
+       }},
+      {Code::MD2_BAD_SKIN_SIZE,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::skinheight, 0); }), 12};
+       }},
+      {Code::MD2_BAD_FRAMESIZE,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::framesize, 40); }), 16};
+       }},
+      {Code::MD2_SECTION_INSIDE_HEADER,
+       [=] {
+         return P{patched([](Bytes& b) { put_i32(b, md2::field::ofs_st, 10); }), 48};
+       }},
       {Code::MD2_SECTION_OUT_OF_BOUNDS,
-       [=] { return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_frames, int32_t(L.size - 10)); }), 56}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_frames, int32_t(L.size - 10)); }), 56};
+       }},
       {Code::MD2_OFS_END_OUT_OF_BOUNDS,
-       [=] { return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_end, int32_t(L.size + 1)); }), 64}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_end, int32_t(L.size + 1)); }), 64};
+       }},
       {Code::MD2_NO_USABLE_TRIANGLES,
        [=] {
          md2::Model m = tiny_model();
@@ -86,16 +117,23 @@ std::vector<Case> cases() {
                   uint64_t(L.h.ofs_skins)};
        }},
       {Code::MD2_SKIN_NAME_NOT_PRINTABLE,
-       [=] { return P{patched([&](Bytes& b) { put_u8(b, std::size_t(L.h.ofs_skins) + 3, 0x01); }), uint64_t(L.h.ofs_skins) + 3}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_u8(b, std::size_t(L.h.ofs_skins) + 3, 0x01); }),
+                  uint64_t(L.h.ofs_skins) + 3};
+       }},
       {Code::MD2_SKIN_NAME_EMPTY,
-       [=] { return P{patched([&](Bytes& b) { put_u8(b, std::size_t(L.h.ofs_skins), 0); }), uint64_t(L.h.ofs_skins)}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_u8(b, std::size_t(L.h.ofs_skins), 0); }), uint64_t(L.h.ofs_skins)};
+       }},
       {Code::MD2_FRAME_NAME_NOT_PRINTABLE,
        [=] {
          const std::size_t at = frame_at(2) + 24 + 1;
          return P{patched([&](Bytes& b) { put_u8(b, at, 0x7F); }), at};
        }},
       {Code::MD2_GLCMD_OVERRUN,
-       [=] { return P{patched([&](Bytes& b) { put_i32(b, std::size_t(L.h.ofs_glcmds), 1000); }), uint64_t(L.h.ofs_glcmds)}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_i32(b, std::size_t(L.h.ofs_glcmds), 1000); }), uint64_t(L.h.ofs_glcmds)};
+       }},
       {Code::MD2_GLCMD_INDEX_OUT_OF_RANGE,
        [=] {
          const std::size_t at = std::size_t(L.h.ofs_glcmds) + 4 + 8;
@@ -113,7 +151,8 @@ std::vector<Case> cases() {
          // Re-lay the frames with 4 bytes of padding each.
          Bytes b(base.begin(), base.begin() + L.h.ofs_frames);
          for (int f = 0; f < L.h.num_frames; ++f) {
-           b.insert(b.end(), base.begin() + std::ptrdiff_t(frame_at(f)), base.begin() + std::ptrdiff_t(frame_at(f) + fs));
+           b.insert(b.end(), base.begin() + std::ptrdiff_t(frame_at(f)),
+                    base.begin() + std::ptrdiff_t(frame_at(f) + fs));
            b.insert(b.end(), 4, std::byte{0xEE});
          }
          const auto new_glcmds = static_cast<int32_t>(b.size());
@@ -124,7 +163,9 @@ std::vector<Case> cases() {
          return P{b, 16};
        }},
       {Code::MD2_TRAILING_BYTES,
-       [=] { return P{patched([](Bytes& b) { b.insert(b.end(), 3, std::byte{0}); }), uint64_t(L.size)}; }},
+       [=] {
+         return P{patched([](Bytes& b) { b.insert(b.end(), 3, std::byte{0}); }), uint64_t(L.size)};
+       }},
       {Code::MD2_NO_GLCMDS,
        [=] {
          md2::Model m = md2::make_sample().model;
@@ -144,10 +185,15 @@ std::vector<Case> cases() {
       {Code::MD2_DUPLICATE_FRAME_NAME,
        [=] {
          const std::size_t at = frame_at(1) + 24;
-         return P{patched([&](Bytes& b) { std::copy_n(b.begin() + std::ptrdiff_t(frame_at(0) + 24), 16, b.begin() + std::ptrdiff_t(at)); }), at};
+         return P{patched([&](Bytes& b) {
+                    std::copy_n(b.begin() + std::ptrdiff_t(frame_at(0) + 24), 16, b.begin() + std::ptrdiff_t(at));
+                  }),
+                  at};
        }},
       {Code::MD2_ENGINE_LOADS,  // refused here, loaded by q2pro: the note points at md2tool's error
-       [=] { return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_end, int32_t(L.size + 1)); }), 64}; }},
+       [=] {
+         return P{patched([&](Bytes& b) { put_i32(b, md2::field::ofs_end, int32_t(L.size + 1)); }), 64};
+       }},
       {Code::MD2_ST_OUTSIDE_SKIN,
        [=] {
          const std::size_t at = std::size_t(L.h.ofs_st) + 4 * 2;
@@ -176,7 +222,8 @@ TEST(Diagnostics, EachDefectGivesItsCodeAndOffset) {
     const md2::DecodeResult r = md2::decode(bytes);
     const md2::Diagnostic* d = find(r, c.code);
     ASSERT_NE(d, nullptr) << "not reported; got "
-                          << (r.diagnostics.empty() ? "nothing" : std::string(md2::code_info(r.diagnostics[0].code).name));
+                          << (r.diagnostics.empty() ? "nothing"
+                                                    : std::string(md2::code_info(r.diagnostics[0].code).name));
     EXPECT_EQ(d->offset, offset);
     EXPECT_EQ(d->severity, info.severity);
     // A note about engines that load a file md2tool refuses comes with that refusal.
@@ -234,8 +281,9 @@ TEST(Diagnostics, CodeNamesAreUniqueAndStable) {
   for (const md2::CodeInfo& info : md2::diagnostic_table()) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     const bool known_prefix = info.name.starts_with("MD2_") || info.name.starts_with("SKIN_") ||
-                              info.name.starts_with("IMAGE_") || info.name.starts_with("CLIPS_") || info.name.starts_with("PAK_") ||
-                              info.name.starts_with("PALETTE_") || info.name.starts_with("PLAYER_") || info.name.starts_with("IMPORT_");
+                              info.name.starts_with("IMAGE_") || info.name.starts_with("CLIPS_") ||
+                              info.name.starts_with("PAK_") || info.name.starts_with("PALETTE_") ||
+                              info.name.starts_with("PLAYER_") || info.name.starts_with("IMPORT_");
     EXPECT_TRUE(known_prefix) << info.name;
   }
   EXPECT_EQ(md2::code_info(Code::MD2_SECTION_OUT_OF_BOUNDS).name, "MD2_SECTION_OUT_OF_BOUNDS");

@@ -3,7 +3,6 @@
 // another llvmpipe may round an edge differently). `make docs` rewrites them.
 #include <gtest/gtest.h>
 
-
 #include <filesystem>
 #include <sstream>
 
@@ -35,7 +34,8 @@ TEST(DocImages, AreWhatMd2toolDrawsToday) {
     for (std::size_t k = 0; k < now.images.size(); ++k) {
       ASSERT_EQ(now.images[k].width, then.images[k].width) << d.file << " is stale: run make docs";
       ASSERT_EQ(now.images[k].height, then.images[k].height) << d.file;
-      EXPECT_LT(mean_diff(now.images[k], then.images[k]), 1.5) << d.file << " frame " << k << " is stale: run make docs";
+      EXPECT_LT(mean_diff(now.images[k], then.images[k]), 1.5)
+          << d.file << " frame " << k << " is stale: run make docs";
     }
   }
 }

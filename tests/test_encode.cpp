@@ -59,9 +59,12 @@ TEST(Encode, GlcmdsCoverEveryTriangleOnceWithItsWinding) {
       }
       ASSERT_GE(v.size(), 3u);
       for (std::size_t p = 0; p + 2 < v.size(); ++p) {
-        if (c.fan) ++got[key({v[0], v[p + 1], v[p + 2]})];
-        else if (p % 2 == 0) ++got[key({v[p], v[p + 1], v[p + 2]})];
-        else ++got[key({v[p + 1], v[p], v[p + 2]})];
+        if (c.fan)
+          ++got[key({v[0], v[p + 1], v[p + 2]})];
+        else if (p % 2 == 0)
+          ++got[key({v[p], v[p + 1], v[p + 2]})];
+        else
+          ++got[key({v[p + 1], v[p], v[p + 2]})];
       }
     }
     EXPECT_EQ(got, expected);

@@ -19,7 +19,7 @@ void expect_every_engine_draws(const fs::path& md2_file) {
   ASSERT_FALSE(d.engines.empty());
   for (const md2::EngineVerdict& e : d.engines)
     EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << " " << e.renderer << ": " << e.reason;
-  EXPECT_GE(d.header.num_st, 3);  // q2pro registers fewer as an empty model
+  EXPECT_GE(d.header.num_st, 3);     // q2pro registers fewer as an empty model
   EXPECT_GE(d.header.num_skins, 1);  // the software renderers draw nothing without a skin
 }
 
@@ -42,7 +42,8 @@ TEST(EngineOutputs, ConvertFromTexturedAndUntexturedGltf) {
   // No material and no texture coordinates' image: every corner shares one st pair, and there
   // is no skin to name. md2tool pads st to three pairs and writes a plain skin.
   const md2::Model tiny = md2test::tiny_model();
-  md2test::write_bytes(dir / "plain.glb", md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
+  md2test::write_bytes(dir / "plain.glb",
+                       md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
   r = run_cli({"convert", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning[IMPORT_SKIN_PLAIN]"), std::string::npos) << r.err;
@@ -56,10 +57,14 @@ TEST(EngineOutputs, ConvertFromAnObjSequenceAndBakeFramesMd2) {
   const fs::path dir = md2test::temp_dir();
   md2test::write_sample(dir);
   ASSERT_EQ(run_cli({"bake-frames", "-q", (dir / "sample.md2").string(), "--out-dir", (dir / "obj").string()}).code, 0);
-  const md2test::CliResult r = run_cli({"convert", (dir / "obj" / "sample_attack_0000.obj").string(), "-o", (dir / "obj.md2").string()});
+  const md2test::CliResult r =
+      run_cli({"convert", (dir / "obj" / "sample_attack_0000.obj").string(), "-o", (dir / "obj.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   expect_every_engine_draws(dir / "obj.md2");
-  ASSERT_EQ(run_cli({"bake-frames", "-q", (dir / "sample.md2").string(), "--format", "md2", "-o", (dir / "baked.md2").string()}).code, 0);
+  ASSERT_EQ(run_cli({"bake-frames", "-q", (dir / "sample.md2").string(), "--format", "md2", "-o",
+                     (dir / "baked.md2").string()})
+                .code,
+            0);
   expect_every_engine_draws(dir / "baked.md2");
 }
 

@@ -22,8 +22,9 @@ namespace F = md2::field;
 
 struct H {  // the header as the engines' C code reads it
   explicit H(const Bytes& b) : size(static_cast<int64_t>(b.size())) {
-    int32_t* f[] = {&ident, &version, &skinwidth, &skinheight, &framesize, &num_skins, &num_xyz, &num_st, &num_tris,
-                    &num_glcmds, &num_frames, &ofs_skins, &ofs_st, &ofs_tris, &ofs_frames, &ofs_glcmds, &ofs_end};
+    int32_t* f[] = {&ident,   &version,  &skinwidth,  &skinheight, &framesize,  &num_skins,
+                    &num_xyz, &num_st,   &num_tris,   &num_glcmds, &num_frames, &ofs_skins,
+                    &ofs_st,  &ofs_tris, &ofs_frames, &ofs_glcmds, &ofs_end};
     for (std::size_t i = 0; i < 17; ++i)
       if (4 * i + 4 <= b.size()) *f[i] = get_i32(b, 4 * i);
   }
@@ -40,18 +41,22 @@ bool q2pro_refuses(const H& h) {
   if (h.size < 68 || h.ident != md2::kIdent || h.version != 8) return true;
   const bool empty = h.num_tris == 0 || H::u(h.num_st) < 3 || H::u(h.num_xyz) < 3 || h.num_frames == 0;
   if (empty) return false;  // registered, drawn as nothing
-  const auto past = [&](int32_t ofs, int32_t n, uint64_t item) { return H::u(ofs) + H::u(n) * item > static_cast<uint64_t>(h.size); };
+  const auto past = [&](int32_t ofs, int32_t n, uint64_t item) {
+    return H::u(ofs) + H::u(n) * item > static_cast<uint64_t>(h.size);
+  };
   return H::u(h.num_tris) > 6144 || H::u(h.num_st) > 536870911 || H::u(h.num_xyz) > 2048 || H::u(h.num_frames) > 1024 ||
          H::u(h.num_skins) > 32 || H::u(h.framesize) < 40 + 4 * H::u(h.num_xyz) || H::u(h.framesize) > 8232 ||
-         past(h.ofs_tris, h.num_tris, 12) || past(h.ofs_st, h.num_st, 4) || past(h.ofs_frames, h.num_frames, H::u(h.framesize)) ||
-         past(h.ofs_skins, h.num_skins, 64) || H::u(h.ofs_tris) % 2 || H::u(h.ofs_st) % 2 || H::u(h.ofs_frames) % 4 ||
-         H::u(h.framesize) % 4 || h.skinwidth < 1 || H::u(h.skinwidth) > 8192 || h.skinheight < 1 || H::u(h.skinheight) > 8192;
+         past(h.ofs_tris, h.num_tris, 12) || past(h.ofs_st, h.num_st, 4) ||
+         past(h.ofs_frames, h.num_frames, H::u(h.framesize)) || past(h.ofs_skins, h.num_skins, 64) ||
+         H::u(h.ofs_tris) % 2 || H::u(h.ofs_st) % 2 || H::u(h.ofs_frames) % 4 || H::u(h.framesize) % 4 ||
+         h.skinwidth < 1 || H::u(h.skinwidth) > 8192 || h.skinheight < 1 || H::u(h.skinheight) > 8192;
 }
 
 // id's Mod_ForName + Mod_LoadAliasModel (ref_gl/gl_model.c): once the header is read and the
 // version and the hunk allocation pass, the six count checks.
 bool id_counts_refuse(const H& h) {
-  return h.skinheight > 480 || h.num_xyz <= 0 || h.num_xyz > 2048 || h.num_st <= 0 || h.num_tris <= 0 || h.num_frames <= 0;
+  return h.skinheight > 480 || h.num_xyz <= 0 || h.num_xyz > 2048 || h.num_st <= 0 || h.num_tris <= 0 ||
+         h.num_frames <= 0;
 }
 // What id's loader can reach: false when it refuses or reads past the header first.
 bool id_reaches_sections(const H& h) {
@@ -62,7 +67,8 @@ bool id_reads_outside(const H& h) {
   return h.ends_past(h.ofs_st, h.num_st, 4) || h.ends_past(h.ofs_tris, h.num_tris, 12) ||
          (h.num_glcmds > 0 && h.ends_past(h.ofs_glcmds, h.num_glcmds, 4)) || h.num_skins < 0 ||
          h.ends_past(h.ofs_skins, h.num_skins, 64) ||
-         (h.framesize >= 0 && h.ends_past(h.ofs_frames, 1, int64_t{h.num_frames - 1} * h.framesize + 40 + 4 * h.num_xyz));
+         (h.framesize >= 0 &&
+          h.ends_past(h.ofs_frames, 1, int64_t{h.num_frames - 1} * h.framesize + 40 + 4 * h.num_xyz));
 }
 
 // Yamagi's Mod_LoadMD2 (src/client/refresh/files/models.c): version, then ofs_end against the
@@ -119,8 +125,37 @@ void check(const Bytes& b, const std::string& what) {
 
 std::vector<int32_t> extremes(const Bytes& b) {
   const int32_t n = static_cast<int32_t>(b.size());
-  return {std::numeric_limits<int32_t>::min(), -65, -1, 0, 1, 2, 3, 31, 32, 33, 64, 65, 67, 68, 480, 481, 1024, 1025,
-          2048, 2049, 6144, 6145, 8192, 8193, n - 1, n, n + 1, 0x200000, 0x200001, 0x7FFFFFE0, 0x7FFFFFE1,
+  return {std::numeric_limits<int32_t>::min(),
+          -65,
+          -1,
+          0,
+          1,
+          2,
+          3,
+          31,
+          32,
+          33,
+          64,
+          65,
+          67,
+          68,
+          480,
+          481,
+          1024,
+          1025,
+          2048,
+          2049,
+          6144,
+          6145,
+          8192,
+          8193,
+          n - 1,
+          n,
+          n + 1,
+          0x200000,
+          0x200001,
+          0x7FFFFFE0,
+          0x7FFFFFE1,
           std::numeric_limits<int32_t>::max()};
 }
 
@@ -133,7 +168,9 @@ void sweep(const Bytes& base, const std::string& name) {
       check(b, name + " field@" + std::to_string(field) + "=" + std::to_string(v));
     }
   const std::size_t step = std::max<std::size_t>(1, base.size() / 97);
-  for (std::size_t n = 0; n < base.size(); n += (n < 80 ? 1 : step)) check(Bytes(base.begin(), base.begin() + static_cast<std::ptrdiff_t>(n)), name + " truncated to " + std::to_string(n));
+  for (std::size_t n = 0; n < base.size(); n += (n < 80 ? 1 : step))
+    check(Bytes(base.begin(), base.begin() + static_cast<std::ptrdiff_t>(n)),
+          name + " truncated to " + std::to_string(n));
   for (int32_t d : {-8, -4, -1, 1, 4, 8}) {
     Bytes b = base;
     put_i32(b, F::framesize, get_i32(b, F::framesize) + d);
@@ -148,11 +185,13 @@ TEST(EngineSweeps, TheSampleAndATinyModel) {
 
 TEST(EngineSweeps, TheCorpusModels) {
   const std::filesystem::path corpus = MD2_CORPUS_DIR;
-  if (!std::filesystem::is_directory(corpus)) GTEST_SKIP() << "no corpus at " << corpus << " (see ../shared/corpus/README)";
+  if (!std::filesystem::is_directory(corpus))
+    GTEST_SKIP() << "no corpus at " << corpus << " (see ../shared/corpus/README)";
   int models = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(corpus)) {
     std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (!e.is_regular_file() || ext != ".md2" || e.file_size() > (1u << 22)) continue;
     sweep(read_bytes(e.path()), e.path().filename().string());
     ++models;

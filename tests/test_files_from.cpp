@@ -43,7 +43,6 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
   return lines;
 }
 
-
 }  // namespace
 
 TEST(FilesFrom, ReadsOnePathALine) {
@@ -96,7 +95,8 @@ TEST(FilesFrom, ListAndArgumentsTogether) {
   // CRLF, an empty line, a folder, an archive's entry.
   write_text(dir / "list.txt", (dir / "b.md2").string() + "\r\n\r\n" + (dir / "folder").string() + "\n" +
                                    (dir / "game.pak").string() + ":models/tank/tris.md2\n");
-  const CliResult r = run_cli({"info", (dir / "a.md2").string(), "--files-from", (dir / "list.txt").string(), "-r", "--json"});
+  const CliResult r =
+      run_cli({"info", (dir / "a.md2").string(), "--files-from", (dir / "list.txt").string(), "-r", "--json"});
   EXPECT_EQ(r.code, 0) << r.err;
   const std::vector<nlohmann::json> lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 5u) << r.out;
@@ -115,7 +115,8 @@ TEST(FilesFrom, NulListWithoutArguments) {
   write_bytes(dir / "b.md2", kTiny);
   const std::string list = (dir / "a.md2").string() + '\0' + (dir / "b.md2").string() + '\0';
   write_text(dir / "list0", list);
-  const CliResult r = run_cli({"convert", "--files-from", (dir / "list0").string(), "-0", "--out-dir", (dir / "out").string()});
+  const CliResult r =
+      run_cli({"convert", "--files-from", (dir / "list0").string(), "-0", "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"a.glb", "b.glb"}));
   // -0 means nothing without a list.
@@ -137,7 +138,8 @@ TEST(FilesFrom, AMissingListIsAnError) {
   const auto dir = temp_dir();
   write_bytes(dir / "a.md2", kSample);
   const std::string missing = (dir / "nope.txt").string();
-  const CliResult r = run_cli({"convert", (dir / "a.md2").string(), "--files-from", missing, "--out-dir", (dir / "out").string()});
+  const CliResult r =
+      run_cli({"convert", (dir / "a.md2").string(), "--files-from", missing, "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(missing + ": error[IO_READ]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "nothing runs when the list cannot be read";
@@ -153,7 +155,8 @@ TEST(FilesFrom, ATooLongLineIsAnError) {
   const CliResult r = run_cli({"info", "--files-from", (dir / "list.txt").string()});
   EXPECT_EQ(r.code, 2);
   const std::string at = ":@" + std::to_string((dir / "a.md2").string().size() + 1);
-  EXPECT_NE(r.err.find("list.txt" + at + ": error[INPUT_LIST]: entry 2 is longer than 4096 bytes"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("list.txt" + at + ": error[INPUT_LIST]: entry 2 is longer than 4096 bytes"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
@@ -175,7 +178,8 @@ TEST(FilesFrom, NeitherFilesNorListIsAUsageError) {
 TEST(FilesFrom, AnEmptyListHasNoModels) {
   const auto dir = temp_dir();
   write_text(dir / "list.txt", "\n");
-  const CliResult r = run_cli({"convert", "--files-from", (dir / "list.txt").string(), "--json", "--out-dir", (dir / "out").string()});
+  const CliResult r =
+      run_cli({"convert", "--files-from", (dir / "list.txt").string(), "--json", "--out-dir", (dir / "out").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("no models found"), std::string::npos) << r.err;
   const std::vector<nlohmann::json> lines = json_lines(r.out);
@@ -197,8 +201,10 @@ TEST(FilesFrom, RelativeToMirrorsListedFiles) {
   EXPECT_EQ(whole.code, 0) << whole.err;
 
   // Without --relative-to the two tris.md2 collide.
-  write_text(dir / "list.txt", (root / "x" / "deep" / "tris.md2").string() + "\n" + (root / "y" / "tris.md2").string() + "\n");
-  const CliResult flat = run_cli({"convert", "--files-from", (dir / "list.txt").string(), "--out-dir", (dir / "flat").string()});
+  write_text(dir / "list.txt",
+             (root / "x" / "deep" / "tris.md2").string() + "\n" + (root / "y" / "tris.md2").string() + "\n");
+  const CliResult flat =
+      run_cli({"convert", "--files-from", (dir / "list.txt").string(), "--out-dir", (dir / "flat").string()});
   EXPECT_EQ(flat.code, 1);
   EXPECT_NE(flat.err.find("error[OUTPUT_COLLISION]"), std::string::npos) << flat.err;
 
@@ -206,27 +212,29 @@ TEST(FilesFrom, RelativeToMirrorsListedFiles) {
   write_text(dir / "shard1.txt", (root / "y" / "game.pak").string() + "\n" + (root / "x").string() + "\n");
   write_text(dir / "shard2.txt", (root / "y" / "tris.md2").string() + "\n");
   for (const char* shard : {"shard1.txt", "shard2.txt"}) {
-    const CliResult r = run_cli({"convert", "-r", "--files-from", (dir / shard).string(), "--relative-to", root.string() + "/",
-                                 "--out-dir", (dir / "sharded").string()});
+    const CliResult r = run_cli({"convert", "-r", "--files-from", (dir / shard).string(), "--relative-to",
+                                 root.string() + "/", "--out-dir", (dir / "sharded").string()});
     EXPECT_EQ(r.code, 0) << r.err;
   }
   EXPECT_EQ(file_tree(dir / "sharded"), file_tree(dir / "whole"));
-  EXPECT_EQ(file_tree(dir / "whole"), (std::vector<std::string>{"x/deep/tris.glb", "y/models/box/tris.glb", "y/tris.glb"}));
+  EXPECT_EQ(file_tree(dir / "whole"),
+            (std::vector<std::string>{"x/deep/tris.glb", "y/models/box/tris.glb", "y/tris.glb"}));
   for (const std::string& f : file_tree(dir / "whole"))
     EXPECT_EQ(read_bytes(dir / "whole" / f), read_bytes(dir / "sharded" / f)) << f;
 
   // ARCHIVE:ENTRY too.
-  const CliResult entry = run_cli({"convert", (root / "y" / "game.pak").string() + ":models/box/tris.md2", "--relative-to",
-                                   root.string(), "--out-dir", (dir / "entry").string()});
+  const CliResult entry = run_cli({"convert", (root / "y" / "game.pak").string() + ":models/box/tris.md2",
+                                   "--relative-to", root.string(), "--out-dir", (dir / "entry").string()});
   EXPECT_EQ(entry.code, 0) << entry.err;
   EXPECT_EQ(file_tree(dir / "entry"), (std::vector<std::string>{"y/models/box/tris.glb"}));
 
   // An input outside the base is refused; the others run.
   write_bytes(dir / "outside.md2", kTiny);
-  const CliResult out = run_cli({"convert", (dir / "outside.md2").string(), (root / "y" / "tris.md2").string(), "--relative-to",
-                                 root.string(), "--out-dir", (dir / "o").string()});
+  const CliResult out = run_cli({"convert", (dir / "outside.md2").string(), (root / "y" / "tris.md2").string(),
+                                 "--relative-to", root.string(), "--out-dir", (dir / "o").string()});
   EXPECT_EQ(out.code, 1);
-  EXPECT_NE(out.err.find((dir / "outside.md2").string() + ": error[USAGE]: not below --relative-to"), std::string::npos) << out.err;
+  EXPECT_NE(out.err.find((dir / "outside.md2").string() + ": error[USAGE]: not below --relative-to"), std::string::npos)
+      << out.err;
   EXPECT_EQ(file_tree(dir / "o"), (std::vector<std::string>{"y/tris.glb"}));
 }
 
@@ -244,8 +252,8 @@ TEST(FilesFrom, JsonLinesOfSeveralRunsMerge) {
   write_text(dir / "two.txt", (dir / "in" / "b.md2").string() + "\n");
   std::string all;
   for (const char* shard : {"one.txt", "two.txt"}) {
-    const CliResult r = run_cli({"convert", "--files-from", (dir / shard).string(), "--relative-to", (dir / "in").string(),
-                                 "--out-dir", (dir / "out").string(), "--json", "-v"});
+    const CliResult r = run_cli({"convert", "--files-from", (dir / shard).string(), "--relative-to",
+                                 (dir / "in").string(), "--out-dir", (dir / "out").string(), "--json", "-v"});
     EXPECT_EQ(r.code, std::string(shard) == "one.txt" ? 2 : 0) << r.err;
     all += r.out;
   }
@@ -261,7 +269,8 @@ TEST(FilesFrom, JsonLinesOfSeveralRunsMerge) {
       continue;
     }
     ++per_input;
-    for (const char* key : {"file", "ok", "exit", "outputs", "error"}) EXPECT_TRUE(j.contains(key)) << key << ": " << j.dump();
+    for (const char* key : {"file", "ok", "exit", "outputs", "error"})
+      EXPECT_TRUE(j.contains(key)) << key << ": " << j.dump();
     EXPECT_EQ(j["ok"].get<bool>(), j["exit"].get<int>() == 0);
   }
   EXPECT_EQ(per_input, 3u);

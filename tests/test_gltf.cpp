@@ -123,7 +123,8 @@ TEST(Gltf, StandsUprightFacingPlusZWithCounterClockwiseFaces) {
   // Signed volume of a closed mesh is positive when faces wind counter-clockwise seen from outside.
   double volume = 0;
   for (std::size_t t = 0; t < idx.size(); t += 3) {
-    const glm::dvec3 a = at(pos, std::size_t(idx[t])), b = at(pos, std::size_t(idx[t + 1])), c = at(pos, std::size_t(idx[t + 2]));
+    const glm::dvec3 a = at(pos, std::size_t(idx[t])), b = at(pos, std::size_t(idx[t + 1])),
+                     c = at(pos, std::size_t(idx[t + 2]));
     volume += glm::dot(a, glm::cross(b, c)) / 6.0;
   }
   EXPECT_GT(volume, 0.0);

@@ -35,8 +35,9 @@ md2::Model strip_model(uint32_t frames, float offset) {
     fr.scale = {0.5f + 0.1f * float(f), 0.25f, 1.0f + 0.05f * float(f)};
     fr.translate = {offset, -2.0f + float(f), 3.0f};
     for (uint32_t v = 0; v < m.num_xyz; ++v)
-      fr.verts.push_back({{uint8_t((v * 50 + f * 7) % 256), uint8_t((v * 30 + f * 13) % 256), uint8_t((v * 45 + f * 3) % 256)},
-                          uint8_t((v + f) % 162)});
+      fr.verts.push_back(
+          {{uint8_t((v * 50 + f * 7) % 256), uint8_t((v * 30 + f * 13) % 256), uint8_t((v * 45 + f * 3) % 256)},
+           uint8_t((v + f) % 162)});
     m.frames.push_back(fr);
   }
   m.glcmds = md2::make_glcmds(m);
@@ -90,7 +91,9 @@ struct Scene {
   std::vector<md2::GltfSkin> body_skins{skin("red", 200), skin("blue", 40), skin("green", 120)};
   std::vector<md2::GltfSkin> weapon_skins{skin("weapon", 90), skin("blue", 40)};
   std::vector<md2::GltfMesh> meshes() const {
-    return {{&models[0], {}, body_skins, "body", {}, {}}, {&models[1], {}, weapon_skins, "weapon", {}, {}}, {&models[2], {}, {}, "w_short", {}, {}}};
+    return {{&models[0], {}, body_skins, "body", {}, {}},
+            {&models[1], {}, weapon_skins, "weapon", {}, {}},
+            {&models[2], {}, {}, "w_short", {}, {}}};
   }
 };
 
@@ -155,7 +158,8 @@ void check_follow(Form form, uint32_t base_frame = 0) {
       for (std::size_t k = 0; k < times.size(); ++k) {
         const std::vector<double> wk(w.begin() + long(k * targets), w.begin() + long((k + 1) * targets));
         EXPECT_LE(std::count(wk.begin(), wk.end(), 1.0), 1);
-        const uint32_t f = std::min<uint32_t>(c.first + uint32_t(k) % (c.last - c.first + 1), uint32_t(m.frames.size() - 1));
+        const uint32_t f =
+            std::min<uint32_t>(c.first + uint32_t(k) % (c.last - c.first + 1), uint32_t(m.frames.size() - 1));
         const glm::dvec3 step = glm::dvec3(md2::gltf_direction(glm::abs(m.frames[f].scale))) * double(o.scale);
         const glm::dvec3 tolerance = form == Form::float_ ? glm::dvec3(1e-5) : step * 0.5 + 1e-7;
         expect_frame(positions(g, node, wk), m.frames[f], tolerance, o.scale,

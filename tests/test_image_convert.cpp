@@ -24,7 +24,8 @@ uint8_t brute_nearest(const md2::Palette& palette, Rgb c) {
 
 md2::RgbaImage image_of(uint32_t w, uint32_t h, const std::vector<std::array<uint8_t, 4>>& colours) {
   md2::RgbaImage img{w, h, {}};
-  for (uint32_t i = 0; i < w * h; ++i) img.pixels.insert(img.pixels.end(), colours[i % colours.size()].begin(), colours[i % colours.size()].end());
+  for (uint32_t i = 0; i < w * h; ++i)
+    img.pixels.insert(img.pixels.end(), colours[i % colours.size()].begin(), colours[i % colours.size()].end());
   return img;
 }
 
@@ -80,7 +81,8 @@ TEST(ImageConvert, OffPaletteColoursGoToTheNearest) {
   uint32_t state = 777;
   for (int i = 0; i < 4096; ++i) {
     state = state * 1103515245u + 12345u;
-    colours.push_back({static_cast<uint8_t>(state >> 8), static_cast<uint8_t>(state >> 16), static_cast<uint8_t>(state >> 24), 255});
+    colours.push_back(
+        {static_cast<uint8_t>(state >> 8), static_cast<uint8_t>(state >> 16), static_cast<uint8_t>(state >> 24), 255});
   }
   const md2::IndexedImage out = md2::quantize_to_palette(image_of(64, 64, colours), pal, false);
   ASSERT_EQ(out.pixels.size(), colours.size());
@@ -89,8 +91,10 @@ TEST(ImageConvert, OffPaletteColoursGoToTheNearest) {
 }
 
 TEST(ImageConvert, TiesGoToTheLowestIndex) {
-  const md2::Palette pal = palette_of({255, 255, 255}, {{9, {30, 0, 0}}, {5, {10, 0, 0}}, {7, {90, 90, 90}}, {3, {90, 90, 90}}});
-  const md2::IndexedImage out = md2::quantize_to_palette(image_of(2, 1, {{20, 0, 0, 255}, {90, 90, 90, 255}}), pal, false);
+  const md2::Palette pal =
+      palette_of({255, 255, 255}, {{9, {30, 0, 0}}, {5, {10, 0, 0}}, {7, {90, 90, 90}}, {3, {90, 90, 90}}});
+  const md2::IndexedImage out =
+      md2::quantize_to_palette(image_of(2, 1, {{20, 0, 0, 255}, {90, 90, 90, 255}}), pal, false);
   EXPECT_EQ(out.pixels, (std::vector<uint8_t>{5, 3}));
 }
 
@@ -111,7 +115,8 @@ TEST(ImageConvert, DitherMixesTheNeighboursToTheSourceColour) {
 
 TEST(ImageConvert, DitherOfAPaletteColourHasNoError) {
   const md2::Palette& pal = md2::quake2_palette();
-  const md2::IndexedImage out = md2::quantize_to_palette(flat(40, 30, {pal[77][0], pal[77][1], pal[77][2], 0}), pal, true);
+  const md2::IndexedImage out =
+      md2::quantize_to_palette(flat(40, 30, {pal[77][0], pal[77][1], pal[77][2], 0}), pal, true);
   EXPECT_EQ(out.pixels, std::vector<uint8_t>(40 * 30, brute_nearest(pal, pal[77])));
 }
 
@@ -139,7 +144,8 @@ TEST(ImageConvert, AnImageWithoutItsPixelsIsNotConverted) {
 // corner. (The upscaling filter, Catmull-Rom, overshoots at the edges: a channel of 100 next to
 // one of 200 comes out at about 65.)
 TEST(ImageConvert, ResizeKeepsTheCornerColours) {
-  const std::vector<std::array<uint8_t, 4>> src = {{200, 100, 100, 255}, {100, 200, 100, 255}, {100, 100, 200, 255}, {220, 220, 220, 255}};
+  const std::vector<std::array<uint8_t, 4>> src = {
+      {200, 100, 100, 255}, {100, 200, 100, 255}, {100, 100, 200, 255}, {220, 220, 220, 255}};
   const md2::RgbaImage out = md2::resize_image(image_of(2, 2, src), 4, 4);
   ASSERT_EQ(out.width, 4u);
   ASSERT_EQ(out.height, 4u);
@@ -193,8 +199,9 @@ TEST(ImageConvert, ResizeToNothingOrTooLargeIsEmpty) {
 TEST(ImageConvert, TgaRoundTripsThroughStbExactly) {
   md2::RgbaImage img{7, 5, {}};
   for (uint32_t i = 0; i < 7 * 5; ++i)
-    img.pixels.insert(img.pixels.end(), {static_cast<uint8_t>(i * 7), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i * 31),
-                                         static_cast<uint8_t>(i * 53 % 256)});  // alpha 0, 53, 106, ...
+    img.pixels.insert(img.pixels.end(),
+                      {static_cast<uint8_t>(i * 7), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i * 31),
+                       static_cast<uint8_t>(i * 53 % 256)});  // alpha 0, 53, 106, ...
   const std::vector<std::byte> tga = md2::encode_tga(img);
   const md2::ImageResult r = md2::decode_image(tga);
   ASSERT_TRUE(r.image) << (r.error ? r.error->args.at(0) : "");

@@ -24,11 +24,12 @@ namespace {
 
 // A 4x2 pattern: distinct colours, one texel half transparent (alpha stays straight).
 const std::vector<uint8_t> kPattern = {
-    255, 0,   0,   255, 0,  255, 0,  255, 0,  0,   255, 255, 255, 255, 255, 255,
-    10,  20,  30,  255, 90, 120, 200, 128, 40, 200, 40,  255, 0,   0,   0,   255,
+    255, 0,  0,  255, 0,  255, 0,   255, 0,  0,   255, 255, 255, 255, 255, 255,
+    10,  20, 30, 255, 90, 120, 200, 128, 40, 200, 40,  255, 0,   0,   0,   255,
 };
 
-void write_oiio(const fs::path& p, int w, int h, int channels, OIIO::TypeDesc type, OIIO::TypeDesc data_type, const void* data) {
+void write_oiio(const fs::path& p, int w, int h, int channels, OIIO::TypeDesc type, OIIO::TypeDesc data_type,
+                const void* data) {
   auto out = OIIO::ImageOutput::create(p.string());
   ASSERT_TRUE(out) << OIIO::geterror();
   OIIO::ImageSpec spec(w, h, channels, type);
@@ -178,7 +179,8 @@ TEST(ImageIoTiming, GifBlocksAreWalkedAndChecked) {
   EXPECT_NE(md2io::set_gif_timing(copy, std::vector<uint16_t>{7}, true), "");  // two frames, one delay
   std::vector<uint8_t> cut(gif.begin(), gif.begin() + static_cast<std::ptrdiff_t>(gif.size() / 2));
   EXPECT_NE(md2io::set_gif_timing(cut, std::vector<uint16_t>{7, 9}, true).find("truncated"), std::string::npos);
-  write_bytes(dir / "y.gif", Bytes(reinterpret_cast<const std::byte*>(g.data()), reinterpret_cast<const std::byte*>(g.data()) + g.size()));
+  write_bytes(dir / "y.gif", Bytes(reinterpret_cast<const std::byte*>(g.data()),
+                                   reinterpret_cast<const std::byte*>(g.data()) + g.size()));
   const Frames f = read_frames(dir / "y.gif");
   EXPECT_EQ(f.delays, (std::vector<int>{7, 9}));
   EXPECT_EQ(f.loop_count, -1);
@@ -188,8 +190,8 @@ TEST(ImageIoRender, AnimatedGifOfTheRunClipMatchesStills) {
   if (!have_gl()) GTEST_SKIP() << "no OpenGL context";
   const fs::path dir = temp_dir();
   write_sample(dir);
-  const CliResult r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "run", "--rate", "30",
-                               "--size", "96", "-o", (dir / "run.gif").string()});
+  const CliResult r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "run",
+                               "--rate", "30", "--size", "96", "-o", (dir / "run.gif").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Frames f = read_frames(dir / "run.gif");
   ASSERT_EQ(f.images.size(), 18u);
@@ -197,8 +199,8 @@ TEST(ImageIoRender, AnimatedGifOfTheRunClipMatchesStills) {
   EXPECT_EQ(f.loop_count, 0) << "loops forever";
   for (const int k : {0, 1, 5, 17}) {
     const fs::path still = dir / ("still" + std::to_string(k) + ".png");
-    const CliResult s = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--time", std::to_string(k / 30.0),
-                                 "--size", "96", "-o", still.string()});
+    const CliResult s = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--time",
+                                 std::to_string(k / 30.0), "--size", "96", "-o", still.string()});
     ASSERT_EQ(s.code, 0) << s.err;
     EXPECT_LT(mean_diff(f.images[static_cast<std::size_t>(k)], read_png(still)), 4.0) << "frame " << k;
   }
@@ -209,20 +211,26 @@ TEST(ImageIoRender, DeathPlaysOnceAndAllClipsLoop) {
   if (!have_gl()) GTEST_SKIP() << "no OpenGL context";
   const fs::path dir = temp_dir();
   write_sample(dir);
-  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "death", "--size", "32", "-o",
-                     (dir / "death.gif").string()}).code, 0);
+  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--clip", "death", "--size", "32",
+                     "-o", (dir / "death.gif").string()})
+                .code,
+            0);
   const Frames once = read_frames(dir / "death.gif");
   EXPECT_EQ(once.images.size(), 5u);
   EXPECT_EQ(once.loop_count, -1);
-  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--all-clips", "--size", "32", "--out-dir",
-                     (dir / "all").string()}).code, 0);
+  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--animate", "--all-clips", "--size", "32",
+                     "--out-dir", (dir / "all").string()})
+                .code,
+            0);
   const Frames all = read_frames(dir / "all" / "sample.gif");
   EXPECT_EQ(all.images.size(), 4u + 6u + 4u + 5u);
   EXPECT_EQ(all.loop_count, 0);
   EXPECT_EQ(std::accumulate(all.delays.begin(), all.delays.end(), 0), 40 + 60 + 40 + 50);
   // A grouping that finds no clip animates every frame as one looping clip.
-  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clips", "q2player", "--animate", "--all-clips", "--size",
-                     "32", "-o", (dir / "frames.gif").string()}).code, 0);
+  ASSERT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clips", "q2player", "--animate",
+                     "--all-clips", "--size", "32", "-o", (dir / "frames.gif").string()})
+                .code,
+            0);
   EXPECT_EQ(read_frames(dir / "frames.gif").images.size(), 19u);
 }
 
@@ -231,7 +239,8 @@ TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
   const fs::path dir = temp_dir();
   write_sample(dir);
   const auto render = [&](const std::string& name, std::vector<std::string> extra = {}) {
-    std::vector<std::string> args = {"render-thumbnail", (dir / "sample.md2").string(), "--size", "64", "-o", (dir / name).string()};
+    std::vector<std::string> args = {"render-thumbnail",   (dir / "sample.md2").string(), "--size", "64", "-o",
+                                     (dir / name).string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_cli(args);
   };
@@ -252,7 +261,11 @@ TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
       // The background #3b4049 in linear light: 0x3b is sRGB 0.231, linear 0.0437.
       EXPECT_NEAR(lin[0], 0.0437f, 0.002f);
       for (std::size_t i = 0; i < lin.size(); ++i)
-        img.pixels[i] = i % 4 == 3 ? 255 : static_cast<uint8_t>(std::lround(255 * (lin[i] <= 0.0031308f ? lin[i] * 12.92f : 1.055f * std::pow(lin[i], 1 / 2.4f) - 0.055f)));
+        img.pixels[i] =
+            i % 4 == 3
+                ? 255
+                : static_cast<uint8_t>(std::lround(
+                      255 * (lin[i] <= 0.0031308f ? lin[i] * 12.92f : 1.055f * std::pow(lin[i], 1 / 2.4f) - 0.055f)));
     } else {
       ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, img.pixels.data(), 4));
     }
@@ -262,8 +275,8 @@ TEST(ImageIoRender, PreviewFormatsReadBackWithTheirPixels) {
   const Frames still = read_frames(dir / "still.gif");
   ASSERT_EQ(still.images.size(), 1u);
   EXPECT_LT(mean_diff(still.images[0], png), 6.0) << "a GIF still (dithered to 256 colours)";
-  const CliResult batch = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64", "--format", "tiff", "--out-dir",
-                                   (dir / "tifs").string()});
+  const CliResult batch = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64", "--format",
+                                   "tiff", "--out-dir", (dir / "tifs").string()});
   ASSERT_EQ(batch.code, 0) << batch.err;
   EXPECT_TRUE(fs::exists(dir / "tifs" / "sample.tif")) << "--format names the --out-dir output";
   ASSERT_EQ(render("lo.jpg", {"--quality", "10"}).code, 0);
@@ -296,7 +309,8 @@ TEST(ImageIoLoading, InfoAndPngNeverLoadOpenImageIo) {
     EXPECT_FALSE(loads(png));
   }
   write_oiio(dir / "skin.tif", 4, 2, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, kPattern.data());
-  const Shell tif = sh("LD_DEBUG=files '" MD2TOOL_BINARY "' convert " + md2 + " --skin " + q(dir / "skin.tif") + " -o " + q(dir / "t.glb"));
+  const Shell tif = sh("LD_DEBUG=files '" MD2TOOL_BINARY "' convert " + md2 + " --skin " + q(dir / "skin.tif") +
+                       " -o " + q(dir / "t.glb"));
   ASSERT_EQ(tif.code, 0) << tif.out;
   EXPECT_TRUE(loads(tif)) << "the TIFF skin needs the module";
 }
@@ -329,8 +343,8 @@ TEST(ImageIoLoading, AMissingModuleFailsOnlyTheModelsThatNeedIt) {
   write_bytes(dir / "in" / "a" / "sample.md2", sample_bytes());
   write_oiio(dir / "in" / "a" / "sample.tif", 4, 2, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, kPattern.data());
   write_sample(dir / "in" / "b");
-  const Shell r = sh("MD2TOOL_IMAGEIO=" + q(dir / "missing.so") + " '" MD2TOOL_BINARY "' convert -r -j 1 " + q(dir / "in") +
-                     " --out-dir " + q(dir / "out"));
+  const Shell r = sh("MD2TOOL_IMAGEIO=" + q(dir / "missing.so") + " '" MD2TOOL_BINARY "' convert -r -j 1 " +
+                     q(dir / "in") + " --out-dir " + q(dir / "out"));
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_FALSE(fs::exists(dir / "out" / "a" / "sample.glb"));
   EXPECT_TRUE(fs::exists(dir / "out" / "b" / "sample.glb")) << r.out;

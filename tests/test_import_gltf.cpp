@@ -17,10 +17,12 @@
 
 namespace {
 
-using nlohmann::json;
 using md2test::Bytes;
+using nlohmann::json;
 
-md2::ImportResult import_bytes(const Bytes& b, const md2::ImportOptions& o = {}) { return md2::import_gltf(b, nullptr, nullptr, o); }
+md2::ImportResult import_bytes(const Bytes& b, const md2::ImportOptions& o = {}) {
+  return md2::import_gltf(b, nullptr, nullptr, o);
+}
 
 // Serves one file: a text glTF's .bin.
 struct Served {
@@ -68,7 +70,8 @@ std::vector<Variant> variants() {
 
 Bytes gltf_bytes(const md2::GltfOutput& out, bool binary) {
   if (binary) return out.glb();
-  return Bytes(reinterpret_cast<const std::byte*>(out.json.data()), reinterpret_cast<const std::byte*>(out.json.data() + out.json.size()));
+  return Bytes(reinterpret_cast<const std::byte*>(out.json.data()),
+               reinterpret_cast<const std::byte*>(out.json.data() + out.json.size()));
 }
 
 TEST(ImportGltf, EveryWriterOptionRoundTripsTheSample) {
@@ -142,7 +145,8 @@ Bytes glb(const json& j, const std::vector<uint8_t>& bin) {
   while (b.size() % 4) b.push_back(0);
   Bytes out(12 + 8 + text.size() + (b.empty() ? 0 : 8 + b.size()));
   auto put = [&](std::size_t at, uint32_t v) { std::memcpy(out.data() + at, &v, 4); };
-  put(0, 0x46546C67u), put(4, 2), put(8, static_cast<uint32_t>(out.size())), put(12, static_cast<uint32_t>(text.size())), put(16, 0x4E4F534Au);
+  put(0, 0x46546C67u), put(4, 2), put(8, static_cast<uint32_t>(out.size())),
+      put(12, static_cast<uint32_t>(text.size())), put(16, 0x4E4F534Au);
   std::memcpy(out.data() + 20, text.data(), text.size());
   if (!b.empty()) {
     put(20 + text.size(), static_cast<uint32_t>(b.size())), put(24 + text.size(), 0x004E4942u);
@@ -166,7 +170,8 @@ struct SkinnedScene {
   json j;
   std::vector<uint8_t> bin;
   std::vector<glm::vec3> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}, {1, 2, 0}};
-  std::vector<glm::vec4> weights{{1, 0, 0, 0}, {1, 0, 0, 0}, {0.5f, 0.5f, 0, 0}, {0.5f, 0.5f, 0, 0}, {0, 1, 0, 0}, {0, 1, 0, 0}};
+  std::vector<glm::vec4> weights{{1, 0, 0, 0},       {1, 0, 0, 0}, {0.5f, 0.5f, 0, 0},
+                                 {0.5f, 0.5f, 0, 0}, {0, 1, 0, 0}, {0, 1, 0, 0}};
 
   SkinnedScene() {
     std::vector<float> p;
@@ -184,25 +189,38 @@ struct SkinnedScene {
     const std::vector<float> rot{0, 0, 0, 1, q1.x, q1.y, q1.z, q1.w};
     const std::size_t o_p = append(bin, p), o_j = append(bin, joints), o_w = append(bin, w), o_ibm = append(bin, ibm),
                       o_i = append(bin, idx), o_t = append(bin, times), o_r = append(bin, rot);
-    auto view = [&](std::size_t at, std::size_t len) { return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}}; };
+    auto view = [&](std::size_t at, std::size_t len) {
+      return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}};
+    };
     j = {{"asset", {{"version", "2.0"}}},
          {"scene", 0},
          {"scenes", {{{"nodes", {0, 2}}}}},
-         {"nodes", {{{"name", "root"}, {"children", {1}}}, {{"name", "arm"}, {"translation", {0, 1, 0}}},
-                    {{"name", "body"}, {"mesh", 0}, {"skin", 0}, {"translation", {50, 50, 50}}}}},
+         {"nodes",
+          {{{"name", "root"}, {"children", {1}}},
+           {{"name", "arm"}, {"translation", {0, 1, 0}}},
+           {{"name", "body"}, {"mesh", 0}, {"skin", 0}, {"translation", {50, 50, 50}}}}},
          {"skins", {{{"joints", {0, 1}}, {"inverseBindMatrices", 3}}}},
-         {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}, {"indices", 4}}}}}}},
-         {"animations", {{{"name", "bend"}, {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}},
-                          {"samplers", {{{"input", 5}, {"output", 6}, {"interpolation", "LINEAR"}}}}}}},
+         {"meshes",
+          {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}, {"indices", 4}}}}}}},
+         {"animations",
+          {{{"name", "bend"},
+            {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "rotation"}}}}}},
+            {"samplers", {{{"input", 5}, {"output", 6}, {"interpolation", "LINEAR"}}}}}}},
          {"accessors",
-          {{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 2, 0}}},
+          {{{"bufferView", 0},
+            {"componentType", 5126},
+            {"count", 6},
+            {"type", "VEC3"},
+            {"min", {0, 0, 0}},
+            {"max", {1, 2, 0}}},
            {{"bufferView", 1}, {"componentType", 5121}, {"count", 6}, {"type", "VEC4"}},
            {{"bufferView", 2}, {"componentType", 5126}, {"count", 6}, {"type", "VEC4"}},
            {{"bufferView", 3}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}},
            {{"bufferView", 4}, {"componentType", 5123}, {"count", 12}, {"type", "SCALAR"}},
            {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
            {{"bufferView", 6}, {"componentType", 5126}, {"count", 2}, {"type", "VEC4"}}}},
-         {"bufferViews", {view(o_p, 72), view(o_j, 24), view(o_w, 96), view(o_ibm, 128), view(o_i, 24), view(o_t, 8), view(o_r, 32)}},
+         {"bufferViews",
+          {view(o_p, 72), view(o_j, 24), view(o_w, 96), view(o_ibm, 128), view(o_i, 24), view(o_t, 8), view(o_r, 32)}},
          {"buffers", {{{"byteLength", 0}}}}};
     while (bin.size() % 4) bin.push_back(0);
     j["buffers"][0]["byteLength"] = bin.size();
@@ -233,7 +251,8 @@ TEST(ImportGltf, SkinnedMeshFollowsLinearBlendSkinning) {
       const glm::mat4 skin = s.weights[v].x * j0 + s.weights[v].y * j1;
       const glm::vec3 g = glm::vec3(skin * glm::vec4(s.positions[v], 1.0f));
       const glm::vec3 quake(g.z, g.x, g.y);
-      for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.mesh->frames[f].positions[v][k], quake[k], 1e-5f) << "frame " << f << " vertex " << v;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(r.mesh->frames[f].positions[v][k], quake[k], 1e-5f) << "frame " << f << " vertex " << v;
     }
   }
   const md2::BuildResult b = md2::build_model(*r.mesh, {});
@@ -264,14 +283,16 @@ md2::Code code_of(const Bytes& b, int* calls = nullptr) {
 }
 
 TEST(ImportGltf, UriEscapesAreRefusedBeforeAnyRead) {
-  for (const char* uri : {"../outside.bin", "/etc/passwd", "sub/../../outside.bin", "%2e%2e/outside.bin", "file:///etc/passwd",
-                          "http://example.com/x.bin", "C:\\x.bin"}) {
+  for (const char* uri : {"../outside.bin", "/etc/passwd", "sub/../../outside.bin", "%2e%2e/outside.bin",
+                          "file:///etc/passwd", "http://example.com/x.bin", "C:\\x.bin"}) {
     SCOPED_TRACE(uri);
     SkinnedScene s;
     s.j["buffers"][0]["uri"] = uri;
     const std::string text = s.j.dump();
     int calls = -1;
-    EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size())), &calls),
+    EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()),
+                            reinterpret_cast<const std::byte*>(text.data() + text.size())),
+                      &calls),
               md2::Code::IMPORT_URI_REFUSED);
     EXPECT_EQ(calls, 0);
   }
@@ -282,7 +303,9 @@ TEST(ImportGltf, AMissingBufferIsAskedForAndReported) {
   s.j["buffers"][0]["uri"] = "model.bin";
   const std::string text = s.j.dump();
   int calls = 0;
-  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size())), &calls),
+  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()),
+                          reinterpret_cast<const std::byte*>(text.data() + text.size())),
+                    &calls),
             md2::Code::IMPORT_RESOURCE_MISSING);
   EXPECT_EQ(calls, 1);
 }
@@ -377,7 +400,8 @@ TEST(ImportCli, GlbToMd2WritesTheModelAndItsSkinThatEveryEngineLoads) {
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::DecodeResult d = md2::decode(md2test::read_bytes(out));
   ASSERT_TRUE(d.ok());
-  for (const md2::EngineVerdict& e : d.engines) EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
+  for (const md2::EngineVerdict& e : d.engines)
+    EXPECT_EQ(e.outcome, md2::EngineOutcome::loads) << e.engine << ": " << e.reason;
   ASSERT_EQ(d.model->skins.size(), 1u);
   EXPECT_EQ(d.model->skins[0], "models/robot/tris.pcx");
   const md2::ImageResult skin = md2::decode_image(md2test::read_bytes(out.parent_path() / "tris.pcx"));
@@ -386,7 +410,8 @@ TEST(ImportCli, GlbToMd2WritesTheModelAndItsSkinThatEveryEngineLoads) {
   const md2::Model original = *md2::decode(md2test::read_bytes(dir / "sample.md2")).model;
   md2test::expect_same_model(original, *d.model, 1.0);
   // The skin's colours are the nearest palette colours of the sample's own skin.
-  const md2::RgbaImage want = md2::to_rgba(md2::quantize_to_palette(md2::to_rgba(md2::make_sample().skin), md2::quake2_palette(), false));
+  const md2::RgbaImage want =
+      md2::to_rgba(md2::quantize_to_palette(md2::to_rgba(md2::make_sample().skin), md2::quake2_palette(), false));
   EXPECT_EQ(skin.image->pixels, want.pixels);
 }
 
@@ -395,8 +420,9 @@ TEST(ImportCli, SkinFormatsSizesAndPaths) {
   md2test::write_sample(dir);
   ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
   fs::create_directories(dir / "out");
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "m.md2").string(), "--skin-format",
-                                                 "png", "--skin-size", "64x32", "--skin-path", "models/x/skin.png"});
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "m.md2").string(), "--skin-format",
+                        "png", "--skin-size", "64x32", "--skin-path", "models/x/skin.png"});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::Model m = *md2::decode(md2test::read_bytes(dir / "out" / "m.md2")).model;
   EXPECT_EQ(m.skins.at(0), "models/x/skin.png");
@@ -405,9 +431,16 @@ TEST(ImportCli, SkinFormatsSizesAndPaths) {
   const md2::ImageResult png = md2::decode_image(md2test::read_bytes(dir / "out" / "skin.png"));
   ASSERT_TRUE(png.image);
   EXPECT_EQ(png.image->width, 64u);
-  EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-size", "0x3"}).code, 1);
+  EXPECT_EQ(
+      md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-size", "0x3"})
+          .code,
+      1);
   for (const char* bad : {"../skin.pcx", "/abs/skin.pcx", "models/..", "models/x/"})
-    EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-path", bad}).code, 1) << bad;
+    EXPECT_EQ(
+        md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "t.md2").string(), "--skin-path", bad})
+            .code,
+        1)
+        << bad;
   EXPECT_FALSE(fs::exists(dir / "t.md2"));
   EXPECT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "t.md2").string()}).code, 1);
 }
@@ -424,14 +457,16 @@ TEST(ImportCli, ALinkOutOfTheFolderIsRefusedAndNothingIsWritten) {
   std::ofstream(dir / "in" / "model.gltf") << out.json;
   md2test::write_bytes(outside / "model.bin", out.bin);
   fs::create_symlink(outside / "model.bin", dir / "in" / "model.bin");
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()});
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_URI_REFUSED]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "m.md2"));
   // The same file beside it is read.
   fs::remove(dir / "in" / "model.bin");
   md2test::write_bytes(dir / "in" / "model.bin", out.bin);
-  EXPECT_EQ(md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()}).code, 0);
+  EXPECT_EQ(md2test::run_cli({"convert", (dir / "in" / "model.gltf").string(), "-o", (dir / "m.md2").string()}).code,
+            0);
 }
 
 TEST(ImportCli, ObjSequenceBakesBackToTheSameVertices) {
@@ -439,13 +474,20 @@ TEST(ImportCli, ObjSequenceBakesBackToTheSameVertices) {
   md2test::write_sample(dir);
   // MD2 -> OBJ sequence -> MD2 -> OBJ sequence at the keyframe rate: the same vertices.
   fs::create_directories(dir / "a");
-  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "--all-frames", "-o", (dir / "a" / "m.obj").string()}).code, 0);
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "a" / "m_0000.obj").string(), "-o", (dir / "m.md2").string()});
+  ASSERT_EQ(
+      md2test::run_cli({"convert", (dir / "sample.md2").string(), "--all-frames", "-o", (dir / "a" / "m.obj").string()})
+          .code,
+      0);
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", (dir / "a" / "m_0000.obj").string(), "-o", (dir / "m.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::Model back = *md2::decode(md2test::read_bytes(dir / "m.md2")).model;
   const md2::Model original = *md2::decode(md2test::read_bytes(dir / "sample.md2")).model;
   ASSERT_EQ(back.frames.size(), original.frames.size());
-  ASSERT_EQ(md2test::run_cli({"bake-frames", (dir / "m.md2").string(), "--rate", "10", "--clips", "none", "--out-dir", (dir / "b").string()}).code, 0);
+  ASSERT_EQ(md2test::run_cli({"bake-frames", (dir / "m.md2").string(), "--rate", "10", "--clips", "none", "--out-dir",
+                              (dir / "b").string()})
+                .code,
+            0);
   std::vector<fs::path> objs;
   for (const auto& e : fs::recursive_directory_iterator(dir / "b"))
     if (e.path().extension() == ".obj") objs.push_back(e.path());
@@ -486,14 +528,16 @@ md2::Model dense_grid(uint16_t n) {
   f.scale = {1, 1, 1};
   for (uint16_t y = 0; y < n; ++y)
     for (uint16_t x = 0; x < n; ++x) {
-      f.verts.push_back({{static_cast<uint8_t>(x * 5), static_cast<uint8_t>(y * 5), static_cast<uint8_t>((x * y) % 50)}, 0});
+      f.verts.push_back(
+          {{static_cast<uint8_t>(x * 5), static_cast<uint8_t>(y * 5), static_cast<uint8_t>((x * y) % 50)}, 0});
       m.st.push_back({static_cast<int16_t>(x), static_cast<int16_t>(y)});
     }
   m.frames = {f};
   for (int copy = 0; copy < 2; ++copy)
     for (uint16_t y = 0; y + 1 < n; ++y)
       for (uint16_t x = 0; x + 1 < n; ++x) {
-        const uint16_t a = static_cast<uint16_t>(y * n + x), b = static_cast<uint16_t>(a + 1), c = static_cast<uint16_t>(a + n), d = static_cast<uint16_t>(c + 1);
+        const uint16_t a = static_cast<uint16_t>(y * n + x), b = static_cast<uint16_t>(a + 1),
+                       c = static_cast<uint16_t>(a + n), d = static_cast<uint16_t>(c + 1);
         m.tris.push_back({{a, c, b}, {a, c, b}});
         m.tris.push_back({{b, c, d}, {b, c, d}});
       }
@@ -506,7 +550,8 @@ md2::Model dense_grid(uint16_t n) {
 // only), a --palette that is not one is an error, and --strict makes a broken colormap.pcx one.
 md2::Palette odd_palette() {
   md2::Palette p{};
-  for (std::size_t i = 0; i < 256; ++i) p[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i / 2)};
+  for (std::size_t i = 0; i < 256; ++i)
+    p[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i / 2)};
   return p;
 }
 
@@ -517,9 +562,11 @@ TEST(ImportCli, TheSkinPaletteIsTheGameFoldersOneFromItsPak) {
   md2::IndexedImage colormap{2, 2, {0, 1, 2, 3}, odd_palette()};
   fs::create_directories(dir / "game");
   fs::create_directories(dir / "out");
-  md2test::write_bytes(dir / "game" / "pak0.pak", md2test::make_pak({{"pics/colormap.pcx", md2::encode_pcx(colormap)}}));
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "tris.md2").string(),
-                                                 "--game-dir", (dir / "game").string()});
+  md2test::write_bytes(dir / "game" / "pak0.pak",
+                       md2test::make_pak({{"pics/colormap.pcx", md2::encode_pcx(colormap)}}));
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "out" / "tris.md2").string(), "--game-dir",
+                        (dir / "game").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   md2test::Bytes pcx = md2test::read_bytes(dir / "out" / "tris.pcx");
   for (std::size_t i = 0; i < 256; ++i)
@@ -532,17 +579,19 @@ TEST(ImportCli, ABadPaletteIsAnErrorAndStrictRefusesABrokenColormap) {
   md2test::write_sample(dir);
   ASSERT_EQ(md2test::run_cli({"convert", "-q", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
   std::ofstream(dir / "not.pal") << "not a palette";
-  md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "a.md2").string(), "--palette",
-                                           (dir / "not.pal").string()});
+  md2test::CliResult r = md2test::run_cli(
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "a.md2").string(), "--palette", (dir / "not.pal").string()});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("error[PALETTE_BAD]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "a.md2"));
   fs::create_directories(dir / "game" / "pics");
   std::ofstream(dir / "game" / "pics" / "colormap.pcx") << "broken";
-  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "b.md2").string(), "--game-dir", (dir / "game").string()});
+  r = md2test::run_cli(
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "b.md2").string(), "--game-dir", (dir / "game").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning[PALETTE_BAD]"), std::string::npos) << r.err;
-  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "c.md2").string(), "--game-dir", (dir / "game").string(), "--strict"});
+  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "c.md2").string(), "--game-dir",
+                        (dir / "game").string(), "--strict"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("error[PALETTE_BAD]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "c.md2"));
@@ -552,8 +601,10 @@ TEST(ImportCli, ABadPaletteIsAnErrorAndStrictRefusesABrokenColormap) {
 TEST(ImportCli, JsonCountsEachWarningOnce) {
   const fs::path dir = md2test::temp_dir();
   const md2::Model tiny = md2test::tiny_model();
-  md2test::write_bytes(dir / "plain.glb", md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
-  const md2test::CliResult r = md2test::run_cli({"convert", "--json", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
+  md2test::write_bytes(dir / "plain.glb",
+                       md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", "--json", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   std::size_t printed = 0;
   for (std::size_t at = r.err.find("warning["); at != std::string::npos; at = r.err.find("warning[", at + 1)) ++printed;
@@ -568,15 +619,20 @@ TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
   const fs::path dir = md2test::temp_dir();
   md2test::write_sample(dir);
   ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
-  md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
+  md2test::CliResult r = md2test::run_cli(
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: quake2 would not draw it: quake2: refuses: has a skin taller than 480"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("warning[IMPORT_ENGINE_WARNS]: quake2 would not draw it: quake2: refuses: has a skin taller than 480"),
+      std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("warning[IMPORT_ENGINE_WARNS]: yamagi would not draw it"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("q2pro would not"), std::string::npos) << r.err;
   const md2::DecodeResult d = md2::decode(md2test::read_bytes(dir / "tall.md2"));
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d.header.skinheight, 512);
-  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "strict.md2").string(), "--skin-size", "256x512", "--strict"});
+  r = md2test::run_cli(
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "strict.md2").string(), "--skin-size", "256x512", "--strict"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_WARNS]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "strict.md2"));
@@ -587,8 +643,10 @@ TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
 TEST(ImportCli, WhatNoEngineDrawsIsRefusedAndNothingIsWritten) {
   const fs::path dir = md2test::temp_dir();
   const md2::Model grid = dense_grid(50);
-  md2test::write_bytes(dir / "grid.glb", md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
-  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
+  md2test::write_bytes(dir / "grid.glb",
+                       md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
+  const md2test::CliResult r =
+      md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_REFUSES]"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("q2pro: refuses: Too many tris"), std::string::npos) << r.err;  // 9604 > 6144, checked first
@@ -608,32 +666,49 @@ Bytes morph_scene(const std::string& interpolation, bool sparse_target = false) 
   std::vector<uint8_t> bin;
   const std::vector<float> pos{0, 0, 0, 1, 0, 0, 0, 1, 0}, delta{1, 0, 0, 1, 0, 0, 1, 0, 0}, times{0, 1};
   // CUBICSPLINE: in-tangent, value, out-tangent per key; key 0's out-tangent is 2.
-  const std::vector<float> w = interpolation == "CUBICSPLINE" ? std::vector<float>{0, 0, 2, 0, 1, 0} : std::vector<float>{0, 1};
+  const std::vector<float> w =
+      interpolation == "CUBICSPLINE" ? std::vector<float>{0, 0, 2, 0, 1, 0} : std::vector<float>{0, 1};
   const std::size_t o_p = append(bin, pos), o_d = append(bin, delta), o_t = append(bin, times), o_w = append(bin, w);
-  auto view = [&](std::size_t at, std::size_t len) { return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}}; };
+  auto view = [&](std::size_t at, std::size_t len) {
+    return json{{"buffer", 0}, {"byteOffset", at}, {"byteLength", len}};
+  };
   json target = {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"bufferView", 1}};
   if (sparse_target) {  // the same delta as a sparse accessor over zeros: indices 0, 1, 2
     const std::vector<uint16_t> idx{0, 1, 2};
     const std::size_t o_i = append(bin, idx);
-    target = {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
-              {"sparse", {{"count", 3}, {"indices", {{"bufferView", 4}, {"componentType", 5123}}}, {"values", {{"bufferView", 1}}}}}};
+    target = {
+        {"componentType", 5126},
+        {"count", 3},
+        {"type", "VEC3"},
+        {"sparse",
+         {{"count", 3}, {"indices", {{"bufferView", 4}, {"componentType", 5123}}}, {"values", {{"bufferView", 1}}}}}};
     (void)o_i;
   }
   json views = {view(o_p, 36), view(o_d, 36), view(o_t, 8), view(o_w, w.size() * 4)};
   if (sparse_target) views.push_back(view(bin.size() - 6, 6));
   while (bin.size() % 4) bin.push_back(0);
-  json j = {{"asset", {{"version", "2.0"}}},
-            {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"mesh", 0}}}},
-            {"meshes", {{{"name", "tri"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}}}},
-            {"animations", {{{"name", "grow"}, {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}},
-                             {"samplers", {{{"input", 2}, {"output", 3}, {"interpolation", interpolation}}}}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                           target,
-                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
-                           {{"bufferView", 3}, {"componentType", 5126}, {"count", w.size()}, {"type", "SCALAR"}}}},
-            {"bufferViews", views},
-            {"buffers", {{{"byteLength", bin.size()}}}}};
+  json j = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes",
+       {{{"name", "tri"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}}}},
+      {"animations",
+       {{{"name", "grow"},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}},
+         {"samplers", {{{"input", 2}, {"output", 3}, {"interpolation", interpolation}}}}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {1, 1, 0}}},
+        target,
+        {{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+        {{"bufferView", 3}, {"componentType", 5126}, {"count", w.size()}, {"type", "SCALAR"}}}},
+      {"bufferViews", views},
+      {"buffers", {{{"byteLength", bin.size()}}}}};
   return glb(j, bin);
 }
 
@@ -717,7 +792,8 @@ TEST(ImportGltf, DeepNestingIsRefusedBeforeTinygltfRecurses) {
   std::string text = s.j.dump();
   const std::string deep = std::string(30000, '[') + std::string(30000, ']');
   text.insert(1, "\"extras\":" + deep + ",");
-  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size()))),
+  EXPECT_EQ(code_of(Bytes(reinterpret_cast<const std::byte*>(text.data()),
+                          reinterpret_cast<const std::byte*>(text.data() + text.size()))),
             md2::Code::IMPORT_PARSE);
 }
 
@@ -755,7 +831,10 @@ TEST(ImportBuild, ClipNamesComeBackAsTheirClips) {
   m.texcoords = {{0, 0}, {1, 0}, {0, 1}};
   m.indices = {0, 1, 2};
   for (int f = 0; f < 30; ++f) m.frames.push_back({"", {{0, 0, 0}, {1, 0, static_cast<float>(f)}, {0, 1, 0}}, {}});
-  m.clips = {{"ArmatureAction_walk", 0, 11, 10, true}, {"mixamo.com", 12, 19, 10, true}, {"mixamo.com", 20, 24, 10, true}, {"pain1", 25, 29, 10, true}};
+  m.clips = {{"ArmatureAction_walk", 0, 11, 10, true},
+             {"mixamo.com", 12, 19, 10, true},
+             {"mixamo.com", 20, 24, 10, true},
+             {"pain1", 25, 29, 10, true}};
   const md2::BuildResult b = md2::build_model(m, {});
   ASSERT_TRUE(b.model);
   for (const md2::Frame& f : b.model->frames) EXPECT_LE(f.name.size(), 15u) << f.name;

@@ -34,8 +34,8 @@ md2::Diagnostic refusal(const md2::ImportResult& r) {
 
 void expect_near(glm::vec3 got, glm::vec3 want, const char* what) {
   const float tol = 1e-3f * std::max(1.0f, glm::length(want));
-  EXPECT_LE(glm::length(got - want), tol) << what << ": (" << got.x << ", " << got.y << ", " << got.z
-                                          << ") vs (" << want.x << ", " << want.y << ", " << want.z << ")";
+  EXPECT_LE(glm::length(got - want), tol) << what << ": (" << got.x << ", " << got.y << ", " << got.z << ") vs ("
+                                          << want.x << ", " << want.y << ", " << want.z << ")";
 }
 
 md2::ImportOptions with_scale(float scale) {
@@ -73,7 +73,7 @@ TEST(ImportObj, WriteObjFramesReadBackAsTheDecodedMd2) {
   ASSERT_EQ(mesh.frames.size(), 3u);
 
   constexpr int kOrder[3] = {0, 2, 1};  // write_obj's counter-clockwise corners
-  std::size_t k = 0;  // imported triangle
+  std::size_t k = 0;                    // imported triangle
   for (const md2::Triangle& t : m.tris) {
     if (degenerate(t)) continue;
     ASSERT_LE(3 * k + 3, mesh.indices.size());
@@ -197,8 +197,8 @@ TEST(ImportObj, BadValuesAreSyntaxErrors) {
 
 TEST(ImportObj, BadFacesAreSyntaxErrors) {
   const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";  // 5 lines, 40 bytes
-  for (const char* face : {"f 1 2 4\n", "f 0 1 2\n", "f 1 2 -4\n", "f 1/2 2/1 3/1\n", "f 1//2 2//1 3//1\n",
-                           "f 1 2\n", "f\n", "f 1/1/1/1 2 3\n", "f a 2 3\n", "f /1 2 3\n"}) {
+  for (const char* face : {"f 1 2 4\n", "f 0 1 2\n", "f 1 2 -4\n", "f 1/2 2/1 3/1\n", "f 1//2 2//1 3//1\n", "f 1 2\n",
+                           "f\n", "f 1/1/1/1 2 3\n", "f a 2 3\n", "f /1 2 3\n"}) {
     const md2::Diagnostic d = refusal(import_one(head + face));
     EXPECT_EQ(d.code, md2::Code::IMPORT_OBJ_SYNTAX) << face;
     EXPECT_EQ(d.offset, head.size()) << face;
@@ -225,10 +225,10 @@ TEST(ImportObj, FramesMustKeepFacesAndTexcoords) {
     EXPECT_EQ(d.args, (std::vector<std::string>{"b.obj", what})) << b;
   };
   const std::string verts = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 1\n";  // 46 bytes
-  mismatch(verts + "f 1/1 2/1 3/2\n", 0, "its faces");                       // one face fewer
-  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 4/2 3/2\nf 1 2 3\n", 74, "its faces");  // one more
-  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 4/1 3/2\n", 60, "its faces");       // another vt index
-  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 3/2 4/2\n", 60, "its faces");       // other corners
+  mismatch(verts + "f 1/1 2/1 3/2\n", 0, "its faces");                               // one face fewer
+  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 4/2 3/2\nf 1 2 3\n", 74, "its faces");      // one more
+  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 4/1 3/2\n", 60, "its faces");               // another vt index
+  mismatch(verts + "f 1/1 2/1 3/2\nf 2/1 3/2 4/2\n", 60, "its faces");               // other corners
   mismatch("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0.5\nf 1/1 2/1 3/2\nf 2/1 4/2 3/2\n", 48,
            "its texcoords");  // vt 2, first used by the first face
   mismatch(verts + "v 2 2 2\nf 1/1 2/1 3/2\nf 2/1 4/2 3/2\n", 0, "its count of v lines");

@@ -17,10 +17,9 @@ namespace {
 const fs::path kCorpus = MD2_CORPUS_DIR;
 const fs::path kDirty = kCorpus / "netpipe__dirtyquake2";
 
-#define SKIP_WITHOUT_CORPUS()                                                         \
-  if (!fs::exists(kDirty / "pics" / "colormap.pcx"))                                  \
-  GTEST_SKIP() << "../shared/corpus is absent: corpus palette tests skipped (" << kDirty \
-               << ")"
+#define SKIP_WITHOUT_CORPUS()                        \
+  if (!fs::exists(kDirty / "pics" / "colormap.pcx")) \
+  GTEST_SKIP() << "../shared/corpus is absent: corpus palette tests skipped (" << kDirty << ")"
 
 // A width x 3 image whose palette differs from every other palette in these tests, with a run,
 // literals and indices >= 0xC0 (two bytes each); an odd width pads each scanline by a byte.
@@ -28,7 +27,8 @@ md2::IndexedImage small_image(uint32_t width = 6) {
   md2::IndexedImage img;
   img.width = width;
   img.height = 3;
-  for (uint32_t i = 0; i < width * img.height; ++i) img.pixels.push_back(i < 4 ? 7 : static_cast<uint8_t>(i * 37 % 256));
+  for (uint32_t i = 0; i < width * img.height; ++i)
+    img.pixels.push_back(i < 4 ? 7 : static_cast<uint8_t>(i * 37 % 256));
   for (std::size_t i = 0; i < 256; ++i)
     img.palette[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(255 - i), static_cast<uint8_t>(i * 3)};
   return img;
@@ -36,7 +36,8 @@ md2::IndexedImage small_image(uint32_t width = 6) {
 
 md2::Palette grey_palette() {
   md2::Palette p{};
-  for (std::size_t i = 0; i < 256; ++i) p[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(i), static_cast<uint8_t>(i)};
+  for (std::size_t i = 0; i < 256; ++i)
+    p[i] = {static_cast<uint8_t>(i), static_cast<uint8_t>(i), static_cast<uint8_t>(i)};
   return p;
 }
 
@@ -269,11 +270,13 @@ TEST(CorpusPalette, UnmarkedSkinsDecodeWithTheirOwnPalette) {
   SKIP_WITHOUT_CORPUS();
   const md2::Palette colormap = last_768(read_bytes(kDirty / "pics" / "colormap.pcx"));
   const md2::Palette grey = grey_palette();
-  const std::vector<fs::path> skins = {
-      "models/items/ammo/bullets/mgclip/skin.pcx", "models/items/ammo/bullets/mgclip/skin2.pcx",
-      "models/lag/blood/fire.pcx",                 "models/lag/blood/green.pcx",
-      "models/lag/blood/lavender.pcx",             "models/lag/blood/red.pcx",
-      "models/lag/blood/yellow.pcx"};
+  const std::vector<fs::path> skins = {"models/items/ammo/bullets/mgclip/skin.pcx",
+                                       "models/items/ammo/bullets/mgclip/skin2.pcx",
+                                       "models/lag/blood/fire.pcx",
+                                       "models/lag/blood/green.pcx",
+                                       "models/lag/blood/lavender.pcx",
+                                       "models/lag/blood/red.pcx",
+                                       "models/lag/blood/yellow.pcx"};
   for (const fs::path& skin : skins) {
     SCOPED_TRACE(skin.string());
     const Bytes b = read_bytes(kDirty / skin);

@@ -41,7 +41,8 @@ struct Player {
 
 // players/hero/: tris.md2 naming its skin with Windows separators, weapon.md2, three skins
 // (ctf_b has no palette), two icons and weapon.pcx.
-Player write_player(const fs::path& root, int weapon_frames = -1, const std::string& skin = "players\\hero\\ctf_r.pcx") {
+Player write_player(const fs::path& root, int weapon_frames = -1,
+                    const std::string& skin = "players\\hero\\ctf_r.pcx") {
   const md2::Sample s = md2::make_sample();
   Player p{root / "players" / "hero", s.model, s.weapon};
   fs::create_directories(p.dir);
@@ -57,7 +58,6 @@ Player write_player(const fs::path& root, int weapon_frames = -1, const std::str
   write_bytes(p.dir / "weapon.pcx", pcx(flat(kGreen)));
   return p;
 }
-
 
 Rgb image_pixel(const Gltf& g, int image) {
   const md2::RgbaImage img = glb_image(g, image);
@@ -130,7 +130,6 @@ uint32_t body_frame(const md2::Clip& c, std::size_t key) {
   return c.first + static_cast<uint32_t>(key % (c.last - c.first + 1));
 }
 
-
 }  // namespace
 
 TEST(Player, FolderConvertsToOneGltfWithItsWeaponInStepAndEverySkinAsAVariant) {
@@ -171,7 +170,8 @@ TEST(Player, TrisMd2NamedAloneBringsItsFolderAndNoWeaponLeavesItOut) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(a.err.find("SKIN_NOT_FOUND"), std::string::npos) << a.err;
   EXPECT_EQ(Gltf::from_glb(read_bytes(dir / "a.glb")).j["meshes"].size(), 2u);
-  EXPECT_EQ(variant_names(Gltf::from_glb(read_bytes(dir / "a.glb"))), (std::vector<std::string>{"hero", "ctf_b", "ctf_r"}));
+  EXPECT_EQ(variant_names(Gltf::from_glb(read_bytes(dir / "a.glb"))),
+            (std::vector<std::string>{"hero", "ctf_b", "ctf_r"}));
   const CliResult r = run_cli({"convert", p.dir.string(), "--no-weapon", "-o", (dir / "b.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "b.glb"));
@@ -184,7 +184,8 @@ TEST(Player, AWeaponWithFewerFramesWarnsAndHoldsItsLast) {
   const Player p = write_player(dir, 6);
   const CliResult r = run_cli({"convert", p.dir.string(), "-o", (dir / "x.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning[PLAYER_WEAPON_FRAMES]: the weapon has 6 frames and the body 19"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning[PLAYER_WEAPON_FRAMES]: the weapon has 6 frames and the body 19"), std::string::npos)
+      << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "x.glb"));
   const std::vector<md2::Clip> clips = md2::make_clips(p.body, md2::ClipMode::automatic);
   expect_node_follows(g, 1, p.weapon, clips,
@@ -210,7 +211,8 @@ TEST(Player, InsideAPakByFolderAddress) {
     files.push_back({"players/hero/" + e.path().filename().string(), read_bytes(e.path())});
   std::sort(files.begin(), files.end(), [](const PakFile& a, const PakFile& b) { return a.name < b.name; });
   write_bytes(dir / "pak0.pak", make_pak(files));
-  const CliResult r = run_cli({"convert", (dir / "pak0.pak").string() + ":players/hero/", "--out-dir", (dir / "out").string()});
+  const CliResult r =
+      run_cli({"convert", (dir / "pak0.pak").string() + ":players/hero/", "--out-dir", (dir / "out").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(file_tree(dir / "out"), (std::vector<std::string>{"players/hero/tris.glb"}));
   const Gltf g = Gltf::from_glb(read_bytes(dir / "out/players/hero/tris.glb"));
@@ -223,7 +225,8 @@ TEST(Player, InfoListsBodyWeaponSkinsAndIcons) {
   const Player p = write_player(dir);
   const CliResult t = run_cli({"info", (p.dir / "tris.md2").string()});
   ASSERT_EQ(t.code, 0) << t.err;
-  EXPECT_NE(t.out.find("player hero: body tris.md2, weapon weapon.md2, weapon skin weapon.pcx"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("player hero: body tris.md2, weapon weapon.md2, weapon skin weapon.pcx"), std::string::npos)
+      << t.out;
   EXPECT_NE(t.out.find("skins (3): ctf_b.pcx ctf_r.pcx hero.pcx"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("icons (2): ctf_b_i.pcx hero_i.pcx"), std::string::npos) << t.out;
   const CliResult j = run_cli({"info", "--json", (p.dir / "tris.md2").string()});
@@ -251,7 +254,9 @@ TEST(Skins, BackslashNamesRepeatedNamesAndGuesses) {
   EXPECT_EQ(g.j["materials"].size(), 1u);
   EXPECT_FALSE(g.j.contains("extensions"));
   std::size_t dups = 0;
-  for (std::size_t at = r.err.find("SKIN_DUPLICATE"); at != std::string::npos; at = r.err.find("SKIN_DUPLICATE", at + 1)) ++dups;
+  for (std::size_t at = r.err.find("SKIN_DUPLICATE"); at != std::string::npos;
+       at = r.err.find("SKIN_DUPLICATE", at + 1))
+    ++dups;
   EXPECT_EQ(dups, 2u) << r.err;
 
   // No name: the one image that starts with the model's stem (faerie2 beside faerie), never
@@ -284,19 +289,24 @@ TEST(GameDir, PaletteLessSkinTakesTheGameFoldersColormapOrTheBuiltInPalette) {
   write_bytes(dir / "game/pics/colormap.pcx", md2::encode_pcx(colormap));
   write_bytes(dir / "game/models/items/box/tris.md2", md2::encode(m));
   write_bytes(dir / "game/models/items/box/skin.pcx", pcx(flat(kRed), false));
-  const CliResult r = run_cli({"convert", "-v", (dir / "game/models/items/box/tris.md2").string(), "-o", (dir / "a.glb").string()});
+  const CliResult r =
+      run_cli({"convert", "-v", (dir / "game/models/items/box/tris.md2").string(), "-o", (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("(skin names match the model's path, and it holds pics/ or pak*.pak)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(skin names match the model's path, and it holds pics/ or pak*.pak)"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("colormap.pcx"), std::string::npos) << r.err;
   EXPECT_EQ(material_colour(Gltf::from_glb(read_bytes(dir / "a.glb")), 0), (Rgb{90, 60, 30}));
-  const auto info = nlohmann::json::parse(run_cli({"info", "--json", (dir / "game/models/items/box/tris.md2").string()}).out);
+  const auto info =
+      nlohmann::json::parse(run_cli({"info", "--json", (dir / "game/models/items/box/tris.md2").string()}).out);
   EXPECT_EQ(info["game_dir"]["reason"], "skin names match the model's path, and it holds pics/ or pak*.pak");
   // --palette wins over the colormap.
   Bytes raw(768, std::byte{0});
   raw[3] = std::byte{7}, raw[4] = std::byte{8}, raw[5] = std::byte{9};
   write_bytes(dir / "my.pal", raw);
-  ASSERT_EQ(run_cli({"convert", (dir / "game/models/items/box/tris.md2").string(), "--palette", (dir / "my.pal").string(), "-o",
-                     (dir / "p.glb").string()}).code, 0);
+  ASSERT_EQ(run_cli({"convert", (dir / "game/models/items/box/tris.md2").string(), "--palette",
+                     (dir / "my.pal").string(), "-o", (dir / "p.glb").string()})
+                .code,
+            0);
   EXPECT_EQ(material_colour(Gltf::from_glb(read_bytes(dir / "p.glb")), 0), (Rgb{7, 8, 9}));
   // Alone: the built-in palette.
   fs::create_directories(dir / "alone");
@@ -318,7 +328,8 @@ TEST(GameDir, APakInTheGameFolderHoldsTheColormap) {
   write_bytes(dir / "baseq2/pak0.pak", make_pak({{"pics/colormap.pcx", md2::encode_pcx(colormap)}}));
   write_bytes(dir / "baseq2/models/thing/tris.md2", md2::encode(m));
   write_bytes(dir / "baseq2/models/thing/skin.pcx", pcx(flat(kRed), false));
-  const CliResult r = run_cli({"convert", "-v", (dir / "baseq2/models/thing/tris.md2").string(), "-o", (dir / "a.glb").string()});
+  const CliResult r =
+      run_cli({"convert", "-v", (dir / "baseq2/models/thing/tris.md2").string(), "-o", (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("(holds pics/ or pak*.pak)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("pak0.pak:pics/colormap.pcx"), std::string::npos) << r.err;
@@ -347,13 +358,16 @@ TEST(RenderPlayer, TheWeaponIsDrawnWithTheBodyAndTheVariantsSheetHasACellPerSkin
   ASSERT_EQ(run_cli({"make-sample", "--player", "-q", "-o", dir.string()}).code, 0);
   const fs::path robot = dir / "players/robot";
   write_bytes(dir / "flat.pcx", pcx(flat({200, 60, 60})));  // the body in one colour, no green
-  const CliResult r = run_cli({"render-thumbnail", robot.string(), "--skin", (dir / "flat.pcx").string(), "--yaw", "-60", "-o",
-                               (dir / "with.png").string()});
+  const CliResult r = run_cli({"render-thumbnail", robot.string(), "--skin", (dir / "flat.pcx").string(), "--yaw",
+                               "-60", "-o", (dir / "with.png").string()});
   if (r.code == 3) GTEST_SKIP() << "no OpenGL context: " << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
-  ASSERT_EQ(run_cli({"render-thumbnail", robot.string(), "--skin", (dir / "flat.pcx").string(), "--yaw", "-60", "--no-weapon",
-                     "-o", (dir / "without.png").string()}).code, 0);
-  const std::size_t with = green_pixels(read_png(dir / "with.png")), without = green_pixels(read_png(dir / "without.png"));
+  ASSERT_EQ(run_cli({"render-thumbnail", robot.string(), "--skin", (dir / "flat.pcx").string(), "--yaw", "-60",
+                     "--no-weapon", "-o", (dir / "without.png").string()})
+                .code,
+            0);
+  const std::size_t with = green_pixels(read_png(dir / "with.png")),
+                    without = green_pixels(read_png(dir / "without.png"));
   EXPECT_GT(with, 100u);
   EXPECT_EQ(without, 0u);
 
@@ -363,7 +377,8 @@ TEST(RenderPlayer, TheWeaponIsDrawnWithTheBodyAndTheVariantsSheetHasACellPerSkin
   const md2::RgbaImage sheet = read_png(dir / "variants.png");
   EXPECT_EQ(sheet.width, 128u);  // three skins: two columns, two rows
   EXPECT_EQ(sheet.height, 128u);
-  const CliResult v = run_cli({"render-thumbnail", robot.string(), "--variant", "nosuch", "-o", (dir / "v.png").string()});
+  const CliResult v =
+      run_cli({"render-thumbnail", robot.string(), "--variant", "nosuch", "-o", (dir / "v.png").string()});
   EXPECT_EQ(v.code, 1);
   EXPECT_NE(v.err.find("the skins are robot, ctf_b, ctf_r"), std::string::npos) << v.err;
 }
@@ -395,13 +410,13 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-
 }  // namespace
 
 TEST(CorpusSkins, PcxPalettesWithoutTheMarkerAreTheFilesOwn) {
   NEED_CORPUS();
   const fs::path dir = temp_dir();
-  for (const auto& [model, skins] : {std::pair{kNetpipe / kMgclip / "tris.md2", 2u}, std::pair{kNetpipe / "models/lag/blood/bpool.md2", 5u}}) {
+  for (const auto& [model, skins] :
+       {std::pair{kNetpipe / kMgclip / "tris.md2", 2u}, std::pair{kNetpipe / "models/lag/blood/bpool.md2", 5u}}) {
     const Converted c = convert(model, dir / "x.glb");
     ASSERT_EQ(c.cli.code, 0) << c.cli.err;
     EXPECT_EQ(c.cli.err.find("IMAGE_PCX_NO_PALETTE"), std::string::npos) << c.cli.err;
@@ -431,7 +446,8 @@ TEST(CorpusSkins, CutPalettesComeFromTheGameFoldersColormapOrTheBuiltInOne) {
   fs::copy_file(kNetpipe / "pics/colormap.pcx", dir / "game/pics/colormap.pcx");
   const Converted game = convert(dir / "game" / kMgclip / "tris.md2", dir / "game.glb");
   ASSERT_EQ(game.cli.code, 0) << game.cli.err;
-  EXPECT_EQ(count(game.cli.err, "decoded with the palette of " + (dir / "game/pics/colormap.pcx").string()), 2u) << game.cli.err;
+  EXPECT_EQ(count(game.cli.err, "decoded with the palette of " + (dir / "game/pics/colormap.pcx").string()), 2u)
+      << game.cli.err;
   // Alone: the built-in Quake 2 palette.
   cut_copy(dir / "alone");
   const Converted alone = convert(dir / "alone/tris.md2", dir / "alone.glb");
@@ -482,7 +498,8 @@ TEST(Player, BakeFramesBakesTheWeaponBesideTheBody) {
   const fs::path dir = temp_dir();
   const Player p = write_player(dir);
   // MD2: weapon_baked.md2 beside the body's, frame for frame.
-  ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "--rate", "30", "-o", (dir / "md2/tris_baked.md2").string()}).code, 0);
+  ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "--rate", "30", "-o", (dir / "md2/tris_baked.md2").string()}).code,
+            0);
   const md2::DecodeResult body = md2::decode(read_bytes(dir / "md2/tris_baked.md2"));
   const md2::DecodeResult weapon = md2::decode(read_bytes(dir / "md2/weapon_baked.md2"));
   ASSERT_TRUE(body.ok() && weapon.ok());
@@ -492,7 +509,10 @@ TEST(Player, BakeFramesBakesTheWeaponBesideTheBody) {
   ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "--rate", "30", "-o", (dir / "flip.glb").string()}).code, 0);
   EXPECT_EQ(Gltf::from_glb(read_bytes(dir / "flip.glb")).j["meshes"].size(), 2u);
   // OBJ: <stem>_weapon_<clip>_NNNN.obj beside <stem>_<clip>_NNNN.obj.
-  ASSERT_EQ(run_cli({"bake-frames", p.dir.string(), "--rate", "30", "--clip", "stand", "--out-dir", (dir / "obj").string()}).code, 0);
+  ASSERT_EQ(
+      run_cli({"bake-frames", p.dir.string(), "--rate", "30", "--clip", "stand", "--out-dir", (dir / "obj").string()})
+          .code,
+      0);
   const std::vector<std::string> files = file_tree(dir / "obj");
   const auto has = [&](const std::string& f) { return std::find(files.begin(), files.end(), f) != files.end(); };
   // (A folder's model is named by its path below that folder: tris.)
@@ -538,7 +558,8 @@ TEST(Skins, ASkinNameCannotMakeAnAncestorAGameFolder) {
   m.skins = {"downloads/evil/x.pcx", "Pictures/secret.pcx"};
   write_bytes(dir / "home/downloads/evil/evil.md2", md2::encode(m));
   write_bytes(dir / "home/Pictures/secret.pcx", pcx(flat(kRed)));
-  const CliResult r = run_cli({"convert", "-v", (dir / "home/downloads/evil/evil.md2").string(), "-o", (dir / "e.glb").string()});
+  const CliResult r =
+      run_cli({"convert", "-v", (dir / "home/downloads/evil/evil.md2").string(), "-o", (dir / "e.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("game folder none found"), std::string::npos) << r.err;
   EXPECT_FALSE(Gltf::from_glb(read_bytes(dir / "e.glb")).j.contains("images")) << r.err;
@@ -577,7 +598,8 @@ TEST(GameDir, ABadPaletteIsReportedOnceAndStrictFailsOnIt) {
   EXPECT_FALSE(fs::exists(dir / "y.glb"));
   // A --palette that is not one fails the input.
   write_bytes(dir / "bad.pal", Bytes(10, std::byte{0}));
-  const CliResult b = run_cli({"convert", model, "--palette", (dir / "bad.pal").string(), "-o", (dir / "z.glb").string()});
+  const CliResult b =
+      run_cli({"convert", model, "--palette", (dir / "bad.pal").string(), "-o", (dir / "z.glb").string()});
   EXPECT_EQ(b.code, 2) << b.err;
   EXPECT_NE(b.err.find("error[PALETTE_BAD]"), std::string::npos) << b.err;
   EXPECT_FALSE(fs::exists(dir / "z.glb"));

@@ -16,8 +16,8 @@ md2::RgbaImage image_of(uint32_t colours, bool alpha, uint32_t w = 61, uint32_t 
   for (uint32_t i = 0; i < w * h; ++i) {
     state = state * 1103515245u + 12345u;
     const uint32_t k = i < colours ? i : (state >> 8) % colours;  // every colour at least once
-    img.pixels.insert(img.pixels.end(), {static_cast<uint8_t>(k), static_cast<uint8_t>(k >> 8), static_cast<uint8_t>(k * 7),
-                                         static_cast<uint8_t>(alpha ? k % 256 : 255)});
+    img.pixels.insert(img.pixels.end(), {static_cast<uint8_t>(k), static_cast<uint8_t>(k >> 8),
+                                         static_cast<uint8_t>(k * 7), static_cast<uint8_t>(alpha ? k % 256 : 255)});
   }
   return img;
 }

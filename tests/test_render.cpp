@@ -55,7 +55,9 @@ md2::FloatFrame moved(md2::FloatFrame f, glm::vec3 by) {
   return f;
 }
 
-md2::Bounds merged(const md2::Bounds& a, const md2::Bounds& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
+md2::Bounds merged(const md2::Bounds& a, const md2::Bounds& b) {
+  return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
+}
 
 }  // namespace
 
@@ -132,7 +134,8 @@ TEST(Render, IsDeterministicAndFollowsTheFrame) {
   const md2::RgbaImage a = renderer()->render(sc.s.model, sc.frame, all, &sc.skin, o);
   const md2::RgbaImage b = renderer()->render(sc.s.model, sc.frame, all, &sc.skin, o);
   EXPECT_EQ(a, b);
-  const md2::RgbaImage dead = renderer()->render(sc.s.model, md2::decode_frame(sc.s.model.frames[18]), all, &sc.skin, o);
+  const md2::RgbaImage dead =
+      renderer()->render(sc.s.model, md2::decode_frame(sc.s.model.frames[18]), all, &sc.skin, o);
   EXPECT_NE(a, dead);  // the last death frame lies on the ground
 }
 
@@ -157,26 +160,31 @@ TEST(RenderCli, ThumbnailSheetAndFailureCodes) {
   NEED_GL();
   const auto dir = temp_dir();
   write_sample(dir);
-  CliResult r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64x48", "-o", (dir / "t.png").string()});
+  CliResult r =
+      run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "64x48", "-o", (dir / "t.png").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::ImageResult img = md2::decode_image(read_bytes(dir / "t.png"));
   ASSERT_TRUE(img.image.has_value());
   EXPECT_EQ(img.image->width, 64u);
   EXPECT_EQ(img.image->height, 48u);
 
-  r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--sheet", "--size", "32", "--out-dir",
-               (dir / "o").string()});
+  r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--sheet", "--size", "32",
+               "--out-dir", (dir / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::ImageResult si = md2::decode_image(read_bytes(dir / "o" / "sample_sheet.png"));
   ASSERT_TRUE(si.image.has_value());
   EXPECT_EQ(si.image->width, 3u * 32u);  // 6 run frames: 3 columns, 2 rows
   EXPECT_EQ(si.image->height, 2u * 32u);
 
-  r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--time", "0.25", "-o", (dir / "m.png").string()});
+  r = run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "run", "--time", "0.25", "-o",
+               (dir / "m.png").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--size", "huge"}).code, 1);
   EXPECT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--background", "#12"}).code, 1);
-  EXPECT_EQ(run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "nope", "-o", (dir / "n.png").string()}).code, 1);
+  EXPECT_EQ(
+      run_cli({"render-thumbnail", (dir / "sample.md2").string(), "--clip", "nope", "-o", (dir / "n.png").string()})
+          .code,
+      1);
   EXPECT_FALSE(fs::exists(dir / "n.png"));
 }
 
@@ -267,7 +275,8 @@ TEST(Render, OneMeshSpanIsTheOneMeshCall) {
   NEED_GL();
   Scene sc;
   for (const bool textured : {true, false})
-    for (const md2::RgbaImage* skin : {static_cast<const md2::RgbaImage*>(&sc.skin), static_cast<const md2::RgbaImage*>(nullptr)}) {
+    for (const md2::RgbaImage* skin :
+         {static_cast<const md2::RgbaImage*>(&sc.skin), static_cast<const md2::RgbaImage*>(nullptr)}) {
       md2::RenderOptions o;
       o.width = 80;
       o.height = 64;

@@ -152,8 +152,8 @@ void expect_matches(const Scene& sc, const Texels& tx, double min_iou, double ma
   const std::size_t pixels = std::size_t{render_options().width} * render_options().height;
   for (const Pose& p : poses(sc)) {
     const Match m = compare(draw_vat(sc, tx, p), draw_geometry(sc, p));
-    std::printf("    frames %u..%u t=%.1f: IoU %.4f, mean |diff| %.3f of 255\n", p.a, p.b, static_cast<double>(p.t), m.iou,
-                m.mean_diff);
+    std::printf("    frames %u..%u t=%.1f: IoU %.4f, mean |diff| %.3f of 255\n", p.a, p.b, static_cast<double>(p.t),
+                m.iou, m.mean_diff);
     EXPECT_GT(m.covered, pixels / 10) << "the figure fills a good part of the view";
     EXPECT_GE(m.iou, min_iou) << "frames " << p.a << ".." << p.b << " t " << p.t;
     EXPECT_LT(m.mean_diff, max_diff) << "frames " << p.a << ".." << p.b << " t " << p.t;

@@ -27,7 +27,9 @@ glm::vec3 texel3(const std::vector<float>& t, std::size_t i) { return {t[i * 4],
 
 // Half float keeps 11 significant bits: a relative error of 2^-11 at most (and
 // subnormals).
-float half_tolerance(glm::vec3 p) { return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) * 0.00049f + 1e-7f; }
+float half_tolerance(glm::vec3 p) {
+  return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) * 0.00049f + 1e-7f;
+}
 
 float max_abs(glm::vec3 d) { return std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}); }
 
@@ -81,7 +83,8 @@ TEST(Vat, BoundsAreTheStoredValuesExtremes) {
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (const md2::FloatFrame& f : b.frames)
       for (uint32_t v = 0; v < m.num_xyz; ++v) {
-        const glm::vec3 p = vertex_at(f, v) - (mode == md2::VatMode::offset ? vertex_at(b.frames[0], v) : glm::vec3(0.0f));
+        const glm::vec3 p =
+            vertex_at(f, v) - (mode == md2::VatMode::offset ? vertex_at(b.frames[0], v) : glm::vec3(0.0f));
         lo = glm::min(lo, p), hi = glm::max(hi, p);
       }
     const md2::Vat vat = md2::make_vat(m, b.frames, {kScale, mode, 8192});
@@ -273,12 +276,13 @@ TEST(VatFiles, Png8NeedsNoModuleAndExrSaysItDoes) {
 TEST(VatFiles, APlayersWeaponGetsItsOwnSetFrameForFrame) {
   const fs::path dir = temp_dir();
   ASSERT_EQ(run_cli({"make-sample", "-q", "--player", "-o", dir.string()}).code, 0);
-  const CliResult r = run_cli({"bake-frames", (dir / "players" / "robot").string(), "--format", "vat", "--vat-format", "png8",
-                               "-o", (dir / "out" / "robot").string()});
+  const CliResult r = run_cli({"bake-frames", (dir / "players" / "robot").string(), "--format", "vat", "--vat-format",
+                               "png8", "-o", (dir / "out" / "robot").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(file_tree(dir / "out"),
-            (std::vector<std::string>{"robot.glb", "robot_nrm.png", "robot_pos.png", "robot_vat.json", "robot_weapon.glb",
-                                      "robot_weapon_nrm.png", "robot_weapon_pos.png", "robot_weapon_vat.json"}));
+  EXPECT_EQ(
+      file_tree(dir / "out"),
+      (std::vector<std::string>{"robot.glb", "robot_nrm.png", "robot_pos.png", "robot_vat.json", "robot_weapon.glb",
+                                "robot_weapon_nrm.png", "robot_weapon_pos.png", "robot_weapon_vat.json"}));
   const auto body = nlohmann::json::parse(read_text(dir / "out" / "robot_vat.json"))[0];
   const auto weapon = nlohmann::json::parse(read_text(dir / "out" / "robot_weapon_vat.json"))[0];
   EXPECT_EQ(body["Frame Count"], weapon["Frame Count"]);
@@ -352,14 +356,15 @@ void expect_plays_as_geometry(const fs::path& prefix, const md2::Model& m, doubl
   o.width = o.height = 192;
   o.background = {0, 0, 0, 0};
   const auto n = static_cast<uint32_t>(b.frames.size()), mid = n / 2;
-  for (const auto& [a, c, t] : {std::tuple{0u, 0u, 0.0f}, {mid, mid, 0.0f}, {n - 1, n - 1, 0.0f}, {mid, mid + 1, 0.5f}}) {
+  for (const auto& [a, c, t] :
+       {std::tuple{0u, 0u, 0.0f}, {mid, mid, 0.0f}, {n - 1, n - 1, 0.0f}, {mid, mid + 1, 0.5f}}) {
     const md2::FloatFrame pose = md2test::lerp_frames(b.frames[a], b.frames[c], t);
     const md2::Renderer::Mesh mesh{&m, &pose, &p.glb.skin};
     const md2::RgbaImage want = md2test::renderer()->render(std::span(&mesh, 1), std::span<const glm::vec3>(fit), o);
     const md2::RgbaImage got = md2test::renderer()->render_vat(vat_mesh(p, a, c, t), fit, o);
     const Match r = compare(got, want);
-    std::printf("    %s frames %u..%u t=%.1f: IoU %.4f, mean |diff| %.3f\n", prefix.filename().c_str(), a, c, double(t), r.iou,
-                r.mean_diff);
+    std::printf("    %s frames %u..%u t=%.1f: IoU %.4f, mean |diff| %.3f\n", prefix.filename().c_str(), a, c, double(t),
+                r.iou, r.mean_diff);
     EXPECT_GT(r.covered, std::size_t{o.width} * o.height / 20) << "the figure is in view";
     EXPECT_GE(r.iou, min_iou) << prefix << " frames " << a << ".." << c;
     EXPECT_LT(r.mean_diff, max_diff) << prefix << " frames " << a << ".." << c;
@@ -373,8 +378,8 @@ TEST(RenderVatFiles, TheSamplesFilesPlayTheBakedFrames) {
   const fs::path dir = temp_dir();
   const md2::Model m = md2::make_sample().model;
   for (const auto& [name, args] : {std::pair{"exr", std::vector<std::string>{}},
-                                   std::pair{"png16", std::vector<std::string>{"--vat-format", "png16", "--vat-mode", "offset",
-                                                                               "--vat-max-width", "37"}}}) {
+                                   std::pair{"png16", std::vector<std::string>{"--vat-format", "png16", "--vat-mode",
+                                                                               "offset", "--vat-max-width", "37"}}}) {
     const VatFiles vf = bake_vat(dir / name, args);
     ASSERT_TRUE(vf.ok) << vf.err;
     expect_plays_as_geometry(dir / name / "out" / "s", m, 0.995, 1.0);
@@ -386,8 +391,8 @@ TEST(RenderVatFiles, ACorpusPlayersFilesPlayTheBakedFrames) {
   if (!fs::exists(gekk / "tris.md2")) GTEST_SKIP() << "../shared/corpus is absent: the corpus player is skipped";
   if (!md2test::renderer()) GTEST_SKIP() << "no OpenGL context";
   const fs::path dir = temp_dir();
-  const CliResult r = run_cli({"bake-frames", (gekk / "tris.md2").string(), "--format", "vat", "--rate", "30", "-o",
-                               (dir / "gekk").string()});
+  const CliResult r = run_cli(
+      {"bake-frames", (gekk / "tris.md2").string(), "--format", "vat", "--rate", "30", "-o", (dir / "gekk").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::DecodeResult d = md2::decode(read_bytes(gekk / "tris.md2"));
   ASSERT_TRUE(d.model);

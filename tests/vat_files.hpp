@@ -35,7 +35,9 @@ inline Bake bake(const md2::Model& m, double rate) {
 }
 
 // A vertex where the glTF writer puts it: glTF axes, metres.
-inline glm::vec3 vertex_at(const md2::FloatFrame& f, uint32_t v) { return md2::gltf_direction(f.positions[v]) * kScale; }
+inline glm::vec3 vertex_at(const md2::FloatFrame& f, uint32_t v) {
+  return md2::gltf_direction(f.positions[v]) * kScale;
+}
 
 struct Texels {
   uint32_t width = 0, height = 0;
@@ -62,11 +64,12 @@ struct VatFiles {
   std::string err;
   nlohmann::json json;  // s_vat.json's one object
 };
-inline VatFiles bake_vat(const std::filesystem::path& dir, const std::vector<std::string>& extra, const std::string& rate = "30") {
+inline VatFiles bake_vat(const std::filesystem::path& dir, const std::vector<std::string>& extra,
+                         const std::string& rate = "30") {
   std::filesystem::create_directories(dir);
   write_sample(dir);
   std::vector<std::string> args = {"bake-frames", (dir / "sample.md2").string(), "--format", "vat", "--rate", rate,
-                                   "-o", (dir / "out" / "s").string()};
+                                   "-o",          (dir / "out" / "s").string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const CliResult r = run_cli(args);
   VatFiles v{r.code == 0, r.code, r.err, {}};
@@ -75,7 +78,8 @@ inline VatFiles bake_vat(const std::filesystem::path& dir, const std::vector<std
 }
 
 inline glm::vec3 json_bound(const nlohmann::json& j, const std::string& which) {
-  return {j["Bound " + which + " X"].get<float>(), j["Bound " + which + " Y"].get<float>(), j["Bound " + which + " Z"].get<float>()};
+  return {j["Bound " + which + " X"].get<float>(), j["Bound " + which + " Y"].get<float>(),
+          j["Bound " + which + " Z"].get<float>()};
 }
 
 // The static mesh as a client reads it.

@@ -43,7 +43,8 @@ bool walk_header(const uint8_t* d, std::size_t size, std::size_t& pos, std::size
              false;
     const bool window = std::strcmp(reinterpret_cast<const char*>(d + at), "dataWindow") == 0;
     if (window && (len != 16 || !window_fits(d + pos, max_side)))
-      return why = "data window at byte " + std::to_string(at) + " is not 1.." + std::to_string(max_side) + " a side", false;
+      return why = "data window at byte " + std::to_string(at) + " is not 1.." + std::to_string(max_side) + " a side",
+             false;
     pos += static_cast<std::size_t>(len);
   }
   why = "more than " + std::to_string(kMaxAttributes) + " attributes";

@@ -59,7 +59,8 @@ std::string walk(Walker& w, std::vector<std::size_t>& gces, std::size_t& loop_at
     } else if (kind == 0x21) {
       if (!w.need(1)) return w.error;
       const uint8_t label = w.b[w.pos++];
-      if (label == 0xF9 && (!w.need(5) || w.b[w.pos] != 4)) return w.error.empty() ? "bad graphic control block" : w.error;
+      if (label == 0xF9 && (!w.need(5) || w.b[w.pos] != 4))
+        return w.error.empty() ? "bad graphic control block" : w.error;
       if (label == 0xF9) gces.push_back(at);
       const bool looping = label == 0xFF && is_netscape_loop(w.b, at);
       if (!w.skip_sub_blocks()) return w.error;

@@ -39,7 +39,7 @@ typedef struct md2io_anim md2io_anim;
 
 /* Every call returns 1 on success; on failure 0 with a message in err (NUL-terminated). */
 typedef struct {
-  uint32_t abi; /* MD2IO_ABI */
+  uint32_t abi;                 /* MD2IO_ABI */
   const char* (*library)(void); /* e.g. "OpenImageIO 2.4.7" */
   /* TIFF, DDS, OpenEXR, WebP, PSD or Radiance HDR (the first bytes pick the one reader tried:
    * formats.hpp), converted to 8-bit sRGB RGBA: 16-bit rounded, float and half taken as linear
@@ -48,8 +48,7 @@ typedef struct {
   int (*decode)(const void* data, size_t size, uint32_t max_side, md2io_image* out, char* err, size_t errlen);
   /* One still as the format of ext ("jpg", "webp", "tif", "exr"...); quality 1..100 for the
    * lossy ones. exr is linear half float with alpha. */
-  int (*encode)(const md2io_image* image, const char* ext, int quality, md2io_bytes* out, char* err,
-                size_t errlen);
+  int (*encode)(const md2io_image* image, const char* ext, int quality, md2io_bytes* out, char* err, size_t errlen);
   /* 1 when ext can hold an animation here. */
   int (*can_animate)(const char* ext);
   /* An animation, frame by frame; loop: 1 plays forever, 0 once. */

@@ -107,7 +107,7 @@ int encode_data(const md2io_data* d, const char* ext, md2io_bytes* out, char* er
   });
 }
 
-constexpr md2io_api kApi = {MD2IO_ABI, library,    decode,  encode,     can_animate,
+constexpr md2io_api kApi = {MD2IO_ABI,  library,    decode,   encode,  can_animate,
                             anim_begin, anim_frame, anim_end, release, encode_data};
 
 }  // namespace

@@ -18,7 +18,9 @@ uint8_t to_srgb8(float linear) {
   return static_cast<uint8_t>(std::lround(s * 255.0f));
 }
 
-uint8_t to_unorm8(float v) { return static_cast<uint8_t>(std::lround(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * 255.0f)); }
+uint8_t to_unorm8(float v) {
+  return static_cast<uint8_t>(std::lround(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * 255.0f));
+}
 
 // Grey, grey + alpha, RGB or RGBA (more channels: the first four) into RGBA.
 void expand(const float* src, int channels, bool linear, uint8_t* dst) {
@@ -32,14 +34,17 @@ void expand(const float* src, int channels, bool linear, uint8_t* dst) {
 }
 
 std::string check_spec(const OIIO::ImageSpec& s, uint32_t max_side) {
-  if (s.width < 1 || s.height < 1 || static_cast<uint32_t>(s.width) > max_side || static_cast<uint32_t>(s.height) > max_side)
-    return "size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1.." + std::to_string(max_side);
+  if (s.width < 1 || s.height < 1 || static_cast<uint32_t>(s.width) > max_side ||
+      static_cast<uint32_t>(s.height) > max_side)
+    return "size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1.." +
+           std::to_string(max_side);
   if (s.depth > 1) return "a volume image (depth " + std::to_string(s.depth) + ")";
   if (s.deep) return "a deep image";
   if (s.nchannels < 1 || s.nchannels > 64) return std::to_string(s.nchannels) + " channels";
   const bool is_float = s.format.basetype == OIIO::TypeDesc::FLOAT || s.format.basetype == OIIO::TypeDesc::HALF ||
                         s.format.basetype == OIIO::TypeDesc::DOUBLE;
-  if (is_float && uint64_t(s.width) * uint64_t(s.height) > kMaxFloatPixels) return "a float image over 4096x4096 pixels";
+  if (is_float && uint64_t(s.width) * uint64_t(s.height) > kMaxFloatPixels)
+    return "a float image over 4096x4096 pixels";
   return {};
 }
 
@@ -53,7 +58,7 @@ std::string decode_with(const char* reader, const void* data, std::size_t size, 
   OIIO::Filesystem::IOMemReader proxy(const_cast<void*>(data), size);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // glTF textures keep straight alpha
-  void* proxy_ptr = &proxy;  // the readers of OpenImageIO 2.4 look for it in the config
+  void* proxy_ptr = &proxy;                       // the readers of OpenImageIO 2.4 look for it in the config
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
   auto in = OIIO::ImageInput::create(reader, false, &config, &proxy);
   if (!in) return OIIO::geterror();

@@ -21,7 +21,6 @@ Baked follow(const Baked& body, const md2::Model& weapon) {
   return w;
 }
 
-
 namespace {
 
 std::string frame_name(const std::string& clip, std::size_t k) {
@@ -33,7 +32,8 @@ std::string frame_name(const std::string& clip, std::size_t k) {
 }
 
 // Every baked frame in clip order, named <clip>NNN, and the clips over them at the output rate.
-std::vector<md2::FloatFrame> flipbook(const md2::Model& m, const Baked& baked, double frame_ms, std::vector<md2::Clip>& flip) {
+std::vector<md2::FloatFrame> flipbook(const md2::Model& m, const Baked& baked, double frame_ms,
+                                      std::vector<md2::Clip>& flip) {
   std::vector<md2::FloatFrame> frames;
   frames.reserve(baked.total);
   for (const md2::BakedClip& b : baked.clips) {
@@ -59,7 +59,6 @@ md2::Model baked_md2(const md2::Model& m, const std::vector<md2::FloatFrame>& fr
   return out;
 }
 
-
 // The weapon's baked MD2 beside the body's: weapon_baked.md2 (w_railgun_baked.md2 for a VWep),
 // or <body>_weapon.md2 when -o already took that name.
 fs::path weapon_md2_path(const fs::path& body, const Weapon& w) {
@@ -70,8 +69,8 @@ fs::path weapon_md2_path(const fs::path& body, const Weapon& w) {
 
 }  // namespace
 
-int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, const std::string& stem, const fs::path& out,
-                   const Context& ctx, std::vector<fs::path>& outputs) {
+int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, const std::string& stem,
+                   const fs::path& out, const Context& ctx, std::vector<fs::path>& outputs) {
   std::vector<md2::Clip> flip, unused;
   const std::vector<md2::FloatFrame> frames = flipbook(p.body, p.baked, frame_ms, flip);
   std::vector<md2::FloatFrame> weapon_frames;
@@ -102,22 +101,24 @@ int write_flipbook(const BakeOptions& o, const BakeParts& p, double frame_ms, co
   return kExitOk;
 }
 
-
-int write_vat_parts(const BakeOptions& o, const BakeParts& p, double frame_ms, const fs::path& dir, const std::string& prefix,
-                    const Context& ctx, std::vector<fs::path>& outputs) {
+int write_vat_parts(const BakeOptions& o, const BakeParts& p, double frame_ms, const fs::path& dir,
+                    const std::string& prefix, const Context& ctx, std::vector<fs::path>& outputs) {
   const VatArgs args{o.vat_mode, o.vat_format, o.vat_max_width, o.scale};
   const auto total = static_cast<uint32_t>(std::min<std::size_t>(p.baked.total, UINT32_MAX));
   for (const md2::Model* m : {&p.body, p.weapon ? &p.weapon->model() : nullptr})  // before baking: it can be huge
-    if (m && !vat_fits(md2::vat_layout(m->num_xyz, total, o.vat_max_width), dir / (prefix + "_pos"), ctx)) return kExitUsage;
+    if (m && !vat_fits(md2::vat_layout(m->num_xyz, total, o.vat_max_width), dir / (prefix + "_pos"), ctx))
+      return kExitUsage;
   std::vector<VatFile> files;
   std::vector<md2::Clip> flip, weapon_flip;
   const std::vector<md2::FloatFrame> frames = flipbook(p.body, p.baked, frame_ms, flip);
-  if (const int s = make_vat_files(args, {p.body, frames, flip, p.skins, prefix}, dir, prefix, ctx, files); s != kExitOk)
+  if (const int s = make_vat_files(args, {p.body, frames, flip, p.skins, prefix}, dir, prefix, ctx, files);
+      s != kExitOk)
     return s;
   if (p.weapon) {
     const md2::Model& w = p.weapon->model();
     const std::vector<md2::FloatFrame> wf = flipbook(w, follow(p.baked, w), frame_ms, weapon_flip);
-    if (const int s = make_vat_files(args, {w, wf, weapon_flip, p.weapon->skins, "weapon"}, dir, prefix + "_weapon", ctx, files);
+    if (const int s =
+            make_vat_files(args, {w, wf, weapon_flip, p.weapon->skins, "weapon"}, dir, prefix + "_weapon", ctx, files);
         s != kExitOk)
       return s;
   }

@@ -61,7 +61,8 @@ std::string progress_line(std::size_t done, std::size_t total, double seconds, c
   const int width = terminal_width();
   constexpr int kBar = 24;
   const int filled = total ? static_cast<int>(kBar * done / total) : kBar;
-  std::string bar = "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(kBar - filled), '.') + "]";
+  std::string bar = "[" + std::string(static_cast<std::size_t>(filled), '#') +
+                    std::string(static_cast<std::size_t>(kBar - filled), '.') + "]";
   const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0.0;
   char tail[96];
   if (rate > 0) {
@@ -78,15 +79,23 @@ std::string progress_line(std::size_t done, std::size_t total, double seconds, c
 
 // The closing object under --json, on one line. Its counts add up across runs (shards), and
 // "exit" is the run's exit code, so a merge can tell how each shard ended.
-std::string summary_json(std::size_t inputs, std::size_t ok, std::size_t warned, std::size_t failed, std::size_t not_run,
-                         uint64_t bytes_in, uint64_t bytes_out, double seconds, int status,
+std::string summary_json(std::size_t inputs, std::size_t ok, std::size_t warned, std::size_t failed,
+                         std::size_t not_run, uint64_t bytes_in, uint64_t bytes_out, double seconds, int status,
                          const std::vector<std::pair<std::string, std::string>>& failures) {
   nlohmann::json f = nlohmann::json::array();
-  for (const auto& [name, e] : failures) f.push_back({{"file", name}, {"error", e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e)}});
+  for (const auto& [name, e] : failures)
+    f.push_back({{"file", name}, {"error", e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e)}});
   return nlohmann::json{{"summary",
-                         {{"inputs", inputs}, {"ok", ok}, {"with_warnings", warned}, {"failed", failed}, {"not_run", not_run},
-                          {"bytes_in", bytes_in}, {"bytes_out", bytes_out}, {"seconds", std::round(seconds * 1000) / 1000},
-                          {"exit", status}, {"failures", f}}}}
+                         {{"inputs", inputs},
+                          {"ok", ok},
+                          {"with_warnings", warned},
+                          {"failed", failed},
+                          {"not_run", not_run},
+                          {"bytes_in", bytes_in},
+                          {"bytes_out", bytes_out},
+                          {"seconds", std::round(seconds * 1000) / 1000},
+                          {"exit", status},
+                          {"failures", f}}}}
       .dump();
 }
 
@@ -96,13 +105,15 @@ void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
   c->add_flag("-r,--recursive", o.recursive, "Folders: take every subfolder's models too");
   c->add_option("-j,--jobs", o.jobs, "Worker threads (default: the number of cores); output does not depend on it")
       ->check(CLI::Range(1u, 256u));
-  CLI::Option* fail_fast = c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
+  CLI::Option* fail_fast =
+      c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
   c->add_flag("--keep-going", o.keep_going, "Go on after a failed input and list the failures at the end (the default)")
       ->excludes(fail_fast);
   if (generic_json) c->add_flag("--json", o.json, "One JSON object per input, then a summary object, on stdout");
-  CLI::Option* from = c->add_option("--files-from", o.files_from,
-                                    "Also take the inputs a list names, one a line (- : standard input), after the arguments")
-                          ->type_name("LIST");
+  CLI::Option* from =
+      c->add_option("--files-from", o.files_from,
+                    "Also take the inputs a list names, one a line (- : standard input), after the arguments")
+          ->type_name("LIST");
   c->add_flag("-0,--null", o.null_separated, "--files-from's list is NUL-separated (find -print0)")->needs(from);
   // Only commands that mirror inputs below --out-dir have a use for the base of that mirror.
   if (c->get_option_no_throw("--out-dir"))
@@ -140,7 +151,12 @@ class Workers {
  public:
   using Job = std::function<int(const Input&, Context&)>;
   Workers(const InputList& list, const BatchOptions& o, const BatchSpec& spec, Context& ctx, const Job& job)
-      : list_(list), o_(o), ctx_(ctx), job_(job), collision_(collisions(list, spec)), done_(list.inputs.size()),
+      : list_(list),
+        o_(o),
+        ctx_(ctx),
+        job_(job),
+        collision_(collisions(list, spec)),
+        done_(list.inputs.size()),
         ready_(list.inputs.size(), 0) {}
   ~Workers() { join(); }
 
@@ -192,7 +208,8 @@ class Workers {
       const std::size_t i = next_.fetch_add(1);
       if (i >= list_.inputs.size()) break;
       Done d = run_one(i);
-      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o_.fail_fast && d.status != kExitOk)) stop_.store(true);
+      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o_.fail_fast && d.status != kExitOk))
+        stop_.store(true);
       {
         std::lock_guard lock(mu_);
         done_[i] = std::move(d);
@@ -244,8 +261,12 @@ struct Tally {
 
 // The generic per-input object under --json.
 std::string input_json(const std::string& name, const Done& d) {
-  nlohmann::json j = {{"file", name},      {"ok", d.status == kExitOk},         {"exit", d.status},
-                      {"outputs", d.stats.outputs}, {"bytes_in", d.stats.bytes_in}, {"bytes_out", d.stats.bytes_out},
+  nlohmann::json j = {{"file", name},
+                      {"ok", d.status == kExitOk},
+                      {"exit", d.status},
+                      {"outputs", d.stats.outputs},
+                      {"bytes_in", d.stats.bytes_in},
+                      {"bytes_out", d.stats.bytes_out},
                       {"warnings", d.stats.warnings}};
   const std::string e = first_error(d.err);
   j["error"] = e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e);
@@ -257,8 +278,8 @@ void report(const InputList& list, const BatchOptions& o, Context& ctx, Tally& t
   std::sort(t.failures.begin(), t.failures.end());
   const std::size_t total = list.inputs.size() + list.failed.size();
   if (o.json && list.batch) {
-    ctx.out << summary_json(total, t.ok, t.warned, t.failures.size(), t.not_run, t.bytes_in, t.bytes_out, seconds, t.status,
-                            t.failures)
+    ctx.out << summary_json(total, t.ok, t.warned, t.failures.size(), t.not_run, t.bytes_in, t.bytes_out, seconds,
+                            t.status, t.failures)
             << '\n';
     return;
   }

@@ -19,9 +19,9 @@ struct BatchOptions {
   bool recursive = false;
   unsigned jobs = 0;  // 0: the number of cores
   bool fail_fast = false;
-  bool keep_going = false;  // --keep-going: the default, accepted so scripts can spell it out
-  bool json = false;  // one JSON object per input (the command's own, or a generic one), then a summary
-  std::string files_from;  // --files-from LIST: more inputs, from a file or "-" (standard input)
+  bool keep_going = false;      // --keep-going: the default, accepted so scripts can spell it out
+  bool json = false;            // one JSON object per input (the command's own, or a generic one), then a summary
+  std::string files_from;       // --files-from LIST: more inputs, from a file or "-" (standard input)
   bool null_separated = false;  // -0, --null: the list is NUL-separated (find -print0)
   std::string relative_to;      // --relative-to DIR: outputs mirror each input's path below DIR
 };

@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 void print_diagnostics(std::ostream& os, const std::string& file, const std::vector<md2::Diagnostic>& diags) {
   for (const md2::Diagnostic& d : diags)
-    os << file << ":@" << d.offset << ": " << md2::to_string(d.severity) << '['
-       << md2::code_info(d.code).name << "]: " << md2::message(d) << '\n';
+    os << file << ":@" << d.offset << ": " << md2::to_string(d.severity) << '[' << md2::code_info(d.code).name
+       << "]: " << md2::message(d) << '\n';
 }
 
 Loaded load_md2(const Input& input, bool strict, const Context& ctx) {
@@ -59,7 +59,8 @@ fs::path output_base(const std::string& out_dir, const Input& in, const Context&
   std::error_code ec;
   if (base.has_parent_path()) fs::create_directories(base.parent_path(), ec);
   if (ec) {
-    report_code(ctx.err, base.parent_path().string(), CliCode::IO_WRITE) << "cannot create folder: " << ec.message() << '\n';
+    report_code(ctx.err, base.parent_path().string(), CliCode::IO_WRITE)
+        << "cannot create folder: " << ec.message() << '\n';
     return {};
   }
   return base;
@@ -67,10 +68,14 @@ fs::path output_base(const std::string& out_dir, const Input& in, const Context&
 
 const char* clip_mode_name(md2::ClipMode m) {
   switch (m) {
-    case md2::ClipMode::automatic: return "auto";
-    case md2::ClipMode::stem: return "stem";
-    case md2::ClipMode::q2player: return "q2player";
-    case md2::ClipMode::none: return "none";
+    case md2::ClipMode::automatic:
+      return "auto";
+    case md2::ClipMode::stem:
+      return "stem";
+    case md2::ClipMode::q2player:
+      return "q2player";
+    case md2::ClipMode::none:
+      return "none";
   }
   return "auto";
 }

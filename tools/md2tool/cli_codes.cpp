@@ -16,8 +16,9 @@ constexpr std::array kCodes{
                 "a file or folder could not be opened, listed or read (the message has the system's reason)"},
     CliCodeInfo{CliCode::IO_WRITE, "IO_WRITE", "error", kExitCannotWrite,
                 "an output or its folder could not be written, or it is over `--max-output`; nothing partial is left"},
-    CliCodeInfo{CliCode::INPUT_LIST, "INPUT_LIST", "error", kExitBadInput,
-                "a `--files-from` list is too large, has an over-long entry or a NUL byte without `-0` (at its byte offset)"},
+    CliCodeInfo{
+        CliCode::INPUT_LIST, "INPUT_LIST", "error", kExitBadInput,
+        "a `--files-from` list is too large, has an over-long entry or a NUL byte without `-0` (at its byte offset)"},
     CliCodeInfo{CliCode::OUTPUT_COLLISION, "OUTPUT_COLLISION", "error", kExitUsage,
                 "two inputs of one batch would write the same output: the later one is refused"},
     CliCodeInfo{CliCode::GL_UNAVAILABLE, "GL_UNAVAILABLE", "error", kExitUnavailable,
@@ -32,8 +33,9 @@ constexpr std::array kCodes{
                 "`--animate` would draw more frames than an animated image holds"},
     CliCodeInfo{CliCode::VAT_TOO_LARGE, "VAT_TOO_LARGE", "error", kExitBadInput,
                 "a vertex animation texture would be taller than its largest side"},
-    CliCodeInfo{CliCode::GLTF_DRACO_SKIPPED, "GLTF_DRACO_SKIPPED", "warning", kExitOk,
-                "`--compress draco` on an animated model: Draco cannot hold morph targets, so the mesh is written plain"},
+    CliCodeInfo{
+        CliCode::GLTF_DRACO_SKIPPED, "GLTF_DRACO_SKIPPED", "warning", kExitOk,
+        "`--compress draco` on an animated model: Draco cannot hold morph targets, so the mesh is written plain"},
     CliCodeInfo{CliCode::GAME_PAK_SKIPPED, "GAME_PAK_SKIPPED", "warning", kExitOk,
                 "a game folder's PAK archive could not be read; its files are not used for skins or the palette"},
 };

@@ -24,19 +24,22 @@ constexpr KindByName kKindsByName[] = {
     {"--skin", ValueKind::image},         // ExistingFile, but a skin is an image
     {"--palette", ValueKind::palette},    // ExistingFile, but a palette is .pcx/.pal/.lmp
     {"--out-dir", ValueKind::directory},  // created if missing, so no ExistingDirectory
-    {"--output", ValueKind::file},
-    {"--clips", ValueKind::clips},        // a clip mode or a clips file: no IsMember
-    {"--files-from", ValueKind::file},    // a list file, or - for standard input
+    {"--output", ValueKind::file},       {"--clips", ValueKind::clips},  // a clip mode or a clips file: no IsMember
+    {"--files-from", ValueKind::file},                                   // a list file, or - for standard input
 };
 
 // The placeholder the man pages show for a value the table above names.
 std::string placeholder_of(ValueKind k, const std::string& type) {
   switch (k) {
-    case ValueKind::directory: return "DIR";
+    case ValueKind::directory:
+      return "DIR";
     case ValueKind::image:
-    case ValueKind::palette: return "FILE";
-    case ValueKind::file: return type == "TEXT" ? "FILE" : type;
-    default: return type;
+    case ValueKind::palette:
+      return "FILE";
+    case ValueKind::file:
+      return type == "TEXT" ? "FILE" : type;
+    default:
+      return type;
   }
 }
 
@@ -118,8 +121,8 @@ OptionDoc describe(CLI::Option* opt) {
   d.excludes = long_names(opt->get_excludes());
   d.required = opt->get_required();
   const bool flag = opt->get_items_expected_max() == 0;
-  d.repeatable = flag ? opt->get_multi_option_policy() == CLI::MultiOptionPolicy::TakeAll
-                      : opt->get_items_expected_max() > 1;
+  d.repeatable =
+      flag ? opt->get_multi_option_policy() == CLI::MultiOptionPolicy::TakeAll : opt->get_items_expected_max() > 1;
   if (flag) return d;
   d.kind = ValueKind::text;
   read_validators(opt, d);

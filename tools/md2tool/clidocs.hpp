@@ -25,16 +25,16 @@ enum class ValueKind {
 };
 
 struct OptionDoc {
-  std::vector<std::string> names;   // "-o", "--output" (short first); empty for a positional
-  std::string positional;           // the positional's name ("files"), else ""
-  std::string placeholder;          // the value's name (TEXT, UINT, FILE, DIR); "" for a flag
+  std::vector<std::string> names;  // "-o", "--output" (short first); empty for a positional
+  std::string positional;          // the positional's name ("files"), else ""
+  std::string placeholder;         // the value's name (TEXT, UINT, FILE, DIR); "" for a flag
   std::string description;
-  std::string default_value;        // as --help prints it; "" when none was captured
-  std::string range;                // "[1 - 256]" from a Range validator
-  std::vector<std::string> choices; // IsMember's values, or the clip modes for --clips
+  std::string default_value;                 // as --help prints it; "" when none was captured
+  std::string range;                         // "[1 - 256]" from a Range validator
+  std::vector<std::string> choices;          // IsMember's values, or the clip modes for --clips
   std::vector<std::string> needs, excludes;  // other options' long names, sorted
   ValueKind kind = ValueKind::none;
-  bool repeatable = false;          // a list (--skin a --skin b) or a counted flag (-vv)
+  bool repeatable = false;  // a list (--skin a --skin b) or a counted flag (-vv)
   bool required = false;
 };
 

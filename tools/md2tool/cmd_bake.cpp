@@ -82,9 +82,10 @@ Baked bake_clips(const std::vector<md2::Clip>& clips, bool from_file, double ani
 bool within_frame_limit(const BakeOptions& o, const std::string& file, std::size_t total, const Context& ctx) {
   const uint32_t limit = o.q2pro ? kQ2proMaxFrames : kQuake2MaxFrames;
   if (total <= limit) return true;
-  report_code(ctx.err, file, CliCode::BAKE_TOO_MANY_FRAMES) << total << " baked frames are over the "
-          << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
-          << "; bake fewer clips (--clip) or at a lower rate\n";
+  report_code(ctx.err, file, CliCode::BAKE_TOO_MANY_FRAMES)
+      << total << " baked frames are over the "
+      << (o.q2pro ? "q2pro limit of 1024" : "original engine's limit of 512 (--q2pro allows 1024)")
+      << "; bake fewer clips (--clip) or at a lower rate\n";
   return false;
 }
 
@@ -118,8 +119,9 @@ bool destination(const BakeOptions& o, const Input& input, const Context& ctx, D
   return false;
 }
 
-int write_obj_frames(const BakeOptions& o, const md2::Model& m, const Baked& baked, const std::vector<md2::GltfSkin>& skins,
-                     const std::string& prefix, const Destination& d, const Context& ctx, std::vector<fs::path>& outputs) {
+int write_obj_frames(const BakeOptions& o, const md2::Model& m, const Baked& baked,
+                     const std::vector<md2::GltfSkin>& skins, const std::string& prefix, const Destination& d,
+                     const Context& ctx, std::vector<fs::path>& outputs) {
   std::vector<std::string> names;
   std::vector<const md2::BakeSample*> samples;
   for (const md2::BakedClip& b : baked.clips)
@@ -129,14 +131,16 @@ int write_obj_frames(const BakeOptions& o, const md2::Model& m, const Baked& bak
       names.push_back(prefix + "_" + b.name + "_" + n + ".obj");
       samples.push_back(&b.samples[k]);
     }
-  return write_obj_sequence({d.dir, prefix, o.scale}, m, skins, names,
-                            [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx, &outputs);
+  return write_obj_sequence(
+      {d.dir, prefix, o.scale}, m, skins, names, [&](std::size_t i) { return md2::bake_frame(m, *samples[i]); }, ctx,
+      &outputs);
 }
 
 // Body and weapon as two OBJ sequences, all or nothing: <prefix>_weapon_<clip>_NNNN.obj.
 int write_obj_parts(const BakeOptions& o, const BakeParts& p, const Destination& d, const Context& ctx,
                     std::vector<fs::path>& outputs) {
-  if (const int s = write_obj_frames(o, p.body, p.baked, p.skins, d.prefix, d, ctx, outputs); s != kExitOk || !p.weapon) return s;
+  if (const int s = write_obj_frames(o, p.body, p.baked, p.skins, d.prefix, d, ctx, outputs); s != kExitOk || !p.weapon)
+    return s;
   std::vector<fs::path> more;
   const int s = write_obj_frames(o, p.weapon->model(), follow(p.baked, p.weapon->model()), p.weapon->skins,
                                  d.prefix + "_weapon", d, ctx, more);
@@ -159,7 +163,10 @@ void report(const BakeOptions& o, const std::string& file, bool batch, double fr
     j["frame_time_ms"] = frame_ms;
     nlohmann::ordered_json cj = nlohmann::ordered_json::array();
     for (const md2::BakedClip& b : baked.clips)
-      cj.push_back({{"name", b.name}, {"keyframes", b.keyframes}, {"steps", b.steps}, {"frames", b.samples.size()},
+      cj.push_back({{"name", b.name},
+                    {"keyframes", b.keyframes},
+                    {"steps", b.steps},
+                    {"frames", b.samples.size()},
                     {"loop", b.loop}});
     j["clips"] = cj;
     j["frames"] = baked.total;
@@ -192,15 +199,17 @@ int bake_one(const BakeOptions& o, const Input& input, bool batch, double frame_
   if (o.format != "md2")
     if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;
   std::optional<Weapon> weapon;
-  if (const int s = load_weapon(input, m, o.weapon, o.strict, o.format != "md2" ? &skin_args : nullptr, ctx, weapon); s != kExitOk)
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, o.format != "md2" ? &skin_args : nullptr, ctx, weapon);
+      s != kExitOk)
     return s;
   Destination d;
   if (!destination(o, input, ctx, d)) return kExitCannotWrite;
   std::vector<fs::path> outputs;
   const BakeParts parts{m, baked, skins, weapon};
-  const int s = o.format == "obj"   ? write_obj_parts(o, parts, d, ctx, outputs)
-                : o.format == "vat" ? write_vat_parts(o, parts, frame_ms, d.dir, d.prefix, ctx, outputs)
-                                    : write_flipbook(o, parts, frame_ms, input.rel.filename().string(), d.file, ctx, outputs);
+  const int s = o.format == "obj" ? write_obj_parts(o, parts, d, ctx, outputs)
+                : o.format == "vat"
+                    ? write_vat_parts(o, parts, frame_ms, d.dir, d.prefix, ctx, outputs)
+                    : write_flipbook(o, parts, frame_ms, input.rel.filename().string(), d.file, ctx, outputs);
   if (s != kExitOk) return s;
   report(o, file, batch, frame_ms, baked, outputs, ctx);
   return kExitOk;
@@ -211,8 +220,9 @@ bool vat_prefix_ok(const std::string& output, const Context& ctx) {
   const fs::path out(output);
   const std::string name = out.filename().string(), ext = out.extension().string();
   if (name.empty() || name == "." || name == ".." || ext == ".exr" || ext == ".png" || ext == ".json") {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << output << ": with --format vat, -o is a prefix such as out/model (for out/model_pos.exr, "
-            << "out/model_nrm.png, out/model.glb, out/model_vat.json), not a folder nor one of those files\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "-o " << output << ": with --format vat, -o is a prefix such as out/model (for out/model_pos.exr, "
+        << "out/model_nrm.png, out/model.glb, out/model_vat.json), not a folder nor one of those files\n";
     return false;
   }
   return true;
@@ -224,13 +234,15 @@ bool check_output(const BakeOptions& o, const Context& ctx) {
   const std::string implied = format_of(o.output);
   if (o.format == "vat" && implied.empty()) return vat_prefix_ok(o.output, ctx);  // out/model -> out/model_pos.exr, ...
   if (implied.empty()) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output
-            << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence), or be a prefix with --format vat\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "-o " << o.output
+        << ": the output must end in .md2, .glb, .gltf or .obj (an OBJ sequence), or be a prefix with --format vat\n";
     return false;
   }
   if (implied == o.format) return true;
-  report_code(ctx.err, "md2tool", CliCode::USAGE) << "--format " << o.format << " conflicts with -o " << o.output << ": its extension means --format "
-          << implied << "; drop --format or change the extension\n";
+  report_code(ctx.err, "md2tool", CliCode::USAGE)
+      << "--format " << o.format << " conflicts with -o " << o.output << ": its extension means --format " << implied
+      << "; drop --format or change the extension\n";
   return false;
 }
 
@@ -238,18 +250,22 @@ bool check_output(const BakeOptions& o, const Context& ctx) {
 
 CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   CLI::App* c = app.add_subcommand(
-      "bake-frames", "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures");
+      "bake-frames",
+      "Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
-  CLI::Option* format = c->add_option("--format", o.format,
-                                      "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2, vat (vertex animation "
-                                      "textures + static .glb + JSON); default: -o's extension, else obj")
-                            ->check(CLI::IsMember({"obj", "gltf", "md2", "vat"}))
-                            ->capture_default_str();
-  CLI::Option* output = c->add_option("-o,--output", o.output,
-                                      "One input's output; its extension picks the format: .md2, .glb/.gltf (flipbook), "
-                                      ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it); with --format vat "
-                                      "a prefix: NAME_pos.exr, NAME_nrm.png, NAME.glb, NAME_vat.json");
-  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
+  CLI::Option* format =
+      c->add_option("--format", o.format,
+                    "obj (one file per frame + .mtl + PNG), gltf (flipbook), md2, vat (vertex animation "
+                    "textures + static .glb + JSON); default: -o's extension, else obj")
+          ->check(CLI::IsMember({"obj", "gltf", "md2", "vat"}))
+          ->capture_default_str();
+  CLI::Option* output =
+      c->add_option("-o,--output", o.output,
+                    "One input's output; its extension picks the format: .md2, .glb/.gltf (flipbook), "
+                    ".obj (the sequence as NAME_<clip>_NNNN.obj + NAME.mtl beside it); with --format vat "
+                    "a prefix: NAME_pos.exr, NAME_nrm.png, NAME.glb, NAME_vat.json");
+  c->add_option("--out-dir", o.out_dir,
+                "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str()
       ->excludes(output);
   // Runs once parsing is done: only then is it known whether --format was given at all.
@@ -260,26 +276,34 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
   });
   auto* rate = c->add_option("--rate", o.rate, "Output frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
   c->add_option("--frame-time", o.frame_time, "Output frame time, e.g. 33ms or 0.033s")->excludes(rate);
-  c->add_option("--anim-time", o.anim_time, "Time between keyframes (a clips file's fps gives each clip's)")->capture_default_str();
-  c->add_option("--clips", o.clips, "auto, stem, q2player, none, or a clips file (as for convert)")->capture_default_str();
+  c->add_option("--anim-time", o.anim_time, "Time between keyframes (a clips file's fps gives each clip's)")
+      ->capture_default_str();
+  c->add_option("--clips", o.clips, "auto, stem, q2player, none, or a clips file (as for convert)")
+      ->capture_default_str();
   c->add_option("--clip", o.only, "Bake only this clip (repeatable)");
   c->add_flag("--q2pro", o.q2pro, "md2: allow q2pro's 1024 frames instead of the original 512");
-  c->add_flag("--json", o.json, "Print a JSON report per input (frames per clip, files written); a batch ends with a summary object");
+  c->add_flag("--json", o.json,
+              "Print a JSON report per input (frames per clip, files written); a batch ends with a summary object");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   add_batch_flags(c, o.batch, false);
-  c->add_option("--scale", o.scale, "Metres per Quake unit for obj, gltf and vat (default 1/32)")->check(CLI::Range(1e-6f, 1e6f));
-  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
+  c->add_option("--scale", o.scale, "Metres per Quake unit for obj, gltf and vat (default 1/32)")
+      ->check(CLI::Range(1e-6f, 1e6f));
+  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")
+      ->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable)")->check(CLI::ExistingFile);
-  c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
+  c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")
+      ->check(CLI::ExistingFile);
   add_weapon_flags(c, o.weapon);
   c->add_option("--vat-mode", o.vat_mode, "vat: absolute positions, or offset from the base mesh (the first frame)")
       ->check(CLI::IsMember({"absolute", "offset"}))
       ->capture_default_str();
   c->add_option("--vat-format", o.vat_format,
-                "vat: the positions as exr (RGBA half), png16 or png8 (remapped into the JSON's bounds); normals are always 8-bit PNG")
+                "vat: the positions as exr (RGBA half), png16 or png8 (remapped into the JSON's bounds); normals are "
+                "always 8-bit PNG")
       ->check(CLI::IsMember({"exr", "png16", "png8"}))
       ->capture_default_str();
-  c->add_option("--vat-max-width", o.vat_max_width, "vat: most texels a row; a frame of more vertices wraps onto several rows")
+  c->add_option("--vat-max-width", o.vat_max_width,
+                "vat: most texels a row; a frame of more vertices wraps onto several rows")
       ->check(CLI::Range(1u, 16384u))
       ->capture_default_str();
   return c;
@@ -288,8 +312,9 @@ CLI::App* register_bake(CLI::App& app, BakeOptions& o) {
 int run_bake(const BakeOptions& o, Context& ctx) {
   if (!check_output(o, ctx)) return kExitUsage;
   if (o.vat_flags_given && o.format != "vat") {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--vat-mode, --vat-format and --vat-max-width are for --format vat (the format here is " << o.format
-            << ")\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--vat-mode, --vat-format and --vat-max-width are for --format vat (the format here is " << o.format
+        << ")\n";
     return kExitUsage;
   }
   double frame_ms = 1000.0 / 30.0;
@@ -297,25 +322,29 @@ int run_bake(const BakeOptions& o, Context& ctx) {
   if (!o.frame_time.empty()) {
     frame_ms = parse_ms(o.frame_time);
     if (!(frame_ms > 0.0) || frame_ms > 60000.0) {
-      report_code(ctx.err, "md2tool", CliCode::USAGE) << "--frame-time " << o.frame_time << ": expected a duration such as 33ms or 0.033s\n";
+      report_code(ctx.err, "md2tool", CliCode::USAGE)
+          << "--frame-time " << o.frame_time << ": expected a duration such as 33ms or 0.033s\n";
       return kExitUsage;
     }
   }
   const double anim_ms = parse_ms(o.anim_time);
   if (!(anim_ms > 0.0) || anim_ms > 60000.0) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--anim-time " << o.anim_time << ": expected a duration such as 100ms or 0.5s\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--anim-time " << o.anim_time << ": expected a duration such as 100ms or 0.5s\n";
     return kExitUsage;
   }
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
   BatchOptions b = o.batch;
   b.json = o.json;
-  return run_batch(inputs, b, {.writes = true}, ctx,
-                   [&](const Input& in, Context& job) { return bake_one(o, in, inputs.batch, frame_ms, anim_ms, job); });
+  return run_batch(inputs, b, {.writes = true}, ctx, [&](const Input& in, Context& job) {
+    return bake_one(o, in, inputs.batch, frame_ms, anim_ms, job);
+  });
 }
 
 }  // namespace md2tool

@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 int convert_obj(const ConvertOptions& o, const md2::Model& m, uint32_t frame, const std::vector<md2::GltfSkin>& skins,
                 const std::string& file, const fs::path& out_path, Context& ctx) {
   // OBJ holds one frame: --frame N, or with --all-frames every keyframe as <stem>_NNNN.obj.
@@ -39,9 +38,11 @@ int convert_obj(const ConvertOptions& o, const md2::Model& m, uint32_t frame, co
     names.push_back(out_path.filename().string());
     frames.push_back(frame);
   }
-  const int s = write_obj_sequence({dir, stem, o.scale}, m, skins, names,
-                                   [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); }, ctx);
-  if (s == kExitOk && ctx.verbosity > 0) ctx.err << file << " -> " << names.size() << " OBJ files in " << dir.string() << '\n';
+  const int s = write_obj_sequence(
+      {dir, stem, o.scale}, m, skins, names, [&](std::size_t i) { return md2::decode_frame(m.frames[frames[i]]); },
+      ctx);
+  if (s == kExitOk && ctx.verbosity > 0)
+    ctx.err << file << " -> " << names.size() << " OBJ files in " << dir.string() << '\n';
   return s;
 }
 
@@ -112,9 +113,10 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
   if (out.stats.draco_skipped) {
-    report_code(ctx.err, input.name, CliCode::GLTF_DRACO_SKIPPED) << "KHR_draco_mesh_compression cannot hold morph targets, so the "
-            << out.stats.targets << " targets were written without it; use --frame N for a static Draco mesh, or "
-            << "--compress meshopt for the animation\n";
+    report_code(ctx.err, input.name, CliCode::GLTF_DRACO_SKIPPED)
+        << "KHR_draco_mesh_compression cannot hold morph targets, so the " << out.stats.targets
+        << " targets were written without it; use --frame N for a static Draco mesh, or "
+        << "--compress meshopt for the animation\n";
     if (ctx.stats) ++ctx.stats->warnings;
   }
   std::vector<md2::GltfSkin> all = skins;
@@ -129,11 +131,13 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
 
 bool check_frames(const ConvertOptions& o, const md2::Model& m, const std::string& file, const Context& ctx) {
   if (o.base_frame >= m.frames.size()) {
-    report_code(ctx.err, file, CliCode::USAGE) << "--base-frame " << o.base_frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(ctx.err, file, CliCode::USAGE)
+        << "--base-frame " << o.base_frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return false;
   }
   if (o.frame >= 0 && static_cast<uint64_t>(o.frame) >= m.frames.size()) {
-    report_code(ctx.err, file, CliCode::USAGE) << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(ctx.err, file, CliCode::USAGE)
+        << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return false;
   }
   return true;
@@ -162,7 +166,8 @@ void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
   c->add_option("--sample", o.sample, "glTF input: sample each animation at --fps, or at its own keyframe times (keys)")
       ->check(CLI::IsMember({"fps", "keys"}))
       ->capture_default_str();
-  c->add_option("--mesh", o.mesh, "glTF input: only the meshes (or nodes) of this name; default: every mesh of the scene");
+  c->add_option("--mesh", o.mesh,
+                "glTF input: only the meshes (or nodes) of this name; default: every mesh of the scene");
   c->add_option("--skin-format", o.skin_format,
                 "MD2 output: the skin file, pcx (in the palette; default) or png/tga (for source ports that load them)")
       ->check(CLI::IsMember({"pcx", "png", "tga"}));
@@ -179,17 +184,27 @@ bool reverse(const Input& in) { return !in.pak && is_import_input(in.file); }
 }  // namespace
 
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
-  CLI::App* c = app.add_subcommand("convert", "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins), or glTF/OBJ back to MD2");
-  c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY; .glb/.gltf/.obj files convert to MD2")->required();
-  c->add_option("-o,--output", o.output, "Output file for one input: .glb, .gltf or .obj; .md2 for a glTF/OBJ input (default: <stem>.glb, or <stem>.md2, here)");
+  CLI::App* c = app.add_subcommand("convert",
+                                   "Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG "
+                                   "skins), or glTF/OBJ back to MD2");
+  c->add_option("files", o.files,
+                "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY; .glb/.gltf/.obj files convert to MD2")
+      ->required();
+  c->add_option("-o,--output", o.output,
+                "Output file for one input: .glb, .gltf or .obj; .md2 for a glTF/OBJ input (default: <stem>.glb, or "
+                "<stem>.md2, here)");
   c->add_option("--out-dir", o.out_dir,
                 "Output folder (created if missing); folder and PAK inputs keep their structure below it");
-  c->add_option("--format", o.format, "Container when no -o names one")->check(CLI::IsMember({"glb", "gltf", "obj"}))->capture_default_str();
+  c->add_option("--format", o.format, "Container when no -o names one")
+      ->check(CLI::IsMember({"glb", "gltf", "obj"}))
+      ->capture_default_str();
   c->add_option("--clips", o.clips,
                 "auto (q2player for 198 frames, else stem), stem, q2player, none, or a clips file of "
                 "`name first last [fps] [loop|once]` lines")
       ->capture_default_str();
-  c->add_option("--fps", o.fps, "Keyframe rate of the clips (Quake 2 plays 10)")->check(CLI::Range(0.1f, 1000.0f))->capture_default_str();
+  c->add_option("--fps", o.fps, "Keyframe rate of the clips (Quake 2 plays 10)")
+      ->check(CLI::Range(0.1f, 1000.0f))
+      ->capture_default_str();
   c->add_option("--interpolation", o.interpolation, "Weights sampler: linear (the engine's lerp) or step")
       ->check(CLI::IsMember({"linear", "step"}))
       ->capture_default_str();
@@ -199,7 +214,8 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
       ->capture_default_str();
   c->add_option("--scale", o.scale, "Metres per Quake unit (default 1/32: a 56-unit player is 1.75 m)")
       ->check(CLI::Range(1e-6f, 1e6f));
-  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
+  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")
+      ->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's (repeatable; the first is the default)")
       ->check(CLI::ExistingFile);
   c->add_option("--palette", o.palette,
@@ -210,11 +226,13 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
   c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
       ->check(CLI::IsMember({"sparse", "dense"}))
       ->capture_default_str();
-  c->add_flag("--quantize", o.quantize,
-              "KHR_mesh_quantization: int16 positions and deltas, int8 normals, uint16 texcoords (about half the size)");
-  c->add_option("--compress", o.compress,
-                "meshopt: EXT_meshopt_compression on quantised data (implies --quantize; smallest animated output); "
-                "draco: KHR_draco_mesh_compression of a static mesh (glTF only; not applied when morph targets are present)")
+  c->add_flag(
+      "--quantize", o.quantize,
+      "KHR_mesh_quantization: int16 positions and deltas, int8 normals, uint16 texcoords (about half the size)");
+  c->add_option(
+       "--compress", o.compress,
+       "meshopt: EXT_meshopt_compression on quantised data (implies --quantize; smallest animated output); "
+       "draco: KHR_draco_mesh_compression of a static mesh (glTF only; not applied when morph targets are present)")
       ->check(CLI::IsMember({"none", "meshopt", "draco"}))
       ->capture_default_str();
   c->add_option("--target-normals", o.target_normals,
@@ -239,21 +257,26 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
   if (!o.output.empty()) {
     const std::string ext = fs::path(o.output).extension().string();
     if (ext != ".glb" && ext != ".gltf" && ext != ".obj" && ext != ".md2") {
-      report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output << ": the output must end in .glb, .gltf, .obj or .md2\n";
+      report_code(ctx.err, "md2tool", CliCode::USAGE)
+          << "-o " << o.output << ": the output must end in .glb, .gltf, .obj or .md2\n";
       return kExitUsage;
     }
   }
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (" << "auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode ("
+                                                    << "auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   if (!valid_skin_size(o.skin_size)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--skin-size " << o.skin_size << ": expected WxH, each 1.." << md2::kMaxImageSize << '\n';
     return kExitUsage;
   }
   const std::string skin_file = fs::path(o.skin_path).filename().string();
-  if (!o.skin_path.empty() && (!md2::unsafe_path_reason(o.skin_path).empty() || skin_file.empty() || skin_file == "." || skin_file == "..")) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
+  if (!o.skin_path.empty() &&
+      (!md2::unsafe_path_reason(o.skin_path).empty() || skin_file.empty() || skin_file == "." || skin_file == "..")) {
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
     return kExitUsage;
   }
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
@@ -265,11 +288,15 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
   const bool to_md2 = fs::path(o.output).extension() == ".md2";
   for (const Input& in : inputs.inputs)
     if (!o.output.empty() && reverse(in) != to_md2) {
-      report_code(ctx.err, "md2tool", CliCode::USAGE) << "-o " << o.output << ": " << in.name << (to_md2 ? " is not a glTF or OBJ file (an .md2 output needs one)\n" : " is a glTF or OBJ input: its output is an .md2\n");
+      report_code(ctx.err, "md2tool", CliCode::USAGE)
+          << "-o " << o.output << ": " << in.name
+          << (to_md2 ? " is not a glTF or OBJ file (an .md2 output needs one)\n"
+                     : " is a glTF or OBJ input: its output is an .md2\n");
       return kExitUsage;
     }
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {
-    if (!o.output.empty()) return reverse(in) ? convert_to_md2(o, in, o.output, job) : convert_one(o, in, o.output, job);
+    if (!o.output.empty())
+      return reverse(in) ? convert_to_md2(o, in, o.output, job) : convert_one(o, in, o.output, job);
     const fs::path base = output_base(o.out_dir, in, job);
     if (base.empty()) return static_cast<int>(kExitCannotWrite);
     if (reverse(in)) return convert_to_md2(o, in, fs::path(base) += ".md2", job);

@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 struct Skin {
   std::string name;  // as the MD2 stores it
   fs::path file;     // written beside the .md2
@@ -77,7 +76,8 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
                                        const md2::Palette& palette, Skin& skin) {
   if (!o.skin_size.empty()) parse_size(o.skin_size, skin.width, skin.height);
   std::vector<md2::Diagnostic> diags;
-  const md2::ImageResult img = m.image.empty() ? md2::ImageResult{} : md2::decode_image(m.image, &md2::quake2_palette());
+  const md2::ImageResult img =
+      m.image.empty() ? md2::ImageResult{} : md2::decode_image(m.image, &md2::quake2_palette());
   if (!m.image.empty() && !img.image) {
     md2::Diagnostic d = *img.error;
     d.severity = md2::Severity::warning;
@@ -86,12 +86,17 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   md2::RgbaImage rgba;
   if (img.image) {
     rgba = *img.image;
-    if (o.skin_size.empty()) skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
-    else rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
+    if (o.skin_size.empty())
+      skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
+    else
+      rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
   } else {
     if (o.skin_size.empty()) skin.width = skin.height = 64;
     rgba = plain_skin(skin);
-    diags.push_back({md2::Code::IMPORT_SKIN_PLAIN, md2::Severity::warning, 0, {std::to_string(skin.width), std::to_string(skin.height)}});
+    diags.push_back({md2::Code::IMPORT_SKIN_PLAIN,
+                     md2::Severity::warning,
+                     0,
+                     {std::to_string(skin.width), std::to_string(skin.height)}});
   }
   skin.name = skin_name(o, out);
   skin.file = out.parent_path() / fs::path(skin.name).filename();
@@ -123,11 +128,15 @@ md2::ImportOptions import_options(const ConvertOptions& o) {
   return io;
 }
 
-void report(const std::string& name, const fs::path& out, const md2::Model& m, const Skin& skin, const ImportSource& src, const Context& ctx) {
+void report(const std::string& name, const fs::path& out, const md2::Model& m, const Skin& skin,
+            const ImportSource& src, const Context& ctx) {
   ctx.err << name << " -> " << out.string() << ": " << src.files.size() << " files read; " << m.num_xyz << " vertices, "
           << m.st.size() << " st, " << m.tris.size() << " triangles, " << m.frames.size() << " frames, "
           << md2::make_clips(m, md2::ClipMode::automatic).size() << " clips, " << m.glcmds.size() << " glcmds; skin "
-          << (skin.bytes.empty() ? std::string("none") : skin.name + " (" + std::to_string(skin.width) + "x" + std::to_string(skin.height) + ")") << '\n';
+          << (skin.bytes.empty()
+                  ? std::string("none")
+                  : skin.name + " (" + std::to_string(skin.width) + "x" + std::to_string(skin.height) + ")")
+          << '\n';
 }
 
 }  // namespace
@@ -148,7 +157,8 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   // folder's colormap.pcx, in its PAKs too.
   const GameDir game = o.game_dir.empty() ? GameDir{} : find_game_dir(input, md2::Model{}, o.game_dir, ctx);
   const std::optional<md2::Palette> palette =
-      skin_format(o) == "pcx" ? engine_palette({o.skins, o.game_dir, o.strict, &o.palette}, game, ctx) : md2::quake2_palette();
+      skin_format(o) == "pcx" ? engine_palette({o.skins, o.game_dir, o.strict, &o.palette}, game, ctx)
+                              : md2::quake2_palette();
   if (!palette) return kExitBadInput;
   std::vector<md2::Diagnostic> diags = src.result.diagnostics;
   if (src.result.mesh) diags.insert(diags.end(), src.result.mesh->notes.begin(), src.result.mesh->notes.end());
@@ -157,11 +167,16 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   if (src.result.mesh) {
     const std::vector<md2::Diagnostic> s = make_skin(o, *src.result.mesh, out, *palette, skin);
     diags.insert(diags.end(), s.begin(), s.end());
-    md2::BuildResult b = md2::build_model(*src.result.mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
+    md2::BuildResult b =
+        md2::build_model(*src.result.mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
     diags.insert(diags.end(), b.diagnostics.begin(), b.diagnostics.end());
     if (b.model && skin.name.size() >= md2::kSkinNameSize)
-      diags.push_back({md2::Code::IMPORT_OVER_LIMIT, md2::Severity::error, 0, {"the skin name's length", std::to_string(skin.name.size()), "63"}});
-    else if (b.model) model = std::move(b.model);
+      diags.push_back({md2::Code::IMPORT_OVER_LIMIT,
+                       md2::Severity::error,
+                       0,
+                       {"the skin name's length", std::to_string(skin.name.size()), "63"}});
+    else if (b.model)
+      model = std::move(b.model);
   }
   const std::vector<std::byte> bytes = model ? md2::encode(*model) : std::vector<std::byte>{};
   if (model) {
@@ -172,7 +187,8 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   report_diagnostics(ctx, input.name, diags);  // counts the warnings too
   if (!model || has_error(diags)) return kExitBadInput;
   if (!skin.bytes.empty() && fs::absolute(skin.file).lexically_normal() == fs::absolute(out).lexically_normal()) {
-    report_code(ctx.err, input.name, CliCode::USAGE) << "the skin " << skin.file.string() << " would overwrite the MD2\n";
+    report_code(ctx.err, input.name, CliCode::USAGE)
+        << "the skin " << skin.file.string() << " would overwrite the MD2\n";
     return kExitUsage;
   }
   OutputSet set(ctx);

@@ -28,15 +28,12 @@ std::string vec_text(glm::vec3 v) {
 }
 
 ordered_json header_json(const md2::Header& h) {
-  return ordered_json{{"ident", h.ident},           {"version", h.version},
-                      {"skinwidth", h.skinwidth},   {"skinheight", h.skinheight},
-                      {"framesize", h.framesize},   {"num_skins", h.num_skins},
-                      {"num_xyz", h.num_xyz},       {"num_st", h.num_st},
-                      {"num_tris", h.num_tris},     {"num_glcmds", h.num_glcmds},
-                      {"num_frames", h.num_frames}, {"ofs_skins", h.ofs_skins},
-                      {"ofs_st", h.ofs_st},         {"ofs_tris", h.ofs_tris},
-                      {"ofs_frames", h.ofs_frames}, {"ofs_glcmds", h.ofs_glcmds},
-                      {"ofs_end", h.ofs_end}};
+  return ordered_json{{"ident", h.ident},           {"version", h.version},       {"skinwidth", h.skinwidth},
+                      {"skinheight", h.skinheight}, {"framesize", h.framesize},   {"num_skins", h.num_skins},
+                      {"num_xyz", h.num_xyz},       {"num_st", h.num_st},         {"num_tris", h.num_tris},
+                      {"num_glcmds", h.num_glcmds}, {"num_frames", h.num_frames}, {"ofs_skins", h.ofs_skins},
+                      {"ofs_st", h.ofs_st},         {"ofs_tris", h.ofs_tris},     {"ofs_frames", h.ofs_frames},
+                      {"ofs_glcmds", h.ofs_glcmds}, {"ofs_end", h.ofs_end}};
 }
 
 ordered_json report_json(const std::string& file, const md2::DecodeResult& r, const InfoOptions& o,
@@ -59,12 +56,16 @@ ordered_json report_json(const std::string& file, const md2::DecodeResult& r, co
     ordered_json clips = ordered_json::array();
     const md2::ClipMode mode = parse_clip_mode(o.clips);
     for (const md2::Clip& c : md2::make_clips(m, mode))
-      clips.push_back({{"name", c.name}, {"first", c.first}, {"last", c.last},
-                       {"frames", c.last - c.first + 1}, {"fps", c.fps}, {"loop", c.loop}});
-    j["clip_mode"] = clip_mode_name(mode == md2::ClipMode::automatic
-                                        ? (m.frames.size() == md2::kQ2PlayerFrames ? md2::ClipMode::q2player
-                                                                                   : md2::ClipMode::stem)
-                                        : mode);
+      clips.push_back({{"name", c.name},
+                       {"first", c.first},
+                       {"last", c.last},
+                       {"frames", c.last - c.first + 1},
+                       {"fps", c.fps},
+                       {"loop", c.loop}});
+    j["clip_mode"] =
+        clip_mode_name(mode == md2::ClipMode::automatic
+                           ? (m.frames.size() == md2::kQ2PlayerFrames ? md2::ClipMode::q2player : md2::ClipMode::stem)
+                           : mode);
     j["clips"] = clips;
     const md2::Bounds b = md2::model_bounds(m);
     j["bounds"] = {{"min", vec_json(b.min)}, {"max", vec_json(b.max)}};
@@ -72,16 +73,19 @@ ordered_json report_json(const std::string& file, const md2::DecodeResult& r, co
       ordered_json frames = ordered_json::array();
       for (std::size_t i = 0; i < m.frames.size(); ++i) {
         const md2::Bounds fb = md2::frame_bounds(m.frames[i]);
-        frames.push_back({{"index", i}, {"name", m.frames[i].name}, {"min", vec_json(fb.min)},
-                          {"max", vec_json(fb.max)}});
+        frames.push_back(
+            {{"index", i}, {"name", m.frames[i].name}, {"min", vec_json(fb.min)}, {"max", vec_json(fb.max)}});
       }
       j["frames"] = frames;
     }
   }
   ordered_json diags = ordered_json::array();
   for (const md2::Diagnostic& d : r.diagnostics)
-    diags.push_back({{"code", md2::code_info(d.code).name}, {"severity", md2::to_string(d.severity)},
-                     {"offset", d.offset}, {"message", md2::message(d)}, {"args", d.args}});
+    diags.push_back({{"code", md2::code_info(d.code).name},
+                     {"severity", md2::to_string(d.severity)},
+                     {"offset", d.offset},
+                     {"message", md2::message(d)},
+                     {"args", d.args}});
   j["diagnostics"] = diags;
   ordered_json engines = ordered_json::array();
   for (const md2::EngineVerdict& e : r.engines) engines.push_back(verdict_json(e));
@@ -98,8 +102,8 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
   const md2::Header& h = r.header;
   os << (r.ok() ? ", MD2 version " : ", invalid MD2 (version ") << h.version << (r.ok() ? "" : ")") << '\n';
   os << "  skin size " << h.skinwidth << "x" << h.skinheight << ", framesize " << h.framesize << '\n';
-  os << "  counts: skins " << h.num_skins << ", xyz " << h.num_xyz << ", st " << h.num_st << ", tris "
-     << h.num_tris << ", glcmds " << h.num_glcmds << ", frames " << h.num_frames << '\n';
+  os << "  counts: skins " << h.num_skins << ", xyz " << h.num_xyz << ", st " << h.num_st << ", tris " << h.num_tris
+     << ", glcmds " << h.num_glcmds << ", frames " << h.num_frames << '\n';
   os << "  offsets: skins " << h.ofs_skins << ", st " << h.ofs_st << ", tris " << h.ofs_tris << ", frames "
      << h.ofs_frames << ", glcmds " << h.ofs_glcmds << ", end " << h.ofs_end << '\n';
   if (r.model) {
@@ -120,8 +124,8 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
     if (o.frames) {
       for (std::size_t i = 0; i < m.frames.size(); ++i) {
         const md2::Bounds fb = md2::frame_bounds(m.frames[i]);
-        os << "    frame " << std::setw(4) << i << " " << std::left << std::setw(16) << m.frames[i].name
-           << std::right << vec_text(fb.min) << " to " << vec_text(fb.max) << '\n';
+        os << "    frame " << std::setw(4) << i << " " << std::left << std::setw(16) << m.frames[i].name << std::right
+           << vec_text(fb.min) << " to " << vec_text(fb.max) << '\n';
       }
     }
   }
@@ -142,7 +146,8 @@ ordered_json names_json(const std::vector<FileRef>& files) {
 }
 
 void add_surroundings(ordered_json& j, const Surroundings& s) {
-  j["game_dir"] = s.game.empty() ? ordered_json(nullptr) : ordered_json{{"path", s.game.shown}, {"reason", s.game.reason}};
+  j["game_dir"] =
+      s.game.empty() ? ordered_json(nullptr) : ordered_json{{"path", s.game.shown}, {"reason", s.game.reason}};
   if (!s.player) return;
   const PlayerFolder& p = *s.player;
   j["player"] = {{"name", p.name},
@@ -173,7 +178,8 @@ void surroundings_text(std::ostream& os, const Surroundings& s) {
 
 CLI::App* register_info(CLI::App& app, InfoOptions& o) {
   CLI::App* c = app.add_subcommand("info", "Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines");
-  c->add_option("files", o.files, "MD2 files, folders, PAK archives (every model inside), or ARCHIVE.pak:ENTRY")->required();
+  c->add_option("files", o.files, "MD2 files, folders, PAK archives (every model inside), or ARCHIVE.pak:ENTRY")
+      ->required();
   c->add_flag("--json", o.json,
               "One JSON object per file (one document for one file; for a batch one per line, then a summary object)");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");

@@ -26,8 +26,10 @@ bool parse_size(const std::string& s, uint32_t& w, uint32_t& h) {
   unsigned a = 0, b = 0;
   char x = 0, extra = 0;
   const int n = std::sscanf(s.c_str(), "%u%c%u%c", &a, &x, &b, &extra);
-  if (n == 1) b = a;
-  else if (n != 3 || (x != 'x' && x != 'X')) return false;
+  if (n == 1)
+    b = a;
+  else if (n != 3 || (x != 'x' && x != 'X'))
+    return false;
   if (a < 8 || b < 8 || a > 8192 || b > 8192) return false;
   w = a;
   h = b;
@@ -66,7 +68,8 @@ md2::RgbaImage draw_sheet(md2::Renderer& r, const RenderCmdOptions& o, const Sce
   std::vector<md2::RgbaImage> cells;
   std::vector<uint32_t> labels;
   if (o.variants) {
-    for (std::size_t i = 0; i < s.skins.size(); ++i) cells.push_back(draw(r, s, pose, &s.skins[i], ro)), labels.push_back(static_cast<uint32_t>(i));
+    for (std::size_t i = 0; i < s.skins.size(); ++i)
+      cells.push_back(draw(r, s, pose, &s.skins[i], ro)), labels.push_back(static_cast<uint32_t>(i));
     if (s.skins.empty()) cells.push_back(draw(r, s, pose, nullptr, ro)), labels.push_back(0);
   } else {
     for (uint32_t f = first; f <= last; ++f) cells.push_back(draw(r, s, {f, f, 0.0f}, skin, ro)), labels.push_back(f);
@@ -83,7 +86,8 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
     if (pick == skins.size()) {
       std::string have;
       for (const md2::GltfSkin& k : skins) have += (have.empty() ? "" : ", ") + k.name;
-      report_code(ctx.err, file, CliCode::USAGE) << "--variant " << o.variant << ": the skins are " << (have.empty() ? "none" : have) << '\n';
+      report_code(ctx.err, file, CliCode::USAGE)
+          << "--variant " << o.variant << ": the skins are " << (have.empty() ? "none" : have) << '\n';
       return false;
     }
   }
@@ -126,7 +130,8 @@ int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std:
     return kExitUsage;
   }
   if (o.frame >= m.frames.size()) {
-    report_code(job.err, file, CliCode::USAGE) << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
+    report_code(job.err, file, CliCode::USAGE)
+        << "--frame " << o.frame << " is past the last frame (" << m.frames.size() - 1 << ")\n";
     return kExitUsage;
   }
   return kExitOk;
@@ -134,8 +139,8 @@ int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std:
 
 // The animation's clips: --clip, --all-clips, else the first; every frame as one looping clip
 // when the grouping found none (--clips q2player on a model with fewer frames).
-std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vector<md2::Clip>& clips, const md2::Clip* clip,
-                                      const md2::Model& m) {
+std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vector<md2::Clip>& clips,
+                                      const md2::Clip* clip, const md2::Model& m) {
   if (clip) return {*clip};
   if (clips.empty()) return {md2::Clip{"frames", 0, static_cast<uint32_t>(m.frames.size() - 1), 10.0f, true}};
   if (o.all_clips) return clips;
@@ -163,7 +168,8 @@ int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input
   std::vector<md2::GltfSkin> skins;
   if (ro.textured)
     if (const int s = resolve_skins(skin_args, input, p.loaded.result, job, skins); s != kExitOk) return s;
-  if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, p.weapon); s != kExitOk)
+  if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, p.weapon);
+      s != kExitOk)
     return s;
   p.scene = Scene{&m, p.weapon ? &p.weapon->model() : nullptr, {}, {}, {}};
   if (!decode_skins(o, input.name, skins, job, p.scene.skins, p.pick)) return kExitUsage;
@@ -207,36 +213,57 @@ int render_one(const RenderCmdOptions& o, const PreviewFormat& f, const md2::Ren
 }  // namespace
 
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
-  CLI::App* c = app.add_subcommand("render-thumbnail",
-                                    "Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs");
+  CLI::App* c = app.add_subcommand(
+      "render-thumbnail",
+      "Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs");
   c->add_option("files", o.files, "MD2 files, folders, PAK archives, or ARCHIVE.pak:ENTRY")->required();
-  auto* output = c->add_option("-o,--output", o.output,
-                               "Output for one input; its extension picks the format: .png, .jpg, .webp, .tif, .exr (linear half float), .gif "
-                               "(default: <stem>.png, <stem>_sheet.png with --sheet, <stem>.gif with --animate)");
-  c->add_option("--format", o.format, "Format of the --out-dir outputs: png, jpg, webp, tif, exr, gif")->excludes(output);
+  auto* output = c->add_option(
+      "-o,--output", o.output,
+      "Output for one input; its extension picks the format: .png, .jpg, .webp, .tif, .exr (linear half float), .gif "
+      "(default: <stem>.png, <stem>_sheet.png with --sheet, <stem>.gif with --animate)");
+  c->add_option("--format", o.format, "Format of the --out-dir outputs: png, jpg, webp, tif, exr, gif")
+      ->excludes(output);
   c->add_option("--quality", o.quality, "JPEG and WebP quality")->check(CLI::Range(1, 100))->capture_default_str();
-  c->add_option("--out-dir", o.out_dir, "Output folder (created if missing); folder and PAK inputs keep their structure below it")
+  c->add_option("--out-dir", o.out_dir,
+                "Output folder (created if missing); folder and PAK inputs keep their structure below it")
       ->capture_default_str();
   c->add_option("--size", o.size, "Image (or sheet cell) size WxH, or one number for a square")->capture_default_str();
   c->add_option("--background", o.background, "#rrggbb, black, white or transparent (alpha in .png, .webp, .tif, .exr)")
       ->capture_default_str();
-  c->add_option("--yaw", o.yaw, "Degrees around the vertical axis; 0 faces the model")->check(CLI::Range(-360.0f, 360.0f))->capture_default_str();
-  c->add_option("--pitch", o.pitch, "Degrees above the horizon")->check(CLI::Range(-89.0f, 89.0f))->capture_default_str();
+  c->add_option("--yaw", o.yaw, "Degrees around the vertical axis; 0 faces the model")
+      ->check(CLI::Range(-360.0f, 360.0f))
+      ->capture_default_str();
+  c->add_option("--pitch", o.pitch, "Degrees above the horizon")
+      ->check(CLI::Range(-89.0f, 89.0f))
+      ->capture_default_str();
   c->add_flag("--ortho", o.ortho, "Orthographic instead of perspective");
   auto* no_texture = c->add_flag("--no-texture", o.no_texture, "Shaded grey, no skin");
   auto* frame = c->add_option("--frame", o.frame, "Frame to draw")->capture_default_str();
   auto* clip = c->add_option("--clip", o.clip, "Clip to draw from: with --time, or --sheet")->excludes(frame);
-  auto* time = c->add_option("--time", o.time, "Seconds into --clip (interpolated like bake-frames)")->needs(clip)->check(CLI::Range(0.0, 1e6));
-  auto* sheet = c->add_flag("--sheet", o.sheet, "A contact sheet of the clip's frames (every frame without --clip), numbered");
-  auto* animate = c->add_flag("--animate", o.animate, "An animated GIF of --clip (default: the first clip) with in-betweens, looping as the clip does")
-                      ->excludes(sheet)->excludes(frame)->excludes(time);
-  c->add_option("--rate", o.rate, "With --animate: frames a second (default: the clip's own rate)")->needs(animate)->check(CLI::Range(0.1, 50.0));
-  c->add_flag("--all-clips", o.all_clips, "With --animate: every clip in turn, the whole looping")->needs(animate)->excludes(clip);
+  auto* time = c->add_option("--time", o.time, "Seconds into --clip (interpolated like bake-frames)")
+                   ->needs(clip)
+                   ->check(CLI::Range(0.0, 1e6));
+  auto* sheet =
+      c->add_flag("--sheet", o.sheet, "A contact sheet of the clip's frames (every frame without --clip), numbered");
+  auto* animate =
+      c->add_flag("--animate", o.animate,
+                  "An animated GIF of --clip (default: the first clip) with in-betweens, looping as the clip does")
+          ->excludes(sheet)
+          ->excludes(frame)
+          ->excludes(time);
+  c->add_option("--rate", o.rate, "With --animate: frames a second (default: the clip's own rate)")
+      ->needs(animate)
+      ->check(CLI::Range(0.1, 50.0));
+  c->add_flag("--all-clips", o.all_clips, "With --animate: every clip in turn, the whole looping")
+      ->needs(animate)
+      ->excludes(clip);
   c->add_option("--columns", o.columns, "Sheet columns (default: about square)")->check(CLI::Range(1, 256));
   c->add_option("--clips", o.clips, "How frames are grouped into clips (as for convert)")->capture_default_str();
-  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")->check(CLI::ExistingDirectory);
+  c->add_option("--game-dir", o.game_dir, "A baseq2-style folder that skin names are relative to")
+      ->check(CLI::ExistingDirectory);
   c->add_option("--skin", o.skins, "Skin image to use instead of the model's")->check(CLI::ExistingFile);
-  c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")->check(CLI::ExistingFile);
+  c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")
+      ->check(CLI::ExistingFile);
   c->add_option("--variant", o.variant, "The skin (variant name, e.g. ctf_r) to draw instead of the default")
       ->excludes(no_texture);
   c->add_flag("--variants", o.variants, "With --sheet: one cell per skin instead of one per frame")->needs(sheet);
@@ -249,17 +276,20 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
 int run_render(const RenderCmdOptions& o, Context& ctx) {
   md2::RenderOptions ro;
   if (!parse_size(o.size, ro.width, ro.height)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--size " << o.size << ": expected WxH (8 to 8192), e.g. 256x256\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--size " << o.size << ": expected WxH (8 to 8192), e.g. 256x256\n";
     return kExitUsage;
   }
   if (!parse_colour(o.background, ro.background)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--background " << o.background << ": expected #rrggbb, black, white or transparent\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--background " << o.background << ": expected #rrggbb, black, white or transparent\n";
     return kExitUsage;
   }
   PreviewFormat format;
   if (int status = 0; !preview_format(o, ro.background[3] < 1.0f, format, status, ctx)) return status;
   if (!is_clip_mode(o.clips) && !fs::is_regular_file(o.clips)) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return kExitUsage;
   }
   ro.yaw = o.yaw;

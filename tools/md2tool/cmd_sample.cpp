@@ -66,7 +66,8 @@ int run_sample(const SampleOptions& o, Context& ctx) {
     std::error_code ec;
     if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
     if (ec) {
-      report_code(ctx.err, path.parent_path().string(), CliCode::IO_WRITE) << "cannot create folder: " << ec.message() << '\n';
+      report_code(ctx.err, path.parent_path().string(), CliCode::IO_WRITE)
+          << "cannot create folder: " << ec.message() << '\n';
       return kExitCannotWrite;
     }
     if (std::string e = write_file_atomic(path, bytes, ctx.max_output); !e.empty()) {

@@ -42,10 +42,10 @@ struct JobStats {
 struct Context {
   std::ostream& out;
   std::ostream& err;
-  int verbosity = 0;  // -q: -1, -v: 1
+  int verbosity = 0;                        // -q: -1, -v: 1
   uint64_t max_output = uint64_t{1} << 30;  // --max-output: the largest file md2tool writes
-  JobStats* stats = nullptr;  // set for a batch job
-  bool progress = false;      // stderr is a terminal: a batch may draw a progress bar
+  JobStats* stats = nullptr;                // set for a batch job
+  bool progress = false;                    // stderr is a terminal: a batch may draw a progress bar
 };
 
 // ---- shared helpers (cli.cpp; promote and has_error in resolve.cpp)
@@ -99,8 +99,8 @@ struct GameDir;
 // searches), else the built-in Quake 2 palette. A --palette that is not a palette is an error
 // (reported; nullopt: the input fails); a broken colormap.pcx a warning (an error with --strict).
 std::optional<md2::Palette> engine_palette(const SkinArgs& args, const GameDir& game, const Context& ctx);
-int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded,
-                  const Context& ctx, std::vector<md2::GltfSkin>& out);
+int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
+                  std::vector<md2::GltfSkin>& out);
 // A player's weapon: the folder's weapon.* image, else the skins its MD2 names.
 int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);
@@ -127,8 +127,8 @@ struct OutFile {
   std::filesystem::path path;
   std::vector<std::span<const std::byte>> pieces;
 };
-std::vector<OutFile> gltf_files(const std::filesystem::path& out, const md2::GltfOptions& g, const md2::GltfOutput& written,
-                                const std::vector<md2::GltfSkin>& skins);
+std::vector<OutFile> gltf_files(const std::filesystem::path& out, const md2::GltfOptions& g,
+                                const md2::GltfOutput& written, const std::vector<md2::GltfSkin>& skins);
 
 // ---- md2tool info
 struct InfoOptions {
@@ -158,8 +158,8 @@ struct ConvertOptions {
   std::string game_dir;
   std::vector<std::string> skins;
   std::string weights = "sparse";
-  bool quantize = false;            // KHR_mesh_quantization
-  std::string compress = "none";    // none, meshopt (EXT_meshopt_compression), draco (static output)
+  bool quantize = false;                // KHR_mesh_quantization
+  std::string compress = "none";        // none, meshopt (EXT_meshopt_compression), draco (static output)
   std::string target_normals = "keep";  // keep, drop
   bool strict = false;
   int64_t frame = -1;       // --frame: OBJ's frame (default 0); glTF: one static frame, no animation
@@ -187,8 +187,8 @@ struct BakeOptions {
   std::string format = "obj";  // obj (a sequence), gltf (a flipbook .glb/.gltf), md2, vat
   std::string output;          // -o for gltf/md2 with one input
   std::string out_dir = ".";
-  double rate = 0;             // output frames per second; 0: from --frame-time
-  std::string frame_time;      // e.g. 33ms, 0.033s; default 1/30 s
+  double rate = 0;                  // output frames per second; 0: from --frame-time
+  std::string frame_time;           // e.g. 33ms, 0.033s; default 1/30 s
   std::string anim_time = "100ms";  // time between keyframes (clips files: 1000 / fps)
   std::string clips = "auto";
   std::vector<std::string> only;  // --clip NAME
@@ -198,8 +198,8 @@ struct BakeOptions {
   float scale = 1.0f / 32.0f;
   std::string game_dir;
   std::vector<std::string> skins;
-  std::string palette;  // --palette FILE
-  WeaponArgs weapon;    // player folders: the weapon is baked beside the body
+  std::string palette;                // --palette FILE
+  WeaponArgs weapon;                  // player folders: the weapon is baked beside the body
   std::string vat_mode = "absolute";  // --format vat: absolute, offset
   std::string vat_format = "exr";     // exr, png16, png8
   uint32_t vat_max_width = 8192;
@@ -212,9 +212,9 @@ int run_bake(const BakeOptions& o, Context& ctx);
 struct RenderCmdOptions {
   BatchOptions batch;
   std::vector<std::string> files;
-  std::string output;        // -o: one input only; its extension is the format
-  std::string format;        // --format EXT for --out-dir outputs (default png, gif with --animate)
-  int quality = 90;          // --quality: JPEG and WebP
+  std::string output;  // -o: one input only; its extension is the format
+  std::string format;  // --format EXT for --out-dir outputs (default png, gif with --animate)
+  int quality = 90;    // --quality: JPEG and WebP
   std::string out_dir = ".";
   std::string size = "256x256";
   std::string background = "#3b4049";  // or "transparent"
@@ -223,20 +223,20 @@ struct RenderCmdOptions {
   bool ortho = false;
   bool no_texture = false;
   uint32_t frame = 0;
-  std::string clip;   // --clip NAME: with --time, or --sheet
-  double time = 0;    // seconds into the clip
+  std::string clip;  // --clip NAME: with --time, or --sheet
+  double time = 0;   // seconds into the clip
   bool sheet = false;
   uint32_t columns = 0;  // 0: about square
   std::string clips = "auto";
   std::string game_dir;
   std::vector<std::string> skins;
   bool strict = false;
-  std::string palette;   // --palette FILE
-  std::string variant;   // --variant NAME: the skin drawn
-  bool variants = false;  // --sheet --variants: one cell per skin
-  bool animate = false;   // --animate: an animated GIF
-  double rate = 0;        // --rate: frames a second of the animation (0: the clip's)
-  bool all_clips = false; // --all-clips: every clip in turn
+  std::string palette;     // --palette FILE
+  std::string variant;     // --variant NAME: the skin drawn
+  bool variants = false;   // --sheet --variants: one cell per skin
+  bool animate = false;    // --animate: an animated GIF
+  double rate = 0;         // --rate: frames a second of the animation (0: the clip's)
+  bool all_clips = false;  // --all-clips: every clip in turn
   WeaponArgs weapon;
 };
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o);

@@ -10,7 +10,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -43,7 +44,8 @@ std::vector<DocImage> parse_doc_images(const std::string& text) {
   return list;
 }
 
-int make_doc_images(const std::vector<DocImage>& list, const fs::path& out_dir, const fs::path& corpus_dir, std::ostream& log) {
+int make_doc_images(const std::vector<DocImage>& list, const fs::path& out_dir, const fs::path& corpus_dir,
+                    std::ostream& log) {
   const fs::path sample = out_dir / ".sample";
   fs::create_directories(out_dir);
   int status = run_quiet({"make-sample", "-q", "--player", "-o", sample.string()}, log);

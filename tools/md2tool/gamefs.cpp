@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // stb's formats first (no OpenImageIO start-up), then what only OpenImageIO reads.
-const char* const kImageExtensions[] = {".pcx", ".png", ".tga", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff",
-                                        ".dds", ".psd", ".webp", ".exr", ".hdr"};
+const char* const kImageExtensions[] = {".pcx",  ".png", ".tga", ".jpg",  ".jpeg", ".bmp", ".tif",
+                                        ".tiff", ".dds", ".psd", ".webp", ".exr",  ".hdr"};
 
 std::vector<std::string> components(const fs::path& p) {
   std::vector<std::string> out;
@@ -80,7 +80,8 @@ std::shared_ptr<PakArchive> open_game_pak(const fs::path& p, const Context& ctx)
   std::shared_ptr<PakArchive> pak = open_pak(p, p.string(), false, quiet);
   if (!pak) {
     std::string first = why.str().substr(0, why.str().find('\n'));
-    report_code(ctx.err, p.string(), CliCode::GAME_PAK_SKIPPED) << "the game folder's archive is not used: " << first << '\n';
+    report_code(ctx.err, p.string(), CliCode::GAME_PAK_SKIPPED)
+        << "the game folder's archive is not used: " << first << '\n';
     if (ctx.stats) ++ctx.stats->warnings;
   }
   return pak;
@@ -160,7 +161,9 @@ std::string folder_key(const Input& model) {
   return model.pak ? model.pak->shown + ":" + lower(dir) : dir;
 }
 
-std::string FileRef::filename() const { return fs::path(entry ? game_path(entry->name) : path.string()).filename().string(); }
+std::string FileRef::filename() const {
+  return fs::path(entry ? game_path(entry->name) : path.string()).filename().string();
+}
 std::string FileRef::stem() const { return fs::path(filename()).stem().string(); }
 
 ReadResult read_ref(const FileRef& f, uint64_t max_bytes) {
@@ -197,7 +200,8 @@ Folder model_folder(const Input& model) {
     for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
       if (inside(dir, it->path())) out.files.push_back(disk_ref(it->path()));
   }
-  std::sort(out.files.begin(), out.files.end(), [](const FileRef& a, const FileRef& b) { return a.filename() < b.filename(); });
+  std::sort(out.files.begin(), out.files.end(),
+            [](const FileRef& a, const FileRef& b) { return a.filename() < b.filename(); });
   return out;
 }
 

@@ -45,10 +45,10 @@ struct Folder {
 Folder model_folder(const Input& model);
 
 struct GameDir {
-  std::string shown;   // "" when none was found
-  std::string reason;  // why this folder
-  std::filesystem::path dir;                           // on disk; empty for an archive
-  std::shared_ptr<const PakArchive> pak;               // the model's own archive
+  std::string shown;                                    // "" when none was found
+  std::string reason;                                   // why this folder
+  std::filesystem::path dir;                            // on disk; empty for an archive
+  std::shared_ptr<const PakArchive> pak;                // the model's own archive
   std::vector<std::shared_ptr<const PakArchive>> paks;  // pak*.pak in dir, searched first
   // A game path (models/x/skin.pcx): in the archives (the highest-numbered first, as id's
   // file system searches them), then on disk below dir. `refused` when it exists on disk but

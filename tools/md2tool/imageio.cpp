@@ -49,17 +49,18 @@ const md2io_api* open_module(std::string& why) {
     }
     return api;
   }
-  why = "the OpenImageIO module (" + std::string(kModuleName) + ") is not installed; looked for " + (tried.empty() ? "nothing" : tried);
+  why = "the OpenImageIO module (" + std::string(kModuleName) + ") is not installed; looked for " +
+        (tried.empty() ? "nothing" : tried);
   return nullptr;
 }
 
-std::string error_text(const std::array<char, 512>& buf) { return buf[0] ? buf.data() : "the OpenImageIO module failed"; }
+std::string error_text(const std::array<char, 512>& buf) {
+  return buf[0] ? buf.data() : "the OpenImageIO module failed";
+}
 
 bool whole(const md2::RgbaImage& img) { return img.pixels.size() == std::size_t(img.width) * img.height * 4; }
 
-md2io_image view(const md2::RgbaImage& img) {
-  return {img.width, img.height, const_cast<uint8_t*>(img.pixels.data())};
-}
+md2io_image view(const md2::RgbaImage& img) { return {img.width, img.height, const_cast<uint8_t*>(img.pixels.data())}; }
 
 }  // namespace
 
@@ -67,9 +68,7 @@ const ImageIo* ImageIo::get(std::string& why) {
   static std::once_flag once;
   static const md2io_api* api = nullptr;
   static std::string failure;
-  std::call_once(once, [] {
-    api = open_module(failure);
-  });
+  std::call_once(once, [] { api = open_module(failure); });
   static const ImageIo instance(api);
   if (!api) why = failure;
   return api ? &instance : nullptr;
@@ -89,7 +88,8 @@ std::string ImageIo::decode(std::span<const std::byte> bytes, md2::RgbaImage& ou
   return {};
 }
 
-std::string ImageIo::encode(const md2::RgbaImage& image, const std::string& ext, int quality, std::vector<std::byte>& out) const {
+std::string ImageIo::encode(const md2::RgbaImage& image, const std::string& ext, int quality,
+                            std::vector<std::byte>& out) const {
   if (!whole(image)) return "an image whose pixels are not width x height x 4 bytes";
   std::array<char, 512> err{};
   const md2io_image in = view(image);
@@ -101,8 +101,9 @@ std::string ImageIo::encode(const md2::RgbaImage& image, const std::string& ext,
   return {};
 }
 
-std::string ImageIo::encode_data(uint32_t width, uint32_t height, std::span<const float> f32, std::span<const uint16_t> u16,
-                                 const std::string& ext, std::vector<std::byte>& out) const {
+std::string ImageIo::encode_data(uint32_t width, uint32_t height, std::span<const float> f32,
+                                 std::span<const uint16_t> u16, const std::string& ext,
+                                 std::vector<std::byte>& out) const {
   const std::size_t n = std::size_t{width} * height * 4;
   if ((!f32.empty() && f32.size() != n) || (!u16.empty() && u16.size() != n) || f32.empty() == u16.empty())
     return "data texels that are not width x height x 4 of one type";
@@ -134,7 +135,8 @@ ImageIo::Animation::~Animation() {
 }
 
 std::string ImageIo::Animation::add(const md2::RgbaImage& frame, uint16_t delay) {
-  if (!whole(frame) || frame.width != width_ || frame.height != height_) return "a frame of another size than the animation's";
+  if (!whole(frame) || frame.width != width_ || frame.height != height_)
+    return "a frame of another size than the animation's";
   std::array<char, 512> err{};
   if (!api_->anim_frame(anim_, frame.pixels.data(), delay, err.data(), err.size())) return error_text(err);
   return {};
@@ -151,6 +153,8 @@ std::string ImageIo::Animation::finish(std::vector<std::byte>& out) {
   return {};
 }
 
-bool needs_imageio(std::span<const std::byte> bytes) { return md2io::reader_for(bytes.data(), bytes.size()) != nullptr; }
+bool needs_imageio(std::span<const std::byte> bytes) {
+  return md2io::reader_for(bytes.data(), bytes.size()) != nullptr;
+}
 
 }  // namespace md2tool

@@ -25,7 +25,8 @@ class ImageIo {
   std::string library() const;  // e.g. "OpenImageIO 2.4.7"
   // Each returns an empty string, or what went wrong.
   std::string decode(std::span<const std::byte> bytes, md2::RgbaImage& out) const;  // needs_imageio's formats
-  std::string encode(const md2::RgbaImage& image, const std::string& ext, int quality, std::vector<std::byte>& out) const;
+  std::string encode(const md2::RgbaImage& image, const std::string& ext, int quality,
+                     std::vector<std::byte>& out) const;
   bool can_animate(const std::string& ext) const;
   // A data texture (RGBA texels as they are): float as "exr" (half), 16-bit as "png".
   std::string encode_data(uint32_t width, uint32_t height, std::span<const float> f32, std::span<const uint16_t> u16,
@@ -46,7 +47,8 @@ class ImageIo {
     md2io_anim* anim_;
     uint32_t width_, height_;
   };
-  std::unique_ptr<Animation> begin(const std::string& ext, uint32_t width, uint32_t height, bool loop, std::string& why) const;
+  std::unique_ptr<Animation> begin(const std::string& ext, uint32_t width, uint32_t height, bool loop,
+                                   std::string& why) const;
 
  private:
   explicit ImageIo(const md2io_api* api) : api_(api) {}

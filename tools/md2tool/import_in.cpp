@@ -48,7 +48,8 @@ bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& byt
   ReadResult r = read_inside(f->dir, uri, outside);
   if (outside) f->refused_uri = uri, f->refused_why = r.error;
   if (!r.error.empty()) return error = r.error, false;
-  if ((f->bytes += r.bytes.size()) > kMaxResources) return error = "the files this glTF names exceed 1 GiB together", false;
+  if ((f->bytes += r.bytes.size()) > kMaxResources)
+    return error = "the files this glTF names exceed 1 GiB together", false;
   f->files->push_back(f->dir / std::string(uri));
   bytes = std::move(r.bytes);
   return true;
@@ -86,7 +87,8 @@ std::string map_kd(const std::vector<std::byte>& mtl) {
 ImportSource read_obj(const fs::path& file, const md2::ImportOptions& o) {
   ImportSource src;
   std::vector<std::string> texts, names;
-  for (std::string name = file.filename().string(); !name.empty() && texts.size() < kMaxSequence; name = next_in_sequence(name)) {
+  for (std::string name = file.filename().string(); !name.empty() && texts.size() < kMaxSequence;
+       name = next_in_sequence(name)) {
     const fs::path p = file.parent_path() / name;
     std::error_code ec;
     if (!texts.empty() && !fs::is_regular_file(p, ec)) break;
@@ -137,7 +139,8 @@ ImportSource read_import(const fs::path& file, const md2::ImportOptions& o) {
   Resources folder{file.parent_path(), &src.files, {}, {}};
   src.result = md2::import_gltf(r.bytes, &read_resource, &folder, o);
   if (!src.result.mesh && !folder.refused_uri.empty())  // the library saw a read fail; this is why
-    src.result.diagnostics = {{md2::Code::IMPORT_URI_REFUSED, md2::Severity::error, 0, {"file", folder.refused_uri, folder.refused_why}}};
+    src.result.diagnostics = {
+        {md2::Code::IMPORT_URI_REFUSED, md2::Severity::error, 0, {"file", folder.refused_uri, folder.refused_why}}};
   return src;
 }
 

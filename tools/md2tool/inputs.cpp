@@ -82,19 +82,22 @@ struct Collector {
     list.batch = true;
     for (const md2::PakEntry& e : pak->index.entries) {
       if (!ends_with(e.name, ".md2") && entry_magic(*pak, e) != "IDP2") continue;
-      list.inputs.push_back({shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
+      list.inputs.push_back(
+          {shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
     }
   }
 
   // ARCHIVE:FOLDER/ (pak:players/male/): every model below that folder of the archive.
-  bool add_pak_folder(const std::shared_ptr<PakArchive>& pak, const std::string& shown, std::string folder, const fs::path& prefix) {
+  bool add_pak_folder(const std::shared_ptr<PakArchive>& pak, const std::string& shown, std::string folder,
+                      const fs::path& prefix) {
     while (!folder.empty() && folder.back() == '/') folder.pop_back();
     if (folder.empty()) return false;
     const std::string below = lower(folder) + "/";
     const std::size_t before = list.inputs.size();
     for (const md2::PakEntry& e : pak->index.entries)
       if (lower(e.name).starts_with(below) && (ends_with(e.name, ".md2") || entry_magic(*pak, e) == "IDP2"))
-        list.inputs.push_back({shown + ":" + e.name, pak->path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
+        list.inputs.push_back(
+            {shown + ":" + e.name, pak->path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
     list.batch = list.batch || list.inputs.size() > before + 1;
     return list.inputs.size() > before;
   }
@@ -124,7 +127,8 @@ struct Collector {
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
-      const fs::path rel = base.empty() ? p.lexically_relative(dir) : fs::absolute(p).lexically_normal().lexically_relative(root);
+      const fs::path rel =
+          base.empty() ? p.lexically_relative(dir) : fs::absolute(p).lexically_normal().lexically_relative(root);
       const std::string m = magic(p), name = p.filename().string();
       if (m == "PACK" || (m.empty() && ends_with(name, ".pak"))) {
         add_pak(p, p.string(), rel.parent_path());
@@ -142,11 +146,13 @@ struct Collector {
         if (const std::optional<fs::path> prefix = pak_prefix(arg, arg)) add_pak(arg, arg, *prefix);
         return;
       }
-      if (const std::optional<fs::path> rel = file_rel(arg, arg)) list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
+      if (const std::optional<fs::path> rel = file_rel(arg, arg))
+        list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
       return;
     }
     // ARCHIVE:ENTRY: the longest prefix before a ':' that is an existing file.
-    for (std::size_t colon = arg.rfind(':'); colon != std::string::npos && colon > 0; colon = arg.rfind(':', colon - 1)) {
+    for (std::size_t colon = arg.rfind(':'); colon != std::string::npos && colon > 0;
+         colon = arg.rfind(':', colon - 1)) {
       const std::string archive = arg.substr(0, colon), entry = arg.substr(colon + 1);
       if (!fs::is_regular_file(archive, ec)) continue;
       const std::optional<fs::path> prefix = pak_prefix(archive, arg);
@@ -160,11 +166,13 @@ struct Collector {
         print_diagnostics(ctx.err, archive, {d});
         return fail(arg, kExitBadInput);
       }
-      list.inputs.push_back({archive + ":" + e->name, archive, pak, e, *prefix / fs::path(e->name).replace_extension(), false, nullptr});
+      list.inputs.push_back(
+          {archive + ":" + e->name, archive, pak, e, *prefix / fs::path(e->name).replace_extension(), false, nullptr});
       return;
     }
     // Not there at all: kept, so the command reports error[IO_READ] for it in its place.
-    if (const std::optional<fs::path> rel = file_rel(arg, arg)) list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
+    if (const std::optional<fs::path> rel = file_rel(arg, arg))
+      list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
   }
 };
 
@@ -234,7 +242,8 @@ PathList read_path_list(std::istream& in, bool nul_separated) {
     return list;
   };
   const auto too_long = [&] {
-    return refuse("entry " + std::to_string(list.paths.size() + 1) + " is longer than " + std::to_string(kMaxListEntry) + " bytes",
+    return refuse("entry " + std::to_string(list.paths.size() + 1) + " is longer than " +
+                      std::to_string(kMaxListEntry) + " bytes",
                   entry_start);
   };
   // One entry ends: a CRLF line's '\r' is not part of the path.
@@ -257,7 +266,9 @@ PathList read_path_list(std::istream& in, bool nul_separated) {
         if (!take()) return too_long();
         entry_start = base + i + 1;
       } else if (buf[i] == '\0') {  // a path cannot hold one; find -print0 wrote this list
-        return refuse("entry " + std::to_string(list.paths.size() + 1) + " holds a NUL byte: a NUL-separated list needs -0", base + i);
+        return refuse(
+            "entry " + std::to_string(list.paths.size() + 1) + " holds a NUL byte: a NUL-separated list needs -0",
+            base + i);
       } else {
         if (entry.size() > kMaxListEntry) return too_long();  // the room for a '\r' is used up
         entry.push_back(buf[i]);
@@ -284,18 +295,21 @@ static bool read_files_from(const BatchOptions& b, std::vector<std::string>& pat
   } else {
     std::error_code ec;
     if (fs::is_directory(shown, ec)) {
-      report_code(ctx.err, shown, CliCode::IO_READ) << "--files-from needs a list file, not a folder (give the folder as an argument)\n";
+      report_code(ctx.err, shown, CliCode::IO_READ)
+          << "--files-from needs a list file, not a folder (give the folder as an argument)\n";
       return false;
     }
     std::ifstream in(shown, std::ios::binary);
     if (!in) {
-      report_code(ctx.err, shown, CliCode::IO_READ) << "cannot open the list: " << std::error_code(errno, std::generic_category()).message() << '\n';
+      report_code(ctx.err, shown, CliCode::IO_READ)
+          << "cannot open the list: " << std::error_code(errno, std::generic_category()).message() << '\n';
       return false;
     }
     list = read_path_list(in, b.null_separated);
   }
   if (!list.error.empty()) {
-    report_code(ctx.err, (shown == "-" ? std::string("<stdin>") : shown), CliCode::INPUT_LIST, list.offset) << list.error << '\n';
+    report_code(ctx.err, (shown == "-" ? std::string("<stdin>") : shown), CliCode::INPUT_LIST, list.offset)
+        << list.error << '\n';
     return false;
   }
   paths.insert(paths.end(), std::make_move_iterator(list.paths.begin()), std::make_move_iterator(list.paths.end()));
@@ -306,8 +320,9 @@ InputList collect_inputs(const std::vector<std::string>& args, const BatchOption
   std::vector<std::string> all = args;
   if (!b.files_from.empty() && !read_files_from(b, all, ctx)) return {{}, {}, kExitBadInput, true};
   if (args.empty() && b.files_from.empty()) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "no inputs: name MD2 files, folders or archives, or a list of them with --files-from LIST\n"
-               "Run 'md2tool COMMAND --help' for usage.\n";
+    report_code(ctx.err, "md2tool", CliCode::USAGE)
+        << "no inputs: name MD2 files, folders or archives, or a list of them with --files-from LIST\n"
+           "Run 'md2tool COMMAND --help' for usage.\n";
     return {{}, {}, kExitUsage, false};
   }
   Collector c{ctx, strict, {}, {}};

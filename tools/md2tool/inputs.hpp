@@ -29,8 +29,8 @@ struct PakArchive {
 };
 
 struct Input {
-  std::string name;            // in messages: the path, or archive:entry
-  std::filesystem::path file;  // the file on disk (the archive, for an entry)
+  std::string name;                       // in messages: the path, or archive:entry
+  std::filesystem::path file;             // the file on disk (the archive, for an entry)
   std::shared_ptr<const PakArchive> pak;  // null for a plain file
   const md2::PakEntry* entry = nullptr;   // the entry in pak
   // Where its outputs go under --out-dir, without an extension: the file's stem for a file
@@ -56,8 +56,8 @@ constexpr uint64_t kMaxListBytes = uint64_t{64} << 20;
 constexpr std::size_t kMaxListEntry = 4096;  // PATH_MAX on Linux
 struct PathList {
   std::vector<std::string> paths;
-  std::string error;     // why the list was refused (then paths is empty)
-  uint64_t offset = 0;   // the byte of the list where it was refused
+  std::string error;    // why the list was refused (then paths is empty)
+  uint64_t offset = 0;  // the byte of the list where it was refused
 };
 // One path a line (a trailing '\r' dropped: lists written on Windows), or NUL-separated (find
 // -print0, names holding newlines); empty entries skipped.
@@ -78,7 +78,8 @@ InputList collect_inputs(const std::vector<std::string>& args, bool recursive, b
 // input for "-"), with --relative-to's base for the mirrored output paths. A list that cannot be
 // read is fatal (status 2, no inputs): a shard must not quietly convert part of its share. No
 // argument and no list is a usage error (status 1, no inputs).
-InputList collect_inputs(const std::vector<std::string>& args, const BatchOptions& batch, bool strict, const Context& ctx);
+InputList collect_inputs(const std::vector<std::string>& args, const BatchOptions& batch, bool strict,
+                         const Context& ctx);
 
 // The input's bytes: the file, or the entry inside its archive.
 ReadResult read_input(const Input& in, uint64_t max_bytes);

@@ -99,7 +99,8 @@ ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
 ReadResult read_range(const fs::path& path, uint64_t offset, uint64_t length, uint64_t max_bytes) {
   ReadResult r;
   if (length > max_bytes) {
-    r.error = "entry is " + std::to_string(length) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
+    r.error =
+        "entry is " + std::to_string(length) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
     return r;
   }
   std::ifstream in(path, std::ios::binary);
@@ -122,11 +123,13 @@ std::string write_file_atomic(const fs::path& path, std::span<const std::byte> b
   return write_file_atomic(path, one, max_bytes);
 }
 
-std::string write_file_atomic(const fs::path& path, std::span<const std::span<const std::byte>> pieces, uint64_t max_bytes) {
+std::string write_file_atomic(const fs::path& path, std::span<const std::span<const std::byte>> pieces,
+                              uint64_t max_bytes) {
   uint64_t total = 0;
   for (const auto& piece : pieces) total += piece.size();
   if (total > max_bytes)
-    return "output would be " + std::to_string(total) + " bytes, over the --max-output cap of " + std::to_string(max_bytes);
+    return "output would be " + std::to_string(total) + " bytes, over the --max-output cap of " +
+           std::to_string(max_bytes);
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   const fs::path tmp = dir / (".md2tool-" + path.filename().string() + "." + std::to_string(rd()) + ".tmp");

@@ -23,11 +23,13 @@ struct Example {
 // not among its choices) fails generation, and so the CliDocs tests.
 constexpr Example kExamples[] = {
     {"", "Write the built-in sample model, then inspect and convert it:",
-     "md2tool make-sample -o demo\nmd2tool info demo/sample.md2\nmd2tool convert -v demo/sample.md2 -o demo/sample.glb"},
+     "md2tool make-sample -o demo\nmd2tool info demo/sample.md2\nmd2tool convert -v demo/sample.md2 -o "
+     "demo/sample.glb"},
     {"", "The flags of one command:", "md2tool convert --help"},
-    {"info", "Header, skins, clips, bounds, diagnostics, and which engines would load the model:",
-     "md2tool info tris.md2"},
-    {"info", "A JSON report, with warnings counted as errors (exit status 2):", "md2tool info --json --strict tris.md2"},
+    {"info",
+     "Header, skins, clips, bounds, diagnostics, and which engines would load the model:", "md2tool info tris.md2"},
+    {"info",
+     "A JSON report, with warnings counted as errors (exit status 2):", "md2tool info --json --strict tris.md2"},
     {"info", "Every model below a folder, and every model inside an archive:",
      "md2tool info -r baseq2/models\nmd2tool info pak0.pak"},
     {"info", "One model inside an archive:", "md2tool info pak0.pak:models/monsters/tank/tris.md2"},
@@ -38,7 +40,8 @@ constexpr Example kExamples[] = {
     {"convert", "A player folder (body, weapon and every skin) with a chosen default skin:",
      "md2tool convert players/male --skin players/male/grunt.pcx -o male.glb"},
     {"convert", "One frame as a static mesh: Draco-compressed glTF, or OBJ:",
-     "md2tool convert tris.md2 --frame 0 --compress draco -o tank_static.glb\nmd2tool convert tris.md2 --frame 0 -o tank.obj"},
+     "md2tool convert tris.md2 --frame 0 --compress draco -o tank_static.glb\nmd2tool convert tris.md2 --frame 0 -o "
+     "tank.obj"},
     {"bake-frames", "An OBJ sequence at 30 frames per second:", "md2tool bake-frames tris.md2 --rate 30 --out-dir obj"},
     {"bake-frames", "One clip as a glTF flipbook:", "md2tool bake-frames tris.md2 --clip run -o run.glb"},
     {"bake-frames", "A smoother MD2 for engines that allow 1024 frames:",
@@ -46,7 +49,8 @@ constexpr Example kExamples[] = {
     {"render-thumbnail", "A 256x256 preview:", "md2tool render-thumbnail tris.md2 -o tank.png"},
     {"render-thumbnail", "A contact sheet of one clip's frames:",
      "md2tool render-thumbnail tris.md2 --clip run --sheet --size 128 -o run_sheet.png"},
-    {"render-thumbnail", "One cell per skin of a player:", "md2tool render-thumbnail players/male --sheet --variants -o skins.png"},
+    {"render-thumbnail",
+     "One cell per skin of a player:", "md2tool render-thumbnail players/male --sheet --variants -o skins.png"},
     {"render-thumbnail", "From another angle, on a transparent background:",
      "md2tool render-thumbnail tris.md2 --yaw 45 --pitch 20 --background transparent -o tank.png"},
     {"make-sample", "The sample model (sample.md2 and skin.pcx) in demo/:", "md2tool make-sample -o demo"},
@@ -70,11 +74,16 @@ std::string roff(const std::string& s) {
   bool code = false;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
-    if (c == '\\') out += "\\e";
-    else if (c == '-') out += "\\-";
-    else if (c == '`') out += (code = !code) ? "\\fB" : "\\fR";
-    else if (static_cast<unsigned char>(c) >= 0x80) append_utf8_escape(out, s, i);
-    else out += c;
+    if (c == '\\')
+      out += "\\e";
+    else if (c == '-')
+      out += "\\-";
+    else if (c == '`')
+      out += (code = !code) ? "\\fB" : "\\fR";
+    else if (static_cast<unsigned char>(c) >= 0x80)
+      append_utf8_escape(out, s, i);
+    else
+      out += c;
   }
   if (code) out += "\\fR";
   return out;
@@ -105,7 +114,8 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string join_escaped(const std::vector<std::string>& items, const std::string& sep, std::string (*f)(const std::string&)) {
+std::string join_escaped(const std::vector<std::string>& items, const std::string& sep,
+                         std::string (*f)(const std::string&)) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + f(items[i]);
   return out;
@@ -113,10 +123,14 @@ std::string join_escaped(const std::vector<std::string>& items, const std::strin
 
 std::string value_of(const OptionDoc& d) {
   switch (d.kind) {
-    case ValueKind::none: return "";
-    case ValueKind::choice: return join_escaped(d.choices, "|", italic);
-    case ValueKind::clips: return italic("MODE") + "|" + italic("FILE");
-    default: return italic(d.placeholder);
+    case ValueKind::none:
+      return "";
+    case ValueKind::choice:
+      return join_escaped(d.choices, "|", italic);
+    case ValueKind::clips:
+      return italic("MODE") + "|" + italic("FILE");
+    default:
+      return italic(d.placeholder);
   }
 }
 
@@ -134,14 +148,16 @@ std::string option_body(const OptionDoc& d) {
   if (d.kind == ValueKind::clips) body += " Modes: " + join_escaped(d.choices, ", ", bold) + ".";
   if (!d.range.empty()) body += " Range: " + roff(d.range) + ".";
   if (!d.default_value.empty()) body += " Default: " + bold(d.default_value) + ".";
-  if (d.repeatable && d.positional.empty() && d.description.find("repeatable") == std::string::npos) body += " Repeatable.";
+  if (d.repeatable && d.positional.empty() && d.description.find("repeatable") == std::string::npos)
+    body += " Repeatable.";
   if (!d.needs.empty()) body += " Requires " + join_escaped(d.needs, ", ", bold) + ".";
   if (!d.excludes.empty()) body += " Cannot be combined with " + join_escaped(d.excludes, ", ", bold) + ".";
   return body;
 }
 
 void write_options(std::ostream& os, const std::vector<OptionDoc>& options) {
-  for (const OptionDoc& d : options) os << ".TP\n" << text_line(option_tag(d)) << '\n' << text_line(option_body(d)) << '\n';
+  for (const OptionDoc& d : options)
+    os << ".TP\n" << text_line(option_tag(d)) << '\n' << text_line(option_body(d)) << '\n';
 }
 
 bool has_name(const std::vector<OptionDoc>& opts, const std::string& name) {
@@ -181,8 +197,10 @@ void check_example(const CliDoc& cli, const std::string& line) {
     if (w[i].size() < 2 || w[i][0] != '-') continue;
     const OptionDoc* d = find_option(cmd->options, w[i]);
     if (!d) d = find_option(cli.globals, w[i]);
-    if (!d) throw std::logic_error("manpages: example uses " + w[i] + ", which " + cmd->name + " does not have: " + line);
-    if (d->kind == ValueKind::choice && (i + 1 >= w.size() || std::find(d->choices.begin(), d->choices.end(), w[i + 1]) == d->choices.end()))
+    if (!d)
+      throw std::logic_error("manpages: example uses " + w[i] + ", which " + cmd->name + " does not have: " + line);
+    if (d->kind == ValueKind::choice &&
+        (i + 1 >= w.size() || std::find(d->choices.begin(), d->choices.end(), w[i + 1]) == d->choices.end()))
       throw std::logic_error("manpages: example gives " + w[i] + " a value it does not take: " + line);
   }
 }
@@ -212,8 +230,9 @@ void write_exit_status(std::ostream& os) {
   os << ".SH \"EXIT STATUS\"\n";
   for (const auto& [code, what] : codes) os << ".TP\n" << bold(std::to_string(code)) << '\n' << roff(what) << '\n';
   os << ".PP\n"
-     << roff("A batch (several inputs, a folder or an archive) goes on after a failed input, unless --fail-fast "
-             "is given, and exits with the first failure's status in input order.")
+     << roff(
+            "A batch (several inputs, a folder or an archive) goes on after a failed input, unless --fail-fast "
+            "is given, and exits with the first failure's status in input order.")
      << '\n';
 }
 
@@ -237,11 +256,12 @@ void write_see_also(std::ostream& os, const CliDoc& cli, const std::string& comm
   for (std::size_t i = 0; i < pages.size(); ++i)
     os << ".BR " << roff(pages[i]) << " (1)" << (i + 1 < pages.size() ? "," : "") << '\n';
   os << ".PP\n"
-     << roff("Diagnostics are printed as `file.md2:@OFFSET: error[CODE]: message`; every code, its severity and "
-             "its repair are listed in diagnostics.md: docs/diagnostics.md in the source tree, "
-             "share/doc/md2tool/diagnostics.md below the installation prefix. The command line as a whole, "
-             "inputs, batches and output paths are described in docs/cli.md, with the command line's own codes: " +
-             own_codes() + ".")
+     << roff(
+            "Diagnostics are printed as `file.md2:@OFFSET: error[CODE]: message`; every code, its severity and "
+            "its repair are listed in diagnostics.md: docs/diagnostics.md in the source tree, "
+            "share/doc/md2tool/diagnostics.md below the installation prefix. The command line as a whole, "
+            "inputs, batches and output paths are described in docs/cli.md, with the command line's own codes: " +
+            own_codes() + ".")
      << '\n';
 }
 
@@ -263,11 +283,14 @@ std::string main_page(const CliDoc& cli) {
      << "] [" << italic("FILES") << "\\ ...]\n"
      << ".SH DESCRIPTION\n"
      << text_line(roff(sentence(capitalized(summary))))
-     << roff(" Results go to standard output, diagnostics to standard error. The global options are accepted "
-             "before or after the command; each command has its own page and its own --help.")
+     << roff(
+            " Results go to standard output, diagnostics to standard error. The global options are accepted "
+            "before or after the command; each command has its own page and its own --help.")
      << "\n.SH COMMANDS\n";
   for (const CommandDoc& c : cli.commands)
-    os << ".TP\n" << bold(c.name) << '\n' << roff(sentence(c.description)) << " See " << bold(page_name(cli, c.name)) << "(1).\n";
+    os << ".TP\n"
+       << bold(c.name) << '\n'
+       << roff(sentence(c.description)) << " See " << bold(page_name(cli, c.name)) << "(1).\n";
   os << ".SH OPTIONS\n";
   write_options(os, cli.globals);
   write_examples(os, cli, "");
@@ -306,7 +329,8 @@ std::string command_page(const CliDoc& cli, const CommandDoc& c) {
 std::vector<GeneratedFile> man_pages(const CliDoc& cli) {
   std::vector<GeneratedFile> out;
   out.push_back({"docs/man/" + cli.program + ".1", main_page(cli)});
-  for (const CommandDoc& c : cli.commands) out.push_back({"docs/man/" + page_name(cli, c.name) + ".1", command_page(cli, c)});
+  for (const CommandDoc& c : cli.commands)
+    out.push_back({"docs/man/" + page_name(cli, c.name) + ".1", command_page(cli, c)});
   return out;
 }
 

@@ -20,21 +20,23 @@ void add_weapon_flags(CLI::App* c, WeaponArgs& o) {
 namespace {
 
 // The model file the weapon comes from, or null (with a message when --weapon names none).
-const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::string& body, const Context& ctx, bool& bad) {
+const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::string& body, const Context& ctx,
+                    bool& bad) {
   if (w.weapon.empty()) return p.weapon ? &*p.weapon : nullptr;
   for (const FileRef& f : p.vweps)
     if (lower(f.stem()) == lower(w.weapon) || lower(f.filename()) == lower(w.weapon)) return &f;
   std::string have;
   for (const FileRef& f : p.vweps) have += (have.empty() ? "" : ", ") + f.stem();
-  report_code(ctx.err, body, CliCode::USAGE) << "--weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
+  report_code(ctx.err, body, CliCode::USAGE)
+      << "--weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
   bad = true;
   return nullptr;
 }
 
 }  // namespace
 
-int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict, const SkinArgs* skins,
-                const Context& ctx, std::optional<Weapon>& out) {
+int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict,
+                const SkinArgs* skins, const Context& ctx, std::optional<Weapon>& out) {
   out.reset();
   if (!body.player || w.no_weapon) return kExitOk;
   bool bad = false;
@@ -46,14 +48,17 @@ int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArg
   if (!weapon.loaded.ok()) return kExitBadInput;
   const std::size_t nw = weapon.model().frames.size(), nb = body_model.frames.size();
   if (nw != nb) {
-    md2::Diagnostic d{md2::Code::PLAYER_WEAPON_FRAMES, md2::Severity::warning, md2::field::num_frames,
+    md2::Diagnostic d{md2::Code::PLAYER_WEAPON_FRAMES,
+                      md2::Severity::warning,
+                      md2::field::num_frames,
                       {std::to_string(nw), std::to_string(nb)}};
     if (strict) d.severity = md2::Severity::error;
     report_diagnostics(ctx, weapon.input.name, {d});
     if (d.severity == md2::Severity::error) return kExitBadInput;
   }
   if (skins)
-    if (const int s = resolve_weapon_skins(*skins, weapon.input, weapon.loaded.result, *body.player, ctx, weapon.skins); s != kExitOk)
+    if (const int s = resolve_weapon_skins(*skins, weapon.input, weapon.loaded.result, *body.player, ctx, weapon.skins);
+        s != kExitOk)
       return s;
   out = std::move(weapon);
   return kExitOk;

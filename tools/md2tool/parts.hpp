@@ -25,8 +25,8 @@ struct Weapon {
 // the folder lacks, kExitBadInput for an unreadable or invalid weapon. A frame count other
 // than the body's is a warning (PLAYER_WEAPON_FRAMES): the weapon holds its last frame.
 // `skins` null: no skins are looked up (untextured drawing, MD2 output).
-int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict, const SkinArgs* skins,
-                const Context& ctx, std::optional<Weapon>& out);
+int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict,
+                const SkinArgs* skins, const Context& ctx, std::optional<Weapon>& out);
 
 // The weapon's frame shown with the body's frame k: its own k, or its last when it has fewer.
 inline uint32_t weapon_frame(const md2::Model& weapon, uint32_t k) {

@@ -40,19 +40,24 @@ std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder&
   bool icons = false;
   for (const FileRef& f : folder.files) {
     const std::string n = lower(f.filename()), stem = lower(f.stem());
-    if (n == "weapon.md2") p->weapon = f;
-    else if (is_player_part(n)) p->vweps.push_back(f);
-    else if (!is_image_name(n)) continue;
-    else if (is_icon(stem)) p->icons.push_back(f), icons = true;
+    if (n == "weapon.md2")
+      p->weapon = f;
+    else if (is_player_part(n))
+      p->vweps.push_back(f);
+    else if (!is_image_name(n))
+      continue;
+    else if (is_icon(stem))
+      p->icons.push_back(f), icons = true;
     else if (stem == "weapon") {
       if (!p->weapon_skin || image_rank(n) < image_rank(p->weapon_skin->filename())) p->weapon_skin = f;
-    }
-    else add_image(p->skins, f);
+    } else
+      add_image(p->skins, f);
   }
   if (!in_players(body) && !p->weapon && !icons) return nullptr;
   // A VWep model's skin (w_railgun.pcx beside w_railgun.md2) is that weapon's, not the player's.
   std::erase_if(p->skins, [&](const FileRef& s) {
-    const bool vwep = std::any_of(p->vweps.begin(), p->vweps.end(), [&](const FileRef& w) { return lower(w.stem()) == lower(s.stem()); });
+    const bool vwep = std::any_of(p->vweps.begin(), p->vweps.end(),
+                                  [&](const FileRef& w) { return lower(w.stem()) == lower(s.stem()); });
     if (vwep) p->vwep_skins.push_back(s);
     return vwep;
   });

@@ -23,7 +23,8 @@ void plan_clip(const md2::Clip& c, double rate, AnimPlan& plan) {
   // Frames at k / fps while inside the clip; a clip that stops also shows its last pose.
   const double count = std::max(1.0, std::ceil(length * fps - 1e-6) + (c.loop ? 0 : 1));
   if (count + static_cast<double>(plan.frames.size()) > static_cast<double>(kMaxAnimationFrames)) {
-    plan.error = "clip " + c.name + " would make the animation longer than " + std::to_string(kMaxAnimationFrames) + " frames";
+    plan.error =
+        "clip " + c.name + " would make the animation longer than " + std::to_string(kMaxAnimationFrames) + " frames";
     return;
   }
   const auto frames = static_cast<uint32_t>(count);
@@ -91,7 +92,8 @@ std::vector<uint16_t> frame_delays(const AnimPlan& plan) {
 }
 
 int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
-                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input, Context& job) {
+                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input,
+                    Context& job) {
   std::string why;
   const ImageIo* io = ImageIo::get(why);
   if (!io) {
@@ -124,7 +126,8 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
     report_code(job.err, out.string(), CliCode::IO_WRITE) << encode_error << '\n';
     return kExitCannotWrite;
   }
-  return put_preview(out, input, bytes, std::to_string(plan.frames.size()) + " frames, " + std::to_string(plan.length) + " s", job);
+  return put_preview(out, input, bytes,
+                     std::to_string(plan.frames.size()) + " frames, " + std::to_string(plan.length) + " s", job);
 }
 
 }  // namespace md2tool

@@ -20,7 +20,7 @@ struct AnimFrame {
   double start = 0;  // seconds from the animation's start
 };
 
-inline constexpr double kMaxAnimationRate = 50;        // frames a second (GIF: 2/100 s a frame)
+inline constexpr double kMaxAnimationRate = 50;            // frames a second (GIF: 2/100 s a frame)
 inline constexpr std::size_t kMaxAnimationFrames = 10000;  // 200 s at 50 fps
 
 struct AnimPlan {
@@ -40,6 +40,7 @@ AnimPlan plan_animation(std::span<const md2::Clip> clips, double rate);
 std::vector<uint16_t> frame_delays(const AnimPlan& plan);
 
 int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
-                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input, Context& job);
+                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input,
+                    Context& job);
 
 }  // namespace md2tool

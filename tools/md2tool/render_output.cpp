@@ -35,17 +35,25 @@ const std::vector<std::string>& preview_extensions() {
 }
 
 bool preview_format(const RenderCmdOptions& o, bool transparent, PreviewFormat& out, int& status, const Context& ctx) {
-  std::string ext = !o.output.empty() ? lower_ext(o.output) : !o.format.empty() ? lower_ext("x." + o.format) : o.animate ? "gif" : "png";
+  std::string ext = !o.output.empty()   ? lower_ext(o.output)
+                    : !o.format.empty() ? lower_ext("x." + o.format)
+                    : o.animate         ? "gif"
+                                        : "png";
   const auto& known = preview_extensions();
   if (std::find(known.begin(), known.end(), ext) == known.end())
-    return usage(ctx, (o.output.empty() ? "--format " + o.format : "-o " + o.output) +
-                          ": the preview formats are .png, .jpg, .webp, .tif, .exr and .gif", status);
+    return usage(ctx,
+                 (o.output.empty() ? "--format " + o.format : "-o " + o.output) +
+                     ": the preview formats are .png, .jpg, .webp, .tif, .exr and .gif",
+                 status);
   out = {ext, ext != "jpg" && ext != "gif"};
   if (transparent && !out.alpha)
-    return usage(ctx, "--background transparent: " + ext + " has no alpha here; use .png, .webp, .tif or .exr, or a colour", status);
+    return usage(ctx,
+                 "--background transparent: " + ext + " has no alpha here; use .png, .webp, .tif or .exr, or a colour",
+                 status);
   if (o.animate && ext != "gif") {
     if (ext != "webp") return usage(ctx, "--animate writes .gif (or .webp where OpenImageIO can), not ." + ext, status);
-    report_code(ctx.err, "md2tool", CliCode::IMAGEIO_NO_ANIMATED_WEBP) << "--animate: the OpenImageIO of this build writes WebP stills only; use .gif\n";
+    report_code(ctx.err, "md2tool", CliCode::IMAGEIO_NO_ANIMATED_WEBP)
+        << "--animate: the OpenImageIO of this build writes WebP stills only; use .gif\n";
     status = kExitUnavailable;
     return false;
   }
@@ -84,7 +92,8 @@ int write_preview(const RenderCmdOptions& o, const PreviewFormat& f, const Input
     std::string why;
     const ImageIo* io = ImageIo::get(why);
     if (!io) {
-      report_code(job.err, out.string(), CliCode::IMAGEIO_UNAVAILABLE) << "writing ." << f.ext << " needs " << why << '\n';
+      report_code(job.err, out.string(), CliCode::IMAGEIO_UNAVAILABLE)
+          << "writing ." << f.ext << " needs " << why << '\n';
       return kExitUnavailable;
     }
     if (why = io->encode(image, f.ext, o.quality, bytes); !why.empty()) {

@@ -22,16 +22,20 @@ md2::BakeSample clip_sample(const md2::Clip& clip, double time) {
   const double whole = std::floor(pos);
   float t = static_cast<float>(pos - whole);
   uint32_t k = 0;
-  if (clip.loop) k = static_cast<uint32_t>(std::fmod(whole, n));
-  else if (whole >= n - 1) k = n - 1, t = 0;
-  else k = static_cast<uint32_t>(whole);
+  if (clip.loop)
+    k = static_cast<uint32_t>(std::fmod(whole, n));
+  else if (whole >= n - 1)
+    k = n - 1, t = 0;
+  else
+    k = static_cast<uint32_t>(whole);
   return {clip.first + k, clip.first + (clip.loop ? (k + 1) % n : std::min(k + 1, n - 1)), t};
 }
 
 void fit_frames(Scene& s, uint32_t first, uint32_t last) {
   s.fit = md2::frame_points(*s.body, first, last);
   if (!s.weapon) return;
-  const std::vector<glm::vec3> w = md2::frame_points(*s.weapon, weapon_frame(*s.weapon, first), weapon_frame(*s.weapon, last));
+  const std::vector<glm::vec3> w =
+      md2::frame_points(*s.weapon, weapon_frame(*s.weapon, first), weapon_frame(*s.weapon, last));
   s.fit.insert(s.fit.end(), w.begin(), w.end());
 }
 

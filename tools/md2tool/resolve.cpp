@@ -92,7 +92,8 @@ bool try_palette(const FileRef& file, bool asked, const SkinArgs& args, const Co
 void resolve_fallback(const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fb) {
   if (fb.resolved) return;
   fb.resolved = true;
-  if (args.palette && !args.palette->empty() && (try_palette(disk_ref(*args.palette), true, args, ctx, fb) || !fb.ok)) return;
+  if (args.palette && !args.palette->empty() && (try_palette(disk_ref(*args.palette), true, args, ctx, fb) || !fb.ok))
+    return;
   if (auto f = game.find("pics/colormap.pcx"); f && (try_palette(*f, false, args, ctx, fb) || !fb.ok)) return;
   fb.palette = md2::quake2_palette();
   fb.source = "the built-in Quake 2 palette";
@@ -167,8 +168,8 @@ std::vector<std::vector<std::byte>> encode_pngs(std::vector<md2::RgbaImage>& ima
 
 }  // namespace
 
-int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
-               const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game,
+               const std::string& model_file, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
   bool unavailable = false;
   std::vector<const FoundSkin*> used;
@@ -203,7 +204,8 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
   for (std::size_t i = 0; i < used.size(); ++i) {
     skins.push_back({used[i]->name, std::move(png[i])});
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << sizes[i] << ")\n";
+      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << sizes[i]
+              << ")\n";
   }
   return kExitOk;
 }
@@ -211,7 +213,8 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
 GameDir model_game_dir(const SkinArgs& args, const Input& model, const md2::Model& m, const Context& ctx) {
   GameDir game = find_game_dir(model, m, args.game_dir, ctx);
   if (ctx.verbosity > 0)
-    ctx.err << model.name << ": game folder " << (game.empty() ? "none found" : game.shown + " (" + game.reason + ")") << '\n';
+    ctx.err << model.name << ": game folder " << (game.empty() ? "none found" : game.shown + " (" + game.reason + ")")
+            << '\n';
   return game;
 }
 
@@ -246,7 +249,8 @@ int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::D
   const std::string stem = lower(fs::path(model_path(weapon)).stem().string());
   for (const FileRef& f : player.vwep_skins)
     if (lookup.skins.empty() && lower(f.stem()) == stem) lookup.skins.push_back({f, f.stem()});
-  if (lookup.skins.empty() && player.weapon_skin) lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
+  if (lookup.skins.empty() && player.weapon_skin)
+    lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
   if (lookup.skins.empty()) lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
   if (const int s = load_skins(lookup.skins, args, game, weapon.name, ctx, skins); s != kExitOk) return s;
   return finish_skins(args, weapon.name, std::move(lookup.diagnostics), skins.empty(), ctx);

@@ -25,8 +25,7 @@ std::optional<FileRef> relative_to_model(const Input& in, const std::string& nam
   GameDir here;
   if (in.pak) {
     const std::string dir = fs::path(game_path(in.entry->name)).parent_path().generic_string();
-    if (const md2::PakEntry* e = in.pak->index.find(dir.empty() ? name : dir + "/" + name))
-      return pak_ref(in.pak, *e);
+    if (const md2::PakEntry* e = in.pak->index.find(dir.empty() ? name : dir + "/" + name)) return pak_ref(in.pak, *e);
     return std::nullopt;
   }
   here.dir = in.file.has_parent_path() ? in.file.parent_path() : fs::path(".");
@@ -91,7 +90,8 @@ SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in
     bool refused = false;
     const std::optional<FileRef> f = resolve_one(name, in, beside, game, refused);
     if (!f) {
-      out.diagnostics.push_back(md2::diagnostic(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at, {std::to_string(i), name}));
+      out.diagnostics.push_back(md2::diagnostic(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at,
+                                                {std::to_string(i), name}));
     } else if (!add_skin(out.skins, *f)) {
       out.diagnostics.push_back(md2::diagnostic(md2::Code::SKIN_DUPLICATE, at, {std::to_string(i), name}));
     }
@@ -110,7 +110,8 @@ SkinLookup player_skins(const md2::Model& m, const PlayerFolder& p) {
   SkinLookup out;
   std::vector<FileRef> order = p.skins;
   const auto first = [&](const std::string& stem) {
-    const auto it = std::find_if(order.begin(), order.end(), [&](const FileRef& f) { return lower(f.stem()) == lower(stem); });
+    const auto it =
+        std::find_if(order.begin(), order.end(), [&](const FileRef& f) { return lower(f.stem()) == lower(stem); });
     if (it == order.end()) return false;
     std::rotate(order.begin(), it, it + 1);
     return true;

@@ -115,14 +115,14 @@ std::vector<std::byte> base_glb(const VatArgs& a, const VatPart& p, const md2::V
 
 bool vat_fits(const md2::VatLayout& l, const fs::path& file, const Context& ctx) {
   if (l.height <= md2::kVatMaxSide) return true;
-  report_code(ctx.err, file.string(), CliCode::VAT_TOO_LARGE) << l.frames << " frames of " << l.rows_per_frame << " rows are "
-          << l.height << " rows, over " << md2::kVatMaxSide
-          << "; bake fewer clips (--clip), at a lower rate, or raise --vat-max-width\n";
+  report_code(ctx.err, file.string(), CliCode::VAT_TOO_LARGE)
+      << l.frames << " frames of " << l.rows_per_frame << " rows are " << l.height << " rows, over " << md2::kVatMaxSide
+      << "; bake fewer clips (--clip), at a lower rate, or raise --vat-max-width\n";
   return false;
 }
 
-int make_vat_files(const VatArgs& a, const VatPart& p, const fs::path& dir, const std::string& prefix, const Context& ctx,
-                   std::vector<VatFile>& out) {
+int make_vat_files(const VatArgs& a, const VatPart& p, const fs::path& dir, const std::string& prefix,
+                   const Context& ctx, std::vector<VatFile>& out) {
   const md2::VatMode mode = a.mode == "offset" ? md2::VatMode::offset : md2::VatMode::absolute;
   const md2::Vat vat = md2::make_vat(p.model, p.frames, {a.scale, mode, a.max_width});
   const Names n = names(a, prefix);
@@ -132,8 +132,9 @@ int make_vat_files(const VatArgs& a, const VatPart& p, const fs::path& dir, cons
                                       std::tuple{std::span<const float>(vat.normals), true, &nrm}}) {
     const std::string why = encode_texture(a, vat, texels, packed, file->bytes);
     if (why.rfind("IMAGEIO_UNAVAILABLE:", 0) == 0) {
-      report_code(ctx.err, file->path.string(), CliCode::IMAGEIO_UNAVAILABLE) << "writing --vat-format " << a.format << " needs "
-              << why.substr(20) << " (--vat-format png8 needs no module)\n";
+      report_code(ctx.err, file->path.string(), CliCode::IMAGEIO_UNAVAILABLE)
+          << "writing --vat-format " << a.format << " needs " << why.substr(20)
+          << " (--vat-format png8 needs no module)\n";
       return kExitUnavailable;
     }
     if (!why.empty()) {

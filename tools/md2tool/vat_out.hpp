@@ -39,7 +39,7 @@ struct VatFile {
 // The part's four files, encoded in memory and appended to `out` (nothing is written); an exit
 // code: kExitUsage for a texture over md2::kVatMaxSide, kExitUnavailable when EXR or PNG16 need
 // the missing OpenImageIO module, kExitCannotWrite when an encoder fails.
-int make_vat_files(const VatArgs& args, const VatPart& part, const std::filesystem::path& dir, const std::string& prefix,
-                   const Context& ctx, std::vector<VatFile>& out);
+int make_vat_files(const VatArgs& args, const VatPart& part, const std::filesystem::path& dir,
+                   const std::string& prefix, const Context& ctx, std::vector<VatFile>& out);
 
 }  // namespace md2tool

@@ -6,11 +6,16 @@ namespace {
 
 std::string_view outcome_words(md2::EngineOutcome o) {
   switch (o) {
-    case md2::EngineOutcome::loads: return "loads";
-    case md2::EngineOutcome::loads_changed: return "loads, changed";
-    case md2::EngineOutcome::draws_nothing: return "draws nothing";
-    case md2::EngineOutcome::refuses: return "refuses";
-    case md2::EngineOutcome::undefined: return "undefined (a crash or garbage)";
+    case md2::EngineOutcome::loads:
+      return "loads";
+    case md2::EngineOutcome::loads_changed:
+      return "loads, changed";
+    case md2::EngineOutcome::draws_nothing:
+      return "draws nothing";
+    case md2::EngineOutcome::refuses:
+      return "refuses";
+    case md2::EngineOutcome::undefined:
+      return "undefined (a crash or garbage)";
   }
   return "?";
 }
@@ -33,7 +38,8 @@ std::string verdict_text(const md2::EngineVerdict& e) {
 nlohmann::ordered_json verdict_json(const md2::EngineVerdict& e) {
   nlohmann::ordered_json findings = nlohmann::ordered_json::array();
   for (const md2::EngineFinding& f : e.findings)
-    findings.push_back({{"rule", f.rule}, {"outcome", md2::to_string(f.outcome)}, {"reason", f.reason}, {"source", f.source}});
+    findings.push_back(
+        {{"rule", f.rule}, {"outcome", md2::to_string(f.outcome)}, {"reason", f.reason}, {"source", f.source}});
   return {{"engine", e.engine},
           {"renderer", e.renderer.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(e.renderer)},
           {"loads", e.loads},

@@ -31,8 +31,8 @@ inline constexpr int32_t kIdent = 0x32504449;  // "IDP2" read as a little-endian
 inline constexpr int32_t kVersion = 8;
 inline constexpr std::size_t kHeaderSize = 68;  // 17 little-endian int32
 inline constexpr std::size_t kSkinNameSize = 64;
-inline constexpr std::size_t kStSize = 4;         // int16 s, t
-inline constexpr std::size_t kTriangleSize = 12;  // uint16 xyz[3], st[3]
+inline constexpr std::size_t kStSize = 4;            // int16 s, t
+inline constexpr std::size_t kTriangleSize = 12;     // uint16 xyz[3], st[3]
 inline constexpr std::size_t kFrameHeaderSize = 40;  // scale[3], translate[3], name[16]
 inline constexpr std::size_t kFrameNameSize = 16;
 inline constexpr std::size_t kVertexSize = 4;  // x, y, z, normal index
@@ -168,10 +168,9 @@ struct Header {
 };
 // Byte offset of each header field, for diagnostics that point at the header.
 namespace field {
-inline constexpr uint64_t ident = 0, version = 4, skinwidth = 8, skinheight = 12, framesize = 16,
-                          num_skins = 20, num_xyz = 24, num_st = 28, num_tris = 32,
-                          num_glcmds = 36, num_frames = 40, ofs_skins = 44, ofs_st = 48,
-                          ofs_tris = 52, ofs_frames = 56, ofs_glcmds = 60, ofs_end = 64;
+inline constexpr uint64_t ident = 0, version = 4, skinwidth = 8, skinheight = 12, framesize = 16, num_skins = 20,
+                          num_xyz = 24, num_st = 28, num_tris = 32, num_glcmds = 36, num_frames = 40, ofs_skins = 44,
+                          ofs_st = 48, ofs_tris = 52, ofs_frames = 56, ofs_glcmds = 60, ofs_end = 64;
 }
 
 struct St {
@@ -252,12 +251,12 @@ struct EngineFinding {
 };
 
 struct EngineVerdict {
-  std::string_view engine;    // "quake2", "yamagi", "q2pro"
-  std::string_view renderer;  // empty when every renderer of the engine agrees, else e.g. "gl"
-  EngineOutcome outcome{};    // the first rule that ends loading, else loads_changed or loads
-  bool loads = false;         // registered: loads, loads_changed or draws_nothing
-  std::string reason;         // the deciding finding's reason (changes joined); empty when clean
-  std::string_view source;    // where the deciding rule is (the loader when clean)
+  std::string_view engine;              // "quake2", "yamagi", "q2pro"
+  std::string_view renderer;            // empty when every renderer of the engine agrees, else e.g. "gl"
+  EngineOutcome outcome{};              // the first rule that ends loading, else loads_changed or loads
+  bool loads = false;                   // registered: loads, loads_changed or draws_nothing
+  std::string reason;                   // the deciding finding's reason (changes joined); empty when clean
+  std::string_view source;              // where the deciding rule is (the loader when clean)
   std::vector<EngineFinding> findings;  // every rule that applied, in the loader's order
   // Drawn as a model: what every file md2tool writes must be for every engine.
   bool draws() const { return outcome == EngineOutcome::loads || outcome == EngineOutcome::loads_changed; }
@@ -306,17 +305,16 @@ std::vector<std::byte> encode(const Model& model);
 std::vector<GlCmd> make_glcmds(const Model& model);
 // Quantise one frame of float positions (Quake units) and normals to the packed format: the
 // frame's own bounds give scale and translate, so the error is at most scale / 2 per axis.
-Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
-                     std::span<const glm::vec3> normals);
+Frame quantize_frame(std::string name, std::span<const glm::vec3> positions, std::span<const glm::vec3> normals);
 
 // ---------------------------------------------------------------------------------------------
 // Expand: MD2 indexes positions (xyz) and texture coordinates (st) separately per triangle
 // corner; glTF needs one index. One output vertex per distinct (xyz, st) pair, in order of
 // first use.
 struct ExpandedMesh {
-  std::vector<uint32_t> xyz;      // per output vertex: its MD2 vertex
-  std::vector<uint16_t> st;       // per output vertex: its st index
-  std::vector<uint32_t> indices;  // three per triangle, in the MD2's winding
+  std::vector<uint32_t> xyz;        // per output vertex: its MD2 vertex
+  std::vector<uint16_t> st;         // per output vertex: its st index
+  std::vector<uint32_t> indices;    // three per triangle, in the MD2's winding
   uint32_t degenerate_dropped = 0;  // triangles that repeat an xyz index (they draw nothing)
 };
 ExpandedMesh expand(const Model& model);
@@ -369,9 +367,9 @@ struct PakHeaderResult {
 PakHeaderResult parse_pak_header(std::span<const std::byte> head, uint64_t file_size);
 
 struct PakEntry {
-  std::string name;          // as stored
+  std::string name;  // as stored
   uint64_t offset = 0, length = 0;
-  uint64_t record = 0;       // the directory record's offset in the PAK (for diagnostics)
+  uint64_t record = 0;  // the directory record's offset in the PAK (for diagnostics)
 };
 struct PakIndex {
   // Usable entries in directory order. A refused entry (unsafe name, outside the file, a
@@ -438,7 +436,7 @@ std::string write_mtl(const std::string& material, const std::string& texture);
 // Images: 8-bit paletted images, the form of Quake 2 skins.
 struct IndexedImage {
   uint32_t width = 0, height = 0;
-  std::vector<uint8_t> pixels;                   // width * height palette indices
+  std::vector<uint8_t> pixels;  // width * height palette indices
   std::array<std::array<uint8_t, 3>, 256> palette{};
   bool operator==(const IndexedImage&) const = default;
 };
@@ -466,8 +464,8 @@ PaletteResult parse_palette(std::span<const std::byte> bytes);
 
 struct ImageResult {
   std::optional<RgbaImage> image;
-  std::optional<Diagnostic> error;  // set when image is not
-  std::vector<Diagnostic> notes;    // e.g. IMAGE_PCX_PALETTE_UNMARKED
+  std::optional<Diagnostic> error;     // set when image is not
+  std::vector<Diagnostic> notes;       // e.g. IMAGE_PCX_PALETTE_UNMARKED
   bool used_fallback_palette = false;  // a PCX with no palette of its own, decoded with `fallback`
 };
 inline constexpr uint32_t kMaxImageSize = 16384;  // width and height
@@ -539,9 +537,9 @@ struct ImportedMesh {
   // Per frame, one position per vertex (Quake units, Z up) and one normal per vertex, or no
   // normals when the source has none (build_model computes them).
   std::vector<FloatFrame> frames;
-  std::vector<Clip> clips;    // frame ranges, the frames named by build_model
-  std::vector<std::byte> image;  // the base colour texture's file bytes; empty: none
-  std::string image_name;        // its URI or name (messages, the default skin name)
+  std::vector<Clip> clips;        // frame ranges, the frames named by build_model
+  std::vector<std::byte> image;   // the base colour texture's file bytes; empty: none
+  std::string image_name;         // its URI or name (messages, the default skin name)
   std::vector<Diagnostic> notes;  // warnings on the way (e.g. IMPORT_MATERIALS_MERGED)
 };
 struct ImportResult {
@@ -551,12 +549,12 @@ struct ImportResult {
 
 enum class SampleMode : uint8_t { fps, keys };
 struct ImportOptions {
-  float scale = 1.0f / 32.0f;  // metres per Quake unit, as convert writes: positions / scale
-  float fps = 10.0f;           // samples per second of each animation (SampleMode::fps)
+  float scale = 1.0f / 32.0f;           // metres per Quake unit, as convert writes: positions / scale
+  float fps = 10.0f;                    // samples per second of each animation (SampleMode::fps)
   SampleMode sample = SampleMode::fps;  // keys: at each keyframe time of the animation's channels
-  std::string mesh{};           // only nodes whose mesh (or node) has this name; empty: every mesh
-  uint32_t max_frames = 1u << 16;    // more samples than this in all: IMPORT_OVER_LIMIT
-  uint64_t max_vertices = 1u << 20;  // source vertices over all primitives
+  std::string mesh{};                   // only nodes whose mesh (or node) has this name; empty: every mesh
+  uint32_t max_frames = 1u << 16;       // more samples than this in all: IMPORT_OVER_LIMIT
+  uint64_t max_vertices = 1u << 20;     // source vertices over all primitives
 };
 
 // An OBJ sequence, one text a frame in order (v, vt, vn, f; faces fanned into triangles): every
@@ -583,7 +581,6 @@ struct BuildResult {
 BuildResult build_model(const ImportedMesh& mesh, const BuildOptions& options);
 // The engines' verdicts on a model as encode() writes it.
 std::vector<EngineVerdict> engine_verdicts(const Model& model);
-
 
 Bounds float_frame_bounds(const FloatFrame& frame);
 // The decoded positions (Quake units) of every vertex of frames first..last, in frame order:

@@ -35,16 +35,16 @@ struct GltfOptions {
   UvMode uv = UvMode::skin;
   Interpolation interpolation = Interpolation::linear;
   WeightsLayout weights = WeightsLayout::sparse;
-  bool binary = true;           // .glb; false: .gltf JSON with bin_uri and image_uris
-  std::string name = "model";   // node and mesh name
-  std::string bin_uri;          // .gltf only: the buffer's file name
+  bool binary = true;                   // .glb; false: .gltf JSON with bin_uri and image_uris
+  std::string name = "model";           // node and mesh name
+  std::string bin_uri;                  // .gltf only: the buffer's file name
   std::vector<std::string> image_uris;  // .gltf only: one per skin
   std::string generator = "md2tool";
 };
 
 struct GltfSkin {
-  std::string name;              // the variant name
-  std::vector<std::byte> png;    // encoded image
+  std::string name;            // the variant name
+  std::vector<std::byte> png;  // encoded image
 };
 
 // Several meshes (write_gltf_meshes): counts and sizes are sums, max_error and
@@ -62,7 +62,7 @@ struct GltfStats {
   // Normal-delta components outside int8's [-1, 1] (a normal turning more than ~90 degrees),
   // clamped; the renderer's renormalisation keeps the direction approximate.
   uint64_t normal_components_clamped = 0;
-  bool float_texcoords = false;  // quantised output kept float texcoords (some outside [0, 1])
+  bool float_texcoords = false;     // quantised output kept float texcoords (some outside [0, 1])
   uint64_t uncompressed_bytes = 0;  // meshopt/draco: the buffer data before compression
   bool draco_skipped = false;       // draco asked for, but the output has morph targets
 };
@@ -120,6 +120,7 @@ using ResourceReader = bool (*)(void* user, std::string_view uri, std::vector<st
 // a looping animation's closing key (equal to its first) is not sampled twice; no animation:
 // one frame. Hostile input is refused with a code: URIs outside the folder, counts, strides and
 // offsets past their buffers, node cycles.
-ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user, const ImportOptions& options);
+ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user,
+                         const ImportOptions& options);
 
 }  // namespace md2

@@ -16,7 +16,7 @@ struct RenderOptions {
   float yaw = 35.0f;    // degrees around the vertical axis; 0 looks at the model's face (+Z)
   float pitch = 20.0f;  // degrees above the horizon
   bool ortho = false;
-  bool textured = true;                               // false: shaded grey
+  bool textured = true;                                        // false: shaded grey
   std::array<float, 4> background{0.23f, 0.25f, 0.29f, 1.0f};  // alpha 0: transparent
   // The fitted points' projected silhouette, times this, fills the view on its binding axis (the
   // image's width or height) and is centred on the other, in every view.
@@ -80,6 +80,5 @@ class Renderer {
   explicit Renderer(std::unique_ptr<State> s);
   std::unique_ptr<State> s_;
 };
-
 
 }  // namespace md2

@@ -48,11 +48,10 @@ std::vector<Clip> q2player_clips() {
     uint32_t first, last;
   };
   static constexpr Row kRows[] = {
-      {"stand", 0, 39},     {"run", 40, 45},      {"attack", 46, 53},    {"pain1", 54, 57},
-      {"pain2", 58, 61},    {"pain3", 62, 65},    {"jump", 66, 71},      {"flip", 72, 83},
-      {"salute", 84, 94},   {"taunt", 95, 111},   {"wave", 112, 122},    {"point", 123, 134},
-      {"crstnd", 135, 153}, {"crwalk", 154, 159}, {"crattak", 160, 168}, {"crpain", 169, 172},
-      {"crdeath", 173, 177}, {"death1", 178, 183}, {"death2", 184, 189},  {"death3", 190, 197},
+      {"stand", 0, 39},     {"run", 40, 45},       {"attack", 46, 53},   {"pain1", 54, 57},    {"pain2", 58, 61},
+      {"pain3", 62, 65},    {"jump", 66, 71},      {"flip", 72, 83},     {"salute", 84, 94},   {"taunt", 95, 111},
+      {"wave", 112, 122},   {"point", 123, 134},   {"crstnd", 135, 153}, {"crwalk", 154, 159}, {"crattak", 160, 168},
+      {"crpain", 169, 172}, {"crdeath", 173, 177}, {"death1", 178, 183}, {"death2", 184, 189}, {"death3", 190, 197},
   };
   std::vector<Clip> out;
   for (const Row& r : kRows) {
@@ -126,13 +125,17 @@ ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames) {
     c.loop = clip_loops_by_default(c.name);
     bool ok = true;
     for (std::size_t i = 3; i < words.size(); ++i) {
-      if (words[i] == "loop") c.loop = true;
-      else if (words[i] == "once") c.loop = false;
+      if (words[i] == "loop")
+        c.loop = true;
+      else if (words[i] == "once")
+        c.loop = false;
       else {
         float fps = 0;
         const auto [p, ec] = std::from_chars(words[i].data(), words[i].data() + words[i].size(), fps);
-        if (ec != std::errc() || p != words[i].data() + words[i].size() || !(fps > 0.0f && fps <= 1000.0f) || i != 3) ok = false;
-        else c.fps = fps;
+        if (ec != std::errc() || p != words[i].data() + words[i].size() || !(fps > 0.0f && fps <= 1000.0f) || i != 3)
+          ok = false;
+        else
+          c.fps = fps;
       }
     }
     if (!ok) {
@@ -140,7 +143,9 @@ ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames) {
       continue;
     }
     if (c.first > c.last || c.last >= num_frames) {
-      out.diagnostics.push_back({Code::CLIPS_RANGE, Severity::error, at,
+      out.diagnostics.push_back({Code::CLIPS_RANGE,
+                                 Severity::error,
+                                 at,
                                  {std::to_string(line_no), c.name, std::to_string(c.first), std::to_string(c.last),
                                   std::to_string(num_frames == 0 ? 0 : num_frames - 1)}});
       continue;

@@ -28,8 +28,7 @@ std::string hex2(unsigned v) {
 
 class Decoder {
  public:
-  Decoder(std::span<const std::byte> bytes, const DecodeOptions& options)
-      : r_(bytes), opt_(options) {}
+  Decoder(std::span<const std::byte> bytes, const DecodeOptions& options) : r_(bytes), opt_(options) {}
 
   DecodeResult run() {
     res_.file_size = r_.size();
@@ -85,10 +84,14 @@ class Decoder {
       std::string who(e.engine);
       if (!e.renderer.empty()) who += " (" + std::string(e.renderer) + ")";
       const std::string how = e.outcome == EngineOutcome::draws_nothing ? "registers it and draws nothing"
-                              : e.outcome == EngineOutcome::loads   ? "loads it"
-                                                                    : "loads it changed";
-      res_.diagnostics.push_back({Code::MD2_ENGINE_LOADS, Severity::note, first_error,
-                                  {who, how, e.reason.empty() ? "its loader checks nothing md2tool refuses here" : e.reason, std::string(e.source)}});
+                              : e.outcome == EngineOutcome::loads       ? "loads it"
+                                                                        : "loads it changed";
+      res_.diagnostics.push_back(
+          {Code::MD2_ENGINE_LOADS,
+           Severity::note,
+           first_error,
+           {who, how, e.reason.empty() ? "its loader checks nothing md2tool refuses here" : e.reason,
+            std::string(e.source)}});
     }
   }
 
@@ -304,13 +307,11 @@ class Decoder {
     }
     res_.dropped_triangles = bad;
     if (bad > 0) {
-      add(Code::MD2_TRIANGLE_INDEX_OUT_OF_RANGE,
-          static_cast<uint64_t>(h().ofs_tris) + kTriangleSize * first_bad,
+      add(Code::MD2_TRIANGLE_INDEX_OUT_OF_RANGE, static_cast<uint64_t>(h().ofs_tris) + kTriangleSize * first_bad,
           {str(bad), str(h().num_xyz), str(h().num_st), str(first_bad)});
     }
     if (degenerate > 0) {
-      add(Code::MD2_DEGENERATE_TRIANGLE,
-          static_cast<uint64_t>(h().ofs_tris) + kTriangleSize * first_degenerate,
+      add(Code::MD2_DEGENERATE_TRIANGLE, static_cast<uint64_t>(h().ofs_tris) + kTriangleSize * first_degenerate,
           {str(degenerate), str(first_degenerate)});
     }
   }
@@ -403,7 +404,8 @@ class Decoder {
       add(Code::MD2_NORMAL_INDEX_OUT_OF_RANGE, static_cast<uint64_t>(t.first_bad_normal),
           {str(t.bad_normals), str(t.first_bad_normal_frame), str(t.first_bad_normal_vertex)});
     }
-    if (t.empty_names > 0) add(Code::MD2_EMPTY_FRAME_NAME, name_at(t.first_empty), {str(t.empty_names), str(t.first_empty)});
+    if (t.empty_names > 0)
+      add(Code::MD2_EMPTY_FRAME_NAME, name_at(t.first_empty), {str(t.empty_names), str(t.first_empty)});
     if (t.duplicates > 0) {
       add(Code::MD2_DUPLICATE_FRAME_NAME, name_at(t.first_duplicate),
           {str(t.duplicates), str(t.first_duplicate), m.frames[static_cast<std::size_t>(t.first_duplicate)].name});
@@ -453,7 +455,8 @@ class Decoder {
 
   void check_trailing() {
     const auto end = static_cast<uint64_t>(h().ofs_end);
-    if (end < r_.size()) add(Code::MD2_TRAILING_BYTES, end, {str(static_cast<int64_t>(r_.size() - end)), str(h().ofs_end)});
+    if (end < r_.size())
+      add(Code::MD2_TRAILING_BYTES, end, {str(static_cast<int64_t>(r_.size() - end)), str(h().ofs_end)});
   }
 
   Reader r_;

@@ -76,9 +76,9 @@ void put_glcmds(detail::Writer& w, const Model& m) {
 std::vector<std::byte> encode(const Model& m) {
   detail::Writer w;
   const Header h = header_for(m);
-  for (int32_t v : {h.ident, h.version, h.skinwidth, h.skinheight, h.framesize, h.num_skins,
-                    h.num_xyz, h.num_st, h.num_tris, h.num_glcmds, h.num_frames, h.ofs_skins,
-                    h.ofs_st, h.ofs_tris, h.ofs_frames, h.ofs_glcmds, h.ofs_end})
+  for (int32_t v :
+       {h.ident, h.version, h.skinwidth, h.skinheight, h.framesize, h.num_skins, h.num_xyz, h.num_st, h.num_tris,
+        h.num_glcmds, h.num_frames, h.ofs_skins, h.ofs_st, h.ofs_tris, h.ofs_frames, h.ofs_glcmds, h.ofs_end})
     w.put(v);
   for (const std::string& s : m.skins) w.put_fixed_string(s.substr(0, kSkinNameSize - 1), kSkinNameSize);
   for (const St& st : m.st) {
@@ -147,16 +147,15 @@ std::vector<GlCmd> make_glcmds(const Model& m) {
     for (const auto& [xyz, st_index] : best) {
       const St& st = m.st[st_index];
       // The GL renderers sample texel centres: (st + 0.5) / size, as qdata wrote them.
-      cmd.verts.push_back({(st.s + 0.5f) / static_cast<float>(m.skinwidth),
-                           (st.t + 0.5f) / static_cast<float>(m.skinheight), xyz});
+      cmd.verts.push_back(
+          {(st.s + 0.5f) / static_cast<float>(m.skinwidth), (st.t + 0.5f) / static_cast<float>(m.skinheight), xyz});
     }
     out.push_back(std::move(cmd));
   }
   return out;
 }
 
-Frame quantize_frame(std::string name, std::span<const glm::vec3> positions,
-                     std::span<const glm::vec3> normals) {
+Frame quantize_frame(std::string name, std::span<const glm::vec3> positions, std::span<const glm::vec3> normals) {
   Frame f;
   f.name = std::move(name);
   glm::vec3 lo(0.0f), hi(0.0f);

@@ -17,16 +17,16 @@ void cell(std::string& s, std::string_view text) {
 }  // namespace
 
 std::string engine_rules_markdown() {
-  std::string s =
-      "<!-- Generated from lib/src/engine_*.cpp by `make docs`; do not edit by hand. -->\n";
+  std::string s = "<!-- Generated from lib/src/engine_*.cpp by `make docs`; do not edit by hand. -->\n";
   for (const EngineTableInfo& t : engine_tables()) {
     s += "\n### ";
     s += t.engine;
     if (!t.renderer.empty()) (s += " (") += std::string(t.renderer) + ")";
     s += "\n\n";
     (s += t.version) += ", `";
-    (s += t.loader) += "`. Rules in the order the loader applies them; the first that refuses, draws "
-                       "nothing or is undefined ends loading.\n\n";
+    (s += t.loader) +=
+        "`. Rules in the order the loader applies them; the first that refuses, draws "
+        "nothing or is undefined ends loading.\n\n";
     s += "| # | rule | condition | outcome | engine prints | source |\n| --- | --- | --- | --- | --- | --- |\n";
     int n = 0;
     for (const EngineRuleInfo& r : t.rules) {

@@ -80,7 +80,8 @@ void gather_frames(const Reader& r, EngineFacts& f) {
     return;
   f.frames_known = true;
   for (int32_t i = 0; i < h.num_frames; ++i) {
-    const uint64_t at = static_cast<uint64_t>(h.ofs_frames) + static_cast<uint64_t>(h.framesize) * static_cast<uint64_t>(i);
+    const uint64_t at =
+        static_cast<uint64_t>(h.ofs_frames) + static_cast<uint64_t>(h.framesize) * static_cast<uint64_t>(i);
     for (int k = 0; k < 6; ++k) f.frames_finite = f.frames_finite && std::isfinite(r.at<float>(at + 4 * k));
     for (int32_t v = 0; v < h.num_xyz; ++v)
       f.bad_normals += r.at<uint8_t>(at + kFrameHeaderSize + 4 * static_cast<uint64_t>(v) + 3) >= kNumNormals;
@@ -150,7 +151,8 @@ std::optional<std::string> copy_outside(const EngineFacts& f, const Extent& e, c
     return std::string("reads its ") + what + " " + shown(e) + " outside the " + num(static_cast<int64_t>(f.size)) +
            "-byte file";
   if (!within(e, hunk_block(f.h)))
-    return std::string("writes its ") + what + " " + shown(e) + " outside its " + num(hunk_block(f.h)) + "-byte hunk block";
+    return std::string("writes its ") + what + " " + shown(e) + " outside its " + num(hunk_block(f.h)) +
+           "-byte hunk block";
   return std::nullopt;
 }
 
@@ -164,10 +166,9 @@ EngineFacts gather_engine_facts(std::span<const std::byte> bytes) {
   f.bytes = bytes;
   f.size = bytes.size();
   const Reader r(bytes);
-  int32_t* fields[] = {&f.h.ident,     &f.h.version,    &f.h.skinwidth,  &f.h.skinheight, &f.h.framesize,
-                       &f.h.num_skins, &f.h.num_xyz,    &f.h.num_st,     &f.h.num_tris,   &f.h.num_glcmds,
-                       &f.h.num_frames, &f.h.ofs_skins, &f.h.ofs_st,     &f.h.ofs_tris,   &f.h.ofs_frames,
-                       &f.h.ofs_glcmds, &f.h.ofs_end};
+  int32_t* fields[] = {&f.h.ident,   &f.h.version,  &f.h.skinwidth,  &f.h.skinheight, &f.h.framesize,  &f.h.num_skins,
+                       &f.h.num_xyz, &f.h.num_st,   &f.h.num_tris,   &f.h.num_glcmds, &f.h.num_frames, &f.h.ofs_skins,
+                       &f.h.ofs_st,  &f.h.ofs_tris, &f.h.ofs_frames, &f.h.ofs_glcmds, &f.h.ofs_end};
   for (std::size_t i = 0; i < std::size(fields); ++i)
     if (r.has(4 * i, 4)) *fields[i] = r.at<int32_t>(4 * i);
   if (f.size < kHeaderSize) return f;

@@ -12,7 +12,7 @@ namespace {
 
 using enum EngineOutcome;
 
-constexpr int32_t kMaxSkins = 32;  // qfiles.h MAX_MD2SKINS
+constexpr int32_t kMaxSkins = 32;         // qfiles.h MAX_MD2SKINS
 constexpr int64_t kAliasHunk = 0x200000;  // gl_model.c / r_model.c Mod_ForName: Hunk_Begin
 constexpr int32_t kSoftMaxVerts = 2002;   // r_alias.c R_AliasPreparePoints: finalverts[2003], aligned
 constexpr const char* kLoad = "ref_gl/gl_model.c, ref_soft/r_model.c Mod_LoadAliasModel";
@@ -22,20 +22,21 @@ const EngineRule kLoader[] = {
      id_family::ident_past_file},
     {"not_idp2", "ref_gl/gl_model.c Mod_ForName", refuses, "ident not IDP2", "Mod_NumForName: unknown fileid for NAME",
      [](const EngineFacts& f) { return when(f.h.ident != kIdent, "Mod_NumForName: unknown fileid"); }},
-    {"version_past_file", kLoad, undefined, "file shorter than 8 bytes", "",
-     id_family::version_past_file},
+    {"version_past_file", kLoad, undefined, "file shorter than 8 bytes", "", id_family::version_past_file},
     {"bad_version", kLoad, refuses, "version != 8", "NAME has wrong version number (V should be 8)",
      id_family::bad_version},
-    {"header_past_file", kLoad, undefined, "file shorter than the 68-byte header", "",
-     id_family::header_past_file},
-    {"hunk_round_overflow", "linux/q_shlinux.c, win32/q_shwin.c Hunk_Alloc", undefined, "ofs_end > 0x7FFFFFE0 (size + 31 overflows an int)", "",
+    {"header_past_file", kLoad, undefined, "file shorter than the 68-byte header", "", id_family::header_past_file},
+    {"hunk_round_overflow", "linux/q_shlinux.c, win32/q_shwin.c Hunk_Alloc", undefined,
+     "ofs_end > 0x7FFFFFE0 (size + 31 overflows an int)", "",
      [](const EngineFacts& f) {
-       return when(f.h.ofs_end > 0x7FFFFFE0, "Hunk_Alloc's (ofs_end + 31) & ~31 overflows an int (ofs_end " + num(f.h.ofs_end) + ")");
+       return when(f.h.ofs_end > 0x7FFFFFE0,
+                   "Hunk_Alloc's (ofs_end + 31) & ~31 overflows an int (ofs_end " + num(f.h.ofs_end) + ")");
      }},
     {"hunk_overflow", "linux/q_shlinux.c, win32/q_shwin.c Hunk_Alloc", refuses, "ofs_end > 0x200000 (the alias hunk)",
      "Hunk_Alloc overflow (fatal)",
      [](const EngineFacts& f) {
-       return when(f.h.ofs_end > kAliasHunk, "Hunk_Alloc overflow: ofs_end " + num(f.h.ofs_end) + " > 2097152 (fatal: the game quits)");
+       return when(f.h.ofs_end > kAliasHunk,
+                   "Hunk_Alloc overflow: ofs_end " + num(f.h.ofs_end) + " > 2097152 (fatal: the game quits)");
      }},
     {"hunk_block_empty", "linux/q_shlinux.c Hunk_Alloc", undefined, "ofs_end <= 0", "",
      [](const EngineFacts& f) {
@@ -45,33 +46,30 @@ const EngineRule kLoader[] = {
      id_family::header_past_block},
     {"skin_too_tall", kLoad, refuses, "skinheight > MAX_LBM_HEIGHT (480)", "model NAME has a skin taller than 480",
      id_family::skin_too_tall},
-    {"no_vertices", kLoad, refuses, "num_xyz <= 0", "model NAME has no vertices",
-     id_family::no_vertices},
+    {"no_vertices", kLoad, refuses, "num_xyz <= 0", "model NAME has no vertices", id_family::no_vertices},
     {"too_many_vertices", kLoad, refuses, "num_xyz > MAX_VERTS (2048)", "model NAME has too many vertices",
      id_family::too_many_vertices},
-    {"no_st", kLoad, refuses, "num_st <= 0", "model NAME has no st vertices",
-     id_family::no_st},
-    {"no_triangles", kLoad, refuses, "num_tris <= 0", "model NAME has no triangles",
-     id_family::no_triangles},
-    {"no_frames", kLoad, refuses, "num_frames <= 0", "model NAME has no frames",
-     id_family::no_frames},
+    {"no_st", kLoad, refuses, "num_st <= 0", "model NAME has no st vertices", id_family::no_st},
+    {"no_triangles", kLoad, refuses, "num_tris <= 0", "model NAME has no triangles", id_family::no_triangles},
+    {"no_frames", kLoad, refuses, "num_frames <= 0", "model NAME has no frames", id_family::no_frames},
     {"st_copy", kLoad, undefined, "st section outside the file or the hunk block (ofs_end rounded up to 32)", "",
      id_family::st_copy},
-    {"tris_copy", kLoad, undefined, "tris section outside the file or the hunk block", "",
-     id_family::tris_copy},
-    {"frames_copy", kLoad, undefined, "a frame (ofs_frames + i * framesize, 40 + 4 * num_xyz bytes) outside the file or the hunk block", "",
+    {"tris_copy", kLoad, undefined, "tris section outside the file or the hunk block", "", id_family::tris_copy},
+    {"frames_copy", kLoad, undefined,
+     "a frame (ofs_frames + i * framesize, 40 + 4 * num_xyz bytes) outside the file or the hunk block", "",
      id_family::frames_copy},
     {"frames_overlap", kLoad, loads_changed, "framesize < 40 + 4 * num_xyz (never checked; the stride)", "",
      id_family::frames_overlap},
     {"glcmds_copy", kLoad, undefined, "num_glcmds > 0 and the glcmds outside the file or the hunk block", "",
      id_family::glcmds_copy},
-    {"skins_negative", kLoad, undefined, "num_skins < 0", "",
-     id_family::skins_negative},
+    {"skins_negative", kLoad, undefined, "num_skins < 0", "", id_family::skins_negative},
     {"skins_copy", kLoad, undefined, "skins section outside the file or the hunk block", "",
      [](const EngineFacts& f) { return copy_outside(f, skins_extent(f.h, f.h.num_skins), "skin names"); }},
-    {"skins_array_overflow", "ref_gl/gl_model.c Mod_LoadAliasModel (mod->skins[MAX_MD2SKINS])", undefined, "num_skins > MAX_MD2SKINS (32)", "",
+    {"skins_array_overflow", "ref_gl/gl_model.c Mod_LoadAliasModel (mod->skins[MAX_MD2SKINS])", undefined,
+     "num_skins > MAX_MD2SKINS (32)", "",
      [](const EngineFacts& f) {
-       return when(f.h.num_skins > kMaxSkins, "num_skins " + num(f.h.num_skins) + " writes past mod->skins[32] into the next model");
+       return when(f.h.num_skins > kMaxSkins,
+                   "num_skins " + num(f.h.num_skins) + " writes past mod->skins[32] into the next model");
      }},
     {"skin_name_past_block", "ref_gl/gl_image.c GL_FindImage, ref_soft/r_image.c R_FindImage", undefined,
      "a skin name with no NUL in its 64 bytes nor in the rest of the hunk block", "",
@@ -83,7 +81,8 @@ const EngineRule kLoader[] = {
      "a skin name with no NUL in its 64 bytes (it runs on to the next NUL in the hunk block)", "",
      [](const EngineFacts& f) {
        return when(f.skins_known && f.first_unterminated_skin >= 0,
-                   "skin " + num(f.first_unterminated_skin) + "'s name runs on past its 64 bytes to the next NUL (another name is looked up)");
+                   "skin " + num(f.first_unterminated_skin) +
+                       "'s name runs on past its 64 bytes to the next NUL (another name is looked up)");
      }},
 };
 
@@ -95,8 +94,7 @@ const EngineRule kGl[] = {
      [](const EngineFacts& f) { return when(f.h.num_glcmds <= 0 || f.glcmds_empty, "no glcmds: draws nothing"); }},
     {"glcmds_unterminated", kGlDraw, undefined, "no 0 count within num_glcmds ints", "",
      id_family::glcmds_unterminated},
-    {"glcmd_index", kGlDraw, undefined, "a glcmd vertex index < 0 or >= num_xyz", "",
-     id_family::glcmd_index},
+    {"glcmd_index", kGlDraw, undefined, "a glcmd vertex index < 0 or >= num_xyz", "", id_family::glcmd_index},
     {"normal_index_shell", "ref_gl/gl_mesh.c GL_LerpVerts", loads_changed, "a vertex normal index >= 162", "",
      id_family::normal_index_shell},
 };
@@ -104,9 +102,11 @@ const EngineRule kGl[] = {
 // ref_soft draws the triangles (r_alias.c R_AliasPreparePoints) into a stack array of 2003
 // vertices, lit through r_avertexnormals for every vertex; it never reads the glcmds.
 const EngineRule kSoft[] = {
-    {"finalverts_overflow", "ref_soft/r_alias.c R_AliasPreparePoints", undefined, "num_xyz > 2002 (finalverts[2003], aligned to 32 bytes)", "",
+    {"finalverts_overflow", "ref_soft/r_alias.c R_AliasPreparePoints", undefined,
+     "num_xyz > 2002 (finalverts[2003], aligned to 32 bytes)", "",
      [](const EngineFacts& f) {
-       return when(f.h.num_xyz > kSoftMaxVerts, "num_xyz " + num(f.h.num_xyz) + " overflows the 2002-vertex stack array finalverts");
+       return when(f.h.num_xyz > kSoftMaxVerts,
+                   "num_xyz " + num(f.h.num_xyz) + " overflows the 2002-vertex stack array finalverts");
      }},
     {"tri_index", "ref_soft/r_alias.c R_AliasPreparePoints", undefined,
      "a triangle index_xyz outside 0..num_xyz-1 or index_st outside 0..num_st-1", "",
@@ -116,12 +116,16 @@ const EngineRule kSoft[] = {
      }},
     {"normal_index", "ref_soft/r_alias.c R_AliasTransformFinalVerts", undefined, "a vertex normal index >= 162", "",
      id_family::normal_index_soft},
-    {"frame_not_finite", "ref_soft/r_alias.c R_AliasProjectAndClipTestFinalVert", undefined, "a frame scale or translate not finite", "",
-     [](const EngineFacts& f) { return when(!f.frames_finite, "a non-finite scale or translate is converted to int"); }},
+    {"frame_not_finite", "ref_soft/r_alias.c R_AliasProjectAndClipTestFinalVert", undefined,
+     "a frame scale or translate not finite", "",
+     [](const EngineFacts& f) {
+       return when(!f.frames_finite, "a non-finite scale or translate is converted to int");
+     }},
     {"st_outside_skin", "ref_soft/r_polyse.c (texel address, unclamped)", undefined,
      "an st pair outside [0, skinwidth] x [0, skinheight] (the header's size standing for the image's)", "",
      [](const EngineFacts& f) {
-       return when(f.st_outside_skin > 0, num(f.st_outside_skin) + " st pairs outside the skin are read as texels outside it");
+       return when(f.st_outside_skin > 0,
+                   num(f.st_outside_skin) + " st pairs outside the skin are read as texels outside it");
      }},
     {"no_skins", "ref_soft/r_alias.c R_AliasSetupSkin, R_AliasDrawModel", draws_nothing,
      "num_skins 0 (and no skin given by the entity, as players have)", "R_AliasDrawModel NAME: NULL skin found",

@@ -29,7 +29,7 @@ struct Extent {
 struct EngineFacts {
   std::span<const std::byte> bytes;
   uint64_t size = 0;
-  Header h{};  // zero beyond the end of a short file
+  Header h{};                                                       // zero beyond the end of a short file
   uint64_t u(int32_t v) const { return static_cast<uint32_t>(v); }  // as a uint32_t field reads
 
   // Triangles, when ofs_tris >= 0 and the section lies in the file: those with an index_xyz >=
@@ -43,13 +43,13 @@ struct EngineFacts {
   // The glcmd list as the GL renderers walk it from ofs_glcmds (when it lies in the file): it
   // ends at a 0 count; each vertex is s, t (floats) and an int index into the lerped vertices.
   bool glcmds_known = false;
-  bool glcmds_terminated = false;   // a 0 count within num_glcmds ints
-  int64_t glcmd_max_index = -1;     // the largest index the walk met (before it stopped)
+  bool glcmds_terminated = false;  // a 0 count within num_glcmds ints
+  int64_t glcmd_max_index = -1;    // the largest index the walk met (before it stopped)
   bool glcmd_negative_index = false;
-  uint32_t glcmd_vertices = 0;      // vertices drawn before the terminator
-  bool glcmds_empty = false;        // the first count is 0: nothing is drawn
-  int64_t glcmd_max_count = 0;      // the largest |count| met
-  bool glcmd_count_one = false;     // a strip or fan of one vertex
+  uint32_t glcmd_vertices = 0;   // vertices drawn before the terminator
+  bool glcmds_empty = false;     // the first count is 0: nothing is drawn
+  int64_t glcmd_max_count = 0;   // the largest |count| met
+  bool glcmd_count_one = false;  // a strip or fan of one vertex
 
   // Normal indices >= 162 in the frames' vertices (when the frames lie in the file), over every
   // vertex and over those q2pro reads (the good triangles' corners).
@@ -87,12 +87,11 @@ int64_t hunk_block(const Header& h);
 // Why such a copy is undefined (a read outside the file, a write outside the block), if it is.
 std::optional<std::string> copy_outside(const EngineFacts& f, const Extent& e, const char* what);
 
-
 // One rule: when `check` returns a reason, the rule applies. `outcome` is what it alone makes
 // the engine do; refuses, undefined and draws_nothing end loading (later rules are not reached).
 struct EngineRule {
   std::string_view id;
-  std::string_view source;     // file and function (and line) at the pinned commit
+  std::string_view source;  // file and function (and line) at the pinned commit
   EngineOutcome outcome;
   std::string_view condition;  // for the docs, in header-field terms
   std::string_view message;    // what the engine prints, for the docs ("" when silent)
@@ -137,7 +136,7 @@ std::optional<std::string> no_skins(const EngineFacts& f);
 
 std::span<const EngineTable> quake2_tables();  // id 3.21: ref_gl, ref_soft
 std::span<const EngineTable> yamagi_tables();
-std::span<const EngineTable> q2pro_tables();   // GPU lerp and CPU (legacy) pipelines
+std::span<const EngineTable> q2pro_tables();  // GPU lerp and CPU (legacy) pipelines
 
 // Shared by the tables.
 inline std::string num(int64_t v) { return std::to_string(v); }

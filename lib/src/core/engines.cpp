@@ -43,9 +43,7 @@ EngineVerdict evaluate(const EngineTable& t, const EngineFacts& f) {
 
 namespace {
 
-bool same(const EngineVerdict& a, const EngineVerdict& b) {
-  return a.outcome == b.outcome && a.reason == b.reason;
-}
+bool same(const EngineVerdict& a, const EngineVerdict& b) { return a.outcome == b.outcome && a.reason == b.reason; }
 
 // One verdict per engine when its renderers agree, else one per renderer.
 void add_engine(std::vector<EngineVerdict>& out, std::span<const EngineTable> tables, const EngineFacts& f) {
@@ -75,11 +73,16 @@ std::vector<EngineRule> join(std::initializer_list<std::span<const EngineRule>> 
 
 std::string_view to_string(EngineOutcome o) {
   switch (o) {
-    case EngineOutcome::loads: return "loads";
-    case EngineOutcome::loads_changed: return "loads_changed";
-    case EngineOutcome::draws_nothing: return "draws_nothing";
-    case EngineOutcome::refuses: return "refuses";
-    case EngineOutcome::undefined: return "undefined";
+    case EngineOutcome::loads:
+      return "loads";
+    case EngineOutcome::loads_changed:
+      return "loads_changed";
+    case EngineOutcome::draws_nothing:
+      return "draws_nothing";
+    case EngineOutcome::refuses:
+      return "refuses";
+    case EngineOutcome::undefined:
+      return "undefined";
   }
   return "?";
 }

@@ -27,13 +27,16 @@ bool well_formed(const ImportedMesh& m, std::vector<Diagnostic>& out) {
   const bool frames_ok = !m.frames.empty() && std::all_of(m.frames.begin(), m.frames.end(), [&](const FloatFrame& f) {
     return f.positions.size() == n && (f.normals.empty() || f.normals.size() == n);
   });
-  const bool indices_ok = m.indices.size() % 3 == 0 && std::all_of(m.indices.begin(), m.indices.end(), [&](uint32_t i) { return i < n; });
+  const bool indices_ok =
+      m.indices.size() % 3 == 0 && std::all_of(m.indices.begin(), m.indices.end(), [&](uint32_t i) { return i < n; });
   if (m.indices.empty() || !frames_ok || !indices_ok) {
-    out.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": the mesh's frames, texcoords and triangles do not agree"}});
+    out.push_back(
+        {Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": the mesh's frames, texcoords and triangles do not agree"}});
     return false;
   }
   if (m.frames.size() > Limits{}.max_frames) out.push_back(over("frames", m.frames.size(), Limits{}.max_frames));
-  if (m.indices.size() / 3 > static_cast<std::size_t>(Limits{}.max_tris)) out.push_back(over("triangles", m.indices.size() / 3, Limits{}.max_tris));
+  if (m.indices.size() / 3 > static_cast<std::size_t>(Limits{}.max_tris))
+    out.push_back(over("triangles", m.indices.size() / 3, Limits{}.max_tris));
   return out.empty();
 }
 
@@ -47,7 +50,8 @@ struct Track {
     return h;
   }
   bool same(uint32_t a, uint32_t b) const {
-    return std::all_of(m->frames.begin(), m->frames.end(), [&](const FloatFrame& f) { return f.positions[a] == f.positions[b]; });
+    return std::all_of(m->frames.begin(), m->frames.end(),
+                       [&](const FloatFrame& f) { return f.positions[a] == f.positions[b]; });
   }
 };
 
@@ -56,7 +60,7 @@ std::vector<uint32_t> weld_positions(const ImportedMesh& m, uint32_t& count) {
   const Track track{&m};
   std::vector<uint32_t> xyz(m.texcoords.size(), UINT32_MAX);
   std::unordered_map<std::size_t, std::vector<uint32_t>> seen;  // hash -> first source vertex of each MD2 vertex
-  std::vector<uint32_t> index_of;                                // MD2 vertex -> its first source vertex
+  std::vector<uint32_t> index_of;                               // MD2 vertex -> its first source vertex
   count = 0;
   for (const uint32_t v : m.indices) {
     if (xyz[v] != UINT32_MAX) continue;
@@ -129,8 +133,8 @@ std::vector<std::string> frame_names(const ImportedMesh& m) {
 uint64_t file_bound(const Model& m, std::size_t frames) {
   const uint64_t framesize = kFrameHeaderSize + uint64_t{m.num_xyz} * kVertexSize;
   const uint64_t glcmd_bound = m.tris.size() * 3 * 12 + m.tris.size() * 8 + 4;  // at most a strip per triangle
-  const uint64_t total = kHeaderSize + m.skins.size() * kSkinNameSize + m.st.size() * kStSize + m.tris.size() * kTriangleSize +
-                         frames * framesize + glcmd_bound;
+  const uint64_t total = kHeaderSize + m.skins.size() * kSkinNameSize + m.st.size() * kStSize +
+                         m.tris.size() * kTriangleSize + frames * framesize + glcmd_bound;
   return total;
 }
 
@@ -161,10 +165,14 @@ BuildResult build_model(const ImportedMesh& m, const BuildOptions& o) {
   // q2pro registers a model with fewer than 3 st pairs as empty and draws nothing
   // (src/refresh/models.c MOD_LoadMD2); an untextured mesh shares one pair, so pad with copies.
   while (!md.st.empty() && md.st.size() < 3) md.st.push_back(md.st.back());
-  if (md.num_xyz > static_cast<uint32_t>(Limits{}.max_xyz)) r.diagnostics.push_back(over("MD2 vertices", md.num_xyz, Limits{}.max_xyz));
-  if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st)) r.diagnostics.push_back(over("texcoord pairs", md.st.size(), Limits{}.max_st));
-  if (md.tris.empty()) r.diagnostics.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": every triangle is degenerate"}});
-  else if (file_bound(md, m.frames.size()) > INT32_MAX) r.diagnostics.push_back(over("bytes of the MD2 file", file_bound(md, m.frames.size()), INT32_MAX));
+  if (md.num_xyz > static_cast<uint32_t>(Limits{}.max_xyz))
+    r.diagnostics.push_back(over("MD2 vertices", md.num_xyz, Limits{}.max_xyz));
+  if (md.st.size() > static_cast<std::size_t>(Limits{}.max_st))
+    r.diagnostics.push_back(over("texcoord pairs", md.st.size(), Limits{}.max_st));
+  if (md.tris.empty())
+    r.diagnostics.push_back({Code::IMPORT_NO_GEOMETRY, Severity::error, 0, {": every triangle is degenerate"}});
+  else if (file_bound(md, m.frames.size()) > INT32_MAX)
+    r.diagnostics.push_back(over("bytes of the MD2 file", file_bound(md, m.frames.size()), INT32_MAX));
   if (!r.diagnostics.empty()) return r;
   const std::vector<std::string> names = frame_names(m);
   std::vector<glm::vec3> pos(md.num_xyz);

@@ -59,15 +59,16 @@ struct Line {
 struct ObjText {
   std::vector<glm::vec3> v, vn;
   std::vector<glm::vec2> vt;
-  std::vector<Corner> corners;       // three per triangle, while under kMaxTriangles
-  std::vector<uint32_t> tri_face;    // per triangle: its face line (an index into face_offset)
+  std::vector<Corner> corners;        // three per triangle, while under kMaxTriangles
+  std::vector<uint32_t> tri_face;     // per triangle: its face line (an index into face_offset)
   std::vector<uint64_t> face_offset;  // per face line: its byte offset
-  uint64_t triangles = 0;            // all of them, stored or not
+  uint64_t triangles = 0;             // all of them, stored or not
   std::optional<std::string> mtllib;
 };
 
 Diagnostic syntax(std::string_view name, const Line& line, std::string what) {
-  return diagnostic(Code::IMPORT_OBJ_SYNTAX, line.offset, {std::string(name), std::to_string(line.number), std::move(what)});
+  return diagnostic(Code::IMPORT_OBJ_SYNTAX, line.offset,
+                    {std::string(name), std::to_string(line.number), std::move(what)});
 }
 
 Diagnostic mismatch(std::string_view name, uint64_t offset, std::string what) {
@@ -208,7 +209,8 @@ Error parse_obj(std::string_view text, std::string_view name, ObjText& obj) {
     at = end + 1;
     if (Error e = parse_line(line, name, obj)) return e;
   }
-  if (obj.triangles > kMaxTriangles) return over_limit("triangles in " + std::string(name), obj.triangles, kMaxTriangles);
+  if (obj.triangles > kMaxTriangles)
+    return over_limit("triangles in " + std::string(name), obj.triangles, kMaxTriangles);
   return std::nullopt;
 }
 
@@ -259,7 +261,8 @@ FloatFrame frame_of(const ObjText& obj, const Welded& w, bool normals, float sca
   for (const Corner& c : w.vertices) f.positions.push_back(quake_direction(obj.v[c.v]) / scale);
   if (!normals) return f;
   f.normals.reserve(w.vertices.size());
-  for (const Corner& c : w.vertices) f.normals.push_back(detail::normalize_or(quake_direction(obj.vn[c.vn]), glm::vec3(0.0f)));
+  for (const Corner& c : w.vertices)
+    f.normals.push_back(detail::normalize_or(quake_direction(obj.vn[c.vn]), glm::vec3(0.0f)));
   return f;
 }
 

@@ -9,7 +9,8 @@ namespace {
 
 void append(std::string& s, const char* fmt, float a, float b, float c) {
   char buf[96];
-  const int n = std::snprintf(buf, sizeof buf, fmt, static_cast<double>(a), static_cast<double>(b), static_cast<double>(c));
+  const int n =
+      std::snprintf(buf, sizeof buf, fmt, static_cast<double>(a), static_cast<double>(b), static_cast<double>(c));
   s.append(buf, static_cast<std::size_t>(n));
 }
 
@@ -41,9 +42,9 @@ std::string write_obj(const Model& m, const FloatFrame& f, const ObjOptions& o) 
     if (t.xyz[0] == t.xyz[1] || t.xyz[1] == t.xyz[2] || t.xyz[0] == t.xyz[2]) continue;  // draws nothing
     // Counter-clockwise: corners 0, 2, 1 of the MD2's clockwise triangle. OBJ indices are 1-based.
     char buf[128];
-    const int n = std::snprintf(buf, sizeof buf, "f %u/%u/%u %u/%u/%u %u/%u/%u\n", t.xyz[0] + 1u, t.st[0] + 1u,
-                                t.xyz[0] + 1u, t.xyz[2] + 1u, t.st[2] + 1u, t.xyz[2] + 1u, t.xyz[1] + 1u,
-                                t.st[1] + 1u, t.xyz[1] + 1u);
+    const int n =
+        std::snprintf(buf, sizeof buf, "f %u/%u/%u %u/%u/%u %u/%u/%u\n", t.xyz[0] + 1u, t.st[0] + 1u, t.xyz[0] + 1u,
+                      t.xyz[2] + 1u, t.st[2] + 1u, t.xyz[2] + 1u, t.xyz[1] + 1u, t.st[1] + 1u, t.xyz[1] + 1u);
     s.append(buf, static_cast<std::size_t>(n));
   }
   return s;

@@ -84,7 +84,7 @@ PakHeaderResult parse_pak_header(std::span<const std::byte> head, uint64_t file_
                     (length == 0 || static_cast<uint64_t>(offset) >= kPakHeaderSize);
   if (!fits) {
     r.error = diagnostic(Code::PAK_DIRECTORY_OUT_OF_RANGE, 4,
-                   {std::to_string(offset), std::to_string(length), std::to_string(file_size)});
+                         {std::to_string(offset), std::to_string(length), std::to_string(file_size)});
     return r;
   }
   r.directory = PakDirectory{static_cast<uint64_t>(offset), static_cast<uint64_t>(length)};
@@ -100,18 +100,21 @@ PakIndex parse_pak_directory(std::span<const std::byte> directory, const PakDire
     const std::string index = std::to_string(i);
     const std::string raw = name_at(in, at, kPakNameSize);
     if (raw.size() > kPakNameSize) {
-      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record,
-                                     {index, printable(raw.substr(0, kPakNameSize)), "the name has no terminator"}));
+      out.diagnostics.push_back(
+          diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record,
+                     {index, printable(raw.substr(0, kPakNameSize)), "the name has no terminator"}));
       continue;
     }
     if (const std::string_view why = unsafe_path_reason(raw); !why.empty()) {
-      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record, {index, printable(raw), std::string(why)}));
+      out.diagnostics.push_back(
+          diagnostic(Code::PAK_ENTRY_NAME_REFUSED, record, {index, printable(raw), std::string(why)}));
       continue;
     }
     const int32_t offset = in.at<int32_t>(at + kPakNameSize), length = in.at<int32_t>(at + kPakNameSize + 4);
     if (offset < 0 || length < 0 || static_cast<uint64_t>(offset) + static_cast<uint64_t>(length) > file_size) {
-      out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_OUT_OF_RANGE, record,
-                                     {index, raw, std::to_string(offset), std::to_string(length), std::to_string(file_size)}));
+      out.diagnostics.push_back(
+          diagnostic(Code::PAK_ENTRY_OUT_OF_RANGE, record,
+                     {index, raw, std::to_string(offset), std::to_string(length), std::to_string(file_size)}));
       continue;
     }
     out.entries.push_back({raw, static_cast<uint64_t>(offset), static_cast<uint64_t>(length), record});
@@ -127,9 +130,9 @@ PakIndex parse_pak_directory(std::span<const std::byte> directory, const PakDire
     while (first > 0 && named[first - 1].first == named[k].first) --first;
     const PakEntry& e = out.entries[named[k].second];
     const uint64_t first_index = (out.entries[named[first].second].record - where.offset) / kPakRecordSize;
-    out.diagnostics.push_back(diagnostic(Code::PAK_ENTRY_DUPLICATE, e.record,
-                                   {std::to_string((e.record - where.offset) / kPakRecordSize), e.name,
-                                    std::to_string(first_index)}));
+    out.diagnostics.push_back(
+        diagnostic(Code::PAK_ENTRY_DUPLICATE, e.record,
+                   {std::to_string((e.record - where.offset) / kPakRecordSize), e.name, std::to_string(first_index)}));
     drop[named[k].second] = true;
   }
   std::vector<PakEntry> kept;

@@ -12,10 +12,10 @@ std::vector<std::byte> encode_pcx(const IndexedImage& img) {
   detail::Writer w;
   const auto u16 = [&](uint32_t v) { w.put(static_cast<uint16_t>(v)); };
   const uint32_t bytes_per_line = (img.width + 1) & ~1u;  // PCX scanlines have even length
-  w.put(uint8_t{0x0A});  // manufacturer
-  w.put(uint8_t{5});     // version 3.0 with palette
-  w.put(uint8_t{1});     // RLE
-  w.put(uint8_t{8});     // bits per pixel
+  w.put(uint8_t{0x0A});                                   // manufacturer
+  w.put(uint8_t{5});                                      // version 3.0 with palette
+  w.put(uint8_t{1});                                      // RLE
+  w.put(uint8_t{8});                                      // bits per pixel
   u16(0);
   u16(0);
   u16(img.width - 1);
@@ -23,8 +23,8 @@ std::vector<std::byte> encode_pcx(const IndexedImage& img) {
   u16(72);
   u16(72);
   for (int i = 0; i < 48; ++i) w.put(uint8_t{0});  // 16-colour map, unused
-  w.put(uint8_t{0});                                // reserved
-  w.put(uint8_t{1});                                // planes
+  w.put(uint8_t{0});                               // reserved
+  w.put(uint8_t{1});                               // planes
   u16(bytes_per_line);
   u16(1);  // palette info: colour
   u16(0);
@@ -66,7 +66,8 @@ std::optional<ImageResult> check_header(const detail::Reader& r, PcxHeader& h) {
   if (!r.has(0, kHeader)) return failure(Code::IMAGE_PCX_BAD_HEADER, r.size(), {"shorter than its 128-byte header"});
   if (r.at<uint8_t>(0) != 0x0A || r.at<uint8_t>(2) != 1 || r.at<uint8_t>(3) != 8 || r.at<uint8_t>(65) != 1)
     return failure(Code::IMAGE_PCX_BAD_HEADER, 0, {"manufacturer, encoding, bits or planes"});
-  const uint32_t xmin = r.at<uint16_t>(4), ymin = r.at<uint16_t>(6), xmax = r.at<uint16_t>(8), ymax = r.at<uint16_t>(10);
+  const uint32_t xmin = r.at<uint16_t>(4), ymin = r.at<uint16_t>(6), xmax = r.at<uint16_t>(8),
+                 ymax = r.at<uint16_t>(10);
   h.bytes_per_line = r.at<uint16_t>(66);
   if (xmax < xmin || ymax < ymin) return failure(Code::IMAGE_PCX_BAD_HEADER, 4, {"window is reversed"});
   h.width = xmax - xmin + 1;
@@ -139,7 +140,8 @@ ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback
   img.width = h.width;
   img.height = h.height;
   const RleEnd e = decode_rle(r, h, marked ? size - kPalette : size, img.pixels);
-  if (!e.complete) return failure(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)});
+  if (!e.complete)
+    return failure(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)});
   ImageResult res;
   if (size - e.end >= kPalette) {
     read_palette(r, size - kPalette, img.palette);

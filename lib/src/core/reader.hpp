@@ -44,9 +44,7 @@ class Reader {
     std::memcpy(&v, bytes_.data() + offset, sizeof(T));
     return from_le(v);
   }
-  std::span<const std::byte> sub(uint64_t offset, uint64_t length) const {
-    return bytes_.subspan(offset, length);
-  }
+  std::span<const std::byte> sub(uint64_t offset, uint64_t length) const { return bytes_.subspan(offset, length); }
 
  private:
   std::span<const std::byte> bytes_;
@@ -63,8 +61,7 @@ class Writer {
   }
   void put_bytes(std::span<const std::byte> b) { out_.insert(out_.end(), b.begin(), b.end()); }
   void put_fixed_string(std::string_view s, std::size_t width) {
-    for (std::size_t i = 0; i < width; ++i)
-      out_.push_back(i < s.size() ? static_cast<std::byte>(s[i]) : std::byte{0});
+    for (std::size_t i = 0; i < width; ++i) out_.push_back(i < s.size() ? static_cast<std::byte>(s[i]) : std::byte{0});
   }
   template <typename T>
   void patch(std::size_t offset, T v) {

@@ -134,9 +134,9 @@ IndexedImage make_skin() {
       for (int x = 0; x < kTileSize; ++x) {
         uint8_t c = base[tile];
         if (x == 0 || y == 0 || x == kTileSize - 1 || y == kTileSize - 1) c = 0;  // seams
-        if (tile == 1 && (x - 16) * (x - 16) + (y - 12) * (y - 12) < 30) c = 8;    // chest light
-        if (tile == 2 && y % 8 == 0) c = 5;                                        // arm bands
-        if (tile == 3 && y % 8 == 4) c = 4;                                        // leg bands
+        if (tile == 1 && (x - 16) * (x - 16) + (y - 12) * (y - 12) < 30) c = 8;   // chest light
+        if (tile == 2 && y % 8 == 0) c = 5;                                       // arm bands
+        if (tile == 3 && y % 8 == 4) c = 4;                                       // leg bands
         if (tile == 4) {
           const bool eye = (y >= 8 && y < 14) && ((x >= 7 && x < 13) || (x >= 19 && x < 25));
           const bool mouth = y >= 21 && y < 24 && x >= 9 && x < 23;

@@ -11,14 +11,16 @@ namespace md2::detail {
 
 namespace {
 
-int add_attribute(draco::Mesh& mesh, draco::GeometryAttribute::Type type, const std::vector<float>& values, int components) {
+int add_attribute(draco::Mesh& mesh, draco::GeometryAttribute::Type type, const std::vector<float>& values,
+                  int components) {
   draco::GeometryAttribute ga;
   ga.Init(type, nullptr, static_cast<uint8_t>(components), draco::DT_FLOAT32, false,
           static_cast<int64_t>(sizeof(float)) * components, 0);
   const uint32_t n = mesh.num_points();
   const int id = mesh.AddAttribute(ga, true, n);
   for (uint32_t i = 0; i < n; ++i)
-    mesh.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(i), values.data() + static_cast<std::size_t>(i) * components);
+    mesh.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(i),
+                                          values.data() + static_cast<std::size_t>(i) * components);
   return id;
 }
 
@@ -30,7 +32,8 @@ DracoEncoded draco_encode(const DracoMesh& in) {
   const auto n = static_cast<uint32_t>(in.positions.size() / 3);
   mesh.set_num_points(n);
   for (std::size_t t = 0; t + 2 < in.indices.size(); t += 3)
-    mesh.AddFace({draco::PointIndex(in.indices[t]), draco::PointIndex(in.indices[t + 1]), draco::PointIndex(in.indices[t + 2])});
+    mesh.AddFace(
+        {draco::PointIndex(in.indices[t]), draco::PointIndex(in.indices[t + 1]), draco::PointIndex(in.indices[t + 2])});
   const int pos = add_attribute(mesh, draco::GeometryAttribute::POSITION, in.positions, 3);
   const int nrm = add_attribute(mesh, draco::GeometryAttribute::NORMAL, in.normals, 3);
   const int uv = add_attribute(mesh, draco::GeometryAttribute::TEX_COORD, in.uvs, 2);

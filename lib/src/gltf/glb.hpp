@@ -11,7 +11,7 @@
 
 namespace md2::glb {
 
-inline constexpr uint32_t kMagic = 0x46546C67;      // "glTF"
+inline constexpr uint32_t kMagic = 0x46546C67;  // "glTF"
 inline constexpr uint32_t kVersion = 2;
 inline constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 inline constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"

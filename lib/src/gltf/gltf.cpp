@@ -28,14 +28,15 @@ namespace {
 
 // Reserve the buffer once: reallocating a megabyte buffer as it grows costs more page faults
 // than the encoding itself (measured on faerie.md2).
-std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Geometry> geo, std::span<const Clip> clips,
-                           const GltfOptions& o) {
+std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Geometry> geo,
+                           std::span<const Clip> clips, const GltfOptions& o) {
   std::size_t geometry = 64 * 1024, images = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const std::size_t nv = geo[m].vertices(), frames = meshes[m].frames.size();
     geometry += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
     for (const GltfSkin& s : meshes[m].skins) images += s.png.size() + 4;
-    for (const Clip& c : clips) geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
+    for (const Clip& c : clips)
+      geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
   }
   return (o.compression == GltfCompression::meshopt ? geometry / 4 : geometry) + images;  // PNGs go in as they are
 }
@@ -83,10 +84,12 @@ void declare_extensions(tinygltf::Model& g, std::span<const EncodedMesh> encoded
 // The views' uncompressed places are in a fallback buffer with no data (the extension is
 // required, so no client reads it); their compressed bytes are in buffer 0.
 void meshopt_json(nlohmann::json& j, const Builder& b) {
-  j["buffers"].push_back({{"byteLength", b.fallback_size()}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+  j["buffers"].push_back(
+      {{"byteLength", b.fallback_size()}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
   for (const MeshoptView& mv : b.meshopt_views()) {
-    nlohmann::json ext = {{"buffer", 0}, {"byteOffset", mv.offset}, {"byteLength", mv.length},
-                          {"byteStride", mv.stride}, {"count", mv.count}, {"mode", mv.mode}};
+    nlohmann::json ext = {
+        {"buffer", 0},       {"byteOffset", mv.offset}, {"byteLength", mv.length}, {"byteStride", mv.stride},
+        {"count", mv.count}, {"mode", mv.mode}};
     if (mv.filter) ext["filter"] = mv.filter;
     j["bufferViews"][static_cast<std::size_t>(mv.view)]["extensions"]["EXT_meshopt_compression"] = ext;
   }
@@ -131,8 +134,10 @@ GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfS
   while (bin.size() % 4) bin.push_back(std::byte{0});
   GltfOutput out;
   std::string json = json_text(g, b, o, st);
-  if (o.binary) out.glb_head = glb::head(json, bin.size());
-  else out.json = std::move(json);
+  if (o.binary)
+    out.glb_head = glb::head(json, bin.size());
+  else
+    out.json = std::move(json);
   out.bin = std::move(bin);
   out.stats = st;
   return out;
@@ -180,7 +185,8 @@ std::vector<glm::vec3> budgets_of(const Model& m) {
 
 }  // namespace
 
-GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<const GltfSkin> skins, const GltfOptions& o) {
+GltfOutput write_gltf(const Model& m, std::span<const Clip> clips, std::span<const GltfSkin> skins,
+                      const GltfOptions& o) {
   const GltfMesh mesh{&m, {}, skins, o.name, {}, {}};
   return write_gltf_meshes(std::span(&mesh, 1), clips, o);
 }
@@ -198,8 +204,8 @@ GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const C
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const GltfMesh& m = meshes[i];
     if (m.frames.empty()) budgets[i] = budgets_of(*m.model);
-    const gltf::FrameSource frames = m.frames.empty() ? gltf::FrameSource(std::span<const Frame>(m.model->frames))
-                                                      : gltf::FrameSource(m.frames);
+    const gltf::FrameSource frames =
+        m.frames.empty() ? gltf::FrameSource(std::span<const Frame>(m.model->frames)) : gltf::FrameSource(m.frames);
     in.push_back({m.model, frames, budgets[i], m.skins, m.name, m.texcoord1, m.extras});
   }
   return gltf::write_scene(in, clips, o);

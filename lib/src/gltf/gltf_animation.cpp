@@ -53,15 +53,17 @@ MeshKeys mesh_weights(const MeshInput& mesh, const EncodedMesh& enc, const std::
     const int target = enc.target_of_frame[std::min(frames[k], last)];
     if (target < 0) continue;
     const std::size_t at = k * targets + static_cast<std::size_t>(target);
-    if (layout == WeightsLayout::dense) s.dense[mk.first_dense + at] = 1.0f;
-    else s.one_at.push_back(static_cast<uint32_t>(at));
+    if (layout == WeightsLayout::dense)
+      s.dense[mk.first_dense + at] = 1.0f;
+    else
+      s.one_at.push_back(static_cast<uint32_t>(at));
   }
   mk.ones = s.one_at.size() - mk.first_one;
   return mk;
 }
 
-Streams clip_streams(std::span<const MeshInput> meshes, std::span<const EncodedMesh> encoded, std::span<const Clip> clips,
-                     WeightsLayout layout) {
+Streams clip_streams(std::span<const MeshInput> meshes, std::span<const EncodedMesh> encoded,
+                     std::span<const Clip> clips, WeightsLayout layout) {
   Streams s;
   for (const Clip& c : clips) {
     if (c.first > c.last || c.last >= meshes[0].frames.size()) continue;
@@ -92,7 +94,8 @@ int key_times(Builder& b, const Streams& s, const ClipKeys& ck, int view) {
   return static_cast<int>(b.model().accessors.size() - 1);
 }
 
-int key_weights(Builder& b, const ClipKeys& ck, const MeshKeys& mk, std::size_t targets, const Views& v, WeightsLayout layout) {
+int key_weights(Builder& b, const ClipKeys& ck, const MeshKeys& mk, std::size_t targets, const Views& v,
+                WeightsLayout layout) {
   tinygltf::Accessor w;
   w.componentType = kFloat;
   w.type = TINYGLTF_TYPE_SCALAR;
@@ -113,8 +116,8 @@ int key_weights(Builder& b, const ClipKeys& ck, const MeshKeys& mk, std::size_t 
   return static_cast<int>(b.model().accessors.size() - 1);
 }
 
-tinygltf::Animation clip_animation(Builder& b, const Streams& s, const ClipKeys& ck, std::span<const EncodedMesh> encoded,
-                                   const Views& v, const GltfOptions& o) {
+tinygltf::Animation clip_animation(Builder& b, const Streams& s, const ClipKeys& ck,
+                                   std::span<const EncodedMesh> encoded, const Views& v, const GltfOptions& o) {
   tinygltf::Animation anim;
   anim.name = ck.clip->name;
   const int input = key_times(b, s, ck, v.times);

@@ -157,7 +157,8 @@ int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
     a.bufferView = view(s.data(), s.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 2);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
   } else {
-    a.bufferView = view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 4);
+    a.bufferView =
+        view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 4);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   }
   return push_accessor(a);

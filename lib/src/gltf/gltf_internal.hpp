@@ -123,7 +123,8 @@ class Builder {
   template <typename T, std::size_t N>
   int ints(const std::vector<std::array<T, N>>& v, int component, bool normalized, int type, std::size_t components,
            bool minmax, const char* filter = nullptr) {
-    return int_accessor(int_view(v, components, filter), v, 0, v.size(), component, normalized, type, components, minmax);
+    return int_accessor(int_view(v, components, filter), v, 0, v.size(), component, normalized, type, components,
+                        minmax);
   }
 
   // A float accessor of VEC3/VEC2/SCALAR; min and max when asked (POSITION and animation input).
@@ -209,7 +210,7 @@ int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>>& v
 // One material per skin of every mesh (an untextured one for a mesh without skins), each
 // primitive's default its mesh's first; KHR_materials_variants when the first mesh has several.
 void write_materials(Builder& b, std::span<const MeshInput> meshes, std::span<EncodedMesh> encoded,
-                                 const GltfOptions& o, GltfStats& st);
+                     const GltfOptions& o, GltfStats& st);
 // One animation per clip, with a weights channel for every mesh that has targets.
 void write_animations(Builder& b, std::span<const MeshInput> meshes, std::span<const EncodedMesh> encoded,
                       std::span<const Clip> clips, const GltfOptions& o, GltfStats& st);

@@ -67,8 +67,8 @@ int skin_material(Builder& b, Textures& t, const GltfSkin& skin, const GltfOptio
 
 // A mesh's materials in variants: the first mesh's skin i is variant i; another mesh's skin
 // shows in the variant of its name (the default material, its first skin, in the rest).
-tinygltf::Value::Array variant_mappings(std::span<const GltfSkin> variants, std::span<const GltfSkin> skins, int first_material,
-                                        bool is_first_mesh) {
+tinygltf::Value::Array variant_mappings(std::span<const GltfSkin> variants, std::span<const GltfSkin> skins,
+                                        int first_material, bool is_first_mesh) {
   tinygltf::Value::Array mappings;
   std::vector<bool> mapped(variants.size(), false);
   for (std::size_t s = 0; s < skins.size(); ++s) {
@@ -79,8 +79,8 @@ tinygltf::Value::Array variant_mappings(std::span<const GltfSkin> variants, std:
         of.emplace_back(static_cast<int>(v));
       }
     if (of.empty()) continue;
-    mappings.push_back(object({{"material", tinygltf::Value(first_material + static_cast<int>(s))},
-                               {"variants", tinygltf::Value(of)}}));
+    mappings.push_back(object(
+        {{"material", tinygltf::Value(first_material + static_cast<int>(s))}, {"variants", tinygltf::Value(of)}}));
   }
   return mappings;
 }
@@ -100,8 +100,8 @@ void write_variants(tinygltf::Model& g, std::span<const MeshInput> meshes, std::
 
 }  // namespace
 
-void write_materials(Builder& b, std::span<const MeshInput> meshes, std::span<EncodedMesh> encoded, const GltfOptions& o,
-                     GltfStats& st) {
+void write_materials(Builder& b, std::span<const MeshInput> meshes, std::span<EncodedMesh> encoded,
+                     const GltfOptions& o, GltfStats& st) {
   tinygltf::Model& g = b.model();
   std::vector<int> first_material;
   Textures textures;

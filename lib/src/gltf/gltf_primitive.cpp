@@ -63,8 +63,10 @@ struct Base {
 };
 
 void base_float(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
-  prim.attributes["POSITION"] = en.b.floats(flatten(base.pos), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  prim.attributes["NORMAL"] = en.b.floats(flatten(base.nrm), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["POSITION"] =
+      en.b.floats(flatten(base.pos), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  prim.attributes["NORMAL"] =
+      en.b.floats(flatten(base.nrm), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   prim.attributes["TEXCOORD_0"] =
       en.b.floats(std::span<const float>(en.geo.uv), TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
 }
@@ -103,7 +105,8 @@ int quantised_texcoords(Encoder& en) {
   }
   std::vector<std::array<uint16_t, 2>> quv(en.nv);
   for (uint32_t v = 0; v < en.nv; ++v)
-    quv[v] = {static_cast<uint16_t>(std::lround(uv[2 * v] * 65535.0)), static_cast<uint16_t>(std::lround(uv[2 * v + 1] * 65535.0))};
+    quv[v] = {static_cast<uint16_t>(std::lround(uv[2 * v] * 65535.0)),
+              static_cast<uint16_t>(std::lround(uv[2 * v + 1] * 65535.0))};
   return en.b.ints(quv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, true, TINYGLTF_TYPE_VEC2, 2, false);
 }
 
@@ -144,7 +147,8 @@ bool base_draco(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   dm.uvs = en.geo.uv;
   dm.indices = en.geo.indices;
   glm::vec3 lo(0.0f), hi(0.0f);
-  for (uint32_t v = 0; v < en.nv; ++v) lo = v ? glm::min(lo, base.pos[v]) : base.pos[v], hi = v ? glm::max(hi, base.pos[v]) : base.pos[v];
+  for (uint32_t v = 0; v < en.nv; ++v)
+    lo = v ? glm::min(lo, base.pos[v]) : base.pos[v], hi = v ? glm::max(hi, base.pos[v]) : base.pos[v];
   const double extent = std::max({double(hi.x) - lo.x, double(hi.y) - lo.y, double(hi.z) - lo.z});
   const double finest = finest_frame_step(en.mesh.budgets, en.o.scale);
   dm.position_bits = draco_position_bits(extent, finest);
@@ -157,7 +161,8 @@ bool base_draco(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   prim.attributes["NORMAL"] = en.b.bare_accessor(TINYGLTF_TYPE_VEC3, kFloat, enc.points);
   prim.attributes["TEXCOORD_0"] = en.b.bare_accessor(TINYGLTF_TYPE_VEC2, kFloat, enc.points);
   prim.indices = en.b.bare_accessor(
-      TINYGLTF_TYPE_SCALAR, enc.points <= 65535 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+      TINYGLTF_TYPE_SCALAR,
+      enc.points <= 65535 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
       enc.faces * 3);
   const int view = en.b.view(enc.bytes.data(), enc.bytes.size(), 0, 0, ViewKind::other);
   prim.extensions["KHR_draco_mesh_compression"] =
@@ -181,8 +186,8 @@ struct Targets {
 };
 
 // Frame f's quantised deltas from the base, appended to `t` unless all zero.
-bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f, const std::vector<glm::vec3>& nrm,
-                      Targets& t) {
+bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f,
+                      const std::vector<glm::vec3>& nrm, Targets& t) {
   std::vector<I16x4> qd(en.nv);
   std::vector<I8x4> qn(en.nv);
   bool nonzero = false;
@@ -191,7 +196,8 @@ bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, ui
     for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
     en.measure(frame, f, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
     if (en.o.target_normals)
-      for (int k = 0; k < 3; ++k) qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
+      for (int k = 0; k < 3; ++k)
+        qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
     nonzero |= qd[v][0] || qd[v][1] || qd[v][2] || qn[v][0] || qn[v][1] || qn[v][2];
   }
   if (!nonzero) return false;
@@ -212,7 +218,8 @@ bool float_target(Encoder& en, const Base& base, const FloatFrame& frame, const 
   }
   if (!nonzero) return false;
   target["POSITION"] = en.b.floats(flatten(dp), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  if (en.o.target_normals) target["NORMAL"] = en.b.floats(flatten(dn), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  if (en.o.target_normals)
+    target["NORMAL"] = en.b.floats(flatten(dn), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   return true;
 }
 
@@ -222,11 +229,11 @@ void quantised_target_accessors(Encoder& en, const Targets& t, tinygltf::Primiti
   const bool normals = en.o.target_normals;
   const int pos_view = en.b.int_view(t.qpos, 3), nrm_view = normals ? en.b.int_view(t.qnrm, 3) : -1;
   for (std::size_t k = 0; k < count; ++k) {
-    prim.targets[k]["POSITION"] = en.b.int_accessor(pos_view, t.qpos, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_SHORT, false,
-                                                    TINYGLTF_TYPE_VEC3, 3, true);
+    prim.targets[k]["POSITION"] = en.b.int_accessor(pos_view, t.qpos, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                                    false, TINYGLTF_TYPE_VEC3, 3, true);
     if (normals)
-      prim.targets[k]["NORMAL"] = en.b.int_accessor(nrm_view, t.qnrm, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_BYTE, true,
-                                                  TINYGLTF_TYPE_VEC3, 3, false);
+      prim.targets[k]["NORMAL"] = en.b.int_accessor(nrm_view, t.qnrm, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                                    true, TINYGLTF_TYPE_VEC3, 3, false);
   }
 }
 
@@ -245,7 +252,8 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
     const FloatFrame& frame = frames.get(f, scratch);
     const std::vector<glm::vec3> nrm = frame_normals(frame, en.geo.expanded, en.st.normals_repaired);
     std::map<std::string, int> target;
-    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised) : float_target(en, base, frame, nrm, target))) {
+    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised)
+                        : float_target(en, base, frame, nrm, target))) {
       ++en.st.zero_targets_dropped;  // this frame shows as all weights zero
       continue;
     }

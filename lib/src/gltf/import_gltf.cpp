@@ -31,13 +31,17 @@ uint32_t u32(std::span<const std::byte> b, std::size_t at) {
 }
 
 bool split_glb(std::span<const std::byte> b, Glb& g, Failure& fail) {
-  auto refuse = [&](uint64_t at, const std::string& why) { return fail = {Code::IMPORT_PARSE, at, {"GLB: " + why}}, false; };
+  auto refuse = [&](uint64_t at, const std::string& why) {
+    return fail = {Code::IMPORT_PARSE, at, {"GLB: " + why}}, false;
+  };
   if (b.size() < 20) return refuse(0, "shorter than its header");
   if (u32(b, 4) != glb::kVersion) return refuse(4, "version " + std::to_string(u32(b, 4)) + ", not 2");
   if (u32(b, 8) > b.size() || u32(b, 8) < 20)
-    return refuse(8, "length " + std::to_string(u32(b, 8)) + " is not 20.." + std::to_string(b.size()) + " (the file's size)");
+    return refuse(
+        8, "length " + std::to_string(u32(b, 8)) + " is not 20.." + std::to_string(b.size()) + " (the file's size)");
   const std::size_t end = u32(b, 8), json_len = u32(b, 12);
-  if (u32(b, 16) != glb::kChunkJson || json_len > end - 20) return refuse(12, "the first chunk is not JSON inside the file");
+  if (u32(b, 16) != glb::kChunkJson || json_len > end - 20)
+    return refuse(12, "the first chunk is not JSON inside the file");
   g.json.assign(reinterpret_cast<const char*>(b.data() + 20), json_len);
   const std::size_t at = 20 + json_len;
   if (at + 8 <= end && u32(b, at + 4) == glb::kChunkBin) {
@@ -73,7 +77,8 @@ std::string percent_decode(std::string_view s) {
 std::string uri_refusal(std::string_view uri) {
   if (uri.starts_with("data:")) return uri.size() > kMaxDataUri ? "a data URI over 512 MB" : "";
   const std::size_t colon = uri.find(':'), slash = uri.find('/');
-  if (colon != std::string_view::npos && (slash == std::string_view::npos || colon < slash)) return "not a relative path (a URI scheme)";
+  if (colon != std::string_view::npos && (slash == std::string_view::npos || colon < slash))
+    return "not a relative path (a URI scheme)";
   const std::string path = percent_decode(uri);
   if (path.find('\0') != std::string::npos) return "a NUL byte";
   return std::string(unsafe_path_reason(path));
@@ -120,7 +125,11 @@ bool check_image_views(const json& j, Failure& fail) {
     const bool ok = view_ok && buffers.is_array() && b < buffers.size() &&
                     number(views[v], "byteOffset") <= number(buffers[b], "byteLength") &&
                     number(views[v], "byteLength") <= number(buffers[b], "byteLength") - number(views[v], "byteOffset");
-    if (!ok) return fail = {Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS, 0, {"image " + std::to_string(i), "buffer", "its buffer view lies outside its buffer"}}, false;
+    if (!ok)
+      return fail = {Code::IMPORT_ACCESSOR_OUT_OF_BOUNDS,
+                     0,
+                     {"image " + std::to_string(i), "buffer", "its buffer view lies outside its buffer"}},
+             false;
   }
   return true;
 }
@@ -132,9 +141,12 @@ bool nesting_ok(std::string_view text, std::size_t limit) {
   bool in_string = false, escaped = false;
   for (const char c : text) {
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '{' || c == '[') {
@@ -178,20 +190,24 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
 bool fs_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
 // Keeps an embedded image's bytes as they are (the caller decodes the skin).
-bool keep_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size, void*) {
+bool keep_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                int size, void*) {
   image->image.assign(bytes, bytes + std::max(size, 0));
   image->as_is = true;
   return true;
 }
 
-bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& m, uint64_t& bin_offset, Failure& fail) {
+bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& m, uint64_t& bin_offset,
+           Failure& fail) {
   const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   Glb g;
   if (glb && !split_glb(bytes, g, fail)) return false;
   if (!glb) g.json.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  if (!nesting_ok(g.json, 64)) return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON nests deeper than 64 levels"}}, false;
+  if (!nesting_ok(g.json, 64))
+    return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON nests deeper than 64 levels"}}, false;
   json j = json::parse(g.json, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON does not parse"}}, false;
+  if (j.is_discarded() || !j.is_object())
+    return fail = {Code::IMPORT_PARSE, glb ? 20u : 0u, {"the JSON does not parse"}}, false;
   bool changed = false;
   if (!prepare(j, glb, fail, changed) || !check_image_views(j, fail)) return false;
   tinygltf::TinyGLTF loader;
@@ -201,28 +217,36 @@ bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& 
   bool ok = false;
   const std::string text = changed ? j.dump() : g.json;
   if (glb) {
-    const std::vector<std::byte> whole = changed ? make_glb(text, g.bin) : std::vector<std::byte>(bytes.begin(), bytes.end());
-    ok = loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(whole.data()), static_cast<unsigned>(whole.size()), "");
+    const std::vector<std::byte> whole =
+        changed ? make_glb(text, g.bin) : std::vector<std::byte>(bytes.begin(), bytes.end());
+    ok = loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(whole.data()),
+                                     static_cast<unsigned>(whole.size()), "");
   } else {
     ok = loader.LoadASCIIFromString(&m, &err, &warn, text.data(), static_cast<unsigned>(text.size()), "");
   }
   bin_offset = g.bin_offset;
-  if (!ok && !reading.failed_uri.empty()) fail = {Code::IMPORT_RESOURCE_MISSING, 0, {"buffer", reading.failed_uri, reading.failed_why}};
-  else if (!ok) fail = {Code::IMPORT_PARSE, 0, {err.empty() ? std::string("tinygltf refused it") : err.substr(0, err.find('\n'))}};
+  if (!ok && !reading.failed_uri.empty())
+    fail = {Code::IMPORT_RESOURCE_MISSING, 0, {"buffer", reading.failed_uri, reading.failed_why}};
+  else if (!ok)
+    fail = {Code::IMPORT_PARSE, 0, {err.empty() ? std::string("tinygltf refused it") : err.substr(0, err.find('\n'))}};
   return ok;
 }
 
 bool check_extensions(const tinygltf::Model& m, Failure& fail) {
   for (const std::string& e : m.extensionsRequired)
     if (e != "KHR_mesh_quantization" && e != "EXT_meshopt_compression" && e != "KHR_materials_variants")
-      return fail = {Code::IMPORT_UNSUPPORTED, 0, {"the required extension " + e, "this reader does not implement it"}}, false;
+      return fail = {Code::IMPORT_UNSUPPORTED, 0, {"the required extension " + e, "this reader does not implement it"}},
+             false;
   return true;
 }
 
 // The base colour texture's bytes: embedded (a buffer view, a data URI) or a file beside.
-bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, const Reading& r, ImportedMesh& out, Failure& fail) {
+bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, const Reading& r, ImportedMesh& out,
+                 Failure& fail) {
   const tinygltf::Image& img = m.images[static_cast<std::size_t>(index)];
-  out.image_name = img.uri.empty() || img.uri.starts_with("data:") ? (img.name.empty() ? "image" + std::to_string(index) : img.name) : img.uri;
+  out.image_name = img.uri.empty() || img.uri.starts_with("data:")
+                       ? (img.name.empty() ? "image" + std::to_string(index) : img.name)
+                       : img.uri;
   if (img.bufferView >= 0) {
     const auto v = acc.view(img.bufferView, fail);
     if (!v) return false;
@@ -243,7 +267,8 @@ bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, cons
 }
 
 // Clips from the animations (each sampled), or the rest pose as one frame.
-bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s, const ImportOptions& o, ImportedMesh& out, Failure& fail) {
+bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s, const ImportOptions& o,
+                  ImportedMesh& out, Failure& fail) {
   const Pose rest = rest_pose(m);
   for (std::size_t a = 0; a < m.animations.size(); ++a) {
     Animation anim;
@@ -252,10 +277,16 @@ bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s
     bool loops = false;
     const std::vector<float> times = sample_times(anim, o, loops);
     if (out.frames.size() + times.size() > o.max_frames)
-      return fail = {Code::IMPORT_OVER_LIMIT, 0, {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}}, false;
+      return fail = {Code::IMPORT_OVER_LIMIT,
+                     0,
+                     {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}},
+             false;
     const uint64_t vertex_frames = (out.frames.size() + times.size()) * uint64_t{s.texcoords.size()};
     if (vertex_frames > kMaxVertexFrames)
-      return fail = {Code::IMPORT_OVER_LIMIT, 0, {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}}, false;
+      return fail = {Code::IMPORT_OVER_LIMIT,
+                     0,
+                     {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}},
+             false;
     const auto first = static_cast<uint32_t>(out.frames.size());
     for (const float t : times) out.frames.push_back(evaluate(m, s, pose_at(anim, rest, t), o.scale));
     out.clips.push_back({anim.name, first, static_cast<uint32_t>(out.frames.size() - 1), o.fps, loops});
@@ -267,7 +298,8 @@ bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s
   return true;
 }
 
-bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOptions& o, ImportedMesh& out, Failure& fail) {
+bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOptions& o, ImportedMesh& out,
+            Failure& fail) {
   tinygltf::Model m;
   uint64_t bin_offset = 0;
   if (!parse(bytes, reading, m, bin_offset, fail) || !check_extensions(m, fail)) return false;
@@ -279,7 +311,8 @@ bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOpti
   out.indices = s.indices;
   if (s.image >= 0 && !image_bytes(m, acc, s.image, reading, out, fail)) return false;
   if (s.materials_with_textures > 1)
-    out.notes.push_back(to_diagnostic({Code::IMPORT_MATERIALS_MERGED, 0, {std::to_string(s.materials_with_textures), out.image_name}}));
+    out.notes.push_back(
+        to_diagnostic({Code::IMPORT_MATERIALS_MERGED, 0, {std::to_string(s.materials_with_textures), out.image_name}}));
   return sample_clips(m, acc, s, o, out, fail);
 }
 
@@ -288,14 +321,17 @@ bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOpti
 
 namespace md2 {
 
-ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user, const ImportOptions& options) {
+ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user,
+                         const ImportOptions& options) {
   ImportResult r;
   gltfin::Reading reading{read, user};
   gltfin::Failure fail;
   ImportedMesh mesh;
   bool ok = false;
-  if (!(options.scale > 0.0f) || !(options.fps > 0.0f) || !std::isfinite(options.scale) || !std::isfinite(options.fps)) {
-    r.diagnostics.push_back({Code::IMPORT_UNSUPPORTED, Severity::error, 0, {"a scale or rate of 0 or less", "the options"}});
+  if (!(options.scale > 0.0f) || !(options.fps > 0.0f) || !std::isfinite(options.scale) ||
+      !std::isfinite(options.fps)) {
+    r.diagnostics.push_back(
+        {Code::IMPORT_UNSUPPORTED, Severity::error, 0, {"a scale or rate of 0 or less", "the options"}});
     return r;
   }
   try {
@@ -303,8 +339,10 @@ ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, 
   } catch (const std::exception& e) {  // tinygltf throws on some malformed files (vector::at)
     fail = {Code::IMPORT_PARSE, 0, {std::string("tinygltf: ") + e.what()}};
   }
-  if (ok) r.mesh = std::move(mesh);
-  else r.diagnostics.push_back(gltfin::to_diagnostic(fail));
+  if (ok)
+    r.mesh = std::move(mesh);
+  else
+    r.diagnostics.push_back(gltfin::to_diagnostic(fail));
   return r;
 }
 

@@ -13,7 +13,7 @@ namespace md2::gltfin {
 namespace {
 
 constexpr uint64_t kMaxCount = uint64_t{1} << 28;
-constexpr uint64_t kMaxValues = uint64_t{1} << 26;  // read over all accessors (256 MB of floats)
+constexpr uint64_t kMaxValues = uint64_t{1} << 26;   // read over all accessors (256 MB of floats)
 constexpr uint64_t kMaxDecoded = uint64_t{1} << 28;  // EXT_meshopt_compression output, all views
 
 // An unsigned integer field of an extension object: absent is 0; a negative, fractional or
@@ -43,7 +43,8 @@ float component(const unsigned char* p, int type, bool normalized) {
       std::memcpy(&v, p, 1);
       return normalized ? std::max(v / 127.0f, -1.0f) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *p / 255.0f : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       int16_t v;
       std::memcpy(&v, p, 2);
@@ -86,10 +87,14 @@ bool fits(uint64_t offset, uint64_t count, uint64_t stride, uint64_t size, uint6
 }
 
 int meshopt_filter(const std::string& f, unsigned char* data, std::size_t count, std::size_t stride) {
-  if (f == "OCTAHEDRAL" && (stride == 4 || stride == 8)) meshopt_decodeFilterOct(data, count, stride);
-  else if (f == "QUATERNION" && stride == 8) meshopt_decodeFilterQuat(data, count, stride);
-  else if (f == "EXPONENTIAL" && stride % 4 == 0) meshopt_decodeFilterExp(data, count, stride);
-  else if (!f.empty() && f != "NONE") return -1;
+  if (f == "OCTAHEDRAL" && (stride == 4 || stride == 8))
+    meshopt_decodeFilterOct(data, count, stride);
+  else if (f == "QUATERNION" && stride == 8)
+    meshopt_decodeFilterQuat(data, count, stride);
+  else if (f == "EXPONENTIAL" && stride % 4 == 0)
+    meshopt_decodeFilterExp(data, count, stride);
+  else if (!f.empty() && f != "NONE")
+    return -1;
   return 0;
 }
 
@@ -124,8 +129,9 @@ std::optional<std::span<const unsigned char>> Accessors::view(int index, Failure
   }
   const std::vector<unsigned char>& data = m_.buffers[static_cast<std::size_t>(v.buffer)].data;
   if (!fits(v.byteOffset, 1, 1, v.byteLength, data.size())) {
-    fail = past("buffer", name, "bytes " + std::to_string(v.byteOffset) + "+" + std::to_string(v.byteLength) +
-                                    " of a buffer of " + std::to_string(data.size()));
+    fail = past("buffer", name,
+                "bytes " + std::to_string(v.byteOffset) + "+" + std::to_string(v.byteLength) + " of a buffer of " +
+                    std::to_string(data.size()));
     return std::nullopt;
   }
   return std::span<const unsigned char>(data.data() + v.byteOffset, v.byteLength);
@@ -138,30 +144,43 @@ bool Accessors::decode_meshopt(Failure& fail) {
     if (it == m_.bufferViews[i].extensions.end()) continue;
     const tinygltf::Value& e = it->second;
     uint64_t buffer = 0, offset = 0, length = 0, stride = 0, count = 0;
-    const bool fields = uint_field(e, "buffer", buffer) && uint_field(e, "byteOffset", offset) && uint_field(e, "byteLength", length) &&
-                        uint_field(e, "byteStride", stride) && uint_field(e, "count", count);
+    const bool fields = uint_field(e, "buffer", buffer) && uint_field(e, "byteOffset", offset) &&
+                        uint_field(e, "byteLength", length) && uint_field(e, "byteStride", stride) &&
+                        uint_field(e, "count", count);
     const std::string mode = e.Get("mode").IsString() ? e.Get("mode").Get<std::string>() : "",
                       filter = e.Get("filter").IsString() ? e.Get("filter").Get<std::string>() : "";
     const std::string name = "buffer view " + std::to_string(i);
-    if (!fields) return fail = {Code::IMPORT_PARSE, 0, {name + ": an EXT_meshopt_compression field is not an unsigned integer"}}, false;
+    if (!fields)
+      return fail = {Code::IMPORT_PARSE, 0, {name + ": an EXT_meshopt_compression field is not an unsigned integer"}},
+             false;
     if (buffer >= m_.buffers.size() ||
         !fits(offset, 1, 1, length, m_.buffers[static_cast<std::size_t>(buffer)].data.size())) {
-      fail = past("compressed buffer", name, "its EXT_meshopt_compression data lies outside buffer " + std::to_string(buffer));
+      fail = past("compressed buffer", name,
+                  "its EXT_meshopt_compression data lies outside buffer " + std::to_string(buffer));
       return false;
     }
     if (stride == 0 || stride > 256 || count > kMaxCount || (decoded_total += count * stride) > kMaxDecoded) {
-      fail = {Code::IMPORT_OVER_LIMIT, 0, {name + "'s EXT_meshopt_compression (count " + std::to_string(count) + ", stride " + std::to_string(stride) + ", decoded bytes of all views)", std::to_string(decoded_total), std::to_string(kMaxDecoded)}};
+      fail = {Code::IMPORT_OVER_LIMIT,
+              0,
+              {name + "'s EXT_meshopt_compression (count " + std::to_string(count) + ", stride " +
+                   std::to_string(stride) + ", decoded bytes of all views)",
+               std::to_string(decoded_total), std::to_string(kMaxDecoded)}};
       return false;
     }
     std::vector<unsigned char> out(count * stride);
     const unsigned char* src = m_.buffers[buffer].data.data() + offset;
     int rc = -1;
-    if (mode == "ATTRIBUTES" && stride % 4 == 0) rc = meshopt_decodeVertexBuffer(out.data(), count, stride, src, length);
-    else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0) rc = meshopt_decodeIndexBuffer(out.data(), count, stride, src, length);
-    else if (mode == "INDICES" && (stride == 2 || stride == 4)) rc = meshopt_decodeIndexSequence(out.data(), count, stride, src, length);
+    if (mode == "ATTRIBUTES" && stride % 4 == 0)
+      rc = meshopt_decodeVertexBuffer(out.data(), count, stride, src, length);
+    else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0)
+      rc = meshopt_decodeIndexBuffer(out.data(), count, stride, src, length);
+    else if (mode == "INDICES" && (stride == 2 || stride == 4))
+      rc = meshopt_decodeIndexSequence(out.data(), count, stride, src, length);
     if (rc == 0) rc = meshopt_filter(filter, out.data(), count, stride);
     if (rc != 0) {
-      fail = {Code::IMPORT_PARSE, 0, {name + ": EXT_meshopt_compression data (mode " + mode + ", filter " + filter + ") does not decode"}};
+      fail = {Code::IMPORT_PARSE,
+              0,
+              {name + ": EXT_meshopt_compression data (mode " + mode + ", filter " + filter + ") does not decode"}};
       return false;
     }
     decoded_[static_cast<int>(i)] = std::move(out);
@@ -178,11 +197,13 @@ bool Accessors::check(int index, std::initializer_list<int> types, Failure& fail
   const int comps = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a->type));
   const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a->componentType));
   if (comps < 1 || size < 1 || std::find(types.begin(), types.end(), a->type) == types.end()) {
-    fail = bad(index, "type " + std::to_string(a->type) + ", component " + std::to_string(a->componentType), "not a type this attribute takes", where(*a));
+    fail = bad(index, "type " + std::to_string(a->type) + ", component " + std::to_string(a->componentType),
+               "not a type this attribute takes", where(*a));
     return false;
   }
   if (a->count > kMaxCount) {
-    fail = past("limit", std::to_string(index), "count " + std::to_string(a->count) + " > " + std::to_string(kMaxCount), where(*a));
+    fail = past("limit", std::to_string(index), "count " + std::to_string(a->count) + " > " + std::to_string(kMaxCount),
+                where(*a));
     return false;
   }
   if (a->bufferView < 0) return true;  // zeros (and sparse values)
@@ -192,13 +213,16 @@ bool Accessors::check(int index, std::initializer_list<int> types, Failure& fail
   const tinygltf::BufferView& bv = m_.bufferViews[static_cast<std::size_t>(a->bufferView)];
   const uint64_t stride = bv.byteStride ? bv.byteStride : elem;
   if (stride < elem || stride > 252) {
-    fail = bad(index, "stride " + std::to_string(stride), "smaller than an element (" + std::to_string(elem) + " bytes) or over 252", where(*a));
+    fail = bad(index, "stride " + std::to_string(stride),
+               "smaller than an element (" + std::to_string(elem) + " bytes) or over 252", where(*a));
     return false;
   }
   if (!fits(a->byteOffset, a->count, stride, elem, v->size())) {
     fail = past("buffer view", std::to_string(index),
-                std::to_string(a->count) + " elements of " + std::to_string(elem) + " bytes, stride " + std::to_string(stride) +
-                    ", from " + std::to_string(a->byteOffset) + " in a view of " + std::to_string(v->size()), where(*a));
+                std::to_string(a->count) + " elements of " + std::to_string(elem) + " bytes, stride " +
+                    std::to_string(stride) + ", from " + std::to_string(a->byteOffset) + " in a view of " +
+                    std::to_string(v->size()),
+                where(*a));
     return false;
   }
   return true;
@@ -213,16 +237,20 @@ bool Accessors::sparse(const tinygltf::Accessor& a, int index, std::vector<float
   const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
   const int isize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(sp.indices.componentType));
   if (sp.count < 1 || n > a.count || (isize != 1 && isize != 2 && isize != 4) ||
-      sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
-    fail = bad(index, "sparse count " + std::to_string(sp.count), "not 1.." + std::to_string(a.count) + " with unsigned indices");
+      sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+      sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT) {
+    fail = bad(index, "sparse count " + std::to_string(sp.count),
+               "not 1.." + std::to_string(a.count) + " with unsigned indices");
     return false;
   }
   const auto iv = view(sp.indices.bufferView, fail);
   const auto vv = iv ? view(sp.values.bufferView, fail) : std::nullopt;
   if (!iv || !vv) return false;
   const uint64_t elem = static_cast<uint64_t>(comps) * static_cast<uint64_t>(csize);
-  if (!fits(static_cast<uint64_t>(std::max(0, sp.indices.byteOffset)), n, static_cast<uint64_t>(isize), static_cast<uint64_t>(isize), iv->size()) ||
-      !fits(static_cast<uint64_t>(std::max(0, sp.values.byteOffset)), n, elem, elem, vv->size()) || sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) {
+  if (!fits(static_cast<uint64_t>(std::max(0, sp.indices.byteOffset)), n, static_cast<uint64_t>(isize),
+            static_cast<uint64_t>(isize), iv->size()) ||
+      !fits(static_cast<uint64_t>(std::max(0, sp.values.byteOffset)), n, elem, elem, vv->size()) ||
+      sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) {
     fail = past("sparse views", std::to_string(index), std::to_string(n) + " indices and values");
     return false;
   }
@@ -244,7 +272,8 @@ bool Accessors::sparse(const tinygltf::Accessor& a, int index, std::vector<float
 bool Accessors::spend(uint64_t values, int index, Failure& fail) const {
   spent_ += values;
   if (spent_ <= kMaxValues) return true;
-  fail = past("limit", std::to_string(index), std::to_string(spent_) + " values read in all, over " + std::to_string(kMaxValues));
+  fail = past("limit", std::to_string(index),
+              std::to_string(spent_) + " values read in all, over " + std::to_string(kMaxValues));
   return false;
 }
 
@@ -281,8 +310,10 @@ bool Accessors::uints(int index, std::initializer_list<int> types, std::vector<u
   const tinygltf::Accessor& a = *get(index);
   const int ct = a.componentType;
   if ((ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-       ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) || a.bufferView < 0 || a.sparse.isSparse) {
-    fail = bad(index, "component " + std::to_string(ct), "indices and joints must be unsigned integers in a buffer view", where(a));
+       ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) ||
+      a.bufferView < 0 || a.sparse.isSparse) {
+    fail = bad(index, "component " + std::to_string(ct),
+               "indices and joints must be unsigned integers in a buffer view", where(a));
     return false;
   }
   const auto comps = static_cast<uint64_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
@@ -293,7 +324,8 @@ bool Accessors::uints(int index, std::initializer_list<int> types, std::vector<u
   const uint64_t stride = bv.byteStride ? bv.byteStride : comps * csize;
   out.resize(a.count * comps);
   for (uint64_t i = 0; i < a.count; ++i)
-    for (uint64_t c = 0; c < comps; ++c) out[i * comps + c] = unsigned_component(v.data() + a.byteOffset + i * stride + c * csize, ct);
+    for (uint64_t c = 0; c < comps; ++c)
+      out[i * comps + c] = unsigned_component(v.data() + a.byteOffset + i * stride + c * csize, ct);
   return true;
 }
 

@@ -14,7 +14,9 @@ std::size_t path_width(const std::string& path, const tinygltf::Model& m, int no
   if (path == "rotation") return 4;
   if (path != "weights" || node < 0) return 0;
   const int mesh = m.nodes[static_cast<std::size_t>(node)].mesh;
-  if (mesh < 0 || static_cast<std::size_t>(mesh) >= m.meshes.size() || m.meshes[static_cast<std::size_t>(mesh)].primitives.empty()) return 0;
+  if (mesh < 0 || static_cast<std::size_t>(mesh) >= m.meshes.size() ||
+      m.meshes[static_cast<std::size_t>(mesh)].primitives.empty())
+    return 0;
   return m.meshes[static_cast<std::size_t>(mesh)].primitives[0].targets.size();
 }
 
@@ -25,8 +27,10 @@ Failure bad_channel(int anim, std::size_t ch, const std::string& why) {
 bool read_channel(const tinygltf::Model& m, const Accessors& acc, int a, std::size_t c, Channel& out, Failure& fail) {
   const tinygltf::Animation& anim = m.animations[static_cast<std::size_t>(a)];
   const tinygltf::AnimationChannel& ch = anim.channels[c];
-  if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size()) return fail = bad_channel(a, c, "its sampler does not exist"), false;
-  if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= m.nodes.size()) return fail = bad_channel(a, c, "its node does not exist"), false;
+  if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size())
+    return fail = bad_channel(a, c, "its sampler does not exist"), false;
+  if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= m.nodes.size())
+    return fail = bad_channel(a, c, "its node does not exist"), false;
   const tinygltf::AnimationSampler& s = anim.samplers[static_cast<std::size_t>(ch.sampler)];
   out.node = ch.target_node;
   out.path = ch.target_path;
@@ -36,12 +40,17 @@ bool read_channel(const tinygltf::Model& m, const Accessors& acc, int a, std::si
   if (out.interpolation != "LINEAR" && out.interpolation != "STEP" && out.interpolation != "CUBICSPLINE")
     return fail = bad_channel(a, c, "interpolation " + out.interpolation), false;
   if (!acc.floats(s.input, {TINYGLTF_TYPE_SCALAR}, out.times, fail)) return false;
-  if (!acc.floats(s.output, {TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, out.values, fail)) return false;
+  if (!acc.floats(s.output, {TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, out.values, fail))
+    return false;
   const std::size_t per_key = out.width * (out.interpolation == "CUBICSPLINE" ? 3 : 1);
   if (out.times.empty() || out.values.size() != out.times.size() * per_key)
-    return fail = bad_channel(a, c, std::to_string(out.values.size()) + " output values for " + std::to_string(out.times.size()) + " keys of " + std::to_string(per_key)), false;
+    return fail = bad_channel(a, c,
+                              std::to_string(out.values.size()) + " output values for " +
+                                  std::to_string(out.times.size()) + " keys of " + std::to_string(per_key)),
+           false;
   for (std::size_t k = 0; k < out.times.size(); ++k)
-    if (out.times[k] < 0.0f || (k > 0 && out.times[k] <= out.times[k - 1])) return fail = bad_channel(a, c, "key times must increase from 0"), false;
+    if (out.times[k] < 0.0f || (k > 0 && out.times[k] <= out.times[k - 1]))
+      return fail = bad_channel(a, c, "key times must increase from 0"), false;
   return true;
 }
 
@@ -64,7 +73,9 @@ std::vector<float> sample(const Channel& c, float t) {
   const std::size_t w = c.width;
   std::vector<float> out(w);
   const bool cubic = c.interpolation == "CUBICSPLINE";
-  auto value = [&](std::size_t k, std::size_t j) { return cubic ? c.values[(3 * k + 1) * w + j] : c.values[k * w + j]; };
+  auto value = [&](std::size_t k, std::size_t j) {
+    return cubic ? c.values[(3 * k + 1) * w + j] : c.values[k * w + j];
+  };
   if (u == 0.0f || c.interpolation == "STEP") {
     for (std::size_t j = 0; j < w; ++j) out[j] = value(i, j);
     return out;
@@ -77,7 +88,8 @@ std::vector<float> sample(const Channel& c, float t) {
       out[j] = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
     }
   } else if (c.path == "rotation") {
-    const glm::quat a(value(i, 3), value(i, 0), value(i, 1), value(i, 2)), b(value(i + 1, 3), value(i + 1, 0), value(i + 1, 1), value(i + 1, 2));
+    const glm::quat a(value(i, 3), value(i, 0), value(i, 1), value(i, 2)),
+        b(value(i + 1, 3), value(i + 1, 0), value(i + 1, 1), value(i + 1, 2));
     const glm::quat q = glm::slerp(a, b, u);
     out = {q.x, q.y, q.z, q.w};
   } else {
@@ -88,9 +100,12 @@ std::vector<float> sample(const Channel& c, float t) {
 
 void apply(const Channel& c, const std::vector<float>& v, Pose& p) {
   Trs& t = p.nodes[static_cast<std::size_t>(c.node)];
-  if (c.path == "weights") p.weights[c.node] = v;
-  else if (c.path == "translation") t.t = {v[0], v[1], v[2]}, t.matrix.reset();
-  else if (c.path == "scale") t.s = {v[0], v[1], v[2]}, t.matrix.reset();
+  if (c.path == "weights")
+    p.weights[c.node] = v;
+  else if (c.path == "translation")
+    t.t = {v[0], v[1], v[2]}, t.matrix.reset();
+  else if (c.path == "scale")
+    t.s = {v[0], v[1], v[2]}, t.matrix.reset();
   else if (c.path == "rotation") {
     const glm::quat q(v[3], v[0], v[1], v[2]);
     const float len = glm::length(q);
@@ -132,7 +147,8 @@ std::vector<float> sample_times(const Animation& a, const ImportOptions& o, bool
     // From the first key (Blender's exporter starts at frame 1's time, not 0); k / fps as the
     // writer computes its key times, so that keys land on samples exactly.
     const double keys = std::floor(static_cast<double>(a.duration - a.start) * o.fps + 1e-3);
-    for (double k = 0; k <= keys && times.size() <= o.max_frames; ++k) times.push_back(a.start + static_cast<float>(k) / o.fps);
+    for (double k = 0; k <= keys && times.size() <= o.max_frames; ++k)
+      times.push_back(a.start + static_cast<float>(k) / o.fps);
   }
   if (times.empty()) times.push_back(0.0f);
   if (times.size() < 2) return times;

@@ -67,7 +67,7 @@ struct Trs {
   glm::mat4 local() const;
 };
 struct Pose {
-  std::vector<Trs> nodes;                    // one per node
+  std::vector<Trs> nodes;                     // one per node
   std::map<int, std::vector<float>> weights;  // animated morph weights per node
 };
 

@@ -25,10 +25,13 @@ bool node_tree(const Model& m, Scene& s, Failure& fail) {
   for (std::size_t i = 0; i < n; ++i)
     for (const int c : m.nodes[i].children) {
       if (c < 0 || static_cast<std::size_t>(c) >= n) {
-        fail = {Code::IMPORT_PARSE, 0, {"node " + std::to_string(i) + " has child " + std::to_string(c) + ", which does not exist"}};
+        fail = {Code::IMPORT_PARSE,
+                0,
+                {"node " + std::to_string(i) + " has child " + std::to_string(c) + ", which does not exist"}};
         return false;
       }
-      if (s.parent[static_cast<std::size_t>(c)] != -1 || static_cast<std::size_t>(c) == i) return fail = cycle(static_cast<std::size_t>(c)), false;
+      if (s.parent[static_cast<std::size_t>(c)] != -1 || static_cast<std::size_t>(c) == i)
+        return fail = cycle(static_cast<std::size_t>(c)), false;
       s.parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
     }
   std::vector<int> stack;
@@ -98,7 +101,8 @@ bool attribute(const Accessors& acc, const std::map<std::string, int>& attrs, co
 }
 
 // Triangles of a primitive, as a list (strips and fans unrolled, each triangle's winding kept).
-bool triangles(const Accessors& acc, const tinygltf::Primitive& p, std::size_t vertices, std::vector<uint32_t>& out, Failure& fail) {
+bool triangles(const Accessors& acc, const tinygltf::Primitive& p, std::size_t vertices, std::vector<uint32_t>& out,
+               Failure& fail) {
   std::vector<uint32_t> idx;
   if (p.indices >= 0) {
     if (!acc.uints(p.indices, {TINYGLTF_TYPE_SCALAR}, idx, fail)) return false;
@@ -108,15 +112,20 @@ bool triangles(const Accessors& acc, const tinygltf::Primitive& p, std::size_t v
   }
   for (const uint32_t i : idx)
     if (i >= vertices) {
-      fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(p.indices), "indices", "index " + std::to_string(i) + " past " + std::to_string(vertices) + " vertices"}};
+      fail = {Code::IMPORT_ACCESSOR_BAD,
+              0,
+              {std::to_string(p.indices), "indices",
+               "index " + std::to_string(i) + " past " + std::to_string(vertices) + " vertices"}};
       return false;
     }
   if (p.mode == TINYGLTF_MODE_TRIANGLES || p.mode == -1) {
     out.assign(idx.begin(), idx.end() - static_cast<std::ptrdiff_t>(idx.size() % 3));
   } else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (std::size_t i = 2; i < idx.size(); ++i)
-      if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
-      else out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+      if (i % 2 == 0)
+        out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+      else
+        out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
   } else if (p.mode == TINYGLTF_MODE_TRIANGLE_FAN) {
     for (std::size_t i = 2; i < idx.size(); ++i) out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
   }
@@ -127,7 +136,8 @@ bool triangles(const Accessors& acc, const tinygltf::Primitive& p, std::size_t v
 int base_color_image(const Model& m, int material, int& texcoord) {
   texcoord = 0;
   if (material < 0 || static_cast<std::size_t>(material) >= m.materials.size()) return -1;
-  const tinygltf::TextureInfo& t = m.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorTexture;
+  const tinygltf::TextureInfo& t =
+      m.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorTexture;
   texcoord = std::max(0, t.texCoord);
   if (t.index < 0 || static_cast<std::size_t>(t.index) >= m.textures.size()) return -1;
   const int src = m.textures[static_cast<std::size_t>(t.index)].source;
@@ -138,7 +148,9 @@ bool read_skin(const Model& m, const Accessors& acc, int index, Skin& out, Failu
   const tinygltf::Skin& s = m.skins[static_cast<std::size_t>(index)];
   for (const int j : s.joints)
     if (j < 0 || static_cast<std::size_t>(j) >= m.nodes.size()) {
-      fail = {Code::IMPORT_PARSE, 0, {"skin " + std::to_string(index) + " names node " + std::to_string(j) + ", which does not exist"}};
+      fail = {Code::IMPORT_PARSE,
+              0,
+              {"skin " + std::to_string(index) + " names node " + std::to_string(j) + ", which does not exist"}};
       return false;
     }
   out.joints = s.joints;
@@ -147,14 +159,17 @@ bool read_skin(const Model& m, const Accessors& acc, int index, Skin& out, Failu
   std::vector<float> f;
   if (!acc.floats(s.inverseBindMatrices, {TINYGLTF_TYPE_MAT4}, f, fail)) return false;
   if (f.size() < s.joints.size() * 16) {
-    fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(s.inverseBindMatrices), "inverseBindMatrices", "fewer than its joints"}};
+    fail = {Code::IMPORT_ACCESSOR_BAD,
+            0,
+            {std::to_string(s.inverseBindMatrices), "inverseBindMatrices", "fewer than its joints"}};
     return false;
   }
   for (std::size_t j = 0; j < s.joints.size(); ++j) out.inverse_bind[j] = glm::make_mat4(f.data() + 16 * j);
   return true;
 }
 
-bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const Skin& skin, Primitive& out, Failure& fail) {
+bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const Skin& skin, Primitive& out,
+                     Failure& fail) {
   const auto j = p.attributes.find("JOINTS_0"), w = p.attributes.find("WEIGHTS_0");
   if (j == p.attributes.end() || w == p.attributes.end()) {
     fail = {Code::IMPORT_UNSUPPORTED, 0, {"a skinned primitive", "without JOINTS_0 and WEIGHTS_0"}};
@@ -162,9 +177,12 @@ bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const S
   }
   std::vector<uint32_t> ji;
   std::vector<float> wf;
-  if (!acc.uints(j->second, {TINYGLTF_TYPE_VEC4}, ji, fail) || !acc.floats(w->second, {TINYGLTF_TYPE_VEC4}, wf, fail)) return false;
+  if (!acc.uints(j->second, {TINYGLTF_TYPE_VEC4}, ji, fail) || !acc.floats(w->second, {TINYGLTF_TYPE_VEC4}, wf, fail))
+    return false;
   if (ji.size() != out.positions.size() * 4 || wf.size() != ji.size()) {
-    fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(j->second), "JOINTS_0/WEIGHTS_0", "counts differ from POSITION's"}};
+    fail = {Code::IMPORT_ACCESSOR_BAD,
+            0,
+            {std::to_string(j->second), "JOINTS_0/WEIGHTS_0", "counts differ from POSITION's"}};
     return false;
   }
   for (std::size_t v = 0; v < out.positions.size(); ++v) {
@@ -172,7 +190,11 @@ bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const S
     out.joint_weights.emplace_back(wf[4 * v], wf[4 * v + 1], wf[4 * v + 2], wf[4 * v + 3]);
     for (int k = 0; k < 4; ++k)
       if (out.joint_weights.back()[k] != 0.0f && out.joints.back()[k] >= skin.joints.size()) {
-        fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(j->second), "JOINTS_0", "joint " + std::to_string(out.joints.back()[k]) + " past the skin's " + std::to_string(skin.joints.size())}};
+        fail = {Code::IMPORT_ACCESSOR_BAD,
+                0,
+                {std::to_string(j->second), "JOINTS_0",
+                 "joint " + std::to_string(out.joints.back()[k]) + " past the skin's " +
+                     std::to_string(skin.joints.size())}};
         return false;
       }
   }
@@ -180,8 +202,8 @@ bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const S
 }
 
 // Default weights: the node's, else the mesh's, else zeros (glTF 2.0, 3.7.2.2).
-bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh, const std::vector<double>& node_weights,
-                   Primitive& out, Failure& fail) {
+bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh,
+                   const std::vector<double>& node_weights, Primitive& out, Failure& fail) {
   for (const auto& t : p.targets) {
     out.target_positions.emplace_back();
     out.target_normals.emplace_back();
@@ -191,7 +213,8 @@ bool morph_targets(const Accessors& acc, const tinygltf::Primitive& p, const tin
   }
   out.default_weights.assign(p.targets.size(), 0.0f);
   const std::vector<double>& w = node_weights.empty() ? mesh.weights : node_weights;
-  for (std::size_t i = 0; i < std::min(w.size(), p.targets.size()); ++i) out.default_weights[i] = static_cast<float>(w[i]);
+  for (std::size_t i = 0; i < std::min(w.size(), p.targets.size()); ++i)
+    out.default_weights[i] = static_cast<float>(w[i]);
   return true;
 }
 
@@ -202,7 +225,7 @@ struct Gather {
   Scene& s;
   Failure& fail;
   std::vector<glm::mat4> rest;  // world matrices at rest: a mirroring one flips the winding
-  std::vector<int> images;  // distinct base colour images, in order of first use
+  std::vector<int> images;      // distinct base colour images, in order of first use
   std::map<int, int> skin_index;
 
   bool primitive(int node, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh);
@@ -210,15 +233,27 @@ struct Gather {
 };
 
 bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh) {
-  if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP && p.mode != TINYGLTF_MODE_TRIANGLE_FAN) return true;
-  if (p.extensions.count("KHR_draco_mesh_compression")) return fail = {Code::IMPORT_UNSUPPORTED, 0, {"KHR_draco_mesh_compression", "write the glTF without Draco (e.g. md2tool's --compress meshopt)"}}, false;
+  if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+      p.mode != TINYGLTF_MODE_TRIANGLE_FAN)
+    return true;
+  if (p.extensions.count("KHR_draco_mesh_compression"))
+    return fail = {Code::IMPORT_UNSUPPORTED,
+                   0,
+                   {"KHR_draco_mesh_compression", "write the glTF without Draco (e.g. md2tool's --compress meshopt)"}},
+           false;
   if (!p.attributes.count("POSITION")) return true;
   Primitive out;
   out.node = node_index;
   if (!attribute(acc, p.attributes, "POSITION", SIZE_MAX, out.positions, fail)) return false;
   if (s.texcoords.size() + out.positions.size() > o.max_vertices)
-    return fail = {Code::IMPORT_OVER_LIMIT, 0, {"source vertices", std::to_string(s.texcoords.size() + out.positions.size()), std::to_string(o.max_vertices)}}, false;
-  if (!attribute(acc, p.attributes, "NORMAL", out.positions.size(), out.normals, fail) || !morph_targets(acc, p, mesh, m.nodes[static_cast<std::size_t>(node_index)].weights, out, fail)) return false;
+    return fail = {Code::IMPORT_OVER_LIMIT,
+                   0,
+                   {"source vertices", std::to_string(s.texcoords.size() + out.positions.size()),
+                    std::to_string(o.max_vertices)}},
+           false;
+  if (!attribute(acc, p.attributes, "NORMAL", out.positions.size(), out.normals, fail) ||
+      !morph_targets(acc, p, mesh, m.nodes[static_cast<std::size_t>(node_index)].weights, out, fail))
+    return false;
   if (out.normals.empty()) s.has_normals = false;
   int set = 0;
   const int image = base_color_image(m, p.material, set);
@@ -226,11 +261,19 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   std::vector<float> uv(out.positions.size() * 2, 0.0f);
   if (const auto it = p.attributes.find("TEXCOORD_" + std::to_string(set)); it != p.attributes.end()) {
     if (!acc.floats(it->second, {TINYGLTF_TYPE_VEC2}, uv, fail)) return false;
-    if (uv.size() != out.positions.size() * 2) return fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(it->second), "TEXCOORD", "its count differs from POSITION's"}}, false;
+    if (uv.size() != out.positions.size() * 2)
+      return fail = {Code::IMPORT_ACCESSOR_BAD,
+                     0,
+                     {std::to_string(it->second), "TEXCOORD", "its count differs from POSITION's"}},
+             false;
   }
   const int skin = m.nodes[static_cast<std::size_t>(node_index)].skin;
   if (skin >= 0) {
-    if (static_cast<std::size_t>(skin) >= m.skins.size()) return fail = {Code::IMPORT_PARSE, 0, {"node " + std::to_string(node_index) + " names a skin that does not exist"}}, false;
+    if (static_cast<std::size_t>(skin) >= m.skins.size())
+      return fail = {Code::IMPORT_PARSE,
+                     0,
+                     {"node " + std::to_string(node_index) + " names a skin that does not exist"}},
+             false;
     if (!skin_index.count(skin)) {
       s.skins.emplace_back();
       if (!read_skin(m, acc, skin, s.skins.back(), fail)) return false;
@@ -245,9 +288,13 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   for (std::size_t i = 0; i < uv.size(); i += 2) s.texcoords.emplace_back(uv[i], uv[i + 1]);
   const bool mirrored = out.skin < 0 && glm::determinant(rest[static_cast<std::size_t>(node_index)]) < 0.0f;
   for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
-    for (const std::size_t c : {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2}) s.indices.push_back(out.first_vertex + tris[c]);
+    for (const std::size_t c : {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2})
+      s.indices.push_back(out.first_vertex + tris[c]);
   if (s.indices.size() / 3 > static_cast<std::size_t>(Limits{}.max_tris))
-    return fail = {Code::IMPORT_OVER_LIMIT, 0, {"triangles", std::to_string(s.indices.size() / 3), std::to_string(Limits{}.max_tris)}}, false;
+    return fail = {Code::IMPORT_OVER_LIMIT,
+                   0,
+                   {"triangles", std::to_string(s.indices.size() / 3), std::to_string(Limits{}.max_tris)}},
+           false;
   s.prims.push_back(std::move(out));
   return true;
 }
@@ -256,7 +303,11 @@ bool Gather::node(int n) {
   const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
   if (node.mesh < 0) return true;
   if (static_cast<std::size_t>(node.mesh) >= m.meshes.size())
-    return fail = {Code::IMPORT_PARSE, 0, {"node " + std::to_string(n) + " names mesh " + std::to_string(node.mesh) + ", which does not exist"}}, false;
+    return fail = {Code::IMPORT_PARSE,
+                   0,
+                   {"node " + std::to_string(n) + " names mesh " + std::to_string(node.mesh) +
+                    ", which does not exist"}},
+           false;
   const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
   if (!o.mesh.empty() && mesh.name != o.mesh && node.name != o.mesh) return true;
   for (const tinygltf::Primitive& p : mesh.primitives)
@@ -299,7 +350,8 @@ bool build_scene(const Model& m, const Accessors& acc, const ImportOptions& o, S
   for (const int n : scene_nodes(m, s))
     if (!g.node(n)) return false;
   if (s.indices.empty()) {
-    fail = {Code::IMPORT_NO_GEOMETRY, 0, {o.mesh.empty() ? std::string(" in the scene") : " in a mesh named " + o.mesh}};
+    fail = {
+        Code::IMPORT_NO_GEOMETRY, 0, {o.mesh.empty() ? std::string(" in the scene") : " in a mesh named " + o.mesh}};
     return false;
   }
   s.image = g.images.empty() ? -1 : g.images[0];
@@ -317,7 +369,8 @@ void morph(const Primitive& p, const std::vector<float>& w, std::vector<glm::vec
   for (std::size_t t = 0; t < std::min(w.size(), p.target_positions.size()); ++t) {
     if (w[t] == 0.0f) continue;
     for (std::size_t v = 0; v < p.target_positions[t].size(); ++v) pos[v] += w[t] * p.target_positions[t][v];
-    for (std::size_t v = 0; v < std::min(nrm.size(), p.target_normals[t].size()); ++v) nrm[v] += w[t] * p.target_normals[t][v];
+    for (std::size_t v = 0; v < std::min(nrm.size(), p.target_normals[t].size()); ++v)
+      nrm[v] += w[t] * p.target_normals[t][v];
   }
 }
 

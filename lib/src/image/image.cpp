@@ -65,8 +65,8 @@ void label(RgbaImage& img, uint32_t x0, uint32_t y0, uint32_t number) {
         if (glyph[row] & (4u >> col))
           for (uint32_t dy = 0; dy < kScale; ++dy)
             for (uint32_t dx = 0; dx < kScale; ++dx)
-              put(img, x0 + kPad + static_cast<uint32_t>(i) * 4 * kScale + col * kScale + dx, y0 + kPad + row * kScale + dy,
-                  {255, 255, 255, 255});
+              put(img, x0 + kPad + static_cast<uint32_t>(i) * 4 * kScale + col * kScale + dx,
+                  y0 + kPad + row * kScale + dy, {255, 255, 255, 255});
   }
 }
 

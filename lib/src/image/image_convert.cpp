@@ -126,9 +126,9 @@ RgbaImage resize_image(const RgbaImage& image, uint32_t width, uint32_t height) 
   RgbaImage out{width, height, std::vector<uint8_t>(std::size_t{width} * height * 4)};
   // Alpha is channel 3 and not premultiplied: stb weights colours by alpha, so the colour of a
   // transparent texel does not bleed into its neighbours.
-  if (!stbir_resize_uint8_srgb_edgemode(image.pixels.data(), static_cast<int>(image.width), static_cast<int>(image.height), 0,
-                                        out.pixels.data(), static_cast<int>(width), static_cast<int>(height), 0, 4, 3, 0,
-                                        STBIR_EDGE_CLAMP))
+  if (!stbir_resize_uint8_srgb_edgemode(image.pixels.data(), static_cast<int>(image.width),
+                                        static_cast<int>(image.height), 0, out.pixels.data(), static_cast<int>(width),
+                                        static_cast<int>(height), 0, 4, 3, 0, STBIR_EDGE_CLAMP))
     return {};
   return out;
 }

@@ -27,8 +27,8 @@ std::array<glm::vec3, 8> box_corners(const Bounds& box) {
 
 namespace {
 
-constexpr float kMinHalf = 1e-3f;         // the smallest silhouette half-size (one point's)
-constexpr float kHalfFov = 0.2617994f;    // 15 degrees: 30 across the image's shorter axis
+constexpr float kMinHalf = 1e-3f;       // the smallest silhouette half-size (one point's)
+constexpr float kHalfFov = 0.2617994f;  // 15 degrees: 30 across the image's shorter axis
 
 // The camera's axes in glTF space: right and up on the image, forward into it.
 struct Basis {
@@ -180,7 +180,8 @@ CameraFit fit_camera(std::span<const glm::vec3> points, const RenderOptions& o) 
   const float aspect = o.width > 0 && o.height > 0 ? static_cast<float>(o.width) / static_cast<float>(o.height) : 1.0f;
   // Relative too, so that a model 1e30 units long still moves the eye by a representable step.
   const float min_half = std::max(kMinHalf, 1e-4f * largest(l.hi - l.lo));
-  const Placement p = o.ortho ? ortho_fit(l, aspect, o.margin, min_half) : perspective_fit(l, aspect, o.margin, min_half);
+  const Placement p =
+      o.ortho ? ortho_fit(l, aspect, o.margin, min_half) : perspective_fit(l, aspect, o.margin, min_half);
   return {view_matrix(b, l.origin, p.eye), p.proj, glm::normalize(towards_camera(o) + glm::vec3(0.3f, 0.6f, 0.0f))};
 }
 

@@ -93,8 +93,9 @@ bool make_context(Renderer::State& st, std::string& error) {
   EGLConfig config = nullptr;
   EGLint configs = 0;
   eglChooseConfig(st.display, config_attrs, &config, 1, &configs);
-  const EGLint context_attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint context_attrs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   st.context = eglCreateContext(st.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attrs);
   if (st.context == EGL_NO_CONTEXT || !eglMakeCurrent(st.display, EGL_NO_SURFACE, EGL_NO_SURFACE, st.context)) {
     error = "no OpenGL 3.3 core context without a surface";

@@ -119,8 +119,8 @@ GLuint upload_skin(const RgbaImage& skin) {
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_2D, tex);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(skin.width), static_cast<GLsizei>(skin.height), 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, skin.pixels.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(skin.width), static_cast<GLsizei>(skin.height), 0,
+               GL_RGBA, GL_UNSIGNED_BYTE, skin.pixels.data());
   glGenerateMipmap(GL_TEXTURE_2D);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

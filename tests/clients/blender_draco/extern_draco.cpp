@@ -21,9 +21,14 @@ struct Decoder {
 
 std::size_t component_size(std::size_t type) {
   switch (type) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    default: return 4;
+    case 5120:
+    case 5121:
+      return 1;
+    case 5122:
+    case 5123:
+      return 2;
+    default:
+      return 4;
   }
 }
 
@@ -37,7 +42,8 @@ void convert(const draco::PointAttribute& a, std::size_t points, std::size_t com
   out.resize(points * comps * sizeof(T));
   std::vector<T> value(comps);
   for (std::size_t p = 0; p < points; ++p) {
-    a.ConvertValue<T>(a.mapped_index(draco::PointIndex(static_cast<uint32_t>(p))), static_cast<int8_t>(comps), value.data());
+    a.ConvertValue<T>(a.mapped_index(draco::PointIndex(static_cast<uint32_t>(p))), static_cast<int8_t>(comps),
+                      value.data());
     std::memcpy(out.data() + p * comps * sizeof(T), value.data(), comps * sizeof(T));
   }
 }
@@ -75,18 +81,33 @@ bool decoderReadAttribute(void* d, uint32_t id, std::size_t component_type, cons
   std::vector<uint8_t>& out = dec.attributes[id];
   const std::size_t n = dec.mesh->num_points();
   switch (component_type) {
-    case 5120: convert<int8_t>(*a, n, comps, out); break;
-    case 5121: convert<uint8_t>(*a, n, comps, out); break;
-    case 5122: convert<int16_t>(*a, n, comps, out); break;
-    case 5123: convert<uint16_t>(*a, n, comps, out); break;
-    case 5125: convert<uint32_t>(*a, n, comps, out); break;
-    case 5126: convert<float>(*a, n, comps, out); break;
-    default: return false;
+    case 5120:
+      convert<int8_t>(*a, n, comps, out);
+      break;
+    case 5121:
+      convert<uint8_t>(*a, n, comps, out);
+      break;
+    case 5122:
+      convert<int16_t>(*a, n, comps, out);
+      break;
+    case 5123:
+      convert<uint16_t>(*a, n, comps, out);
+      break;
+    case 5125:
+      convert<uint32_t>(*a, n, comps, out);
+      break;
+    case 5126:
+      convert<float>(*a, n, comps, out);
+      break;
+    default:
+      return false;
   }
   return true;
 }
 
-std::size_t decoderGetAttributeByteLength(void* d, uint32_t id) { return static_cast<Decoder*>(d)->attributes[id].size(); }
+std::size_t decoderGetAttributeByteLength(void* d, uint32_t id) {
+  return static_cast<Decoder*>(d)->attributes[id].size();
+}
 void decoderCopyAttribute(void* d, uint32_t id, void* out) {
   const std::vector<uint8_t>& a = static_cast<Decoder*>(d)->attributes[id];
   std::memcpy(out, a.data(), a.size());
