@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
+# Release by default, at -O2 (RelWithDebInfo's optimisation) without debug information, which
+# costs a third of the compile time and nothing md2tool uses; the sanitizer build (Makefile)
+# keeps line tables for its reports.
+set(CMAKE_CXX_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")
 project(md2tool VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -6,7 +10,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# ccache where it is present: a second build of the same sources (make test's after a change,
+# another clone) compiles only what changed.
+find_program(MD2_CCACHE ccache)
+if(MD2_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MD2_CCACHE})
 endif()
 
 option(MD2_WERROR "Treat warnings as errors" OFF)

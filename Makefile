@@ -6,7 +6,10 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # WERROR=1 (as CI sets) turns compiler warnings into errors.
 WERROR ?= 0
 CMAKE_FLAGS ?=
-CMAKE_ARGS = -S . -B $(BUILD) -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) $(CMAKE_FLAGS)
+# Release at -O2 without debug information (see CMakeLists.txt), also in a build folder that an
+# older md2tool configured otherwise.
+CMAKE_ARGS = -S . -B $(BUILD) -DMD2_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF) -DCMAKE_BUILD_TYPE=Release \
+             -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" $(CMAKE_FLAGS)
 MD2TOOL = $(BUILD)/tools/md2tool
 # npm packages used only by tests, kept inside the build tree.
 NPM_DIR = $(BUILD)/npm
@@ -16,7 +19,11 @@ DEMO = $(BUILD)/demo
 # One clang build with AddressSanitizer + UndefinedBehaviorSanitizer and libFuzzer's coverage
 # (-fsanitize=fuzzer-no-link) serves both the sanitizer run of the test suite and the fuzz
 # targets (both part of `make test`): one sanitizer build instead of two.
+# It is built at -O1 with line tables only (what sanitizer reports need), ASan's advice, and
+# faster to compile than -O2 -g.
 FUZZ_BUILD ?= build-fuzz
+FUZZ_CMAKE_ARGS = -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=Release \
+                  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only -DNDEBUG" $(CMAKE_FLAGS)
 FUZZ_SECONDS ?= 60
 # make fuzz FUZZ_TARGETS=md2 FUZZ_RUNS=10000000: one target, stopped after that many executions.
 FUZZ_TARGETS ?= md2 image clips pak gltf oiio
@@ -26,7 +33,12 @@ SMOKE_RUNS ?= 6000
 LSAN = LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
 
-.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm bench install deb
+# The formatter of .clang-format: clang-format 14 (Debian 12's), as other versions format
+# differently. Every tracked C++ file is formatted (make format) and checked (make format-check).
+CLANG_FORMAT ?= $(shell command -v clang-format-14 || command -v clang-format)
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null || find bench fuzz lib tests tools -name '*.[ch]pp')
+
+.PHONY: all deps deps-test configure build demo test test-unit test-asan fuzz fuzz-build fuzz-smoke docs clean npm bench install deb format format-check
 
 all: build
 
@@ -65,9 +77,15 @@ $(NPM_STAMP): tests/clients/package.json
 	@cd $(NPM_DIR) && npm install --no-audit --no-fund --loglevel=error >/dev/null
 	@touch $@
 
-# Everything CI runs: a fuzz smoke, the suite under ASan + UBSan, then the suite and the real
-# clients (last, so the run ends on ctest's summary).
-test: fuzz-smoke test-asan test-unit
+# Everything CI runs: the format check (seconds), a fuzz smoke, the suite under ASan + UBSan,
+# then the suite and the real clients (last, so the run ends on ctest's summary).
+test: format-check fuzz-smoke test-asan test-unit
+
+format: deps-test
+	@$(CLANG_FORMAT) -i $(FORMAT_FILES)
+
+format-check: deps-test
+	@$(CLANG_FORMAT) --dry-run --Werror $(FORMAT_FILES) || { echo "format-check: run 'make format'"; exit 1; }
 
 test-unit: deps-test configure
 	@$(MAKE) --no-print-directory npm
@@ -80,14 +98,17 @@ test-unit: deps-test configure
 # Tests whose processes load Mesa or OpenImageIO run without leak checking: both keep
 # allocations until exit, and the libraries they pull in (OpenVDB, TBB, LLVM) are unmapped before
 # LeakSanitizer reports, so their frames cannot be suppressed by name (tests/lsan.supp).
+# The suite runs as $(JOBS) shards side by side (scripts/test-shards.sh): one process alone
+# would leave every core but one idle.
 NO_LEAK_CHECK = Render*:ImageIo*:DocImages*:VatFiles*
+SHARDS = $(CURDIR)/scripts/test-shards.sh $(JOBS)
 test-asan: fuzz-build
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target md2_tests md2tool
-	@cd $(FUZZ_BUILD) && $(LSAN) ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
-	@cd $(FUZZ_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
+	@cd $(FUZZ_BUILD) && $(LSAN) $(SHARDS) shards/leaks ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
+	@cd $(FUZZ_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 $(SHARDS) shards/no-leaks ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
 
 fuzz-build: deps-test
-	@CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DMD2_FUZZ=ON -DMD2_SANITIZE=address,undefined $(CMAKE_FLAGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
+	@CXX=clang++ cmake $(FUZZ_CMAKE_ARGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_md2 fuzz_image fuzz_clips fuzz_pak fuzz_gltf fuzz_oiio md2-fuzz-seeds
 	@$(FUZZ_BUILD)/fuzz/md2-fuzz-seeds $(FUZZ_BUILD)/seeds
 
