@@ -186,17 +186,20 @@ TEST(Corpus, BatchConvertsEveryValidModelWhateverTheThreadCount) {
 
 // Every prefix of every corpus model fails cleanly: an error with an offset inside the file,
 // never a crash (the sanitizer build runs this too). A prefix that reaches ofs_end may decode.
+// md2tool's decoder alone: the engines' judgement reads every section inside the prefix, which
+// over a million prefixes is quadratic (minutes under ASan); EngineSweeps and the sample's
+// sweep (Decode.TruncationSweepFailsCleanlyAtEveryPrefix) judge truncations with the engines.
 TEST(Corpus, TruncationSweepOverEveryModel) {
   SKIP_WITHOUT_CORPUS();
   std::size_t prefixes = 0;
   for (const Row& row : manifest()) {
     SCOPED_TRACE(row.path);
     const Bytes full = read(row.path);
-    const md2::DecodeResult whole = md2::decode(full);
+    const md2::DecodeResult whole = md2::decode(full, {.judge_engines = false});
     const std::size_t end =
         whole.header_read && whole.header.ofs_end > 0 ? static_cast<std::size_t>(whole.header.ofs_end) : full.size();
     for (std::size_t n = 0; n < full.size(); ++n) {
-      const md2::DecodeResult r = md2::decode(std::span<const std::byte>(full.data(), n));
+      const md2::DecodeResult r = md2::decode(std::span<const std::byte>(full.data(), n), {.judge_engines = false});
       if (n < end || !whole.ok()) {
         ASSERT_FALSE(r.ok()) << "prefix of " << n << " bytes decoded";
         ASSERT_GT(r.count(md2::Severity::error), 0u) << n;

@@ -282,6 +282,10 @@ std::string engine_rules_markdown();  // the generated part of docs/md2-format.m
 struct DecodeOptions {
   bool strict = false;  // warnings become errors (and the model is refused)
   Limits limits{};
+  // Judge the bytes by each engine's loader (DecodeResult::engines, and the MD2_ENGINE_LOADS
+  // notes when md2tool refuses what an engine loads). Off, decode reads only what md2tool
+  // needs: a refused header costs nothing past it (a sweep over every prefix of a file).
+  bool judge_engines = true;
 };
 
 struct DecodeResult {

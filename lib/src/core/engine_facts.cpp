@@ -142,7 +142,14 @@ Extent frames_extent(const Header& h) {
   const int64_t copied = static_cast<int64_t>(kFrameHeaderSize) + int64_t{4} * h.num_xyz;
   return {h.ofs_frames + std::min<int64_t>(0, last), h.ofs_frames + std::max<int64_t>(0, last) + copied};
 }
-std::string shown(const Extent& e) { return "[" + num(e.begin) + ", " + num(e.end) + ")"; }
+std::string shown(const Extent& e) {
+  std::string s = "[";  // appended, not "[" + ...: GCC 12 warns (-Wrestrict) on that inlined insert
+  s += num(e.begin);
+  s += ", ";
+  s += num(e.end);
+  s += ")";
+  return s;
+}
 
 int64_t hunk_block(const Header& h) { return (int64_t{h.ofs_end} + 31) / 32 * 32; }
 
