@@ -28,6 +28,7 @@ add_executable(md2_tests
   test_camera.cpp
   test_palette.cpp
   test_players.cpp
+  test_player_folders.cpp
   test_imageio.cpp
   test_doc_images.cpp
   test_vat.cpp
@@ -36,7 +37,10 @@ add_executable(md2_tests
   test_import_obj.cpp
   test_import_gltf.cpp
 )
-target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+# stb_image_write: test_player_folders.cpp writes JPEG skins as downloaded folders hold them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO PkgConfig::TEST_STB GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
 set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 // and exit code, prints them, and docs/cli.md's list is generated from it.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -20,13 +21,13 @@ TEST(CliCodes, EveryCodeHasOneRowWithAUniqueNameAndADocumentedExit) {
   for (const md2tool::CliCodeInfo& c : md2tool::cli_codes()) {
     EXPECT_TRUE(names.insert(c.name).second) << c.name;
     EXPECT_EQ(&md2tool::cli_code_info(c.code), &c) << c.name;
-    EXPECT_TRUE(c.severity == "error" || c.severity == "warning") << c.name;
-    EXPECT_EQ(c.severity == "warning", c.exit == md2tool::kExitOk) << c.name;
+    EXPECT_TRUE(c.severity == "error" || c.severity == "warning" || c.severity == "note") << c.name;
+    EXPECT_EQ(c.severity != "error", c.exit == md2tool::kExitOk) << c.name;
     EXPECT_GE(c.exit, 0);
     EXPECT_LE(c.exit, 4);
     EXPECT_FALSE(c.meaning.empty()) << c.name;
   }
-  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::GAME_PAK_SKIPPED) + 1)
+  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::PLAYER_IMAGE_SKIPPED) + 1)
       << "a code without a row";
   EXPECT_EQ(md2tool::cli_code_info(CliCode::GAME_PAK_SKIPPED).name, "GAME_PAK_SKIPPED");
 }
@@ -66,6 +67,9 @@ TEST(CliCodes, NoToolSourcePrintsACodeByHand) {
       const std::string text = line.substr(0, line.find("//"));
       EXPECT_EQ(text.find("error["), std::string::npos) << e.path().filename().string() << ":" << n << ": " << line;
       EXPECT_EQ(text.find("warning["), std::string::npos) << e.path().filename().string() << ":" << n << ": " << line;
+      const std::size_t open = text.find("\"[");  // a code in a literal of its own: "[IO_READ]: "
+      EXPECT_TRUE(open == std::string::npos || !std::isupper(static_cast<unsigned char>(text[open + 2])))
+          << e.path().filename().string() << ":" << n << ": " << line;
     }
   }
   EXPECT_GT(files, 20u);

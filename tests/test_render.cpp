@@ -144,7 +144,7 @@ TEST(Render, ContactSheetLaysOutCellsWithNumbers) {
   cell.width = cell.height = 20;
   cell.pixels.assign(20 * 20 * 4, 100);
   const std::vector<md2::RgbaImage> cells(5, cell);
-  const std::vector<uint32_t> labels = {0, 1, 2, 3, 14};
+  const std::vector<std::string> labels = {"0", "1", "2", "3", "14"};
   const md2::RgbaImage sheet = md2::contact_sheet(cells, 3, labels, {0, 0, 0, 255});
   EXPECT_EQ(sheet.width, 60u);
   EXPECT_EQ(sheet.height, 40u);

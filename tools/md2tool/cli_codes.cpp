@@ -38,6 +38,15 @@ constexpr std::array kCodes{
         "`--compress draco` on an animated model: Draco cannot hold morph targets, so the mesh is written plain"},
     CliCodeInfo{CliCode::GAME_PAK_SKIPPED, "GAME_PAK_SKIPPED", "warning", kExitOk,
                 "a game folder's PAK archive could not be read; its files are not used for skins or the palette"},
+    CliCodeInfo{CliCode::SKIN_UNREADABLE, "SKIN_UNREADABLE", "warning", kExitOk,
+                "a skin image could not be read (the system's reason): the model is converted without it; an error "
+                "(exit 2) with `--strict`"},
+    CliCodeInfo{CliCode::PLAYER_MODEL_SKIPPED, "PLAYER_MODEL_SKIPPED", "note", kExitOk,
+                "a player folder holds a model that is not the player's (a stray copy such as `tris (1).md2`): it is "
+                "converted only when named"},
+    CliCodeInfo{CliCode::PLAYER_IMAGE_SKIPPED, "PLAYER_IMAGE_SKIPPED", "note", kExitOk,
+                "an image in a player folder is not one of its skins: another format of a skin the source ports "
+                "would not show, or a picture whose aspect ratio is not the skin's (a screenshot)"},
 };
 
 }  // namespace
@@ -50,11 +59,12 @@ const CliCodeInfo& cli_code_info(CliCode code) {
   return kCodes[0];  // unreachable: every enumerator has a row (a test checks)
 }
 
-std::ostream& report_code(std::ostream& os, std::string_view file, CliCode code, std::optional<uint64_t> offset) {
+std::ostream& report_code(std::ostream& os, std::string_view file, CliCode code, std::optional<uint64_t> offset,
+                          bool promoted) {
   const CliCodeInfo& c = cli_code_info(code);
   os << file;
   if (offset) os << ":@" << *offset;
-  return os << ": " << c.severity << '[' << c.name << "]: ";
+  return os << ": " << (promoted ? std::string_view("error") : c.severity) << '[' << c.name << "]: ";
 }
 
 bool is_error_line(std::string_view line) { return line.find(": error[") != std::string_view::npos; }

@@ -36,13 +36,16 @@ enum class CliCode {
   VAT_TOO_LARGE,
   GLTF_DRACO_SKIPPED,
   GAME_PAK_SKIPPED,
+  SKIN_UNREADABLE,
+  PLAYER_MODEL_SKIPPED,
+  PLAYER_IMAGE_SKIPPED,
 };
 
 struct CliCodeInfo {
   CliCode code;
   std::string_view name;
-  std::string_view severity;  // "error" or "warning"
-  int exit;                   // the exit code an error gives (kExitOk for a warning)
+  std::string_view severity;  // "error", "warning" or "note"
+  int exit;                   // the exit code an error gives (kExitOk for a warning or a note)
   std::string_view meaning;   // one sentence, for docs/cli.md
 };
 
@@ -52,7 +55,9 @@ const CliCodeInfo& cli_code_info(CliCode code);
 // Starts one line on `os`: "FILE: severity[CODE]: " (with ":@OFFSET" after FILE when the
 // fault has a byte offset); the caller streams the message and the '\n'. FILE is "md2tool" for
 // what belongs to no file (a flag).
-std::ostream& report_code(std::ostream& os, std::string_view file, CliCode code, std::optional<uint64_t> offset = {});
+// `promoted`: a warning that --strict made an error, printed as one.
+std::ostream& report_code(std::ostream& os, std::string_view file, CliCode code, std::optional<uint64_t> offset = {},
+                          bool promoted = false);
 
 // Whether a printed line is an error (the tool's or the library's: ": error[CODE]: ").
 bool is_error_line(std::string_view line);

@@ -66,20 +66,22 @@ uint32_t sheet_columns(uint32_t asked, std::size_t cells) {
 md2::RgbaImage draw_sheet(md2::Renderer& r, const RenderCmdOptions& o, const Scene& s, uint32_t first, uint32_t last,
                           const md2::BakeSample& pose, const md2::RgbaImage* skin, const md2::RenderOptions& ro) {
   std::vector<md2::RgbaImage> cells;
-  std::vector<uint32_t> labels;
-  if (o.variants) {
+  std::vector<std::string> labels;
+  if (o.variants) {  // each cell named after its variant (the skin's name, as in the glTF)
     for (std::size_t i = 0; i < s.skins.size(); ++i)
-      cells.push_back(draw(r, s, pose, &s.skins[i], ro)), labels.push_back(static_cast<uint32_t>(i));
-    if (s.skins.empty()) cells.push_back(draw(r, s, pose, nullptr, ro)), labels.push_back(0);
+      cells.push_back(draw(r, s, pose, &s.skins[i], ro)), labels.push_back(s.skin_names[i]);
+    if (s.skins.empty()) cells.push_back(draw(r, s, pose, nullptr, ro)), labels.push_back("0");
   } else {
-    for (uint32_t f = first; f <= last; ++f) cells.push_back(draw(r, s, {f, f, 0.0f}, skin, ro)), labels.push_back(f);
+    for (uint32_t f = first; f <= last; ++f)
+      cells.push_back(draw(r, s, {f, f, 0.0f}, skin, ro)), labels.push_back(std::to_string(f));
   }
   return md2::contact_sheet(cells, sheet_columns(o.columns, cells.size()), labels, background_bytes(ro));
 }
 
 // The skins as images, in variant order; `pick` is the one drawn (--variant, else the default).
 bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std::vector<md2::GltfSkin>& skins,
-                  const Context& ctx, std::vector<md2::RgbaImage>& out, std::size_t& pick) {
+                  const Context& ctx, std::vector<md2::RgbaImage>& out, std::vector<std::string>& names,
+                  std::size_t& pick) {
   pick = 0;
   if (!o.variant.empty()) {
     while (pick < skins.size() && skins[pick].name != o.variant) ++pick;
@@ -92,7 +94,7 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
     }
   }
   for (const md2::GltfSkin& k : skins)
-    if (auto img = md2::decode_image(k.png).image) out.push_back(std::move(*img));
+    if (auto img = md2::decode_image(k.png).image) out.push_back(std::move(*img)), names.push_back(k.name);
   if (pick >= out.size()) pick = 0;
   return true;
 }
@@ -171,8 +173,8 @@ int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input
   if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, p.weapon);
       s != kExitOk)
     return s;
-  p.scene = Scene{&m, p.weapon ? &p.weapon->model() : nullptr, {}, {}, {}};
-  if (!decode_skins(o, input.name, skins, job, p.scene.skins, p.pick)) return kExitUsage;
+  p.scene = Scene{&m, p.weapon ? &p.weapon->model() : nullptr, {}, {}, {}, {}};
+  if (!decode_skins(o, input.name, skins, job, p.scene.skins, p.scene.skin_names, p.pick)) return kExitUsage;
   if (p.weapon && !p.weapon->skins.empty()) p.scene.weapon_skin = md2::decode_image(p.weapon->skins[0].png).image;
   return kExitOk;
 }
@@ -266,7 +268,9 @@ CLI::App* register_render(CLI::App& app, RenderCmdOptions& o) {
       ->check(CLI::ExistingFile);
   c->add_option("--variant", o.variant, "The skin (variant name, e.g. ctf_r) to draw instead of the default")
       ->excludes(no_texture);
-  c->add_flag("--variants", o.variants, "With --sheet: one cell per skin instead of one per frame")->needs(sheet);
+  c->add_flag("--variants", o.variants,
+              "With --sheet: one cell per skin, labelled with its name, instead of one per frame")
+      ->needs(sheet);
   add_weapon_flags(c, o.weapon);
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   add_batch_flags(c, o.batch, true);

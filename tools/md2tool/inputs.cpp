@@ -215,8 +215,10 @@ std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& sh
   return pak;
 }
 
-// Player bodies get their folder; the listed weapons of those folders are dropped.
-static void group_players(std::vector<Input>& inputs) {
+// Player bodies get their folder; the other models those folders list are dropped: the
+// weapon, VWeps and attachments go with the body, and any other model (a stray copy such as
+// "tris (1).md2") is not the player's, so it is noted and converted only when named.
+static void group_players(std::vector<Input>& inputs, const Context& ctx) {
   std::vector<std::string> player_dirs;
   const auto file_of = [](const Input& in) { return lower(fs::path(model_path(in)).filename().string()); };
   for (Input& in : inputs) {
@@ -225,8 +227,14 @@ static void group_players(std::vector<Input>& inputs) {
     if (in.player) player_dirs.push_back(folder_key(in));
   }
   std::erase_if(inputs, [&](const Input& in) {
-    return in.listed && is_player_part(file_of(in)) &&
-           std::find(player_dirs.begin(), player_dirs.end(), folder_key(in)) != player_dirs.end();
+    if (!in.listed || in.player ||
+        std::find(player_dirs.begin(), player_dirs.end(), folder_key(in)) == player_dirs.end())
+      return false;
+    if (!is_player_part(file_of(in)) && ctx.verbosity >= 0)
+      report_code(ctx.err, in.name, CliCode::PLAYER_MODEL_SKIPPED)
+          << "not one of the player's models (tris.md2, weapon.md2, w_*.md2, a_*.md2), so not converted with the "
+             "folder; name it to convert it\n";
+    return true;
   });
 }
 
@@ -331,7 +339,7 @@ InputList collect_inputs(const std::vector<std::string>& args, const BatchOption
   // as an empty last component.
   if (!c.base.empty() && !c.base.has_filename()) c.base = c.base.parent_path();
   for (const std::string& a : all) c.add(a, b.recursive);
-  group_players(c.list.inputs);
+  group_players(c.list.inputs, ctx);
   // A list is a batch even of one: a shard always ends with its summary, whatever its size.
   c.list.batch = c.list.batch || all.size() > 1 || !b.files_from.empty();
   return std::move(c.list);

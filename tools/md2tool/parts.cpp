@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 void add_weapon_flags(CLI::App* c, WeaponArgs& o) {
   auto* none = c->add_flag("--no-weapon", o.no_weapon, "Player folders: leave the weapon out");
-  c->add_option("--weapon", o.weapon, "Player folders: draw this w_*.md2 (e.g. w_railgun) instead of weapon.md2")
+  c->add_option("--weapon", o.weapon,
+                "Player folders: draw this w_*.md2 or a_*.md2 (e.g. w_railgun) instead of weapon.md2")
       ->excludes(none);
 }
 
@@ -28,7 +29,7 @@ const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::strin
   std::string have;
   for (const FileRef& f : p.vweps) have += (have.empty() ? "" : ", ") + f.stem();
   report_code(ctx.err, body, CliCode::USAGE)
-      << "--weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2" : have) << '\n';
+      << "--weapon " << w.weapon << ": the folder has " << (have.empty() ? "no w_*.md2 or a_*.md2" : have) << '\n';
   bad = true;
   return nullptr;
 }

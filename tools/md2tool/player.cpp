@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 namespace md2tool {
 namespace fs = std::filesystem;
@@ -16,11 +17,14 @@ bool in_players(const Input& body) {
   return lower(fs::path(model_path(body)).parent_path().parent_path().filename().string()) == "players";
 }
 
-// One image per stem: pcx before the others (Quake's own format), as the folder lists them.
-void add_image(std::vector<FileRef>& list, const FileRef& f) {
+// One image per stem (any letter case), the one the source ports show; the others left out.
+void add_image(std::vector<FileRef>& list, std::vector<FileRef>& left_out, const FileRef& f) {
   for (FileRef& have : list)
     if (lower(have.stem()) == lower(f.stem())) {
-      if (image_rank(f.filename()) < image_rank(have.filename())) have = f;
+      if (skin_format_rank(f.filename()) < skin_format_rank(have.filename()))
+        left_out.push_back(std::exchange(have, f));
+      else
+        left_out.push_back(f);
       return;
     }
   list.push_back(f);
@@ -28,9 +32,17 @@ void add_image(std::vector<FileRef>& list, const FileRef& f) {
 
 }  // namespace
 
+std::size_t skin_format_rank(const std::string& filename) {
+  const std::string ext = lower(fs::path(filename).extension().string());
+  constexpr const char* kPorts[] = {".png", ".jpg", ".jpeg", ".tga", ".pcx"};
+  for (std::size_t i = 0; i < std::size(kPorts); ++i)
+    if (ext == kPorts[i]) return i;
+  return std::size(kPorts) + image_rank(filename);
+}
+
 bool is_player_part(const std::string& filename) {
   const std::string n = lower(filename);
-  return n == "weapon.md2" || (n.starts_with("w_") && n.ends_with(".md2"));
+  return n == "weapon.md2" || ((n.starts_with("w_") || n.starts_with("a_")) && n.ends_with(".md2"));
 }
 
 std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder& folder) {
@@ -51,7 +63,7 @@ std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder&
     else if (stem == "weapon") {
       if (!p->weapon_skin || image_rank(n) < image_rank(p->weapon_skin->filename())) p->weapon_skin = f;
     } else
-      add_image(p->skins, f);
+      add_image(p->skins, p->left_out, f);
   }
   if (!in_players(body) && !p->weapon && !icons) return nullptr;
   // A VWep model's skin (w_railgun.pcx beside w_railgun.md2) is that weapon's, not the player's.

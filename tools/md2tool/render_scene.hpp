@@ -12,7 +12,8 @@ namespace md2tool {
 struct Scene {
   const md2::Model* body = nullptr;
   const md2::Model* weapon = nullptr;
-  std::vector<md2::RgbaImage> skins;  // the body's, the default first
+  std::vector<md2::RgbaImage> skins;    // the body's, the default first
+  std::vector<std::string> skin_names;  // their variant names
   std::optional<md2::RgbaImage> weapon_skin;
   std::vector<glm::vec3> fit;  // every vertex the drawn frames hold, body and weapon: the camera fits them
 };

@@ -1,5 +1,6 @@
 // Clips and skins for the commands that write models (convert, bake-frames).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <ostream>
@@ -168,6 +169,40 @@ std::vector<std::vector<std::byte>> encode_pngs(std::vector<md2::RgbaImage>& ima
 
 }  // namespace
 
+// Whether a player folder's image has the shape of the MD2's skin (within 2%): the engine maps
+// texcoords by skinwidth and skinheight, so a skin may be larger but not of another shape.
+static bool skin_shaped(const md2::RgbaImage& img, const std::array<int32_t, 2>& skin) {
+  const auto [sw, sh] = skin;
+  if (sw <= 0 || sh <= 0) return true;
+  const double want = static_cast<double>(sw) / sh, have = static_cast<double>(img.width) / img.height;
+  return std::fabs(have / want - 1.0) <= 0.02;
+}
+
+// A player folder's images of another shape than the skin are pictures (a screenshot, artwork):
+// they are dropped with a note, but only when some image has the skin's shape. When none has,
+// the header's skin size is what is off (the engines stretch any skin over it), and all stay.
+static void drop_pictures(std::vector<const FoundSkin*>& used, std::vector<md2::RgbaImage>& images,
+                          std::vector<std::string>& sizes, const Context& ctx) {
+  bool any_shaped = false;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    any_shaped = any_shaped || (used[i]->aspect_of && skin_shaped(images[i], *used[i]->aspect_of));
+  if (!any_shaped) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (!used[i]->aspect_of || skin_shaped(images[i], *used[i]->aspect_of)) {
+      if (kept != i) used[kept] = used[i], images[kept] = std::move(images[i]), sizes[kept] = sizes[i];
+      ++kept;
+      continue;
+    }
+    const auto [sw, sh] = *used[i]->aspect_of;
+    if (ctx.verbosity >= 0)
+      report_code(ctx.err, used[i]->file.shown, CliCode::PLAYER_IMAGE_SKIPPED)
+          << sizes[i] << " is not the shape of the model's " << sw << "x" << sh
+          << " skin: a picture, not a skin or a variant\n";
+  }
+  used.resize(kept), images.resize(kept), sizes.resize(kept);
+}
+
 int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game,
                const std::string& model_file, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
@@ -179,7 +214,7 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
     const std::string& where = f.file.shown;
     ReadResult in = read_ref(f.file, kMaxImageFile);
     if (!in.error.empty()) {
-      ctx.err << where << ": " << (args.strict ? "error" : "warning") << "[IO_READ]: " << in.error << '\n';
+      report_code(ctx.err, where, CliCode::SKIN_UNREADABLE, {}, args.strict) << in.error << '\n';
       if (ctx.stats && !args.strict) ++ctx.stats->warnings;
       if (args.strict) return kExitBadInput;
       continue;
@@ -200,6 +235,7 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
     sizes.push_back(std::to_string(img.image->width) + "x" + std::to_string(img.image->height));
     images.push_back(std::move(*img.image));
   }
+  drop_pictures(used, images, sizes, ctx);
   std::vector<std::vector<std::byte>> png = encode_pngs(images);
   for (std::size_t i = 0; i < used.size(); ++i) {
     skins.push_back({used[i]->name, std::move(png[i])});
@@ -226,14 +262,28 @@ int finish_skins(const SkinArgs& args, const std::string& model_file, std::vecto
   return has_error(diags) ? kExitBadInput : kExitOk;
 }
 
+// The other formats of a skin's stem, which the source ports would not show.
+static void note_left_out(const PlayerFolder& p, const Context& ctx) {
+  if (ctx.verbosity < 0) return;
+  for (const FileRef& f : p.left_out) {
+    const auto kept = std::find_if(p.skins.begin(), p.skins.end(),
+                                   [&](const FileRef& s) { return lower(s.stem()) == lower(f.stem()); });
+    report_code(ctx.err, f.shown, CliCode::PLAYER_IMAGE_SKIPPED)
+        << "another file of the skin " << f.stem() << ": the source ports show "
+        << (kept == p.skins.end() ? std::string("another") : kept->filename())
+        << " (png, jpg, tga, then pcx, as q2pro; docs/gltf.md)\n";
+  }
+}
+
 int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
                   std::vector<md2::GltfSkin>& skins) {
   const GameDir game = model_game_dir(args, model, *decoded.model, ctx);
   SkinLookup lookup;
   if (!args.files.empty()) {
-    for (const std::string& s : args.files) lookup.skins.push_back({disk_ref(s), fs::path(s).stem().string()});
+    for (const std::string& s : args.files) lookup.skins.push_back({disk_ref(s), fs::path(s).stem().string(), {}});
   } else if (model.player) {
     lookup = player_skins(*decoded.model, *model.player);
+    note_left_out(*model.player, ctx);
   } else {
     lookup = find_skins(*decoded.model, decoded.header, model, model_folder(model), game);
   }
@@ -248,9 +298,9 @@ int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::D
   // A VWep (w_railgun.md2) wears its own image, weapon.md2 (and a VWep without one) weapon.*.
   const std::string stem = lower(fs::path(model_path(weapon)).stem().string());
   for (const FileRef& f : player.vwep_skins)
-    if (lookup.skins.empty() && lower(f.stem()) == stem) lookup.skins.push_back({f, f.stem()});
+    if (lookup.skins.empty() && lower(f.stem()) == stem) lookup.skins.push_back({f, f.stem(), {}});
   if (lookup.skins.empty() && player.weapon_skin)
-    lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem()});
+    lookup.skins.push_back({*player.weapon_skin, player.weapon_skin->stem(), {}});
   if (lookup.skins.empty()) lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
   if (const int s = load_skins(lookup.skins, args, game, weapon.name, ctx, skins); s != kExitOk) return s;
   return finish_skins(args, weapon.name, std::move(lookup.diagnostics), skins.empty(), ctx);

@@ -51,7 +51,7 @@ bool add_skin(std::vector<FoundSkin>& skins, const FileRef& f) {
   std::string name = f.stem();
   for (int n = 2; std::any_of(skins.begin(), skins.end(), [&](const FoundSkin& s) { return s.name == name; }); ++n)
     name = f.stem() + "_" + std::to_string(n);
-  skins.push_back({f, name});
+  skins.push_back({f, name, {}});
   return true;
 }
 
@@ -121,6 +121,7 @@ SkinLookup player_skins(const md2::Model& m, const PlayerFolder& p) {
     if (!named && !name.empty()) named = first(fs::path(game_path(name)).stem().string());
   if (!named) first(p.name);
   for (const FileRef& f : order) add_skin(out.skins, f);
+  for (FoundSkin& s : out.skins) s.aspect_of = std::array<int32_t, 2>{m.skinwidth, m.skinheight};
   return out;
 }
 

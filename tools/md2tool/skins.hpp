@@ -3,6 +3,8 @@
 // the game folder is refused and never opened.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ namespace md2tool {
 struct FoundSkin {
   FileRef file;
   std::string name;  // the variant name: the file's stem, unique within the model
+  // Set for an image a player folder holds (it may be a screenshot): the MD2's skin size, whose
+  // aspect ratio the image must have to be a skin.
+  std::optional<std::array<int32_t, 2>> aspect_of;
 };
 
 struct SkinLookup {

@@ -26,8 +26,13 @@ RgbaImage resize_image(const RgbaImage& image, uint32_t width, uint32_t height);
 // Uncompressed 32-bit TGA, top row first (stb_image_write); empty for an empty image.
 std::vector<std::byte> encode_tga(const RgbaImage& image);
 
-// Cells laid out in rows of `columns`, each labelled with its number in the top-left corner.
-RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const uint32_t> labels,
+// Cells laid out in rows of `columns`, each labelled in its top-left corner: a frame's number,
+// a variant's name (the first kMaxLabel characters; outside printable ASCII shown as '?').
+RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const std::string> labels,
                         std::array<uint8_t, 4> background);
+inline constexpr std::size_t kMaxLabel = 32;
+// White text on a dark box with its top-left corner at x0, y0 (clipped to the image): digits in
+// a 3x5 pixel font, other text in stb_easy_font's, both at twice their size. text.cpp.
+void draw_label(RgbaImage& img, uint32_t x0, uint32_t y0, std::string_view text);
 
 }  // namespace md2

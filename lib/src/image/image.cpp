@@ -39,40 +39,8 @@ ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallba
 }  // namespace md2
 
 namespace md2 {
-namespace {
 
-// A 3x5 pixel font for frame numbers on contact sheets: each digit is five rows of 3 bits.
-constexpr uint8_t kDigits[10][5] = {
-    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
-    {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7},
-};
-
-void put(RgbaImage& img, uint32_t x, uint32_t y, std::array<uint8_t, 4> c) {
-  if (x >= img.width || y >= img.height) return;
-  std::memcpy(&img.pixels[(static_cast<std::size_t>(y) * img.width + x) * 4], c.data(), 4);
-}
-
-void label(RgbaImage& img, uint32_t x0, uint32_t y0, uint32_t number) {
-  const std::string text = std::to_string(number);
-  constexpr uint32_t kScale = 2, kPad = 2;
-  const uint32_t w = static_cast<uint32_t>(text.size()) * 4 * kScale + kPad * 2 - kScale, h = 5 * kScale + kPad * 2;
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x) put(img, x0 + x, y0 + y, {0, 0, 0, 200});
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto& glyph = kDigits[text[i] - '0'];
-    for (uint32_t row = 0; row < 5; ++row)
-      for (uint32_t col = 0; col < 3; ++col)
-        if (glyph[row] & (4u >> col))
-          for (uint32_t dy = 0; dy < kScale; ++dy)
-            for (uint32_t dx = 0; dx < kScale; ++dx)
-              put(img, x0 + kPad + static_cast<uint32_t>(i) * 4 * kScale + col * kScale + dx,
-                  y0 + kPad + row * kScale + dy, {255, 255, 255, 255});
-  }
-}
-
-}  // namespace
-
-RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const uint32_t> labels,
+RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const std::string> labels,
                         std::array<uint8_t, 4> background) {
   RgbaImage sheet;
   if (cells.empty() || columns == 0) return sheet;
@@ -88,7 +56,7 @@ RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std:
     for (uint32_t y = 0; y < ch && y < cells[i].height; ++y)
       std::memcpy(&sheet.pixels[(static_cast<std::size_t>(y0 + y) * sheet.width + x0) * 4],
                   &cells[i].pixels[static_cast<std::size_t>(y) * cells[i].width * 4], std::min(cw, cells[i].width) * 4);
-    if (i < labels.size()) label(sheet, x0 + 2, y0 + 2, labels[i]);
+    if (i < labels.size()) draw_label(sheet, x0 + 2, y0 + 2, labels[i]);
   }
   return sheet;
 }
