@@ -33,8 +33,8 @@ Bytes jpeg(const md2::RgbaImage& img) {
     const auto* p = static_cast<const std::byte*>(data);
     b->insert(b->end(), p, p + size);
   };
-  stbi_write_jpg_to_func(append, &out, static_cast<int>(img.width), static_cast<int>(img.height), 4,
-                         img.pixels.data(), 95);
+  stbi_write_jpg_to_func(append, &out, static_cast<int>(img.width), static_cast<int>(img.height), 4, img.pixels.data(),
+                         95);
   return out;
 }
 
@@ -58,7 +58,8 @@ fs::path write_shipped_player(const fs::path& root) {
   const auto sw = static_cast<uint32_t>(body.skinwidth), sh = static_cast<uint32_t>(body.skinheight);
   write_bytes(dir / "tris.md2", md2::encode(body));
   write_bytes(dir / "tris (1).md2", md2::encode(body));
-  for (const char* part : {"weapon.md2", "w_railgun.md2", "a_grenades.md2"}) write_bytes(dir / part, md2::encode(s.weapon));
+  for (const char* part : {"weapon.md2", "w_railgun.md2", "a_grenades.md2"})
+    write_bytes(dir / part, md2::encode(s.weapon));
   write_bytes(dir / "grunt.pcx", pcx_of(sw, sh, 200));
   write_bytes(dir / "Yohko.pcx", pcx_of(sw, sh, 100));
   write_bytes(dir / "yohko.jpg", jpeg(solid(2 * sw, 2 * sh, {40, 200, 40})));
@@ -90,8 +91,9 @@ TEST(PlayerFolders, AShippedFolderConvertsAsOneInputWhoseVariantsAreItsSkins) {
   EXPECT_EQ(g.j["nodes"].size(), 2u) << "body and weapon";
   EXPECT_TRUE(has(r.err, "tris (1).md2: note[PLAYER_MODEL_SKIPPED]")) << r.err;
   EXPECT_TRUE(has(r.err, "male-9.jpg: note[PLAYER_IMAGE_SKIPPED]: 512x858 is not the shape")) << r.err;
-  EXPECT_TRUE(has(r.err, "Yohko.pcx: note[PLAYER_IMAGE_SKIPPED]: another file of the skin Yohko: the source ports "
-                         "show yohko.jpg"))
+  EXPECT_TRUE(has(r.err,
+                  "Yohko.pcx: note[PLAYER_IMAGE_SKIPPED]: another file of the skin Yohko: the source ports "
+                  "show yohko.jpg"))
       << r.err;
   EXPECT_FALSE(has(r.err, "a_grenades.md2: note")) << "an attachment is the player's: " << r.err;
   EXPECT_FALSE(has(r.err, "readme")) << r.err;
@@ -145,8 +147,8 @@ TEST(PlayerFolders, TheWeaponFlagPicksAnAttachment) {
 // draw_label draws for that name, and differ from the other name's.
 TEST(PlayerFolders, TheVariantsSheetLabelsEachCellWithItsName) {
   const fs::path root = temp_dir(), dir = write_shipped_player(root);
-  const CliResult r = run_cli({"render-thumbnail", dir.string(), "--sheet", "--variants", "--size", "96", "-o",
-                               (root / "sheet.png").string()});
+  const CliResult r = run_cli(
+      {"render-thumbnail", dir.string(), "--sheet", "--variants", "--size", "96", "-o", (root / "sheet.png").string()});
   if (r.code == 3) GTEST_SKIP() << "no OpenGL context: " << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
   const md2::RgbaImage sheet = *md2::decode_image(read_bytes(root / "sheet.png")).image;

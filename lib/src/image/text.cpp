@@ -61,7 +61,7 @@ struct EasyVertex {
 void text_label(RgbaImage& img, uint32_t x0, uint32_t y0, std::string_view text) {
   std::string s(text.substr(0, kMaxLabel));
   for (char& c : s)
-    if (c < 32 || c > 126) c = '?';  // the font's range
+    if (c < 32 || c > 126) c = '?';                       // the font's range
   std::vector<EasyVertex> quads(4 * 8 * (s.size() + 1));  // at most ~8 quads a glyph
   const int n = stb_easy_font_print(0, 0, s.data(), nullptr, quads.data(), static_cast<int>(quads.size() * 16));
   const auto w = static_cast<uint32_t>(stb_easy_font_width(s.data())), h = 7u;  // the font's cap height
