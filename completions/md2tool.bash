@@ -110,12 +110,13 @@ _md2tool() {
                 --target-normals) COMPREPLY=($(compgen -W "keep drop" -- "$cur")); return ;;
                 --sample) COMPREPLY=($(compgen -W "fps keys" -- "$cur")); return ;;
                 --skin-format) COMPREPLY=($(compgen -W "pcx png tga" -- "$cur")); return ;;
+                --engines) COMPREPLY=($(compgen -W "quake2 yamagi q2pro" -- "$cur")); return ;;
                 --files-from) _md2tool_files; return ;;
                 --relative-to) _md2tool_dirs; return ;;
-                --fps|--base-frame|--scale|--weapon|--frame|--mesh|--skin-size|--skin-path|-j|--jobs) return ;;
+                --fps|--base-frame|--scale|--weapon|--frame|--mesh|--skin-size|--skin-path|--max-triangles|--max-vertices|-j|--jobs) return ;;
             esac
             if [[ $cur == -* ]]; then
-                COMPREPLY=($(compgen -W "-h --help -o --output --out-dir --format --clips --fps --interpolation --base-frame --uv --scale --game-dir --skin --palette --no-weapon --weapon --weights --quantize --compress --target-normals --strict --frame --all-frames --sample --mesh --skin-format --skin-size --skin-path --dither -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
+                COMPREPLY=($(compgen -W "-h --help -o --output --out-dir --format --clips --fps --interpolation --base-frame --uv --scale --game-dir --skin --palette --no-weapon --weapon --weights --quantize --compress --target-normals --strict --frame --all-frames --sample --mesh --skin-format --skin-size --skin-path --dither --no-fit --engines --max-triangles --max-vertices -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
                 _md2tool_files md2 pak
             fi ;;

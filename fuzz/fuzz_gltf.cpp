@@ -1,8 +1,10 @@
 // libFuzzer target: the reverse direction's readers and the MD2 builder. An input that starts
 // like glTF ("glTF" or '{') goes to import_gltf (any file it names is served as a 64-byte
 // buffer, so external buffers are reached too); any other is an OBJ sequence, its frames
-// separated by "\n#frame\n". What reads cleanly must build into a model that encodes and
-// decodes again.
+// separated by "\n#frame\n". What reads cleanly is fitted to half its triangles (the
+// simplifier and the error over every frame: what convert's fitting runs) and must then build
+// into a model that encodes and decodes again.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -47,7 +49,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (d.offset > size) __builtin_trap();
   if (!r.mesh) return 0;
   if (r.mesh->frames.empty() || r.mesh->frames.size() > o.max_frames) __builtin_trap();
-  const md2::BuildResult b = md2::build_model(*r.mesh, {64, 64, "models/fuzz/skin.pcx"});
+  md2::ImportedMesh mesh = *r.mesh;
+  md2::EngineLimits half;
+  half.max_tris = std::max<uint32_t>(1, static_cast<uint32_t>(mesh.indices.size() / 6));
+  bool fits = false;
+  const md2::MeshFit fit = mesh.texcoords.size() <= 4096 ? md2::fit_mesh(mesh, half, fits) : md2::MeshFit{};
+  if (fits && (fit.after.tris > half.max_tris || !(fit.max_error >= 0.0f))) __builtin_trap();
+  for (const uint32_t i : mesh.indices)
+    if (i >= mesh.texcoords.size()) __builtin_trap();
+  const md2::BuildResult b = md2::build_model(fits ? mesh : *r.mesh, {64, 64, "models/fuzz/skin.pcx"});
   if (!b.model) return 0;
   const md2::DecodeResult again = md2::decode(md2::encode(*b.model));
   if (!again.ok() || again.model->frames.size() != b.model->frames.size()) __builtin_trap();

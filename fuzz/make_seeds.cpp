@@ -17,8 +17,8 @@ static void put(const fs::path& p, std::span<const std::byte> b) {
 void write_oiio_seeds(const fs::path& dir);  // make_oiio_seeds.cpp
 
 // The reverse direction's seeds: md2tool's own glTF outputs of the sample and of a tiny model
-// (float, quantised, meshopt, text with a data URI, step weights on another base frame, a PNG
-// skin) and an OBJ sequence.
+// (float, quantised, meshopt, Draco, text with a data URI, step weights on another base frame,
+// a PNG skin) and an OBJ sequence.
 static void write_gltf_seeds(const fs::path& dir, const md2::Model& tiny) {
   const md2::Sample s = md2::make_sample();
   const std::vector<md2::GltfSkin> skin = {{"skin", md2::encode_png(md2::to_rgba(s.skin))}};
@@ -34,6 +34,13 @@ static void write_gltf_seeds(const fs::path& dir, const md2::Model& tiny) {
   put(dir / "sample_q.glb", md2::write_gltf(s.model, clips, {}, q).glb());
   put(dir / "sample_meshopt.glb", md2::write_gltf(s.model, clips, {}, m).glb());
   put(dir / "sample_step.glb", md2::write_gltf(s.model, clips, {}, st).glb());
+  // KHR_draco_mesh_compression (a static mesh: Draco holds no morph targets); fuzz_gltf fits
+  // every seed to half its triangles, so these are the simplifier's seeds too.
+  md2::Model still = s.model;
+  still.frames.resize(1);
+  md2::GltfOptions d;
+  d.compression = md2::GltfCompression::draco;
+  put(dir / "sample_draco.glb", md2::write_gltf(still, {}, skin, d).glb());
   put(dir / "tiny_skin.glb", md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), skin, {}).glb());
   const std::string text = md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, t).json;
   put(dir / "tiny.gltf", std::as_bytes(std::span(text)));

@@ -36,6 +36,8 @@ add_executable(md2_tests
   test_image_convert.cpp
   test_import_obj.cpp
   test_import_gltf.cpp
+  test_import_fit.cpp
+  test_import_draco.cpp
 )
 # stb_image_write: test_player_folders.cpp writes JPEG skins as downloaded folders hold them.
 find_package(PkgConfig REQUIRED)
@@ -44,6 +46,10 @@ target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO Pk
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
 set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests' own code is compiled without optimisation: they call the library as it is built
+# (optimised), and optimising some forty test files is most of a build's time (make test builds
+# twice: the release build and the sanitizer build).
+target_compile_options(md2_tests PRIVATE -O0)
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"

@@ -356,9 +356,9 @@ TEST(ImportGltf, IndicesPastTheVerticesAndBadFilesAreRefused) {
   Bytes short_length = SkinnedScene().bytes();
   md2test::put_i32(short_length, 8, 12);  // a GLB length below its own header (a fuzz_gltf find)
   EXPECT_EQ(code_of(short_length), md2::Code::IMPORT_PARSE);
-  SkinnedScene draco;
-  draco.j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-  EXPECT_EQ(code_of(draco.bytes()), md2::Code::IMPORT_UNSUPPORTED);
+  SkinnedScene basis;  // a required extension this reader does not implement
+  basis.j["extensionsRequired"] = {"KHR_texture_basisu"};
+  EXPECT_EQ(code_of(basis.bytes()), md2::Code::IMPORT_UNSUPPORTED);
 }
 
 TEST(ImportGltf, AnImagePastItsBufferIsRefused) {
@@ -619,8 +619,20 @@ TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
   const fs::path dir = md2test::temp_dir();
   md2test::write_sample(dir);
   ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  // Fitting (the default), the engines it fits to must draw it: a --skin-size they refuse is an error.
+  md2test::CliResult fit = md2test::run_cli(
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "fit.md2").string(), "--skin-size", "256x512"});
+  EXPECT_EQ(fit.code, 2);
+  EXPECT_NE(fit.err.find("error[IMPORT_ENGINE_REFUSES]: the engines it is written for would not draw the result: "
+                         "quake2: refuses: has a skin taller than 480"),
+            std::string::npos)
+      << fit.err;
+  EXPECT_EQ(md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "q.md2").string(), "--skin-size",
+                              "256x512", "--engines", "q2pro"})
+                .code,
+            0);
   md2test::CliResult r = md2test::run_cli(
-      {"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512"});
+      {"convert", (dir / "s.glb").string(), "-o", (dir / "tall.md2").string(), "--skin-size", "256x512", "--no-fit"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(
       r.err.find("warning[IMPORT_ENGINE_WARNS]: quake2 would not draw it: quake2: refuses: has a skin taller than 480"),
@@ -631,8 +643,8 @@ TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
   const md2::DecodeResult d = md2::decode(md2test::read_bytes(dir / "tall.md2"));
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d.header.skinheight, 512);
-  r = md2test::run_cli(
-      {"convert", (dir / "s.glb").string(), "-o", (dir / "strict.md2").string(), "--skin-size", "256x512", "--strict"});
+  r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", (dir / "strict.md2").string(), "--skin-size",
+                        "256x512", "--strict", "--no-fit"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_WARNS]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "strict.md2"));
@@ -640,13 +652,14 @@ TEST(ImportCli, WhatOnlySomeEnginesDrawIsAWarningAndStrictRefusesIt) {
 
 // 50 x 50 = 2500 vertices: past MAX_VERTS (2048) in id's and Yamagi's loaders; its 9604
 // triangles are past q2pro's TESS_MAX_INDICES / 3 (6144), which MOD_ValidateMD2 checks first.
+// With --no-fit (fitting would simplify it: test_import_fit.cpp).
 TEST(ImportCli, WhatNoEngineDrawsIsRefusedAndNothingIsWritten) {
   const fs::path dir = md2test::temp_dir();
   const md2::Model grid = dense_grid(50);
   md2test::write_bytes(dir / "grid.glb",
                        md2::write_gltf(grid, md2::make_clips(grid, md2::ClipMode::automatic), {}, {}).glb());
   const md2test::CliResult r =
-      md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string()});
+      md2test::run_cli({"convert", (dir / "grid.glb").string(), "-o", (dir / "grid.md2").string(), "--no-fit"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("error[IMPORT_ENGINE_REFUSES]"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("q2pro: refuses: Too many tris"), std::string::npos) << r.err;  // 9604 > 6144, checked first

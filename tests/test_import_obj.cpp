@@ -269,3 +269,23 @@ TEST(ImportObj, TrianglesOverTheMd2LimitAreRefused) {
   EXPECT_EQ(d.args.at(1), std::to_string((1u << 20) + 1));
   EXPECT_EQ(d.args.at(2), std::to_string(1u << 20));
 }
+
+// Blender's own OBJ animation export numbers each frame's normals anew: the faces agree on the
+// position and texcoord indices and differ in the normal ones. Each frame takes its own normals.
+TEST(ImportObj, FramesMayNumberTheirNormalsAnew) {
+  const std::string a =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 1\nvn 0 0 1\nvn 0 1 0\n"
+      "f 1/1/1 2/1/1 3/2/1\nf 2/1/2 4/2/2 3/2/2\n";
+  const std::string b =  // the same faces, the normals listed the other way round
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 1\nvn 0 1 0\nvn 0 0 1\n"
+      "f 1/1/2 2/1/2 3/2/2\nf 2/1/1 4/2/1 3/2/1\n";
+  const md2::ImportResult r = import({a, b}, {"rs_000001.obj", "rs_000002.obj"}, with_scale(1.0f));
+  ASSERT_TRUE(r.mesh.has_value()) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  ASSERT_EQ(r.mesh->frames.size(), 2u);
+  // Every vertex has the same normal in both frames: the files say the same thing.
+  for (std::size_t v = 0; v < r.mesh->frames[0].normals.size(); ++v)
+    EXPECT_EQ(r.mesh->frames[0].normals[v], r.mesh->frames[1].normals[v]) << v;
+  // A frame that drops its normals is still another set of faces.
+  const std::string no_normals = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 1\nf 1/1 2/1 3/2\nf 2/1 4/2 3/2\n";
+  EXPECT_FALSE(import({a, no_normals}, {"a.obj", "b.obj"}, with_scale(1.0f)).mesh.has_value());
+}

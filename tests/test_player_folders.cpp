@@ -115,8 +115,15 @@ TEST(PlayerFolders, EveryCommandTakesTheFolderAsOneInput) {
   const CliResult bake = run_cli({"bake-frames", dir.string(), "--clip", "run", "-o", (root / "bake.md2").string()});
   EXPECT_EQ(bake.code, 0) << bake.err;
   EXPECT_TRUE(fs::exists(root / "bake.md2"));
+}
+
+// Render* tests load Mesa in-process (the sanitizer run checks them without leak checking).
+TEST(RenderPlayerFolders, RenderThumbnailTakesTheFolderAsOneInput) {
+  const fs::path root = temp_dir(), dir = write_shipped_player(root);
   const CliResult render = run_cli({"render-thumbnail", dir.string(), "--size", "32", "-o", (root / "t.png").string()});
-  if (render.code != 3) EXPECT_EQ(render.code, 0) << render.err;  // 3: no OpenGL here
+  if (render.code == 3) GTEST_SKIP() << "no OpenGL context: " << render.err;
+  EXPECT_EQ(render.code, 0) << render.err;
+  EXPECT_TRUE(fs::exists(root / "t.png"));
 }
 
 TEST(PlayerFolders, ABatchConvertsTheFolderOnceAndAStrayOnlyWhenNamed) {
@@ -145,7 +152,7 @@ TEST(PlayerFolders, TheWeaponFlagPicksAnAttachment) {
 
 // Each cell of the variants sheet carries its variant's name: the label's pixels are what
 // draw_label draws for that name, and differ from the other name's.
-TEST(PlayerFolders, TheVariantsSheetLabelsEachCellWithItsName) {
+TEST(RenderPlayerFolders, TheVariantsSheetLabelsEachCellWithItsName) {
   const fs::path root = temp_dir(), dir = write_shipped_player(root);
   const CliResult r = run_cli(
       {"render-thumbnail", dir.string(), "--sheet", "--variants", "--size", "96", "-o", (root / "sheet.png").string()});

@@ -10,6 +10,7 @@ add_library(md2cli STATIC
   md2tool/cmd_sample.cpp
   md2tool/cmd_convert.cpp
   md2tool/cmd_import.cpp
+  md2tool/import_fit.cpp
   md2tool/import_in.cpp
   md2tool/skins.cpp
   md2tool/gamefs.cpp
@@ -27,6 +28,11 @@ add_library(md2cli STATIC
 
 )
 target_include_directories(md2cli PUBLIC md2tool)
+# In the sanitizer build the command line's own code is compiled without optimisation: CLI11's
+# header-only templates make its files the slowest to build, and the suite runs them briefly.
+if(MD2_SANITIZE)
+  target_compile_options(md2cli PRIVATE -O0)
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(md2cli PUBLIC md2core Threads::Threads PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(md2cli PRIVATE MD2TOOL_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <map>
@@ -270,6 +271,13 @@ std::string input_json(const std::string& name, const Done& d) {
                       {"warnings", d.stats.warnings}};
   const std::string e = first_error(d.err);
   j["error"] = e.empty() ? nlohmann::json(nullptr) : nlohmann::json(e);
+  if (!d.stats.fit.empty()) {
+    nlohmann::json fit = nlohmann::json::object();
+    for (const auto& [key, value] : d.stats.fit)  // counts as integers, errors as fractions
+      fit[key] = value == std::floor(value) && std::fabs(value) < 1e15 ? nlohmann::json(static_cast<int64_t>(value))
+                                                                       : nlohmann::json(value);
+    j["fit"] = fit;
+  }
   return j.dump();
 }
 

@@ -176,6 +176,15 @@ void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
                 "MD2 output: the skin name stored in the MD2 (default: the output's path from its models/ or players/ "
                 "folder, <stem>.pcx); the file is written beside the .md2");
   c->add_flag("--dither", o.dither, "MD2 output: Floyd-Steinberg dithering into the palette (PCX skins)");
+  c->add_flag("--no-fit", o.no_fit,
+              "MD2 output: refuse what the engines cannot load instead of fitting the skin and mesh to them");
+  c->add_option("--engines", o.engines, "MD2 output: the engines to fit to and judge by (default: all three)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"quake2", "yamagi", "q2pro"}));
+  c->add_option("--max-triangles", o.max_triangles, "MD2 output: simplify to at most N triangles")
+      ->check(CLI::Range(1u, 1u << 20));
+  c->add_option("--max-vertices", o.max_vertices, "MD2 output: simplify to at most N vertices")
+      ->check(CLI::Range(3u, 1u << 20));
 }
 
 // An input that goes the reverse way: its output is an .md2.

@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "gamefs.hpp"
+#include "import_fit.hpp"
 #include "import_in.hpp"
 #include "verdicts.hpp"
 #include "io.hpp"
@@ -73,7 +74,7 @@ md2::RgbaImage plain_skin(const Skin& skin) {
 // The skin from the source's base colour texture, or a plain one (a warning) when it has none
 // or it cannot be decoded. Returns the diagnostics to report.
 std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::ImportedMesh& m, const fs::path& out,
-                                       const md2::Palette& palette, Skin& skin) {
+                                       const md2::Palette& palette, const FitPlan& plan, JobStats* stats, Skin& skin) {
   if (!o.skin_size.empty()) parse_size(o.skin_size, skin.width, skin.height);
   std::vector<md2::Diagnostic> diags;
   const md2::ImageResult img =
@@ -86,9 +87,11 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   md2::RgbaImage rgba;
   if (img.image) {
     rgba = *img.image;
-    if (o.skin_size.empty())
+    if (o.skin_size.empty()) {  // the texture's size, fitted to the engines (--skin-size wins)
       skin.width = static_cast<int32_t>(rgba.width), skin.height = static_cast<int32_t>(rgba.height);
-    else
+      if (auto d = fit_skin_size(skin.width, skin.height, plan, stats)) diags.push_back(*d);
+    }
+    if (rgba.width != static_cast<uint32_t>(skin.width) || rgba.height != static_cast<uint32_t>(skin.height))
       rgba = md2::resize_image(rgba, static_cast<uint32_t>(skin.width), static_cast<uint32_t>(skin.height));
   } else {
     if (o.skin_size.empty()) skin.width = skin.height = 64;
@@ -104,19 +107,31 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   return diags;
 }
 
-// The engines' verdicts on the bytes that will be written.
-std::vector<md2::Diagnostic> judge(std::span<const std::byte> bytes, bool strict) {
-  std::vector<md2::Diagnostic> out;
-  const std::vector<md2::EngineVerdict> v = md2::decode(bytes).engines;
-  std::string all;
-  for (const md2::EngineVerdict& e : v) {
-    if (e.draws()) continue;  // drawn as a model: loads, or loads with a change it names
-    out.push_back({md2::Code::IMPORT_ENGINE_WARNS, md2::Severity::warning, 0, {verdict_engine(e), verdict_text(e)}});
-    all += (all.empty() ? "" : "; ") + verdict_text(e);
+// The import fitted to the engines (frames checked, mesh simplified, skin sized) and laid out
+// as an MD2; nullopt with the reason in `diags`.
+std::optional<md2::Model> fitted_model(const ConvertOptions& o, ImportSource& src, const fs::path& out,
+                                       const md2::Palette& palette, const FitPlan& plan, Context& ctx, Skin& skin,
+                                       std::vector<md2::Diagnostic>& diags) {
+  if (!src.result.mesh) return std::nullopt;
+  md2::ImportedMesh& mesh = *src.result.mesh;
+  diags.insert(diags.end(), mesh.notes.begin(), mesh.notes.end());
+  if (auto d = check_frames(mesh, plan)) {
+    diags.push_back(*d);
+    return std::nullopt;
   }
-  if (out.size() == v.size()) return {{md2::Code::IMPORT_ENGINE_REFUSES, md2::Severity::error, 0, {all}}};
-  promote(out, strict);
-  return out;
+  const std::vector<md2::Diagnostic> f = fit_mesh(mesh, plan, ctx.stats);
+  diags.insert(diags.end(), f.begin(), f.end());
+  if (has_error(f)) return std::nullopt;
+  const std::vector<md2::Diagnostic> s = make_skin(o, mesh, out, palette, plan, ctx.stats, skin);
+  diags.insert(diags.end(), s.begin(), s.end());
+  md2::BuildResult b = md2::build_model(mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
+  diags.insert(diags.end(), b.diagnostics.begin(), b.diagnostics.end());
+  if (b.model && skin.name.size() >= md2::kSkinNameSize) {
+    diags.push_back(md2::diagnostic(md2::Code::IMPORT_OVER_LIMIT, 0,
+                                    {"the skin name's length", std::to_string(skin.name.size()), "63"}));
+    return std::nullopt;
+  }
+  return std::move(b.model);
 }
 
 md2::ImportOptions import_options(const ConvertOptions& o) {
@@ -147,7 +162,7 @@ bool valid_skin_size(const std::string& s) {
 }
 
 int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& out, Context& ctx) {
-  const ImportSource src = read_import(input.file, import_options(o));
+  ImportSource src = read_import(input.file, import_options(o));
   if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
   if (!src.read_error.empty()) {
     report_code(ctx.err, input.name, CliCode::IO_READ) << src.read_error << '\n';
@@ -160,27 +175,13 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
       skin_format(o) == "pcx" ? engine_palette({o.skins, o.game_dir, o.strict, &o.palette}, game, ctx)
                               : md2::quake2_palette();
   if (!palette) return kExitBadInput;
+  const FitPlan plan = fit_plan(o);
   std::vector<md2::Diagnostic> diags = src.result.diagnostics;
-  if (src.result.mesh) diags.insert(diags.end(), src.result.mesh->notes.begin(), src.result.mesh->notes.end());
   Skin skin;
-  std::optional<md2::Model> model;
-  if (src.result.mesh) {
-    const std::vector<md2::Diagnostic> s = make_skin(o, *src.result.mesh, out, *palette, skin);
-    diags.insert(diags.end(), s.begin(), s.end());
-    md2::BuildResult b =
-        md2::build_model(*src.result.mesh, {skin.width, skin.height, skin.bytes.empty() ? "" : skin.name});
-    diags.insert(diags.end(), b.diagnostics.begin(), b.diagnostics.end());
-    if (b.model && skin.name.size() >= md2::kSkinNameSize)
-      diags.push_back({md2::Code::IMPORT_OVER_LIMIT,
-                       md2::Severity::error,
-                       0,
-                       {"the skin name's length", std::to_string(skin.name.size()), "63"}});
-    else if (b.model)
-      model = std::move(b.model);
-  }
+  const std::optional<md2::Model> model = fitted_model(o, src, out, *palette, plan, ctx, skin, diags);
   const std::vector<std::byte> bytes = model ? md2::encode(*model) : std::vector<std::byte>{};
   if (model) {
-    const std::vector<md2::Diagnostic> j = judge(bytes, o.strict);
+    const std::vector<md2::Diagnostic> j = judge(bytes, o.strict, plan);
     diags.insert(diags.end(), j.begin(), j.end());
   }
   promote(diags, o.strict);

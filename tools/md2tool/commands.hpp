@@ -34,6 +34,8 @@ struct JobStats {
   uint64_t bytes_in = 0, bytes_out = 0;
   uint32_t warnings = 0;
   std::vector<std::string> outputs;
+  // glTF/OBJ -> MD2: what fitting changed (--json's "fit"); empty when nothing was fitted.
+  std::vector<std::pair<std::string, double>> fit;
   // Exit 3 for this input alone (a skin only OpenImageIO reads, its module missing): the batch
   // goes on, where a missing feature every input needs (OpenGL) stops it.
   bool unavailable_here = false;
@@ -173,6 +175,10 @@ struct ConvertOptions {
   std::string skin_size;       // WxH; empty: the texture's own size
   std::string skin_path;       // the skin name stored in the MD2
   bool dither = false;         // PCX: Floyd-Steinberg into the palette
+  // Fitting (import_fit.cpp): on unless --no-fit; to the engines --engines names.
+  bool no_fit = false;
+  std::vector<std::string> engines = {"quake2", "yamagi", "q2pro"};
+  uint32_t max_triangles = 0, max_vertices = 0;  // tighter targets; 0: the engines' own
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
 int run_convert(const ConvertOptions& o, Context& ctx);

@@ -132,6 +132,9 @@ enum class Code : uint16_t {
   IMPORT_ENGINE_REFUSES,
   IMPORT_ENGINE_WARNS,
   IMPORT_SKIN_PLAIN,
+  IMPORT_FIT_SKIN,
+  IMPORT_FIT_MESH,
+  IMPORT_FIT_FRAMES,
 };
 
 struct CodeInfo {
@@ -276,6 +279,21 @@ struct EngineTableInfo {
 };
 std::vector<EngineTableInfo> engine_tables();
 std::string engine_rules_markdown();  // the generated part of docs/md2-format.md
+
+// What an MD2 must stay within for every renderer of an engine to draw it: the constants its
+// loader and renderers check, the same ones its rule table uses. glTF -> MD2 fits to them.
+struct EngineLimits {
+  uint32_t max_xyz = UINT32_MAX;      // id's ref_soft: 2002 (finalverts); MAX_VERTS 2048 elsewhere
+  uint32_t max_tris = UINT32_MAX;     // q2pro: TESS_MAX_INDICES / 3
+  uint32_t max_corners = UINT32_MAX;  // q2pro: distinct (xyz, s, t) corners, TESS_MAX_VERTICES
+  uint32_t max_frames = UINT32_MAX;   // q2pro: MD2_MAX_FRAMES
+  int32_t max_skin_width = INT32_MAX, max_skin_height = INT32_MAX;  // MAX_LBM_HEIGHT; MAX_TEXTURE_SIZE
+  uint64_t max_file = UINT64_MAX;                                   // id: the 2 MiB alias hunk holds ofs_end bytes
+};
+// The engines md2tool knows: "quake2", "yamagi", "q2pro".
+std::span<const std::string_view> engine_names();
+// The tightest of each limit over `engines` (names from engine_names(); an unknown one is skipped).
+EngineLimits engine_limits(std::span<const std::string> engines);
 
 // ---------------------------------------------------------------------------------------------
 // Decode.

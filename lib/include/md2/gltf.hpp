@@ -123,4 +123,23 @@ using ResourceReader = bool (*)(void* user, std::string_view uri, std::vector<st
 ImportResult import_gltf(std::span<const std::byte> bytes, ResourceReader read, void* user,
                          const ImportOptions& options);
 
+// Fitting an imported mesh to engines' limits (import_fit.cpp, meshoptimizer's simplifier).
+struct MeshCounts {
+  uint32_t tris = 0, xyz = 0, corners = 0;  // as build_model lays them out: welded positions, (xyz, uv)
+};
+MeshCounts mesh_counts(const ImportedMesh& mesh);
+struct MeshFit {
+  bool changed = false;
+  MeshCounts before, after;
+  float max_error = 0.0f;   // Quake units: the farthest any removed vertex moved off the fitted surface, any frame
+  float model_size = 0.0f;  // the diagonal of the bounds over every frame, Quake units
+};
+// Simplifies `mesh` with one index buffer for every frame until mesh_counts fits `limits`
+// (max_tris, max_xyz, max_corners). Open borders are locked and UV seams kept (meshoptimizer
+// keeps vertices that share a position on a seam); the simplification is tried against the
+// rest frame and the frames farthest from it, and the one whose worst error over the whole
+// animation is least is kept. Vertices no triangle uses are dropped. Unchanged when it fits;
+// `fits` false when no simplification reaches the limits.
+MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits);
+
 }  // namespace md2

@@ -132,16 +132,26 @@ constexpr CodeInfo kTable[] = {
     {Code::IMPORT_MATERIALS_MERGED, "IMPORT_MATERIALS_MERGED", warning,
      "{0} materials with their own textures: an MD2 has one skin layout, the first texture ({1}) is used",
      "the other primitives keep their texcoords on the first texture"},
-    {Code::IMPORT_ENGINE_REFUSES, "IMPORT_ENGINE_REFUSES", error, "no engine would draw the result: {0}",
-     "nothing is written"},
+    {Code::IMPORT_ENGINE_REFUSES, "IMPORT_ENGINE_REFUSES", error,
+     "the engines it is written for would not draw the result: {0}", "nothing is written"},
     {Code::IMPORT_ENGINE_WARNS, "IMPORT_ENGINE_WARNS", warning, "{0} would not draw it: {1}",
      "written; --strict refuses it"},
     {Code::IMPORT_SKIN_PLAIN, "IMPORT_SKIN_PLAIN", warning,
      "the input has no usable base colour texture: a plain grey {0}x{1} skin is written",
      "written (the software renderers draw nothing for a model with no skin)"},
+    {Code::IMPORT_FIT_SKIN, "IMPORT_FIT_SKIN", warning,
+     "the skin is scaled from {0}x{1} to {2}x{3}, its aspect kept, to fit {4}",
+     "written fitted; --strict refuses it, --no-fit keeps the size (and the engines' refusal)"},
+    {Code::IMPORT_FIT_MESH, "IMPORT_FIT_MESH", warning,
+     "the mesh is simplified from {0} triangles and {1} vertices to {2} and {3} to fit {4}; the surface moved at "
+     "most {5} units ({6}% of the model's size) in any frame",
+     "written fitted (UV seams and open borders kept); --strict refuses it, --no-fit keeps the mesh, "
+     "--max-triangles and --max-vertices fit tighter"},
+    {Code::IMPORT_FIT_FRAMES, "IMPORT_FIT_FRAMES", error, "{0} frames are over {1}",
+     "refused (no frame is dropped): sample fewer with --fps, or choose the ranges with a clips file"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_SKIN_PLAIN) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_FIT_FRAMES) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

@@ -4,11 +4,6 @@
 #include "engine_rules.hpp"
 
 namespace md2::detail::id_family {
-namespace {
-
-constexpr int32_t kMaxVerts = 2048, kMaxLbmHeight = 480;  // qfiles.h MAX_VERTS, MAX_LBM_HEIGHT
-
-}  // namespace
 
 std::optional<std::string> ident_past_file(const EngineFacts& f) {
   return when(f.size < 4, "reads the ident past the end of the file");

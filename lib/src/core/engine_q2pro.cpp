@@ -154,6 +154,16 @@ const EngineRule kCpuMemory[] = {
 }  // namespace
 
 // The two pipelines differ only in where the vertices go, so only in the memory rule.
+EngineLimits q2pro_limits() {
+  EngineLimits l;
+  l.max_xyz = kMaxVerts;
+  l.max_tris = kTessMaxIndices / 3;
+  l.max_corners = kTessMaxVertices;
+  l.max_frames = kMaxFrames;
+  l.max_skin_width = l.max_skin_height = static_cast<int32_t>(kMaxTextureSize);
+  return l;
+}
+
 std::span<const EngineTable> q2pro_tables() {
   static const EngineTable tables[] = {
       {"q2pro", "gpu", "skullernet/q2pro 3aa0d40 (2025-07-21)", kLoad, join({kHeader, kGpuMemory, kTail})},

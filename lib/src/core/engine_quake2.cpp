@@ -134,6 +134,14 @@ const EngineRule kSoft[] = {
 
 }  // namespace
 
+EngineLimits quake2_limits() {
+  EngineLimits l;
+  l.max_xyz = kSoftMaxVerts;  // below MAX_VERTS (2048), which ref_gl allows
+  l.max_skin_height = id_family::kMaxLbmHeight;
+  l.max_file = kAliasHunk;
+  return l;
+}
+
 std::span<const EngineTable> quake2_tables() {
   static const char* version = "id-Software/Quake-2 372afde (3.21)";
   static const EngineTable tables[] = {

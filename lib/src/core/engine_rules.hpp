@@ -110,6 +110,7 @@ EngineVerdict evaluate(const EngineTable& t, const EngineFacts& f);
 
 // The checks id's and Yamagi's tables share (engine_id_family.cpp), one function each.
 namespace id_family {
+inline constexpr int32_t kMaxVerts = 2048, kMaxLbmHeight = 480;  // qfiles.h MAX_VERTS, MAX_LBM_HEIGHT
 std::optional<std::string> ident_past_file(const EngineFacts& f);
 std::optional<std::string> version_past_file(const EngineFacts& f);
 std::optional<std::string> bad_version(const EngineFacts& f);
@@ -137,6 +138,10 @@ std::optional<std::string> no_skins(const EngineFacts& f);
 std::span<const EngineTable> quake2_tables();  // id 3.21: ref_gl, ref_soft
 std::span<const EngineTable> yamagi_tables();
 std::span<const EngineTable> q2pro_tables();  // GPU lerp and CPU (legacy) pipelines
+// Each engine's limits (md2::EngineLimits), from the constants its table checks.
+EngineLimits quake2_limits();
+EngineLimits yamagi_limits();
+EngineLimits q2pro_limits();
 
 // Shared by the tables.
 inline std::string num(int64_t v) { return std::to_string(v); }

@@ -169,6 +169,13 @@ const EngineRule kSoftDraw[] = {
 
 }  // namespace
 
+EngineLimits yamagi_limits() {
+  EngineLimits l;
+  l.max_xyz = id_family::kMaxVerts;
+  l.max_skin_height = id_family::kMaxLbmHeight;
+  return l;
+}
+
 std::span<const EngineTable> yamagi_tables() {
   static const char* version = "yquake2/yquake2 69599f5 (2026-08-08)";
   static const EngineTable tables[] = {

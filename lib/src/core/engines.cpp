@@ -1,6 +1,7 @@
 // What each engine's own loader does with a file: the rule tables (engine_quake2.cpp,
 // engine_yamagi.cpp, engine_q2pro.cpp) evaluated in their loader's order over facts gathered
 // once from the raw bytes. Renderers of one engine that agree are reported as one verdict.
+#include <algorithm>
 #include <string>
 
 #include "engine_rules.hpp"
@@ -91,6 +92,29 @@ std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes) {
   const detail::EngineFacts facts = detail::gather_engine_facts(bytes);
   std::vector<EngineVerdict> out;
   for (auto tables : detail::kEngines) detail::add_engine(out, tables(), facts);
+  return out;
+}
+
+std::span<const std::string_view> engine_names() {
+  static constexpr std::string_view kNames[] = {"quake2", "yamagi", "q2pro"};
+  return kNames;
+}
+
+EngineLimits engine_limits(std::span<const std::string> engines) {
+  EngineLimits out;
+  for (const std::string& name : engines) {
+    const EngineLimits l = name == "quake2"   ? detail::quake2_limits()
+                           : name == "yamagi" ? detail::yamagi_limits()
+                           : name == "q2pro"  ? detail::q2pro_limits()
+                                              : EngineLimits{};
+    out.max_xyz = std::min(out.max_xyz, l.max_xyz);
+    out.max_tris = std::min(out.max_tris, l.max_tris);
+    out.max_corners = std::min(out.max_corners, l.max_corners);
+    out.max_frames = std::min(out.max_frames, l.max_frames);
+    out.max_skin_width = std::min(out.max_skin_width, l.max_skin_width);
+    out.max_skin_height = std::min(out.max_skin_height, l.max_skin_height);
+    out.max_file = std::min(out.max_file, l.max_file);
+  }
   return out;
 }
 

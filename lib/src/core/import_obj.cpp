@@ -260,9 +260,11 @@ FloatFrame frame_of(const ObjText& obj, const Welded& w, bool normals, float sca
   f.positions.reserve(w.vertices.size());
   for (const Corner& c : w.vertices) f.positions.push_back(quake_direction(obj.v[c.v]) / scale);
   if (!normals) return f;
+  // Each frame's own vn index (Blender numbers every frame's normals anew): the one at the
+  // vertex's first corner in this frame.
   f.normals.reserve(w.vertices.size());
-  for (const Corner& c : w.vertices)
-    f.normals.push_back(detail::normalize_or(quake_direction(obj.vn[c.vn]), glm::vec3(0.0f)));
+  for (std::size_t i = 0; i < w.vertices.size(); ++i)
+    f.normals.push_back(detail::normalize_or(quake_direction(obj.vn[obj.corners[w.first_use[i]].vn]), glm::vec3(0.0f)));
   return f;
 }
 
@@ -281,10 +283,14 @@ uint64_t face_offset_of(const ObjText& obj, std::size_t triangle) {
   return triangle < obj.tri_face.size() ? obj.face_offset[obj.tri_face[triangle]] : 0;
 }
 
+// What the MD2 shares between frames: each corner's position and texcoord index. The normal's
+// index may differ (Blender's exporter numbers each frame's normals anew); only whether there is one must not.
+bool same_shared(const Corner& a, const Corner& b) { return a.v == b.v && a.vt == b.vt && (a.vn < 0) == (b.vn < 0); }
+
 Error compare_faces(const ObjText& first, const ObjText& obj, std::string_view name) {
   const std::size_t n = std::min(first.corners.size(), obj.corners.size());
   for (std::size_t i = 0; i < n; ++i)
-    if (!(first.corners[i] == obj.corners[i])) return mismatch(name, face_offset_of(obj, i / 3), "its faces");
+    if (!same_shared(first.corners[i], obj.corners[i])) return mismatch(name, face_offset_of(obj, i / 3), "its faces");
   if (first.corners.size() != obj.corners.size()) return mismatch(name, face_offset_of(obj, n / 3), "its faces");
   return std::nullopt;
 }

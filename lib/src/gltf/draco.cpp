@@ -67,4 +67,52 @@ DracoEncoded draco_encode(const DracoMesh& in) {
   return out;
 }
 
+namespace {
+
+std::string attribute_values(const draco::Mesh& mesh, const DracoWanted& w, std::vector<float>& out) {
+  const draco::PointAttribute* a = mesh.GetAttributeByUniqueId(static_cast<uint32_t>(w.unique_id));
+  if (!a) return "no attribute with unique id " + std::to_string(w.unique_id);
+  if (w.components < 1 || w.components > 4 || a->num_components() < w.components)
+    return "attribute " + std::to_string(w.unique_id) + " has " + std::to_string(a->num_components()) +
+           " components, not " + std::to_string(w.components);
+  out.assign(static_cast<std::size_t>(mesh.num_points()) * static_cast<std::size_t>(w.components), 0.0f);
+  for (uint32_t i = 0; i < mesh.num_points(); ++i)
+    if (!a->ConvertValue<float>(a->mapped_index(draco::PointIndex(i)), static_cast<int8_t>(w.components),
+                                out.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(w.components)))
+      return "attribute " + std::to_string(w.unique_id) + " cannot be read as numbers";
+  return {};
+}
+
+}  // namespace
+
+DracoDecoded draco_decode(std::span<const unsigned char> bytes, std::span<const DracoWanted> wanted,
+                          uint64_t max_points) {
+  DracoDecoded out;
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok()) {
+    out.error = "Draco cannot decode it: " + decoded.status().error_msg_string();
+    return out;
+  }
+  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+  if (mesh->num_points() > max_points) {
+    out.error = std::to_string(mesh->num_points()) + " points are over the limit of " + std::to_string(max_points);
+    return out;
+  }
+  out.points = mesh->num_points();
+  for (const DracoWanted& w : wanted) {
+    out.attributes.emplace_back();
+    if (std::string e = attribute_values(*mesh, w, out.attributes.back()); !e.empty()) {
+      out.error = std::move(e);
+      return out;
+    }
+  }
+  out.indices.reserve(static_cast<std::size_t>(mesh->num_faces()) * 3);
+  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) out.indices.push_back(mesh->face(f)[k].value());
+  return out;
+}
+
 }  // namespace md2::detail

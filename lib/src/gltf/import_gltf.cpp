@@ -86,7 +86,31 @@ std::string uri_refusal(std::string_view uri) {
 
 // Checks the URIs; gives md2tool's meshopt fallback buffers (no uri, not buffer 0 of a GLB) a
 // one-byte stand-in. True when the JSON was changed.
+// A KHR_draco_mesh_compression primitive's indices accessor has no buffer view, which tinygltf
+// 2.7 refuses: it is pointed at the primitive's Draco view, and never read through it (the
+// decoded indices stand in for it: import_gltf_draco.cpp).
+void point_draco_indices(json& j, bool& changed) {
+  if (!j.contains("meshes") || !j["meshes"].is_array() || !j.contains("accessors") || !j["accessors"].is_array())
+    return;
+  for (json& mesh : j["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (json& p : mesh["primitives"]) {
+      if (!p.is_object() || !p.contains("indices") || !p["indices"].is_number_unsigned() || !p.contains("extensions") ||
+          !p["extensions"].is_object() || !p["extensions"].contains("KHR_draco_mesh_compression"))
+        continue;
+      const json& d = p["extensions"]["KHR_draco_mesh_compression"];
+      const auto i = p["indices"].get<uint64_t>();
+      if (!d.is_object() || !d.contains("bufferView") || !d["bufferView"].is_number_unsigned() ||
+          i >= j["accessors"].size() || !j["accessors"][i].is_object() || j["accessors"][i].contains("bufferView"))
+        continue;
+      j["accessors"][i]["bufferView"] = d["bufferView"];
+      changed = true;
+    }
+  }
+}
+
 bool prepare(json& j, bool glb, Failure& fail, bool& changed) {
+  point_draco_indices(j, changed);
   for (const char* kind : {"buffers", "images"}) {
     if (!j.contains(kind) || !j[kind].is_array()) continue;
     for (std::size_t i = 0; i < j[kind].size(); ++i) {
@@ -234,7 +258,8 @@ bool parse(std::span<const std::byte> bytes, Reading& reading, tinygltf::Model& 
 
 bool check_extensions(const tinygltf::Model& m, Failure& fail) {
   for (const std::string& e : m.extensionsRequired)
-    if (e != "KHR_mesh_quantization" && e != "EXT_meshopt_compression" && e != "KHR_materials_variants")
+    if (e != "KHR_mesh_quantization" && e != "EXT_meshopt_compression" && e != "KHR_materials_variants" &&
+        e != "KHR_draco_mesh_compression")
       return fail = {Code::IMPORT_UNSUPPORTED, 0, {"the required extension " + e, "this reader does not implement it"}},
              false;
   return true;
@@ -304,7 +329,7 @@ bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOpti
   uint64_t bin_offset = 0;
   if (!parse(bytes, reading, m, bin_offset, fail) || !check_extensions(m, fail)) return false;
   Accessors acc(m, bin_offset);
-  if (!acc.decode_meshopt(fail)) return false;
+  if (!acc.decode_meshopt(fail) || !acc.decode_draco(o.max_vertices, fail)) return false;
   Scene s;
   if (!build_scene(m, acc, o, s, fail)) return false;
   out.texcoords = s.texcoords;

@@ -188,6 +188,14 @@ bool Accessors::decode_meshopt(Failure& fail) {
   return true;
 }
 
+bool Accessors::typed(int index, std::initializer_list<int> types, Failure& fail) const {
+  const tinygltf::Accessor* a = get(index);
+  if (a && std::find(types.begin(), types.end(), a->type) != types.end()) return true;
+  fail = a ? bad(index, "type " + std::to_string(a->type), "not a type this attribute takes", where(*a))
+           : past("accessors", std::to_string(index), "there are " + std::to_string(m_.accessors.size()));
+  return false;
+}
+
 bool Accessors::check(int index, std::initializer_list<int> types, Failure& fail) const {
   const tinygltf::Accessor* a = get(index);
   if (!a) {
@@ -278,6 +286,11 @@ bool Accessors::spend(uint64_t values, int index, Failure& fail) const {
 }
 
 bool Accessors::floats(int index, std::initializer_list<int> types, std::vector<float>& out, Failure& fail) const {
+  if (const auto it = draco_floats_.find(index); it != draco_floats_.end()) {  // count * comps, checked then
+    if (!typed(index, types, fail) || !spend(it->second.size(), index, fail)) return false;
+    out = it->second;
+    return true;
+  }
   if (!check(index, types, fail)) return false;
   const tinygltf::Accessor& a = *get(index);
   const auto comps = static_cast<uint64_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
@@ -306,6 +319,11 @@ bool Accessors::floats(int index, std::initializer_list<int> types, std::vector<
 }
 
 bool Accessors::uints(int index, std::initializer_list<int> types, std::vector<uint32_t>& out, Failure& fail) const {
+  if (const auto it = draco_uints_.find(index); it != draco_uints_.end()) {  // decoded by Draco
+    if (!typed(index, types, fail) || !spend(it->second.size(), index, fail)) return false;
+    out = it->second;
+    return true;
+  }
   if (!check(index, types, fail)) return false;
   const tinygltf::Accessor& a = *get(index);
   const int ct = a.componentType;

@@ -9,6 +9,7 @@
 // - import_gltf.cpp: parsing, the checks on the whole file, and import_gltf itself.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +38,9 @@ class Accessors {
   Accessors(const tinygltf::Model& m, uint64_t bin_offset) : m_(m), bin_offset_(bin_offset) {}
   // Decodes every EXT_meshopt_compression view; false with `fail` set on a bad one.
   bool decode_meshopt(Failure& fail);
+  // Decodes every KHR_draco_mesh_compression primitive (import_gltf_draco.cpp): its attributes'
+  // and indices' accessors then read the decoded values. At most max_points points a primitive.
+  bool decode_draco(uint64_t max_points, Failure& fail);
   // count * components floats (normalised integers mapped as glTF defines, others as their
   // value), sparse substitution applied; `types` lists the accepted TINYGLTF_TYPE_*s.
   bool floats(int index, std::initializer_list<int> types, std::vector<float>& out, Failure& fail) const;
@@ -48,12 +52,16 @@ class Accessors {
 
  private:
   bool check(int index, std::initializer_list<int> types, Failure& fail) const;
+  bool typed(int index, std::initializer_list<int> types, Failure& fail) const;
   bool sparse(const tinygltf::Accessor& a, int index, std::vector<float>& out, Failure& fail) const;
   uint64_t where(const tinygltf::Accessor& a) const;
   bool spend(uint64_t values, int index, Failure& fail) const;
   const tinygltf::Model& m_;
   uint64_t bin_offset_ = 0;
   std::map<int, std::vector<unsigned char>> decoded_;
+  std::map<int, std::vector<float>> draco_floats_;    // by accessor: a Draco attribute's values
+  std::map<int, std::vector<uint32_t>> draco_uints_;  // by accessor: indices, joints
+  bool draco_primitive(const tinygltf::Primitive& p, uint64_t max_points, Failure& fail);
   // Values read so far: every accessor read counts, so a file that points many targets,
   // channels or nodes at one large accessor cannot multiply it without bound.
   mutable uint64_t spent_ = 0;
@@ -78,8 +86,10 @@ struct Primitive {
   std::vector<glm::vec3> positions, normals;  // glTF space, before node or skin transform
   std::vector<std::vector<glm::vec3>> target_positions, target_normals;
   std::vector<float> default_weights;
-  std::vector<glm::uvec4> joints;
-  std::vector<glm::vec4> joint_weights;
+  // Per vertex: up to 8 influences (JOINTS_0/WEIGHTS_0, then JOINTS_1/WEIGHTS_1), the weights
+  // normalised to sum to 1 as engines do.
+  std::vector<std::array<uint32_t, 8>> joints;
+  std::vector<std::array<float, 8>> joint_weights;
   uint32_t first_vertex = 0;
 };
 struct Skin {

@@ -3,6 +3,8 @@
 // pose evaluated into one frame: node transforms, morph targets with their weights, linear blend
 // skinning (joint matrices = joint's world matrix * inverse bind matrix), then Quake axes.
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -168,37 +170,61 @@ bool read_skin(const Model& m, const Accessors& acc, int index, Skin& out, Failu
   return true;
 }
 
-bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const Skin& skin, Primitive& out,
-                     Failure& fail) {
-  const auto j = p.attributes.find("JOINTS_0"), w = p.attributes.find("WEIGHTS_0");
+// One set of influences (JOINTS_n/WEIGHTS_n) into slots 4n..4n+3 of every vertex.
+bool influence_set(const Accessors& acc, const tinygltf::Primitive& p, int set, const Skin& skin, Primitive& out,
+                   Failure& fail) {
+  const std::string js = "JOINTS_" + std::to_string(set), ws = "WEIGHTS_" + std::to_string(set);
+  const auto j = p.attributes.find(js), w = p.attributes.find(ws);
   if (j == p.attributes.end() || w == p.attributes.end()) {
-    fail = {Code::IMPORT_UNSUPPORTED, 0, {"a skinned primitive", "without JOINTS_0 and WEIGHTS_0"}};
-    return false;
+    if (set == 0) fail = {Code::IMPORT_UNSUPPORTED, 0, {"a skinned primitive", "without JOINTS_0 and WEIGHTS_0"}};
+    return set != 0;
   }
   std::vector<uint32_t> ji;
   std::vector<float> wf;
   if (!acc.uints(j->second, {TINYGLTF_TYPE_VEC4}, ji, fail) || !acc.floats(w->second, {TINYGLTF_TYPE_VEC4}, wf, fail))
     return false;
   if (ji.size() != out.positions.size() * 4 || wf.size() != ji.size()) {
-    fail = {Code::IMPORT_ACCESSOR_BAD,
-            0,
-            {std::to_string(j->second), "JOINTS_0/WEIGHTS_0", "counts differ from POSITION's"}};
+    fail = {Code::IMPORT_ACCESSOR_BAD, 0, {std::to_string(j->second), js + "/" + ws, "counts differ from POSITION's"}};
     return false;
   }
-  for (std::size_t v = 0; v < out.positions.size(); ++v) {
-    out.joints.emplace_back(ji[4 * v], ji[4 * v + 1], ji[4 * v + 2], ji[4 * v + 3]);
-    out.joint_weights.emplace_back(wf[4 * v], wf[4 * v + 1], wf[4 * v + 2], wf[4 * v + 3]);
-    for (int k = 0; k < 4; ++k)
-      if (out.joint_weights.back()[k] != 0.0f && out.joints.back()[k] >= skin.joints.size()) {
+  for (std::size_t v = 0; v < out.positions.size(); ++v)
+    for (std::size_t k = 0; k < 4; ++k) {
+      out.joints[v][4 * set + k] = ji[4 * v + k];
+      out.joint_weights[v][4 * set + k] = wf[4 * v + k];
+      if (wf[4 * v + k] != 0.0f && ji[4 * v + k] >= skin.joints.size()) {
         fail = {Code::IMPORT_ACCESSOR_BAD,
                 0,
-                {std::to_string(j->second), "JOINTS_0",
-                 "joint " + std::to_string(out.joints.back()[k]) + " past the skin's " +
-                     std::to_string(skin.joints.size())}};
+                {std::to_string(j->second), js,
+                 "joint " + std::to_string(ji[4 * v + k]) + " past the skin's " + std::to_string(skin.joints.size())}};
         return false;
       }
+    }
+  return true;
+}
+
+bool skin_attributes(const Accessors& acc, const tinygltf::Primitive& p, const Skin& skin, Primitive& out,
+                     Failure& fail) {
+  out.joints.assign(out.positions.size(), {});
+  out.joint_weights.assign(out.positions.size(), {});
+  if (!influence_set(acc, p, 0, skin, out, fail) || !influence_set(acc, p, 1, skin, out, fail)) return false;
+  for (std::array<float, 8>& w : out.joint_weights) {  // weights that do not sum to 1, normalised
+    float sum = 0.0f;
+    for (const float x : w) sum += x;
+    if (sum > 0.0f && std::isfinite(sum) && std::fabs(sum - 1.0f) > 1e-5f)
+      for (float& x : w) x /= sum;
   }
   return true;
+}
+
+// Whether a skinned primitive is mirrored at rest: its first vertex's strongest joint's matrix
+// (joint at rest x inverse bind) turns space inside out.
+bool skin_mirrored(const Primitive& p, const Skin& skin, const std::vector<glm::mat4>& rest) {
+  if (p.joints.empty()) return false;
+  const std::array<float, 8>& w = p.joint_weights[0];
+  const std::size_t k = static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
+  const uint32_t j = p.joints[0][k];
+  if (j >= skin.joints.size()) return false;
+  return glm::determinant(rest[static_cast<std::size_t>(skin.joints[j])] * skin.inverse_bind[j]) < 0.0f;
 }
 
 // Default weights: the node's, else the mesh's, else zeros (glTF 2.0, 3.7.2.2).
@@ -236,11 +262,6 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
       p.mode != TINYGLTF_MODE_TRIANGLE_FAN)
     return true;
-  if (p.extensions.count("KHR_draco_mesh_compression"))
-    return fail = {Code::IMPORT_UNSUPPORTED,
-                   0,
-                   {"KHR_draco_mesh_compression", "write the glTF without Draco (e.g. md2tool's --compress meshopt)"}},
-           false;
   if (!p.attributes.count("POSITION")) return true;
   Primitive out;
   out.node = node_index;
@@ -286,7 +307,8 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   if (!triangles(acc, p, out.positions.size(), tris, fail)) return false;
   out.first_vertex = static_cast<uint32_t>(s.texcoords.size());
   for (std::size_t i = 0; i < uv.size(); i += 2) s.texcoords.emplace_back(uv[i], uv[i + 1]);
-  const bool mirrored = out.skin < 0 && glm::determinant(rest[static_cast<std::size_t>(node_index)]) < 0.0f;
+  const bool mirrored = out.skin < 0 ? glm::determinant(rest[static_cast<std::size_t>(node_index)]) < 0.0f
+                                     : skin_mirrored(out, s.skins[static_cast<std::size_t>(out.skin)], rest);
   for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
     for (const std::size_t c : {t, mirrored ? t + 2 : t + 1, mirrored ? t + 1 : t + 2})
       s.indices.push_back(out.first_vertex + tris[c]);
@@ -396,7 +418,7 @@ FloatFrame evaluate(const Model& m, const Scene& s, const Pose& pose, float scal
       glm::mat4 mm = node;
       if (p.skin >= 0) {
         mm = glm::mat4(0.0f);
-        for (int k = 0; k < 4; ++k)
+        for (std::size_t k = 0; k < 8; ++k)
           if (p.joint_weights[v][k] != 0.0f) mm += p.joint_weights[v][k] * joints[p.joints[v][k]];
       }
       f.positions[p.first_vertex + v] = quake_direction(glm::vec3(mm * glm::vec4(pos[v], 1.0f))) / scale;
