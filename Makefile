@@ -87,10 +87,15 @@ format: deps-test
 format-check: deps-test
 	@$(CLANG_FORMAT) --dry-run --Werror $(FORMAT_FILES) || { echo "format-check: run 'make format'"; exit 1; }
 
+# The GoogleTest suite runs as one process per core (scripts/test-shards.sh): ctest would start
+# one process per test, and each start loads OpenImageIO's 261 libraries (half a second).
+# ctest runs the rest (clients, man pages, completions, install): the tests whose names start
+# in lower case. `ctest` alone still runs every test one by one.
 test-unit: deps-test configure
 	@$(MAKE) --no-print-directory npm
 	@cmake --build $(BUILD) -j $(JOBS)
-	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD) && $(SHARDS) shards ./tests/md2_tests --gtest_brief=1
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -E '^[A-Z]'
 
 # The GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer. Leak checking
 # is on everywhere except the render tests: Mesa's llvmpipe leaks at exit from code it compiled

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -211,13 +212,13 @@ TEST(Corpus, TruncationSweepOverEveryModel) {
   EXPECT_GT(prefixes, 1000000u);
 }
 
-// Byte-flip mutants of each corpus model through the commands (info, convert with meshopt,
-// bake-frames to MD2): each exits 0 or 2 (invalid input), never crashes, and a written glTF
-// parses. Deterministic: the flips come from a fixed seed per model.
-TEST(Corpus, ByteFlipMutantsNeverCrashAnyCommand) {
-  SKIP_WITHOUT_CORPUS();
-  const auto dir = temp_dir();
-  std::size_t runs = 0, accepted = 0;
+namespace {
+
+// Six byte-flip mutants of every corpus model (1 to 8 flipped bits, from a seed per model),
+// each written to `dir`/m.md2 and handed to `check`. Deterministic, so each command's test
+// below sees the same mutants; one test per command lets the sanitizer run's shards share them.
+std::size_t for_each_mutant(const fs::path& dir, const std::function<void(const fs::path&)>& check) {
+  std::size_t n = 0;
   for (const Row& row : manifest()) {
     const Bytes full = read(row.path);
     std::mt19937 rng(static_cast<uint32_t>(std::hash<std::string>{}(fs::path(row.path).filename().string())));
@@ -228,24 +229,54 @@ TEST(Corpus, ByteFlipMutantsNeverCrashAnyCommand) {
       const fs::path in = dir / "m.md2";
       write_bytes(in, b);
       SCOPED_TRACE(row.path + " mutant " + std::to_string(k));
-      const CliResult info = run_cli({"-q", "info", in.string()});
-      EXPECT_TRUE(info.code == 0 || info.code == 2) << info.code;
-      const CliResult conv =
-          run_cli({"-q", "convert", in.string(), "-o", (dir / "m.glb").string(), "--compress", "meshopt"});
-      EXPECT_TRUE(conv.code == 0 || conv.code == 2) << conv.code << conv.err;
-      if (conv.code == 0) {
-        EXPECT_NO_THROW((void)Gltf::from_glb(read_bytes(dir / "m.glb")));
-        ++accepted;
-      }
-      const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro",
-                                      "-o", (dir / "b.md2").string()});
-      EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
-      fs::remove(dir / "m.glb");
-      runs += 3;
+      check(in);
+      ++n;
     }
   }
-  EXPECT_GT(runs, 300u);
+  return n;
+}
+
+}  // namespace
+
+// Byte-flip mutants of each corpus model through the commands (info, convert with meshopt,
+// bake-frames to MD2): each exits 0 or 2 (invalid input), never crashes, and a written glTF
+// parses.
+TEST(Corpus, ByteFlipMutantsNeverCrashInfo) {
+  SKIP_WITHOUT_CORPUS();
+  const std::size_t n = for_each_mutant(temp_dir(), [](const fs::path& in) {
+    const CliResult info = run_cli({"-q", "info", in.string()});
+    EXPECT_TRUE(info.code == 0 || info.code == 2) << info.code;
+  });
+  EXPECT_GT(n, 100u);
+}
+
+TEST(Corpus, ByteFlipMutantsNeverCrashConvert) {
+  SKIP_WITHOUT_CORPUS();
+  const fs::path dir = temp_dir();
+  std::size_t accepted = 0;
+  const std::size_t n = for_each_mutant(dir, [&](const fs::path& in) {
+    const CliResult conv =
+        run_cli({"-q", "convert", in.string(), "-o", (dir / "m.glb").string(), "--compress", "meshopt"});
+    EXPECT_TRUE(conv.code == 0 || conv.code == 2) << conv.code << conv.err;
+    if (conv.code == 0) {
+      EXPECT_NO_THROW((void)Gltf::from_glb(read_bytes(dir / "m.glb")));
+      ++accepted;
+    }
+    fs::remove(dir / "m.glb");
+  });
+  EXPECT_GT(n, 100u);
   EXPECT_GT(accepted, 0u) << "some mutants should still be valid models";
+}
+
+TEST(Corpus, ByteFlipMutantsNeverCrashBake) {
+  SKIP_WITHOUT_CORPUS();
+  const fs::path dir = temp_dir();
+  const std::size_t n = for_each_mutant(dir, [&](const fs::path& in) {
+    const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro",
+                                    "-o", (dir / "b.md2").string()});
+    EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
+  });
+  EXPECT_GT(n, 100u);
 }
 
 // MD2 -> convert -> glTF -> convert -> MD2 on every valid model: the same drawn triangles and

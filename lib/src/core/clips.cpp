@@ -91,6 +91,26 @@ std::vector<Clip> make_clips(const Model& model, ClipMode mode) {
   return {all};
 }
 
+// A clips file line's words after `name first last`: an fps (fourth word only), loop, once.
+static bool clip_options(const std::vector<std::string>& words, Clip& c) {
+  bool ok = true;
+  for (std::size_t i = 3; i < words.size(); ++i) {
+    if (words[i] == "loop")
+      c.loop = true;
+    else if (words[i] == "once")
+      c.loop = false;
+    else {
+      float fps = 0;
+      const auto [p, ec] = std::from_chars(words[i].data(), words[i].data() + words[i].size(), fps);
+      if (ec != std::errc() || p != words[i].data() + words[i].size() || !(fps > 0.0f && fps <= 1000.0f) || i != 3)
+        ok = false;
+      else
+        c.fps = fps;
+    }
+  }
+  return ok;
+}
+
 ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames) {
   ClipsFileResult out;
   std::size_t line_start = 0;
@@ -123,22 +143,7 @@ ClipsFileResult parse_clips_file(std::string_view text, uint32_t num_frames) {
       continue;
     }
     c.loop = clip_loops_by_default(c.name);
-    bool ok = true;
-    for (std::size_t i = 3; i < words.size(); ++i) {
-      if (words[i] == "loop")
-        c.loop = true;
-      else if (words[i] == "once")
-        c.loop = false;
-      else {
-        float fps = 0;
-        const auto [p, ec] = std::from_chars(words[i].data(), words[i].data() + words[i].size(), fps);
-        if (ec != std::errc() || p != words[i].data() + words[i].size() || !(fps > 0.0f && fps <= 1000.0f) || i != 3)
-          ok = false;
-        else
-          c.fps = fps;
-      }
-    }
-    if (!ok) {
+    if (!clip_options(words, c)) {
       syntax();
       continue;
     }

@@ -255,8 +255,25 @@ struct Gather {
   std::map<int, int> skin_index;
 
   bool primitive(int node, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh);
+  bool skin_of(int node, const tinygltf::Primitive& p, Primitive& out);
   bool node(int n);
 };
+
+// The node's skin (read once), and the primitive's influences on it.
+bool Gather::skin_of(int node_index, const tinygltf::Primitive& p, Primitive& out) {
+  const int skin = m.nodes[static_cast<std::size_t>(node_index)].skin;
+  if (skin < 0) return true;
+  if (static_cast<std::size_t>(skin) >= m.skins.size())
+    return fail = {Code::IMPORT_PARSE, 0, {"node " + std::to_string(node_index) + " names a skin that does not exist"}},
+           false;
+  if (!skin_index.count(skin)) {
+    s.skins.emplace_back();
+    if (!read_skin(m, acc, skin, s.skins.back(), fail)) return false;
+    skin_index[skin] = static_cast<int>(s.skins.size() - 1);
+  }
+  out.skin = skin_index[skin];
+  return skin_attributes(acc, p, s.skins[static_cast<std::size_t>(out.skin)], out, fail);
+}
 
 bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh) {
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
@@ -288,21 +305,7 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
                      {std::to_string(it->second), "TEXCOORD", "its count differs from POSITION's"}},
              false;
   }
-  const int skin = m.nodes[static_cast<std::size_t>(node_index)].skin;
-  if (skin >= 0) {
-    if (static_cast<std::size_t>(skin) >= m.skins.size())
-      return fail = {Code::IMPORT_PARSE,
-                     0,
-                     {"node " + std::to_string(node_index) + " names a skin that does not exist"}},
-             false;
-    if (!skin_index.count(skin)) {
-      s.skins.emplace_back();
-      if (!read_skin(m, acc, skin, s.skins.back(), fail)) return false;
-      skin_index[skin] = static_cast<int>(s.skins.size() - 1);
-    }
-    out.skin = skin_index[skin];
-    if (!skin_attributes(acc, p, s.skins[static_cast<std::size_t>(out.skin)], out, fail)) return false;
-  }
+  if (!skin_of(node_index, p, out)) return false;
   std::vector<uint32_t> tris;
   if (!triangles(acc, p, out.positions.size(), tris, fail)) return false;
   out.first_vertex = static_cast<uint32_t>(s.texcoords.size());
