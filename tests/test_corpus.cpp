@@ -215,9 +215,11 @@ TEST(Corpus, TruncationSweepOverEveryModel) {
 namespace {
 
 // Six byte-flip mutants of every corpus model (1 to 8 flipped bits, from a seed per model),
-// each written to `dir`/m.md2 and handed to `check`. Deterministic, so each command's test
-// below sees the same mutants; one test per command lets the sanitizer run's shards share them.
-std::size_t for_each_mutant(const fs::path& dir, const std::function<void(const fs::path&)>& check) {
+// each written to `dir`/m.md2 and handed to `check` when its number is in [first, last).
+// Deterministic, so each command's test below sees the same mutants; one test per command (two
+// for bake-frames, the slowest) lets the sanitizer run's shards share them.
+std::size_t for_each_mutant(const fs::path& dir, const std::function<void(const fs::path&)>& check, int first = 0,
+                            int last = 6) {
   std::size_t n = 0;
   for (const Row& row : manifest()) {
     const Bytes full = read(row.path);
@@ -226,6 +228,7 @@ std::size_t for_each_mutant(const fs::path& dir, const std::function<void(const 
       Bytes b = full;
       const int flips = 1 + static_cast<int>(rng() % 8);
       for (int i = 0; i < flips && !b.empty(); ++i) b[rng() % b.size()] ^= static_cast<std::byte>(1u << (rng() % 8));
+      if (k < first || k >= last) continue;
       const fs::path in = dir / "m.md2";
       write_bytes(in, b);
       SCOPED_TRACE(row.path + " mutant " + std::to_string(k));
@@ -268,15 +271,27 @@ TEST(Corpus, ByteFlipMutantsNeverCrashConvert) {
   EXPECT_GT(accepted, 0u) << "some mutants should still be valid models";
 }
 
-TEST(Corpus, ByteFlipMutantsNeverCrashBake) {
-  SKIP_WITHOUT_CORPUS();
+void bake_mutants(int first, int last) {
   const fs::path dir = temp_dir();
-  const std::size_t n = for_each_mutant(dir, [&](const fs::path& in) {
-    const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro",
-                                    "-o", (dir / "b.md2").string()});
-    EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
-  });
-  EXPECT_GT(n, 100u);
+  const std::size_t n = for_each_mutant(
+      dir,
+      [&](const fs::path& in) {
+        const CliResult bake = run_cli({"-q", "bake-frames", in.string(), "--format", "md2", "--rate", "20", "--q2pro",
+                                        "-o", (dir / "b.md2").string()});
+        EXPECT_TRUE(bake.code == 0 || bake.code == 1 || bake.code == 2) << bake.code << bake.err;  // 1: too many frames
+      },
+      first, last);
+  EXPECT_GT(n, 50u);
+}
+
+TEST(Corpus, ByteFlipMutantsNeverCrashBakeFirstHalf) {
+  SKIP_WITHOUT_CORPUS();
+  bake_mutants(0, 3);
+}
+
+TEST(Corpus, ByteFlipMutantsNeverCrashBakeSecondHalf) {
+  SKIP_WITHOUT_CORPUS();
+  bake_mutants(3, 6);
 }
 
 // MD2 -> convert -> glTF -> convert -> MD2 on every valid model: the same drawn triangles and
