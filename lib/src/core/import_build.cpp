@@ -55,14 +55,15 @@ struct Track {
   }
 };
 
-// The MD2 vertex of each source vertex, numbered in order of first use by a triangle.
-std::vector<uint32_t> weld_positions(const ImportedMesh& m, uint32_t& count) {
+}  // namespace
+
+std::vector<uint32_t> detail::weld_positions(const ImportedMesh& m, std::span<const uint32_t> indices,
+                                             uint32_t& count) {
   const Track track{&m};
   std::vector<uint32_t> xyz(m.texcoords.size(), UINT32_MAX);
   std::unordered_map<std::size_t, std::vector<uint32_t>> seen;  // hash -> first source vertex of each MD2 vertex
-  std::vector<uint32_t> index_of;                               // MD2 vertex -> its first source vertex
   count = 0;
-  for (const uint32_t v : m.indices) {
+  for (const uint32_t v : indices) {
     if (xyz[v] != UINT32_MAX) continue;
     std::vector<uint32_t>& bucket = seen[track.hash(v)];
     for (const uint32_t other : bucket)
@@ -71,6 +72,8 @@ std::vector<uint32_t> weld_positions(const ImportedMesh& m, uint32_t& count) {
   }
   return xyz;
 }
+
+namespace {
 
 St to_st(glm::vec2 uv, int32_t w, int32_t h) {
   auto one = [](float x, int32_t size) {
@@ -147,7 +150,7 @@ BuildResult build_model(const ImportedMesh& m, const BuildOptions& o) {
   md.skinwidth = std::max(1, o.skin_width);
   md.skinheight = std::max(1, o.skin_height);
   if (!o.skin_name.empty()) md.skins.push_back(o.skin_name.substr(0, kSkinNameSize - 1));
-  const std::vector<uint32_t> xyz = weld_positions(m, md.num_xyz);
+  const std::vector<uint32_t> xyz = detail::weld_positions(m, m.indices, md.num_xyz);
   std::map<std::pair<int16_t, int16_t>, uint16_t> st_index;
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     Triangle tri;

@@ -22,6 +22,11 @@ inline glm::vec3 normalize_or(glm::vec3 n, glm::vec3 fallback, float min_length 
 // frames past it and quantize_frame never writes one.
 inline constexpr double kMaxCoordinate = 1e30;
 
+// The MD2 vertex of each source vertex the triangles `indices` use, numbered in order of first
+// use: vertices whose positions are equal in every frame (-0 and +0 alike) are one. build_model
+// lays out its xyz so (import_build.cpp); fitting counts a simplified mesh's vertices with it.
+std::vector<uint32_t> weld_positions(const ImportedMesh& m, std::span<const uint32_t> indices, uint32_t& count);
+
 }  // namespace md2::detail
 
 namespace md2::gltf {

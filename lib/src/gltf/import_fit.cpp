@@ -10,23 +10,11 @@
 #include <glm/glm.hpp>
 #include <meshoptimizer.h>
 
+#include "internal.hpp"
 #include "md2/gltf.hpp"
 
 namespace md2 {
 namespace {
-
-// A vertex's positions in every frame, bitwise: build_model welds vertices equal in all of them.
-std::vector<uint32_t> weld_positions(const ImportedMesh& m, const std::vector<uint32_t>& used) {
-  std::map<std::vector<float>, uint32_t> seen;
-  std::vector<uint32_t> id(m.texcoords.size(), UINT32_MAX);
-  std::vector<float> key(3 * m.frames.size());
-  for (const uint32_t v : used) {
-    for (std::size_t f = 0; f < m.frames.size(); ++f)
-      std::memcpy(&key[3 * f], &m.frames[f].positions[v], sizeof(glm::vec3));
-    id[v] = seen.emplace(key, static_cast<uint32_t>(seen.size())).first->second;
-  }
-  return id;
-}
 
 std::vector<uint32_t> used_vertices(const std::vector<uint32_t>& indices, std::size_t count) {
   std::vector<bool> used(count, false);
@@ -40,15 +28,10 @@ std::vector<uint32_t> used_vertices(const std::vector<uint32_t>& indices, std::s
 MeshCounts counts_of(const ImportedMesh& m, const std::vector<uint32_t>& indices) {
   MeshCounts c;
   c.tris = static_cast<uint32_t>(indices.size() / 3);
-  const std::vector<uint32_t> used = used_vertices(indices, m.texcoords.size());
-  const std::vector<uint32_t> xyz = weld_positions(m, used);
+  const std::vector<uint32_t> xyz = detail::weld_positions(m, indices, c.xyz);  // as build_model welds
   std::map<std::tuple<uint32_t, float, float>, int> corners;
-  uint32_t most = 0;
-  for (const uint32_t v : used) {
-    most = std::max(most, xyz[v] + 1);
+  for (const uint32_t v : used_vertices(indices, m.texcoords.size()))
     corners.emplace(std::tuple{xyz[v], m.texcoords[v].x, m.texcoords[v].y}, 0);
-  }
-  c.xyz = most;
   c.corners = static_cast<uint32_t>(corners.size());
   return c;
 }
