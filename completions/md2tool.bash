@@ -33,7 +33,7 @@ _md2tool() {
     COMPREPLY=()
     for ((i = 1; i < cword; i++)); do
         case ${COMP_WORDS[i]} in
-            info|render-thumbnail|bake-frames|convert|make-sample) cmd=${COMP_WORDS[i]}; break ;;
+            info|render-thumbnail|bake-frames|convert|catalog|make-sample) cmd=${COMP_WORDS[i]}; break ;;
         esac
     done
     case $prev in
@@ -44,7 +44,7 @@ _md2tool() {
             if [[ $cur == -* ]]; then
                 COMPREPLY=($(compgen -W "-h --help --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
-                COMPREPLY=($(compgen -W "info render-thumbnail bake-frames convert make-sample" -- "$cur"))
+                COMPREPLY=($(compgen -W "info render-thumbnail bake-frames convert catalog make-sample" -- "$cur"))
             fi ;;
         info)
             case $prev in
@@ -116,7 +116,22 @@ _md2tool() {
                 --fps|--base-frame|--scale|--weapon|--frame|--mesh|--skin-size|--skin-path|--max-triangles|--max-vertices|-j|--jobs) return ;;
             esac
             if [[ $cur == -* ]]; then
-                COMPREPLY=($(compgen -W "-h --help -o --output --out-dir --format --clips --fps --interpolation --base-frame --uv --scale --game-dir --skin --palette --no-weapon --weapon --weights --quantize --compress --target-normals --strict --frame --all-frames --sample --mesh --skin-format --skin-size --skin-path --dither --no-fit --engines --max-triangles --max-vertices -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
+                COMPREPLY=($(compgen -W "-h --help -o --output --out-dir --format --clips --fps --interpolation --base-frame --uv --scale --game-dir --skin --palette --no-weapon --weapon --weights --quantize --compress --target-normals --strict --frame --all-frames --sample --mesh --merge-animations --skin-format --skin-size --skin-path --dither --no-fit --engines --max-triangles --max-vertices -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --relative-to --version -v --verbose -q --quiet --max-output" -- "$cur"))
+            else
+                _md2tool_files md2 pak
+            fi ;;
+        catalog)
+            case $prev in
+                -o|--output) _md2tool_files; return ;;
+                --compress) COMPREPLY=($(compgen -W "none meshopt" -- "$cur")); return ;;
+                --clips) COMPREPLY=($(compgen -W "auto stem q2player none" -- "$cur")); _md2tool_files; return ;;
+                --game-dir) _md2tool_dirs; return ;;
+                --palette) _md2tool_files pcx pal lmp; return ;;
+                --files-from) _md2tool_files; return ;;
+                --size|--anim-size|-j|--jobs) return ;;
+            esac
+            if [[ $cur == -* ]]; then
+                COMPREPLY=($(compgen -W "-h --help -o --output --size --anim-size --no-animation --compress --clips --game-dir --palette --force --strict -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
                 _md2tool_files md2 pak
             fi ;;

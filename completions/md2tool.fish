@@ -4,11 +4,12 @@
 complete -c md2tool -f
 
 # Commands.
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a info -d 'Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a render-thumbnail -d 'Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a bake-frames -d 'Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a convert -d 'Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins), or glTF/OBJ back to MD2'
-complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert make-sample' -a make-sample -d 'Write the built-in sample model (sample.md2 + skin.pcx)'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a info -d 'Inspect MD2 files: header, skins, clips, bounds, diagnostics, engines'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a render-thumbnail -d 'Render previews offscreen with OpenGL (EGL; llvmpipe without a GPU): stills, sheets, animated GIFs'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a bake-frames -d 'Bake in-between frames at a chosen rate: OBJ sequence, glTF flipbook, MD2 or vertex animation textures'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a convert -d 'Convert MD2 files to animated glTF 2.0 (morph targets, one animation per clip, PNG skins), or glTF/OBJ back to MD2'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a catalog -d 'Write a static web site of many models: previews, clips, skins, verdicts, diagnostics, .glb'
+complete -c md2tool -n 'not __fish_seen_subcommand_from info render-thumbnail bake-frames convert catalog make-sample' -a make-sample -d 'Write the built-in sample model (sample.md2 + skin.pcx)'
 
 # Global options, before or after the command.
 complete -c md2tool -s h -l help -d 'Print this help message and exit'
@@ -122,6 +123,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from convert' -l frame -x -d 'One
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l all-frames -d 'OBJ: write every keyframe as <stem>_NNNN.obj (unbaked; see bake-frames)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l sample -x -a 'fps keys' -d 'glTF input: sample each animation at --fps, or at its own keyframe times (keys)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l mesh -x -d 'glTF input: only the meshes (or nodes) of this name'
+complete -c md2tool -n '__fish_seen_subcommand_from convert' -l merge-animations -d 'glTF input: play animations that share a name stem (Armature|walk, Face|walk; walk, walk.001) as one clip'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-format -x -a 'pcx png tga' -d 'MD2 output: the skin file, pcx (in the palette; default) or png/tga (for source ports that load them)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-size -x -d 'MD2 output: resample the skin to WxH (default: the texture\'s size)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l skin-path -x -d 'MD2 output: the skin name stored in the MD2 (default: the output\'s path from its models/ or players/ folder, <stem>.pcx)'
@@ -139,6 +141,26 @@ complete -c md2tool -n '__fish_seen_subcommand_from convert' -l files-from -r -F
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -s 0 -l null -d '--files-from\'s list is NUL-separated (find -print0)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -l relative-to -x -a '(__fish_complete_directories)' -d 'Outputs mirror each input\'s path below DIR, as for -r DIR (files named one by one too)'
 complete -c md2tool -n '__fish_seen_subcommand_from convert' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
+
+# md2tool catalog
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -s o -l output -r -F -d 'The site\'s folder (created; only files inside it are written)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l size -x -d 'Side of the still preview in pixels'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l anim-size -x -d 'Side of the animated preview in pixels'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l no-animation -d 'Stills only: no animated GIF per model'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l compress -x -a 'none meshopt' -d 'The .glb downloads: none, or meshopt (EXT_meshopt_compression)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l clips -r -F -a 'auto stem q2player none' -d 'How frames are grouped into clips (as for convert)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l game-dir -x -a '(__fish_complete_directories)' -d 'A baseq2-style folder that skin names are relative to'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l palette -x -a '(__fish_complete_suffix .pcx; __fish_complete_suffix .PCX; __fish_complete_suffix .pal; __fish_complete_suffix .PAL; __fish_complete_suffix .lmp; __fish_complete_suffix .LMP)' -d 'Palette for PCX skins that carry none (as for convert)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l force -d 'Redraw and reconvert every model, even when its bytes are unchanged'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l strict -d 'Treat warnings as errors'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -s r -l recursive -d 'Folders: take every subfolder\'s models too'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -s j -l jobs -x -d 'Worker threads (default: the number of cores)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l fail-fast -d 'Stop at the first failed input (default: keep going)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l keep-going -d 'Go on after a failed input and list the failures at the end (the default)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l json -d 'One JSON object per input, then a summary object, on stdout'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l files-from -r -F -d 'Also take the inputs a list names, one a line (- : standard input), after the arguments'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -s 0 -l null -d '--files-from\'s list is NUL-separated (find -print0)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -a '(__fish_complete_suffix .md2; __fish_complete_suffix .MD2; __fish_complete_suffix .pak; __fish_complete_suffix .PAK)'
 
 # md2tool make-sample
 complete -c md2tool -n '__fish_seen_subcommand_from make-sample' -s o -l out-dir -x -a '(__fish_complete_directories)' -d 'Folder to write into (created if missing)'

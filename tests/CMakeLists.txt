@@ -15,6 +15,7 @@ add_executable(md2_tests
   test_cli.cpp
   test_cli_docs.cpp
   test_cli_codes.cpp
+  test_catalog.cpp
   test_batch.cpp
   test_files_from.cpp
   test_compact.cpp
@@ -37,6 +38,7 @@ add_executable(md2_tests
   test_import_obj.cpp
   test_import_gltf.cpp
   test_import_fit.cpp
+  test_import_merge.cpp
   test_import_draco.cpp
 )
 # stb_image_write: test_player_folders.cpp writes JPEG skins as downloaded folders hold them.
@@ -96,6 +98,10 @@ add_test(NAME clients.blender.player
 # targets, no clips, the skin), and three.js plays their EXR the way docs/vat.md's shader does.
 set(MD2_VAT_SPECS ${MD2_CLIENT_OUT}/vat/sample.glb:0:0:1 ${MD2_CLIENT_OUT}/vat/sample_offset.glb:0:0:1
   ${MD2_CLIENT_OUT}/vat/sample_png16.glb:0:0:1)
+# md2tool catalog in Debian's chromium (puppeteer-core, file:// URLs): skipped (77) without them.
+add_test(NAME clients.chromium.catalog COMMAND node ${MD2_CLIENTS}/catalog_check.mjs ${MD2_NODE_MODULES}
+  $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/catalog-check)
+set_tests_properties(clients.chromium.catalog PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME clients.validator.vat COMMAND node ${MD2_CLIENTS}/validate.mjs ${MD2_NODE_MODULES} ${MD2_CLIENT_OUT}/vat)
 add_test(NAME clients.threejs.vat COMMAND node ${MD2_CLIENTS}/three_vat_check.mjs ${MD2_NODE_MODULES}
   ${MD2_CLIENT_OUT}/vat/sample ${MD2_CLIENT_OUT}/vat/sample_offset ${MD2_CLIENT_OUT}/vat/robot ${MD2_CLIENT_OUT}/vat/robot_weapon
@@ -126,6 +132,9 @@ set_tests_properties(clients.validator.sample clients.validator.corpus clients.v
 add_test(NAME clients.blender.md2
   COMMAND bash ${MD2_CLIENTS}/blender_md2_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_md2)
 set_tests_properties(clients.blender.md2 PROPERTIES SKIP_RETURN_CODE 77 DEPENDS clients.make_outputs)
+# Fitting to the engines: Blender's skinned column over every limit, its frames against Blender's.
+add_test(NAME clients.blender.fit
+  COMMAND bash ${MD2_CLIENTS}/blender_fit_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_fit)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

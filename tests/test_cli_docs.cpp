@@ -73,8 +73,9 @@ TEST(CliDocs, EveryFlagOfHelpIsOnItsPageAndCompleted) {
   const std::string& zsh = generated(files, "completions/_md2tool").text;
   const std::string& fish = generated(files, "completions/md2tool.fish").text;
   const md2tool::CliDoc cli = md2tool::describe_cli();
-  ASSERT_EQ(cli.commands.size(), 5u);
-  for (const std::string command : {"", "info", "convert", "bake-frames", "render-thumbnail", "make-sample"}) {
+  ASSERT_EQ(cli.commands.size(), 6u);
+  for (const std::string command :
+       {"", "info", "convert", "bake-frames", "render-thumbnail", "catalog", "make-sample"}) {
     const std::string page = command.empty() ? "docs/man/md2tool.1" : "docs/man/md2tool-" + command + ".1";
     const std::string& man = generated(files, page).text;
     std::vector<std::string> args;

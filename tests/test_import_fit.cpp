@@ -196,3 +196,38 @@ TEST(ImportFit, TooManyFramesAreRefusedNamingTheWayOut) {
   o.engines = {"yamagi"};
   EXPECT_FALSE(md2tool::check_frames(mesh, md2tool::fit_plan(o)).has_value()) << "Yamagi has no frame limit";
 }
+
+// A flat-shaded export (Blender's default for a box) splits every corner by its normal: four or
+// more copies of each position, which meshoptimizer's simplifier would lock. Fitting welds the
+// copies that share position and texcoord first, so the model still fits, the normals summed.
+TEST(ImportFit, AnExportSplitAtEveryCornerStillFits) {
+  const md2::ImportResult r = md2::import_gltf(tube_glb(), nullptr, nullptr, {});
+  ASSERT_TRUE(r.mesh);
+  const md2::ImportedMesh& welded = *r.mesh;
+  md2::ImportedMesh split;
+  split.frames.resize(welded.frames.size());
+  for (std::size_t t = 0; t < welded.indices.size(); t += 3) {
+    for (std::size_t f = 0; f < welded.frames.size(); ++f) {
+      const std::vector<glm::vec3>& p = welded.frames[f].positions;
+      const uint32_t* c = &welded.indices[t];
+      const glm::vec3 n = glm::normalize(glm::cross(p[c[1]] - p[c[0]], p[c[2]] - p[c[0]]));
+      for (int k = 0; k < 3; ++k) split.frames[f].positions.push_back(p[c[k]]), split.frames[f].normals.push_back(n);
+    }
+    for (int k = 0; k < 3; ++k) {
+      split.texcoords.push_back(welded.texcoords[welded.indices[t + k]]);
+      split.indices.push_back(static_cast<uint32_t>(split.indices.size()));
+    }
+  }
+  const md2::MeshCounts before = md2::mesh_counts(split);
+  EXPECT_EQ(before.xyz, md2::mesh_counts(welded).xyz) << "the copies weld back into the same MD2 vertices";
+  const std::vector<std::string> all = {"quake2", "yamagi", "q2pro"};
+  const md2::EngineLimits l = md2::engine_limits(all);
+  bool fits = false;
+  const md2::MeshFit f = md2::fit_mesh(split, l, fits);
+  ASSERT_TRUE(fits) << "stopped at " << md2::mesh_counts(split).tris << " triangles";
+  EXPECT_TRUE(f.changed);
+  EXPECT_LE(f.after.xyz, l.max_xyz);
+  EXPECT_GT(f.after.xyz, l.max_xyz * 9 / 10) << "as many vertices as fit, not far fewer";
+  // One copy is left of each (position, texcoord), with the sum of its copies' normals.
+  EXPECT_EQ(split.texcoords.size(), static_cast<std::size_t>(f.after.corners));
+}

@@ -263,6 +263,61 @@ TEST(ImportGltf, SkinnedMeshFollowsLinearBlendSkinning) {
   EXPECT_EQ(b.model->tris.size(), 4u);
 }
 
+// --merge-animations over the skinned scene and two more animations: "Root|bend.001" moves the
+// root (every vertex with it) while "Armature|bend" turns the arm; "wave" turns it back.
+Bytes three_animations() {
+  SkinnedScene s;
+  const std::vector<float> move{0, 0, 0, 2, 0, 0};
+  const std::size_t at = append(s.bin, move);
+  while (s.bin.size() % 4) s.bin.push_back(0);
+  s.j["buffers"][0]["byteLength"] = s.bin.size();
+  s.j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", 24}});
+  s.j["accessors"].push_back({{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  json bend = s.j["animations"][0];
+  bend["name"] = "Armature|bend";
+  json root = {{"name", "Root|bend.001"},
+               {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}},
+               {"samplers", {{{"input", 5}, {"output", 7}, {"interpolation", "LINEAR"}}}}};
+  json wave = s.j["animations"][0];
+  wave["name"] = "wave";
+  s.j["animations"] = {bend, root, wave};
+  return s.bytes();
+}
+
+TEST(ImportGltf, MergeAnimationsPlaysThePartsOfAMoveTogether) {
+  const Bytes b = three_animations();
+  md2::ImportOptions io;
+  io.scale = 1.0f;
+  io.fps = 4.0f;
+  const md2::ImportResult apart = import_bytes(b, io);
+  ASSERT_TRUE(apart.mesh);
+  ASSERT_EQ(apart.mesh->clips.size(), 3u);
+  io.merge_animations = md2::AnimationMerge::stem;
+  const md2::ImportResult stem = import_bytes(b, io);
+  ASSERT_TRUE(stem.mesh);
+  ASSERT_EQ(stem.mesh->clips.size(), 2u);
+  EXPECT_EQ(stem.mesh->clips[0].name, "bend");
+  EXPECT_EQ(stem.mesh->clips[1].name, "wave");
+  ASSERT_EQ(stem.mesh->notes.size(), 1u);
+  EXPECT_EQ(stem.mesh->notes[0].code, md2::Code::IMPORT_ANIMATIONS_MERGED);
+  EXPECT_NE(md2::message(stem.mesh->notes[0]).find("Armature|bend, Root|bend.001"), std::string::npos);
+  // The joined clip is the arm's bend with every vertex moved by the root's translation at the
+  // same time: glTF x (Quake y) from 0 to 2 over the second.
+  ASSERT_EQ(stem.mesh->clips[0].last, 4u);
+  for (uint32_t f = 0; f <= 4; ++f)
+    for (std::size_t v = 0; v < 6; ++v) {
+      const glm::vec3 want = apart.mesh->frames[f].positions[v] + glm::vec3(0, 2.0f * static_cast<float>(f) / 4, 0);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(stem.mesh->frames[f].positions[v][k], want[k], 1e-5f) << "frame " << f << " vertex " << v;
+    }
+  io.merge_animations = md2::AnimationMerge::all;
+  const md2::ImportResult all = import_bytes(b, io);
+  ASSERT_TRUE(all.mesh);
+  ASSERT_EQ(all.mesh->clips.size(), 1u);
+  EXPECT_EQ(all.mesh->clips[0].name, "Armature|bend");  // the stems differ: the first's name
+  EXPECT_EQ(all.mesh->frames.size(), 5u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Hostile input: each gets its code and no mesh, and no file is asked for.
 struct Asked {

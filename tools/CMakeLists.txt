@@ -25,6 +25,14 @@ add_library(md2cli STATIC
   md2tool/render_output.cpp
   md2tool/render_anim.cpp
   md2tool/obj_out.cpp
+  md2tool/cmd_catalog.cpp
+  md2tool/catalog_assets.cpp
+  md2tool/catalog_html.cpp
+  md2tool/catalog_index.cpp
+  md2tool/catalog_manifest.cpp
+  md2tool/catalog_model.cpp
+  md2tool/catalog_page.cpp
+  md2tool/catalog_render.cpp
 
 )
 target_include_directories(md2cli PUBLIC md2tool)

@@ -1,6 +1,11 @@
 # Builds a rigged, shape-keyed model in Blender and exports it for the glTF -> MD2 acceptance
-# test (blender_md2_check.sh):
-#   blender -b --factory-startup --python-exit-code 1 -P blender_make_rigged.py -- OUT_DIR [FRAME]
+# tests (blender_md2_check.sh, blender_fit_check.sh):
+#   blender -b --factory-startup --python-exit-code 1 -P blender_make_rigged.py -- OUT_DIR [FRAME] [FLAGS]
+# FLAGS: --big     the column cut 22 times along every edge (3,176 vertices, 6,348 triangles) with
+#                  a 1024 x 1024 texture: over every engine's limits, for the fitting test;
+#        --split   also rigged_split.glb, exported with one glTF animation per action ("bend"
+#                  for the bone, "bulge" for the shape key), as Blender does by default;
+#        --obj-seq also Blender's own OBJ animation export of frames 1..12 (seq/rs_000001.obj, ...).
 #
 # From an empty scene: a 0.5 x 0.5 x 2 m column (a subdivided box, with a UV map and an image
 # texture made here), a "bulge" shape key and a two-bone armature ("lower", "upper"; the rig
@@ -17,6 +22,9 @@
 #                       10 fps from its first key, as md2tool samples) that shows FRAME, i.e. its MD2
 #                       frame within that clip
 #   rigged.json         what was built (vertex and triangle counts, animation names, key times)
+#   blender_frames.bin  Blender's evaluated geometry at every frame 1..12: float32 [frame][vertex][xyz],
+#                       world space, glTF axes, metres (vertex order as Blender's mesh)
+#   blender_mesh.json   {"vertices", "frames": [1..12], "uvs": each vertex's distinct UVs}
 import json
 import math
 import os
@@ -32,12 +40,15 @@ if "bool" not in numpy.__dict__:
 import bmesh  # noqa: E402
 import bpy  # noqa: E402
 
-args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-if not args:
-    sys.exit("usage: blender ... -P blender_make_rigged.py -- OUT_DIR [FRAME]")
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+flags = {a for a in argv if a.startswith("--")}
+args = [a for a in argv if not a.startswith("--")]
+if not args or flags - {"--big", "--split", "--obj-seq"}:
+    sys.exit("usage: blender ... -P blender_make_rigged.py -- OUT_DIR [FRAME] [--big] [--split] [--obj-seq]")
 out_dir = os.path.abspath(args[0])
 frame_f = int(args[1]) if len(args) > 1 else 6
-FPS, FIRST, LAST = 10, 1, 11
+BIG = "--big" in flags
+FPS, FIRST, LAST, SEQ_LAST = 10, 1, 11, 12
 os.makedirs(out_dir, exist_ok=True)
 
 bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -53,22 +64,24 @@ uv_layer = bm.loops.layers.uv.new("UVMap")
 bmesh.ops.create_cube(bm, size=1.0, calc_uvs=True)
 bmesh.ops.scale(bm, vec=(0.5, 0.5, 2.0), verts=bm.verts)
 bmesh.ops.translate(bm, vec=(0.0, 0.0, 1.0), verts=bm.verts)
-bmesh.ops.subdivide_edges(bm, edges=bm.edges[:], cuts=8, use_grid_fill=True)
+bmesh.ops.subdivide_edges(bm, edges=bm.edges[:], cuts=22 if BIG else 8, use_grid_fill=True)
 mesh = bpy.data.meshes.new("column")
 bm.to_mesh(mesh)
 bm.free()
 column = bpy.data.objects.new("column", mesh)
 scene.collection.objects.link(column)
 
-# --- The texture: 64 x 64 of four colour blocks, saved beside and embedded by the exporter.
-size = 64
+# --- The texture: 64 x 64 (1024 x 1024 with --big) of four colour blocks, saved beside and
+# embedded by the exporter.
+size = 1024 if BIG else 64
 image = bpy.data.images.new("skin", size, size, alpha=False)
 blocks = [(0.8, 0.1, 0.1), (0.1, 0.6, 0.1), (0.1, 0.2, 0.8), (0.9, 0.8, 0.1)]
 pixels = numpy.zeros((size, size, 4), dtype=numpy.float32)
 for by in range(2):
     for bx in range(2):
         r, g, b = blocks[by * 2 + bx]
-        pixels[by * 32:(by + 1) * 32, bx * 32:(bx + 1) * 32] = (r, g, b, 1.0)
+        half = size // 2
+        pixels[by * half:(by + 1) * half, bx * half:(bx + 1) * half] = (r, g, b, 1.0)
 image.pixels.foreach_set(pixels.ravel())
 image.filepath_raw = os.path.join(out_dir, "skin.png")
 image.file_format = "PNG"
@@ -138,16 +151,54 @@ rig.animation_data.action.name = "bend"
 mesh.shape_keys.animation_data.action.name = "bulge"
 
 # --- Export. export_nla_strips=False asks Blender 3.4's exporter to merge every action of the
-# scene into one animation (named "Animation"); whatever it writes, rigged.json lists it.
+# scene into one animation (named "Animation"); whatever it writes, rigged.json lists it. True
+# (Blender's default) writes one animation per action: "bend" and "bulge" (rigged_split.glb).
+def export_glb(path, one_animation):
+    result = bpy.ops.export_scene.gltf(
+        filepath=path, export_format="GLB", export_animations=True, export_morph=True,
+        export_morph_normal=True, export_skins=True, export_apply=False, export_yup=True,
+        export_texcoords=True, export_normals=True, export_materials="EXPORT", export_image_format="AUTO",
+        export_frame_range=True, export_force_sampling=True, export_nla_strips=not one_animation,
+        export_current_frame=False, export_reset_pose_bones=True)
+    if "FINISHED" not in result:
+        sys.exit("glTF export of %s did not finish: %s" % (path, result))
+
+
 glb = os.path.join(out_dir, "rigged.glb")
-result = bpy.ops.export_scene.gltf(
-    filepath=glb, export_format="GLB", export_animations=True, export_morph=True,
-    export_morph_normal=True, export_skins=True, export_apply=False, export_yup=True,
-    export_texcoords=True, export_normals=True, export_materials="EXPORT", export_image_format="AUTO",
-    export_frame_range=True, export_force_sampling=True, export_nla_strips=False,
-    export_current_frame=False, export_reset_pose_bones=True)
-if "FINISHED" not in result:
-    sys.exit("glTF export did not finish: %s" % result)
+export_glb(glb, True)
+if "--split" in flags:
+    export_glb(os.path.join(out_dir, "rigged_split.glb"), False)
+
+# --- Blender's own OBJ animation export (File > Export > Wavefront OBJ, "Animation"): one
+# rs_NNNNNN.obj (and .mtl) per frame 1..12, the armature and shape key applied, Y up, -Z forward.
+if "--obj-seq" in flags:
+    os.makedirs(os.path.join(out_dir, "seq"), exist_ok=True)
+    result = bpy.ops.wm.obj_export(
+        filepath=os.path.join(out_dir, "seq", "rs.obj"), export_animation=True, start_frame=FIRST,
+        end_frame=SEQ_LAST, forward_axis="NEGATIVE_Z", up_axis="Y", apply_modifiers=True,
+        export_eval_mode="DAG_EVAL_VIEWPORT", export_selected_objects=False, export_uv=True, export_normals=True,
+        export_materials=True, path_mode="COPY")
+    if "FINISHED" not in result:
+        sys.exit("OBJ export did not finish: %s" % result)
+
+# --- Blender's evaluated geometry at every frame FIRST..SEQ_LAST (world space, glTF axes,
+# metres), and each vertex's distinct UVs: what md2_geometry_check.py compares an MD2 with.
+uv_of = [set() for _ in mesh.vertices]
+for loop, uv in zip(mesh.loops, mesh.uv_layers.active.data):
+    uv_of[loop.vertex_index].add((round(uv.uv.x, 6), round(uv.uv.y, 6)))
+dump = []
+for frame in range(FIRST, SEQ_LAST + 1):
+    scene.frame_set(frame)
+    ev = column.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    em = ev.to_mesh()
+    for v in em.vertices:
+        p = ev.matrix_world @ v.co
+        dump.extend((p.x, p.z, -p.y))
+    ev.to_mesh_clear()
+numpy.array(dump, dtype="<f4").tofile(os.path.join(out_dir, "blender_frames.bin"))
+with open(os.path.join(out_dir, "blender_mesh.json"), "w") as f:
+    json.dump({"vertices": len(mesh.vertices), "frames": list(range(FIRST, SEQ_LAST + 1)),
+               "uvs": [sorted(u) for u in uv_of]}, f)
 
 # --- Blender's own geometry at frame_f, as an OBJ in glTF axes: (x, y, z)_glTF = (x, z, -y)_Blender.
 scene.frame_set(frame_f)

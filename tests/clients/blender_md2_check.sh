@@ -11,12 +11,19 @@
 #   - `md2tool convert blender_frame.obj -o reference.md2` (Blender's geometry through the OBJ
 #     path) succeeds, and the two MD2s rendered untextured at that frame, from two views, have
 #     silhouettes whose IoU is at least 0.98, while rigged.md2's frame 0 and the frames either
-#     side of F do not (so the comparison can tell the poses apart).
+#     side of F do not (so the comparison can tell the poses apart);
+#   - every frame of rigged.md2 is Blender's evaluated geometry at that frame (all vertices,
+#     within the MD2's half step: md2_geometry_check.py match);
+#   - rigged_split.glb (Blender's default export: one animation per action, "bend" and "bulge")
+#     gives two clips, and with --merge-animations=all one that is rigged.md2's;
+#   - Blender's own OBJ animation export (seq/rs1.obj .. rs12.obj: Blender 3.4 numbers frames
+#     without padding) converts to 12 frames that are Blender's geometry at frames 1..12.
 # Exits 77 (skipped) when render-thumbnail finds no OpenGL; non-zero with a message on failure.
 set -u
 md2tool=$(readlink -f "$1")
 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+python=/usr/bin/python3  # Debian's, with python3-numpy
 min_iou=0.98
 frame_f=6
 
@@ -28,9 +35,9 @@ out=$(cd "$out" && pwd)
 cd "$out" || fail "cannot enter $out"
 
 # 1. Blender builds and exports the model, and writes its own geometry at frame F.
-blender_run "$here/blender_make_rigged.py" -- "$out" "$frame_f" >blender_make.log 2>&1 \
+blender_run "$here/blender_make_rigged.py" -- "$out" "$frame_f" --split --obj-seq >blender_make.log 2>&1 \
   || { cat blender_make.log; fail "blender_make_rigged.py failed"; }
-for f in rigged.glb rigged.json blender_frame.obj blender_frame.txt; do
+for f in rigged.glb rigged_split.glb rigged.json blender_frame.obj blender_frame.txt blender_frames.bin seq/rs1.obj seq/rs12.obj; do
   [ -s "$f" ] || { cat blender_make.log; fail "Blender wrote no $f"; }
 done
 jq -c . rigged.json
@@ -70,6 +77,22 @@ distinct=$(jq '[.frames[] | [.min, .max]] | unique | length' rigged_info.json)
 jq -e --argjson f "$frame" '(.frames[0] | [.min, .max]) != (.frames[$f] | [.min, .max])' rigged_info.json >/dev/null \
   || fail "frame $frame of rigged.md2 has frame 0's bounds: the bend does not show"
 echo "frames with distinct bounds: $distinct of $(jq .header.num_frames rigged_info.json)"
+# Every frame against Blender's own geometry (frame k is Blender frame k + 1).
+"$python" "$here/md2_geometry_check.py" match rigged.md2 "$out" 1 0.03125 || fail "rigged.md2 is not Blender's geometry"
+
+# 3b. One animation per action, as Blender exports by default: two clips, or one with
+# --merge-animations=all, the same as Blender's own merged export.
+"$md2tool" convert rigged_split.glb -o split_apart.md2 || fail "convert rigged_split.glb exited $?"
+clips=$("$md2tool" info --json split_apart.md2 | jq -c '[.clips[].name]')
+[ "$clips" = '["bend","bulge"]' ] || fail "rigged_split.glb gives clips $clips, not bend and bulge"
+"$md2tool" convert rigged_split.glb --merge-animations=all -o split.md2 2>split.err || { cat split.err; fail "convert --merge-animations=all exited $?"; }
+grep -q 'note\[IMPORT_ANIMATIONS_MERGED\]' split.err || { cat split.err; fail "no IMPORT_ANIMATIONS_MERGED note"; }
+"$python" "$here/md2_geometry_check.py" same rigged.md2 split.md2 || fail "the merged animations are not Blender's merged export"
+
+# 3c. Blender's own OBJ animation export of frames 1..12.
+"$md2tool" convert seq/rs1.obj -o seq.md2 || fail "convert seq/rs1.obj exited $?"
+"$md2tool" info --json seq.md2 | jq -e '.ok and .header.num_frames == 12' >/dev/null || fail "seq.md2 is not 12 good frames"
+"$python" "$here/md2_geometry_check.py" match seq.md2 "$out" 1 0.03125 || fail "seq.md2 is not Blender's geometry"
 
 # 4. Blender's own geometry -> MD2 through the OBJ path.
 "$md2tool" convert blender_frame.obj -o reference.md2 || fail "convert blender_frame.obj exited $?"

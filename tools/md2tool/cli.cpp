@@ -103,6 +103,7 @@ std::unique_ptr<CLI::App> make_app(AllOptions& o) {
   register_render(*app, o.render);
   register_bake(*app, o.bake);
   register_convert(*app, o.convert);
+  register_catalog(*app, o.catalog);
   register_sample(*app, o.sample);
   return app;
 }
@@ -135,6 +136,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (parsed("convert")) return run_convert(o.convert, ctx);
   if (parsed("bake-frames")) return run_bake(o.bake, ctx);
   if (parsed("render-thumbnail")) return run_render(o.render, ctx);
+  if (parsed("catalog")) return run_catalog(o.catalog, ctx);
   return kExitUsage;
 }
 

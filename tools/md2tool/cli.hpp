@@ -27,6 +27,7 @@ struct AllOptions {
   ConvertOptions convert;
   BakeOptions bake;
   RenderCmdOptions render;
+  CatalogOptions catalog;
 };
 
 // The CLI11 App that run() parses, bound to `o` (which must outlive it). The man pages and the

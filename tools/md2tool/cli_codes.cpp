@@ -47,6 +47,9 @@ constexpr std::array kCodes{
     CliCodeInfo{CliCode::PLAYER_IMAGE_SKIPPED, "PLAYER_IMAGE_SKIPPED", "note", kExitOk,
                 "an image in a player folder is not one of its skins: another format of a skin the source ports "
                 "would not show, or a picture whose aspect ratio is not the skin's (a screenshot)"},
+    CliCodeInfo{CliCode::CATALOG_NO_ANIMATION, "CATALOG_NO_ANIMATION", "warning", kExitOk,
+                "`catalog` writes no animated previews: GIF needs the OpenImageIO module md2tool-oiio.so, which cannot "
+                "be loaded; the stills and pages are written"},
 };
 
 }  // namespace

@@ -39,6 +39,7 @@ enum class CliCode {
   SKIN_UNREADABLE,
   PLAYER_MODEL_SKIPPED,
   PLAYER_IMAGE_SKIPPED,
+  CATALOG_NO_ANIMATION,
 };
 
 struct CliCodeInfo {

@@ -93,6 +93,8 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
   return one;
 }
 
+}  // namespace
+
 int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,
                  const std::vector<md2::GltfSkin>& skins, const std::optional<Weapon>& weapon, const fs::path& out_path,
                  Context& ctx) {
@@ -128,6 +130,8 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   if (ctx.verbosity > 0) report_gltf(o, input.name, out_path, out, files, ctx);
   return kExitOk;
 }
+
+namespace {
 
 bool check_frames(const ConvertOptions& o, const md2::Model& m, const std::string& file, const Context& ctx) {
   if (o.base_frame >= m.frames.size()) {
@@ -168,6 +172,10 @@ void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
       ->capture_default_str();
   c->add_option("--mesh", o.mesh,
                 "glTF input: only the meshes (or nodes) of this name; default: every mesh of the scene");
+  c->add_flag("--merge-animations{stem}", o.merge_animations,
+              "glTF input: play animations that share a name stem (Armature|walk, Face|walk; walk, walk.001) as one "
+              "clip; =all: every animation as one clip")
+      ->check(CLI::IsMember({"none", "stem", "all"}));
   c->add_option("--skin-format", o.skin_format,
                 "MD2 output: the skin file, pcx (in the palette; default) or png/tga (for source ports that load them)")
       ->check(CLI::IsMember({"pcx", "png", "tga"}));
@@ -189,6 +197,14 @@ void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
 
 // An input that goes the reverse way: its output is an .md2.
 bool reverse(const Input& in) { return !in.pak && is_import_input(in.file); }
+
+// -o X.md2 of several glTF/OBJ inputs: one MD2, the first input with the others joined to it.
+void join_inputs(InputList& list) {
+  if (list.inputs.size() < 2) return;
+  Input first = std::move(list.inputs.front());
+  first.joined.assign(std::make_move_iterator(list.inputs.begin() + 1), std::make_move_iterator(list.inputs.end()));
+  list.inputs.assign(1, std::move(first));
+}
 
 }  // namespace
 
@@ -288,12 +304,7 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
         << "--skin-path " << o.skin_path << ": not a relative file name below the game folder\n";
     return kExitUsage;
   }
-  const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
-  if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
-  if (!o.skin_path.empty() && inputs.inputs.size() > 1) {
-    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-path names one skin file: it takes one input\n";
-    return kExitUsage;
-  }
+  InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   const bool to_md2 = fs::path(o.output).extension() == ".md2";
   for (const Input& in : inputs.inputs)
     if (!o.output.empty() && reverse(in) != to_md2) {
@@ -303,6 +314,12 @@ int run_convert(const ConvertOptions& o, Context& ctx) {
                      : " is a glTF or OBJ input: its output is an .md2\n");
       return kExitUsage;
     }
+  if (to_md2) join_inputs(inputs);
+  if (!one_output(o.output, inputs.inputs.size(), ctx)) return kExitUsage;
+  if (!o.skin_path.empty() && inputs.inputs.size() > 1) {
+    report_code(ctx.err, "md2tool", CliCode::USAGE) << "--skin-path names one skin file: it takes one input\n";
+    return kExitUsage;
+  }
   return run_batch(inputs, o.batch, {.writes = true, .generic_json = true}, ctx, [&](const Input& in, Context& job) {
     if (!o.output.empty())
       return reverse(in) ? convert_to_md2(o, in, o.output, job) : convert_one(o, in, o.output, job);

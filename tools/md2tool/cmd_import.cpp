@@ -140,6 +140,9 @@ md2::ImportOptions import_options(const ConvertOptions& o) {
   io.fps = o.fps;
   io.sample = o.sample == "keys" ? md2::SampleMode::keys : md2::SampleMode::fps;
   io.mesh = o.mesh;
+  io.merge_animations = o.merge_animations == "all"    ? md2::AnimationMerge::all
+                        : o.merge_animations == "stem" ? md2::AnimationMerge::stem
+                                                       : md2::AnimationMerge::none;
   return io;
 }
 
@@ -154,6 +157,38 @@ void report(const std::string& name, const fs::path& out, const md2::Model& m, c
           << '\n';
 }
 
+// A part's clip name when it has one clip: a glTF file's stem (idle.glb -> idle); an OBJ
+// sequence's own name (its files' stem less _NNNN) already is.
+std::string part_stem(const Input& in) { return in.file.extension() == ".obj" ? "" : in.file.stem().string(); }
+
+// -o X.md2 of several inputs: the files joined to the first read one by one, each one's
+// diagnostics reported under its own name, then merged (one mesh, their clips in order). False
+// when a part could not be read or imported, or the parts are not one mesh.
+bool join_parts(const ConvertOptions& o, const Input& input, const md2::ImportOptions& io, ImportSource& src,
+                Context& ctx) {
+  if (input.joined.empty() || !src.result.mesh) return true;
+  std::vector<md2::ImportPart> parts;
+  parts.push_back({std::move(*src.result.mesh), input.name, part_stem(input)});
+  src.result.mesh.reset();
+  for (const Input& in : input.joined) {
+    ImportSource more = read_import(in.file, io);
+    src.bytes_in += more.bytes_in;
+    src.files.insert(src.files.end(), more.files.begin(), more.files.end());
+    if (!more.read_error.empty()) {
+      report_code(ctx.err, in.name, CliCode::IO_READ) << more.read_error << '\n';
+      return false;
+    }
+    promote(more.result.diagnostics, o.strict);
+    report_diagnostics(ctx, in.name, more.result.diagnostics);
+    if (!more.result.mesh || has_error(more.result.diagnostics)) return false;
+    parts.push_back({std::move(*more.result.mesh), in.name, part_stem(in)});
+  }
+  md2::ImportResult merged = md2::merge_imports(std::move(parts));
+  src.result.mesh = std::move(merged.mesh);
+  src.result.diagnostics.insert(src.result.diagnostics.end(), merged.diagnostics.begin(), merged.diagnostics.end());
+  return true;
+}
+
 }  // namespace
 
 bool valid_skin_size(const std::string& s) {
@@ -162,12 +197,15 @@ bool valid_skin_size(const std::string& s) {
 }
 
 int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& out, Context& ctx) {
-  ImportSource src = read_import(input.file, import_options(o));
-  if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
+  const md2::ImportOptions io = import_options(o);
+  ImportSource src = read_import(input.file, io);
   if (!src.read_error.empty()) {
     report_code(ctx.err, input.name, CliCode::IO_READ) << src.read_error << '\n';
     return kExitBadInput;
   }
+  const bool joined = join_parts(o, input, io, src, ctx);
+  if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
+  if (!joined) return kExitBadInput;
   // The one palette resolver the MD2 direction uses (resolve.cpp): --palette, then the game
   // folder's colormap.pcx, in its PAKs too.
   const GameDir game = o.game_dir.empty() ? GameDir{} : find_game_dir(input, md2::Model{}, o.game_dir, ctx);

@@ -15,6 +15,7 @@
 #include "parts.hpp"
 #include "render_anim.hpp"
 #include "render_output.hpp"
+#include "render_prepare.hpp"
 #include "render_scene.hpp"
 
 namespace md2tool {
@@ -62,6 +63,8 @@ uint32_t sheet_columns(uint32_t asked, std::size_t cells) {
   return asked ? asked : static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
 }
 
+}  // namespace
+
 // A sheet of the frames first..last, or with --variants of every skin at one pose.
 md2::RgbaImage draw_sheet(md2::Renderer& r, const RenderCmdOptions& o, const Scene& s, uint32_t first, uint32_t last,
                           const md2::BakeSample& pose, const md2::RgbaImage* skin, const md2::RenderOptions& ro) {
@@ -77,6 +80,8 @@ md2::RgbaImage draw_sheet(md2::Renderer& r, const RenderCmdOptions& o, const Sce
   }
   return md2::contact_sheet(cells, sheet_columns(o.columns, cells.size()), labels, background_bytes(ro));
 }
+
+namespace {
 
 // The skins as images, in variant order; `pick` is the one drawn (--variant, else the default).
 bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std::vector<md2::GltfSkin>& skins,
@@ -98,30 +103,6 @@ bool decode_skins(const RenderCmdOptions& o, const std::string& file, const std:
   if (pick >= out.size()) pick = 0;
   return true;
 }
-
-// One GL context for the batch, made on the first input that gets that far; the worker
-// threads share it (md2::Renderer serialises draws).
-struct SharedRenderer {
-  std::mutex mu;
-  std::unique_ptr<md2::Renderer> renderer;
-  bool failed = false;  // said once
-
-  md2::Renderer* get(const Context& job) {
-    std::lock_guard lock(mu);
-    if (failed) return nullptr;
-    if (!renderer) {
-      std::string why;
-      renderer = md2::Renderer::create(why);
-      if (!renderer) {
-        failed = true;
-        report_code(job.err, "md2tool", CliCode::GL_UNAVAILABLE) << "cannot render: " << why << '\n';
-        return nullptr;  // nothing was written, and no later input can be
-      }
-      if (job.verbosity > 0) job.err << "md2tool: rendering with " << renderer->description() << '\n';
-    }
-    return renderer.get();
-  }
-};
 
 int check_render_args(const RenderCmdOptions& o, const md2::Model& m, const std::vector<md2::Clip>& clips,
                       const std::string& file, const md2::Clip*& clip, const Context& job) {
@@ -149,15 +130,7 @@ std::vector<md2::Clip> animated_clips(const RenderCmdOptions& o, const std::vect
   return {clips.front()};
 }
 
-// Everything an input's previews need before drawing: the model, its clips, skins and weapon.
-struct Prepared {
-  Loaded loaded;
-  std::vector<md2::Clip> clips;
-  const md2::Clip* clip = nullptr;
-  std::optional<Weapon> weapon;
-  Scene scene;
-  std::size_t pick = 0;
-};
+}  // namespace
 
 int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input& input, Context& job, Prepared& p) {
   p.loaded = load_md2(input, o.strict, job);
@@ -175,9 +148,12 @@ int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input
     return s;
   p.scene = Scene{&m, p.weapon ? &p.weapon->model() : nullptr, {}, {}, {}, {}};
   if (!decode_skins(o, input.name, skins, job, p.scene.skins, p.scene.skin_names, p.pick)) return kExitUsage;
+  p.skins = std::move(skins);
   if (p.weapon && !p.weapon->skins.empty()) p.scene.weapon_skin = md2::decode_image(p.weapon->skins[0].png).image;
   return kExitOk;
 }
+
+namespace {
 
 int render_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
                      Prepared& p, const md2::RgbaImage* skin, const Input& input, Context& job) {

@@ -179,12 +179,19 @@ struct ConvertOptions {
   bool no_fit = false;
   std::vector<std::string> engines = {"quake2", "yamagi", "q2pro"};
   uint32_t max_triangles = 0, max_vertices = 0;  // tighter targets; 0: the engines' own
+  std::string merge_animations = "none";         // glTF input: none, stem, all
 };
 CLI::App* register_convert(CLI::App& app, ConvertOptions& o);
 int run_convert(const ConvertOptions& o, Context& ctx);
 // One glTF or OBJ input to an MD2 (and its skin) at `out`; an exit code.
 int convert_to_md2(const ConvertOptions& o, const Input& input, const std::filesystem::path& out, Context& ctx);
 bool valid_skin_size(const std::string& s);  // empty or WxH within the image limits
+// An MD2 (and a player's weapon) with its clips and skins to a .glb or .gltf at `out_path`, as
+// convert writes it (catalog calls it too); an exit code.
+struct Weapon;
+int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,
+                 const std::vector<md2::GltfSkin>& skins, const std::optional<Weapon>& weapon,
+                 const std::filesystem::path& out_path, Context& ctx);
 
 // ---- md2tool bake-frames
 struct BakeOptions {
@@ -247,6 +254,24 @@ struct RenderCmdOptions {
 };
 CLI::App* register_render(CLI::App& app, RenderCmdOptions& o);
 int run_render(const RenderCmdOptions& o, Context& ctx);
+
+// ---- md2tool catalog (cmd_catalog.cpp, catalog_*.cpp)
+struct CatalogOptions {
+  BatchOptions batch;
+  std::vector<std::string> files;
+  std::string output;        // -o SITE: the folder the site is written in
+  uint32_t size = 256;       // the still's side in pixels (the index shows it at 64)
+  uint32_t anim_size = 160;  // the animated preview's side
+  bool no_animation = false;
+  std::string compress = "none";  // the .glb: none or meshopt
+  std::string clips = "auto";
+  std::string game_dir;
+  std::string palette;
+  bool strict = false;
+  bool force = false;  // redraw and reconvert every model, whatever the manifest says
+};
+CLI::App* register_catalog(CLI::App& app, CatalogOptions& o);
+int run_catalog(const CatalogOptions& o, Context& ctx);
 
 // ---- md2tool make-sample
 struct SampleOptions {

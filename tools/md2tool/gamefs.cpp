@@ -171,7 +171,9 @@ ReadResult read_ref(const FileRef& f, uint64_t max_bytes) {
   return read_file(f.path, max_bytes);
 }
 
-Input input_of(const FileRef& f, const fs::path& rel) { return {f.shown, f.path, f.pak, f.entry, rel, false, nullptr}; }
+Input input_of(const FileRef& f, const fs::path& rel) {
+  return {f.shown, f.path, f.pak, f.entry, rel, false, nullptr, {}};
+}
 
 FileRef disk_ref(const fs::path& p) { return {p.string(), p, nullptr, nullptr}; }
 FileRef pak_ref(const std::shared_ptr<const PakArchive>& pak, const md2::PakEntry& e) {

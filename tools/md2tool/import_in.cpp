@@ -55,12 +55,14 @@ bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& byt
   return true;
 }
 
-// x_0000.obj -> x_0001.obj (same width), or "" when the name carries no frame number.
+// x_0000.obj -> x_0001.obj (the same width), x_000009.obj -> x_000010.obj (Blender 3.5 on),
+// x9.obj -> x10.obj (Blender 3.4 writes its frames unpadded, with no separator), or "" when the
+// name carries no frame number (or is nothing but one).
 std::string next_in_sequence(const std::string& name) {
   const std::size_t dot = name.rfind('.');
   std::size_t i = dot;
   while (i > 0 && std::isdigit(static_cast<unsigned char>(name[i - 1]))) --i;
-  if (dot == std::string::npos || i == dot || i == 0 || name[i - 1] != '_') return {};
+  if (dot == std::string::npos || i == dot || i == 0) return {};
   const std::string digits = name.substr(i, dot - i);
   if (digits.size() > 9) return {};
   std::string next = std::to_string(std::stoull(digits) + 1);

@@ -83,7 +83,7 @@ struct Collector {
     for (const md2::PakEntry& e : pak->index.entries) {
       if (!ends_with(e.name, ".md2") && entry_magic(*pak, e) != "IDP2") continue;
       list.inputs.push_back(
-          {shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
+          {shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr, {}});
     }
   }
 
@@ -96,8 +96,14 @@ struct Collector {
     const std::size_t before = list.inputs.size();
     for (const md2::PakEntry& e : pak->index.entries)
       if (lower(e.name).starts_with(below) && (ends_with(e.name, ".md2") || entry_magic(*pak, e) == "IDP2"))
-        list.inputs.push_back(
-            {shown + ":" + e.name, pak->path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr});
+        list.inputs.push_back({shown + ":" + e.name,
+                               pak->path,
+                               pak,
+                               &e,
+                               prefix / fs::path(e.name).replace_extension(),
+                               true,
+                               nullptr,
+                               {}});
     list.batch = list.batch || list.inputs.size() > before + 1;
     return list.inputs.size() > before;
   }
@@ -133,7 +139,7 @@ struct Collector {
       if (m == "PACK" || (m.empty() && ends_with(name, ".pak"))) {
         add_pak(p, p.string(), rel.parent_path());
       } else if (m == "IDP2" || ends_with(name, ".md2")) {
-        list.inputs.push_back({p.string(), p, nullptr, nullptr, fs::path(rel).replace_extension(), true, nullptr});
+        list.inputs.push_back({p.string(), p, nullptr, nullptr, fs::path(rel).replace_extension(), true, nullptr, {}});
       }
     }
   }
@@ -147,7 +153,7 @@ struct Collector {
         return;
       }
       if (const std::optional<fs::path> rel = file_rel(arg, arg))
-        list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
+        list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}});
       return;
     }
     // ARCHIVE:ENTRY: the longest prefix before a ':' that is an existing file.
@@ -166,13 +172,19 @@ struct Collector {
         print_diagnostics(ctx.err, archive, {d});
         return fail(arg, kExitBadInput);
       }
-      list.inputs.push_back(
-          {archive + ":" + e->name, archive, pak, e, *prefix / fs::path(e->name).replace_extension(), false, nullptr});
+      list.inputs.push_back({archive + ":" + e->name,
+                             archive,
+                             pak,
+                             e,
+                             *prefix / fs::path(e->name).replace_extension(),
+                             false,
+                             nullptr,
+                             {}});
       return;
     }
     // Not there at all: kept, so the command reports error[IO_READ] for it in its place.
     if (const std::optional<fs::path> rel = file_rel(arg, arg))
-      list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr});
+      list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}});
   }
 };
 

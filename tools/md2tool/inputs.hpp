@@ -40,6 +40,9 @@ struct Input {
   bool listed = false;  // found by listing a folder or an archive (not named as an argument)
   // Set for a player's body (players/NAME/tris.md2): its weapon and skins come with it.
   std::shared_ptr<const PlayerFolder> player;
+  // convert -o X.md2 of several glTF/OBJ files: the inputs after this one, whose animations
+  // follow its own in one MD2 (md2::merge_imports).
+  std::vector<Input> joined;
 };
 
 struct InputList {

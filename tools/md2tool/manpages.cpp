@@ -53,6 +53,8 @@ constexpr Example kExamples[] = {
      "One cell per skin of a player:", "md2tool render-thumbnail players/male --sheet --variants -o skins.png"},
     {"render-thumbnail", "From another angle, on a transparent background:",
      "md2tool render-thumbnail tris.md2 --yaw 45 --pitch 20 --background transparent -o tank.png"},
+    {"catalog", "A browsable site of a mod's models and an archive's, opened from the disk:",
+     "md2tool catalog -r mymod/models mymod/players baseq2/pak0.pak -o site -j 2"},
     {"make-sample", "The sample model (sample.md2 and skin.pcx) in demo/:", "md2tool make-sample -o demo"},
     {"make-sample", "A player folder, converted with its weapon and skins:",
      "md2tool make-sample --player -o demo\nmd2tool convert demo/players/robot -o robot.glb"},

@@ -135,6 +135,8 @@ enum class Code : uint16_t {
   IMPORT_FIT_SKIN,
   IMPORT_FIT_MESH,
   IMPORT_FIT_FRAMES,
+  IMPORT_RIG_MISMATCH,
+  IMPORT_ANIMATIONS_MERGED,
 };
 
 struct CodeInfo {
@@ -569,7 +571,15 @@ struct ImportResult {
   std::vector<Diagnostic> diagnostics;
 };
 
+// Vertices x frames of one import (~400 MB of float frames; the largest corpus model is 0.4 M):
+// more is IMPORT_OVER_LIMIT before the frames are built, for one file and for parts merged.
+inline constexpr uint64_t kMaxImportVertexFrames = uint64_t{1} << 24;
+
 enum class SampleMode : uint8_t { fps, keys };
+// How glTF animations become clips: each its own; those sharing a name stem played together
+// (the name after its last '|', less a trailing Blender copy number ".001": "Armature|walk"
+// and "Face|walk", "walk" and "walk.001"); or all of them as one clip.
+enum class AnimationMerge : uint8_t { none, stem, all };
 struct ImportOptions {
   float scale = 1.0f / 32.0f;           // metres per Quake unit, as convert writes: positions / scale
   float fps = 10.0f;                    // samples per second of each animation (SampleMode::fps)
@@ -577,6 +587,7 @@ struct ImportOptions {
   std::string mesh{};                   // only nodes whose mesh (or node) has this name; empty: every mesh
   uint32_t max_frames = 1u << 16;       // more samples than this in all: IMPORT_OVER_LIMIT
   uint64_t max_vertices = 1u << 20;     // source vertices over all primitives
+  AnimationMerge merge_animations = AnimationMerge::none;
 };
 
 // An OBJ sequence, one text a frame in order (v, vt, vn, f; faces fanned into triangles): every
@@ -586,6 +597,19 @@ struct ImportOptions {
 // frame, at options.fps, named after names[0] without its _NNNN and extension.
 ImportResult import_obj_sequence(std::span<const std::string_view> frames, std::span<const std::string_view> names,
                                  const ImportOptions& options);
+
+// Several imports of one mesh (one glTF file per move, as Mixamo and Blender's per-action
+// exports give them) as one: every part must have the first's vertices, triangles and
+// texcoords (IMPORT_RIG_MISMATCH naming the part and what differs, else); their frames follow
+// one another, each part's clips moved by the frames before it. A part with a single clip gets
+// its `stem` as the clip's name (idle.glb, walk.glb -> idle, walk); a part with several keeps
+// their names. The texture and the notes are the first part's (notes of every part are kept).
+struct ImportPart {
+  ImportedMesh mesh;
+  std::string name;  // in messages (the file)
+  std::string stem;  // the name of its clip when it has one
+};
+ImportResult merge_imports(std::vector<ImportPart> parts);
 
 struct BuildOptions {
   int32_t skin_width = 256, skin_height = 256;  // st = texcoord * size, rounded

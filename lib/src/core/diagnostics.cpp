@@ -149,9 +149,14 @@ constexpr CodeInfo kTable[] = {
      "--max-triangles and --max-vertices fit tighter"},
     {Code::IMPORT_FIT_FRAMES, "IMPORT_FIT_FRAMES", error, "{0} frames are over {1}",
      "refused (no frame is dropped): sample fewer with --fps, or choose the ranges with a clips file"},
+    {Code::IMPORT_RIG_MISMATCH, "IMPORT_RIG_MISMATCH", error, "{0}: {1} differs from {2}'s",
+     "refused: the files joined into one MD2 must hold one mesh (the same vertices, triangles and texcoords); "
+     "only their animations may differ"},
+    {Code::IMPORT_ANIMATIONS_MERGED, "IMPORT_ANIMATIONS_MERGED", note, "{0} animations play together as clip {1}: {2}",
+     "--merge-animations: their channels are sampled at the same times, from the first key of any to the last"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_FIT_FRAMES) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ANIMATIONS_MERGED) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

@@ -218,6 +218,30 @@ void compact(ImportedMesh& m) {
   for (FloatFrame& f : m.frames) pick(f.positions), pick(f.normals);
 }
 
+// One vertex per distinct (welded position, texcoord), the corners build_model lays out: a
+// flat-shaded export splits every corner by its normal, and the simplifier locks a vertex with
+// more than two such copies, so it would stop long before the target. Each representative's
+// normals become the sum of its copies' (build_model sums them per MD2 vertex anyway). The
+// copies are then dropped (compact): meshoptimizer counts every vertex at a position, used or
+// not, as one of its copies.
+void weld_corners(ImportedMesh& m) {
+  uint32_t count = 0;
+  const std::vector<uint32_t> xyz = detail::weld_positions(m, m.indices, count);
+  const std::vector<uint32_t> used = used_vertices(m.indices, m.texcoords.size());
+  std::map<std::tuple<uint32_t, float, float>, uint32_t> first;
+  std::vector<uint32_t> to(m.texcoords.size(), 0);
+  for (const uint32_t v : used)
+    to[v] = first.emplace(std::tuple{xyz[v], m.texcoords[v].x, m.texcoords[v].y}, v).first->second;
+  for (uint32_t& i : m.indices) i = to[i];
+  for (FloatFrame& f : m.frames) {
+    if (f.normals.size() != m.texcoords.size()) continue;
+    std::vector<glm::vec3> sum(f.normals.size(), glm::vec3(0.0f));
+    for (const uint32_t v : used) sum[to[v]] += f.normals[v];
+    for (const uint32_t v : used)
+      if (to[v] == v) f.normals[v] = sum[v];
+  }
+}
+
 float size_of(const ImportedMesh& m) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const FloatFrame& f : m.frames)
@@ -235,6 +259,8 @@ MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits) {
   fit.model_size = size_of(mesh);
   fits = within(fit.before, limits);
   if (fits || mesh.frames.empty() || mesh.indices.empty()) return fit;
+  weld_corners(mesh);
+  compact(mesh);  // the simplifier locks a position that unused copies share too
   std::vector<uint32_t> best;
   float best_error = INFINITY;
   for (const std::size_t f : candidate_frames(mesh)) {

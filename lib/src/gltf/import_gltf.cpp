@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxDataUri = uint64_t{512} << 20;
-constexpr uint64_t kMaxVertexFrames = uint64_t{1} << 24;  // ~400 MB of frames: Boss1 is 0.4 M
+constexpr uint64_t kMaxVertexFrames = kMaxImportVertexFrames;
 
 struct Glb {
   std::string json;
@@ -291,31 +291,41 @@ bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, cons
   return true;
 }
 
-// Clips from the animations (each sampled), or the rest pose as one frame.
+// One clip's frames: its samples, bounded by the frame and vertex-frame limits.
+bool sample_clip(const tinygltf::Model& m, const Scene& s, const Pose& rest, const Animation& anim,
+                 const ImportOptions& o, ImportedMesh& out, Failure& fail) {
+  bool loops = false;
+  const std::vector<float> times = sample_times(anim, o, loops);
+  if (out.frames.size() + times.size() > o.max_frames)
+    return fail = {Code::IMPORT_OVER_LIMIT,
+                   0,
+                   {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}},
+           false;
+  const uint64_t vertex_frames = (out.frames.size() + times.size()) * uint64_t{s.texcoords.size()};
+  if (vertex_frames > kMaxVertexFrames)
+    return fail = {Code::IMPORT_OVER_LIMIT,
+                   0,
+                   {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}},
+           false;
+  const auto first = static_cast<uint32_t>(out.frames.size());
+  for (const float t : times) out.frames.push_back(evaluate(m, s, pose_at(anim, rest, t), o.scale));
+  out.clips.push_back({anim.name, first, static_cast<uint32_t>(out.frames.size() - 1), o.fps, loops});
+  return true;
+}
+
+// Clips from the animations (grouped by --merge-animations, each sampled), or the rest pose as
+// one frame.
 bool sample_clips(const tinygltf::Model& m, const Accessors& acc, const Scene& s, const ImportOptions& o,
                   ImportedMesh& out, Failure& fail) {
   const Pose rest = rest_pose(m);
+  std::vector<Animation> anims;
   for (std::size_t a = 0; a < m.animations.size(); ++a) {
     Animation anim;
     if (!read_animation(m, acc, static_cast<int>(a), anim, fail)) return false;
-    if (anim.channels.empty()) continue;
-    bool loops = false;
-    const std::vector<float> times = sample_times(anim, o, loops);
-    if (out.frames.size() + times.size() > o.max_frames)
-      return fail = {Code::IMPORT_OVER_LIMIT,
-                     0,
-                     {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}},
-             false;
-    const uint64_t vertex_frames = (out.frames.size() + times.size()) * uint64_t{s.texcoords.size()};
-    if (vertex_frames > kMaxVertexFrames)
-      return fail = {Code::IMPORT_OVER_LIMIT,
-                     0,
-                     {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}},
-             false;
-    const auto first = static_cast<uint32_t>(out.frames.size());
-    for (const float t : times) out.frames.push_back(evaluate(m, s, pose_at(anim, rest, t), o.scale));
-    out.clips.push_back({anim.name, first, static_cast<uint32_t>(out.frames.size() - 1), o.fps, loops});
+    if (!anim.channels.empty()) anims.push_back(std::move(anim));
   }
+  for (const Animation& anim : group_animations(std::move(anims), o.merge_animations, out.notes))
+    if (!sample_clip(m, s, rest, anim, o, out, fail)) return false;
   if (out.frames.empty()) {
     out.frames.push_back(evaluate(m, s, rest, o.scale));
     out.clips.push_back({"frame", 0, 0, o.fps, true});

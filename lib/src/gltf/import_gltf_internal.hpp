@@ -134,5 +134,12 @@ Pose pose_at(const Animation& a, const Pose& rest, float t);
 // The sample times: start + k / fps up to the last key, or the keys; the last dropped when
 // every channel there equals its value at the first (a looping animation's closing key).
 std::vector<float> sample_times(const Animation& a, const ImportOptions& o, bool& closed);
+// --merge-animations: "Armature|walk.001" -> "walk" (after the last '|', less a ".NNN" copy number).
+std::string animation_stem(const std::string& name);
+// The animations grouped by options.merge_animations, each group one Animation holding every
+// channel of its members (in order), from the first key of any to the last; `merged` gets the
+// note of each group of more than one.
+std::vector<Animation> group_animations(std::vector<Animation> anims, AnimationMerge mode,
+                                        std::vector<Diagnostic>& merged);
 
 }  // namespace md2::gltfin

@@ -1,0 +1,193 @@
+// md2tool catalog in a real browser: builds a catalog of the sample, the sample player, a broken
+// MD2 and a small PAK holding a model whose names are markup, then opens index.html and model
+// pages in Debian's chromium through puppeteer-core (file:// URLs, no server) and checks from
+// the page itself: images decoded, no console error, one row per model with its verdicts,
+// sorting and filtering, every link and source resolves to a file that exists, hostile names
+// shown as text and never run, the readme shown.
+//   node catalog_check.mjs NODE_MODULES MD2TOOL WORKDIR
+// Exits 77 (skipped) when puppeteer-core or chromium is missing.
+import fs from 'node:fs';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+import { execFileSync } from 'node:child_process';
+import { pathToFileURL, fileURLToPath } from 'node:url';
+
+const [nodeModules, md2toolArg, work] = process.argv.slice(2);
+const md2tool = path.resolve(md2toolArg);
+const chromium = '/usr/bin/chromium';
+let puppeteer;
+try {
+  puppeteer = createRequire(path.join(path.resolve(nodeModules), 'x.js'))('puppeteer-core');
+} catch (e) {
+  console.log(`skipped: no puppeteer-core in ${nodeModules} (make npm)`);
+  process.exit(77);
+}
+if (!fs.existsSync(chromium)) {
+  console.log(`skipped: no ${chromium} (apt-get install chromium)`);
+  process.exit(77);
+}
+
+let failed = 0, passed = 0;
+function check(ok, what) {
+  if (ok) passed++;
+  else failed++, console.log(`FAIL: ${what}`);
+}
+
+// ---- the inputs
+fs.rmSync(work, { recursive: true, force: true });
+fs.mkdirSync(work, { recursive: true });
+const run = (...args) => execFileSync(md2tool, args, { cwd: work, stdio: ['ignore', 'pipe', 'pipe'] });
+run('make-sample', '-q', '-o', 's');
+run('make-sample', '--player', '-q', '-o', 'p');
+fs.writeFileSync(path.join(work, 's/sample.txt'), 'Author: <b>Someone</b> & co.\nLicence: free\n');
+const sample = fs.readFileSync(path.join(work, 's/sample.md2'));
+fs.writeFileSync(path.join(work, 'broken.md2'), sample.subarray(0, 100));
+// The sample with a skin name and a frame name that are markup and paths.
+const hostile = Buffer.from(sample);
+const skinName = `../../<script>alert(1)</script>"'.pcx`;
+const frameName = `<script>'"../x`;
+hostile.fill(0, hostile.readInt32LE(44), hostile.readInt32LE(44) + 64);
+hostile.write(skinName, hostile.readInt32LE(44), 'latin1');
+hostile.fill(0, hostile.readInt32LE(56) + 24, hostile.readInt32LE(56) + 40);
+hostile.write(frameName, hostile.readInt32LE(56) + 24, 'latin1');
+function pak(files) {
+  const parts = [Buffer.alloc(12)];
+  let at = 12;
+  const dir = [];
+  for (const [name, data] of files) {
+    const rec = Buffer.alloc(64);
+    rec.write(name, 0, 'latin1');
+    rec.writeInt32LE(at, 56);
+    rec.writeInt32LE(data.length, 60);
+    dir.push(rec);
+    parts.push(data);
+    at += data.length;
+  }
+  parts[0].write('PACK', 0, 'latin1');
+  parts[0].writeInt32LE(at, 4);
+  parts[0].writeInt32LE(dir.length * 64, 8);
+  return Buffer.concat([...parts, ...dir]);
+}
+fs.writeFileSync(path.join(work, 'mod.pak'), pak([['models/<b>x\'/tris.md2', hostile], ['models/plain/tris.md2', sample]]));
+const before = fs.readdirSync(work).sort();
+try {
+  run('catalog', '-q', '-j', '2', '-o', 'site', 's/sample.md2', 'p/players/robot', 'broken.md2', 'mod.pak');
+} catch (e) {
+  console.log(`FAIL: md2tool catalog: ${e.stderr}`);
+  process.exit(1);
+}
+check(JSON.stringify(fs.readdirSync(work).sort()) === JSON.stringify([...before, 'site'].sort()),
+      'catalog wrote only site/');
+const site = path.join(work, 'site');
+
+// ---- the browser
+const browser = await puppeteer.launch({ executablePath: chromium, headless: true,
+                                         args: ['--no-sandbox', '--headless=new', '--disable-gpu-sandbox'] });
+async function open(file) {
+  const page = await browser.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  page.on('dialog', async (d) => { problems.push(`a dialog ran: ${d.message()}`); await d.dismiss(); });
+  await page.setViewport({ width: 1200, height: 900 });
+  await page.goto(pathToFileURL(path.join(site, file)).href, { waitUntil: 'load' });
+  // Lazy images load once scrolled into view.
+  await page.evaluate(async () => {
+    for (const img of document.images) img.scrollIntoView();
+    await Promise.all(Array.from(document.images).map((i) => i.decode().catch(() => {})));
+  });
+  return { page, problems };
+}
+
+async function common(page, problems, file) {
+  const imgs = await page.$$eval('img', (l) => l.map((i) => ({ src: i.src, w: i.naturalWidth, lazy: i.loading })));
+  for (const i of imgs) {
+    check(i.w > 0, `${file}: ${i.src} decoded`);
+    check(i.lazy === 'lazy', `${file}: ${i.src} loading=lazy`);
+  }
+  const links = await page.$$eval('a[href], img[src], link[href], script[src]',
+                                  (l) => l.map((e) => e.href || e.src));
+  for (const u of links) {
+    if (u.startsWith('data:')) continue;
+    const ok = u.startsWith('file:') && fs.existsSync(fileURLToPath(u.split('#')[0]));
+    check(ok && fileURLToPath(u).startsWith(site + path.sep), `${file}: link ${u} is a file inside the site`);
+  }
+  const scripts = await page.$$eval('script', (l) => l.map((s) => s.src));
+  check(scripts.length === 1 && scripts[0].endsWith('/catalog.js'), `${file}: only the site's script (${scripts})`);
+  check(problems.length === 0, `${file}: ${problems.join('; ')}`);
+  return imgs.length;
+}
+
+// The index.
+{
+  const { page, problems } = await open('index.html');
+  const rows = () => page.$$eval('#models tbody tr', (l) => l.filter((r) => !r.hidden).map((r) => ({
+    name: r.querySelector('.name a').textContent, severity: r.dataset.severity,
+    tris: Number(r.cells[4].dataset.v),
+    verdicts: Array.from(r.querySelectorAll('td.verdict')).map((c) => c.textContent) })));
+  const all = await rows();
+  check(all.length === 5, `5 rows, not ${all.length}`);
+  const by = Object.fromEntries(all.map((r) => [r.name, r]));
+  for (const n of ['s/sample.md2', 'p/players/robot/tris.md2', 'mod.pak:models/plain/tris.md2'])
+    check(by[n] && by[n].severity === 'clean' && by[n].verdicts.join() === 'loads,loads,loads', `${n}: clean, loads everywhere (${JSON.stringify(by[n])})`);
+  check(by['broken.md2'] && by['broken.md2'].severity === 'error', 'broken.md2: an error row');
+  check(by['broken.md2'] && by['broken.md2'].verdicts.every((v) => v !== 'loads'), 'broken.md2: no engine loads it');
+  check(by[`mod.pak:models/<b>x'/tris.md2`] !== undefined, 'the hostile entry name is shown as text');
+  const summary = await page.$eval('#summary', (e) => e.textContent);
+  check(summary.startsWith('5 models;') && summary.includes('1 with errors'), `summary: ${summary}`);
+  const images = await common(page, problems, 'index.html');
+  check(images === 4, `4 thumbnails on the index, not ${images}`);
+  // Sorting: by name, then the other way; by severity puts the error first.
+  const initial = all.map((r) => r.name);
+  const nameHead = (await page.$$('#models thead th'))[1];
+  await nameHead.click();
+  const up = (await rows()).map((r) => r.name);
+  const expected = [...initial].sort((a, b) => (a.toLowerCase() < b.toLowerCase() ? -1 : 1));
+  check(JSON.stringify(up) === JSON.stringify(expected) && JSON.stringify(up) !== JSON.stringify(initial),
+        `sorted by name: ${up}`);
+  await nameHead.click();
+  const down = (await rows()).map((r) => r.name);
+  check(JSON.stringify(down) === JSON.stringify([...expected].reverse()), `sorted down: ${down}`);
+  const sevHead = (await page.$$('#models thead th'))[10];
+  await sevHead.click();
+  check((await rows())[0].name === 'broken.md2', 'sorted by severity: the error first');
+  // Filtering: by text, by severity, by engine.
+  await page.type('#filter', 'broken');
+  check((await rows()).map((r) => r.name).join() === 'broken.md2', 'filter "broken": one row');
+  await page.$eval('#filter', (e) => { e.value = 'mod.pak'; e.dispatchEvent(new Event('input')); });
+  check((await rows()).length === 2, 'filter "mod.pak": two rows');
+  await page.$eval('#filter', (e) => { e.value = ''; e.dispatchEvent(new Event('input')); });
+  await page.select('#severity', 'error');
+  check((await rows()).map((r) => r.name).join() === 'broken.md2', 'severity error: one row');
+  await page.select('#severity', '');
+  await page.select('#engine', '0:1');
+  check((await rows()).length === 4, 'quake2 loads: four rows');
+  await page.select('#engine', '0:0');
+  check((await rows()).map((r) => r.name).join() === 'broken.md2', 'quake2 does not: the broken one');
+  check((await page.$eval('#shown', (e) => e.textContent)) === '1 of 5 shown', 'the count of rows shown');
+  await page.close();
+}
+
+// Model pages: every one opens cleanly; the sample's shows its readme, the hostile one its names.
+for (const file of fs.readdirSync(path.join(site, 'm')).filter((f) => f.endsWith('.html'))) {
+  const { page, problems } = await open(`m/${file}`);
+  await common(page, problems, file);
+  const text = await page.evaluate(() => document.body.innerText);
+  if (file.startsWith('s_sample')) {
+    check(text.includes('Author: <b>Someone</b> & co.'), `${file}: the readme shown as text`);
+    check((await page.$$('#readme b')).length === 0, `${file}: the readme's markup is not markup`);
+    check(text.includes('every clip'), `${file}: the animated preview`);
+  }
+  if (file.includes('_b_x_')) {
+    check(text.includes(skinName), `${file}: the skin name shown as text`);
+    check(text.includes(frameName), `${file}: the frame name shown as text`);
+  }
+  if (file.startsWith('p_players_robot')) check((await page.$$('img.sheet')).length === 1, `${file}: the variants sheet`);
+  await page.close();
+}
+await browser.close();
+const outside = fs.readdirSync(work).sort();
+check(JSON.stringify(outside) === JSON.stringify([...before, 'site'].sort()), 'nothing written outside site/ while browsing');
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
