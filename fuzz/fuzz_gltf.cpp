@@ -3,7 +3,9 @@
 // buffer, so external buffers are reached too); any other is an OBJ sequence, its frames
 // separated by "\n#frame\n". What reads cleanly is fitted to half its triangles (the
 // simplifier and the error over every frame: what convert's fitting runs) and must then build
-// into a model that encodes and decodes again.
+// into a model that encodes and decodes again. The last byte also picks --merge-animations
+// (none, stem, all); what reads cleanly is joined with itself as a second file of one rig
+// (merge_imports), which must succeed with twice the frames.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -41,6 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.max_frames = 24;  // bounds the work per input: every frame is the whole mesh evaluated
   o.max_vertices = 1u << 14;
   o.sample = size > 0 && (data[size - 1] & 1) ? md2::SampleMode::keys : md2::SampleMode::fps;
+  o.merge_animations = static_cast<md2::AnimationMerge>(size > 0 ? (data[size - 1] >> 1) % 3 : 0);
   const bool gltf = size >= 4 && (std::memcmp(data, "glTF", 4) == 0 || data[0] == '{');
   const md2::ImportResult r = gltf ? md2::import_gltf(bytes, &serve, nullptr, o)
                                    : read_obj(std::string_view(reinterpret_cast<const char*>(data), size), o);
@@ -49,6 +52,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (d.offset > size) __builtin_trap();
   if (!r.mesh) return 0;
   if (r.mesh->frames.empty() || r.mesh->frames.size() > o.max_frames) __builtin_trap();
+  std::vector<md2::ImportPart> twice = {{*r.mesh, "a", "a"}, {*r.mesh, "b", "b"}};
+  const md2::ImportResult joined = md2::merge_imports(std::move(twice));
+  if (joined.mesh && joined.mesh->frames.size() != 2 * r.mesh->frames.size()) __builtin_trap();
+  if (!joined.mesh && (joined.diagnostics.empty() || joined.diagnostics[0].code != md2::Code::IMPORT_OVER_LIMIT))
+    __builtin_trap();
   md2::ImportedMesh mesh = *r.mesh;
   md2::EngineLimits half;
   half.max_tris = std::max<uint32_t>(1, static_cast<uint32_t>(mesh.indices.size() / 6));

@@ -23,6 +23,7 @@ TEST(DocImages, AreWhatMd2toolDrawsToday) {
   std::ostringstream log;
   ASSERT_EQ(md2tool::make_doc_images(list, dir, MD2_CORPUS_DIR, log), 0) << log.str();
   for (const md2tool::DocImage& d : list) {
+    if (d.intermediate()) continue;  // a step's file, such as a model to draw
     if (!fs::exists(dir / d.file)) {
       EXPECT_TRUE(d.needs_corpus) << d.file << " was not drawn";
       continue;

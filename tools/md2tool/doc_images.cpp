@@ -1,5 +1,7 @@
 #include "doc_images.hpp"
 
+#include <algorithm>
+
 #include <sstream>
 
 #include "cli.hpp"
@@ -27,8 +29,10 @@ int run_quiet(const std::vector<std::string>& args, std::ostream& log) {
 
 }  // namespace
 
+// A line needs the corpus when it names it, or a step's file that a line needing it wrote.
 std::vector<DocImage> parse_doc_images(const std::string& text) {
   std::vector<DocImage> list;
+  std::vector<std::string> from_corpus;  // steps' files made from the corpus
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -36,9 +40,11 @@ std::vector<DocImage> parse_doc_images(const std::string& text) {
     DocImage d;
     words >> d.file;
     for (std::string w; words >> w;) {
-      d.needs_corpus = d.needs_corpus || w.find("{corpus}") != std::string::npos;
+      d.needs_corpus = d.needs_corpus || w.find("{corpus}") != std::string::npos ||
+                       std::find(from_corpus.begin(), from_corpus.end(), w) != from_corpus.end();
       d.args.push_back(w);
     }
+    if (d.needs_corpus && d.intermediate()) from_corpus.push_back(d.file);
     if (!d.args.empty()) list.push_back(std::move(d));
   }
   return list;
@@ -59,7 +65,8 @@ int make_doc_images(const std::vector<DocImage>& list, const fs::path& out_dir, 
     std::vector<std::string> args = {"-q"};
     for (const std::string& a : d.args)
       args.push_back(replace_all(replace_all(a, "{sample}", sample.string()), "{corpus}", corpus_dir.string()));
-    args.insert(args.end(), {"-o", (out_dir / d.file).string()});
+    const fs::path out = d.intermediate() ? sample / d.file.substr(9) : out_dir / d.file;
+    args.insert(args.end(), {"-o", out.string()});
     status = run_quiet(args, log);
   }
   std::error_code ec;

@@ -11,9 +11,10 @@
 namespace md2tool {
 
 struct DocImage {
-  std::string file;               // in docs/images/
+  std::string file;               // in docs/images/, or {sample}/NAME: a step's file, not a picture
   std::vector<std::string> args;  // md2tool's, with {sample} and {corpus} in them
   bool needs_corpus = false;
+  bool intermediate() const { return file.starts_with("{sample}/"); }
 };
 
 std::vector<DocImage> parse_doc_images(const std::string& text);

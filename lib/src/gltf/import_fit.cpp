@@ -140,20 +140,22 @@ class TriangleGrid {
   std::vector<std::vector<uint32_t>> cells_;
 };
 
-// The animation's error of a simplified index buffer: each vertex the simplification removed is
-// tied to its closest point on the simplified surface in frame `rest`; the error is the largest
-// distance between the vertex and that same surface point in any frame.
-float animation_error(const ImportedMesh& m, const std::vector<uint32_t>& simplified, std::size_t rest) {
+// The animation's error of a simplified index buffer: the largest distance, in any frame,
+// between a vertex the simplification removed and the simplified surface in that same frame
+// (each frame's own closest point: a collapse harmless at rest that folds an elbow mid-walk
+// leaves the elbow's vertices far from the folded surface in that frame).
+float animation_error(const ImportedMesh& m, const std::vector<uint32_t>& simplified) {
   const std::vector<uint32_t> before = used_vertices(m.indices, m.texcoords.size());
   std::vector<bool> kept(m.texcoords.size(), false);
   for (const uint32_t i : simplified) kept[i] = true;
-  const TriangleGrid grid(m.frames[rest], simplified);
   float worst = 0.0f;
-  for (const uint32_t v : before) {
-    if (kept[v]) continue;
-    const auto [t, w] = grid.closest(m.frames[rest].positions[v]);
-    for (const FloatFrame& f : m.frames)
+  for (const FloatFrame& f : m.frames) {
+    const TriangleGrid grid(f, simplified);
+    for (const uint32_t v : before) {
+      if (kept[v]) continue;
+      const auto [t, w] = grid.closest(f.positions[v]);
       worst = std::max(worst, glm::distance(f.positions[v], at(f, &simplified[t], w)));
+    }
   }
   return worst;
 }
@@ -266,7 +268,7 @@ MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits) {
   for (const std::size_t f : candidate_frames(mesh)) {
     std::vector<uint32_t> idx = largest_fitting(mesh, f, limits, fit.before.tris);
     if (idx.empty()) continue;
-    const float e = animation_error(mesh, idx, 0);
+    const float e = animation_error(mesh, idx);
     if (e < best_error) best_error = e, best = std::move(idx), fit.max_error = e;
   }
   if (best.empty()) return fit;
