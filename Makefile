@@ -179,12 +179,14 @@ deb:
 # docs/md2-format.md, the man pages (docs/man/*.1),
 # the shell completions (completions/*) and the pictures (docs/images/, drawn by md2tool); a test
 # fails when one is stale.
-docs: build
+# The README's screenshot of a catalog index is taken by the test browser (Debian's chromium).
+docs: deps-test build $(NPM_STAMP)
 	@$(BUILD)/tools/md2-gen-docs > docs/diagnostics.md
 	@$(BUILD)/tools/md2-gen-docs --engine-rules docs/md2-format.md
 	@echo "wrote docs/diagnostics.md, the engine rules in docs/md2-format.md"
 	@$(BUILD)/tools/md2-gen-cli-docs $(CURDIR)
 	@$(BUILD)/tools/md2-gen-doc-images $(CURDIR)
+	@node tests/clients/catalog_screenshot.mjs $(NPM_DIR)/node_modules $(MD2TOOL) docs/images/catalog_index.png
 
 clean:
 	rm -rf $(BUILD) $(FUZZ_BUILD) build-asan *.configure.log

@@ -128,6 +128,16 @@ done
     echo "render-thumbnail shares one GL context between the threads (draws are serialised; loading,"
     echo "skins and PNG encoding run in parallel), and llvmpipe already rasterises on every core."
   fi
+  if [ -d "$c" ]; then
+    echo
+    echo "## A catalog of the corpus (bench/catalog.sh)"
+    echo
+    echo "\`md2tool catalog\` writes for each model what four commands would (a still, an animated GIF of"
+    echo "every clip, the .glb, info's verdicts and diagnostics) plus its page, in one process that"
+    echo "decodes each model once and keeps one GL context; a re-run on unchanged inputs redraws nothing."
+    echo
+    bench/catalog.sh "$md2tool" "$c" "$work"
+  fi
   echo
   echo "## Compact glTF (\`--quantize\`, \`--compress meshopt\`) against the MD2"
   echo

@@ -128,10 +128,10 @@ _md2tool() {
                 --game-dir) _md2tool_dirs; return ;;
                 --palette) _md2tool_files pcx pal lmp; return ;;
                 --files-from) _md2tool_files; return ;;
-                --size|--anim-size|-j|--jobs) return ;;
+                --size|--anim-size|--viewer|-j|--jobs) return ;;
             esac
             if [[ $cur == -* ]]; then
-                COMPREPLY=($(compgen -W "-h --help -o --output --size --anim-size --no-animation --compress --clips --game-dir --palette --force --strict -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --version -v --verbose -q --quiet --max-output" -- "$cur"))
+                COMPREPLY=($(compgen -W "-h --help -o --output --size --anim-size --no-animation --compress --clips --game-dir --palette --viewer --force --strict -r --recursive -j --jobs --fail-fast --keep-going --json --files-from -0 --null --version -v --verbose -q --quiet --max-output" -- "$cur"))
             else
                 _md2tool_files md2 pak
             fi ;;

@@ -191,3 +191,73 @@ TEST(Catalog, SameBytesWhateverTheJobs) {
   EXPECT_GE(files.size(), 14u);
   for (const std::string& f : files) EXPECT_EQ(read_bytes(dir / "one" / f), read_bytes(dir / "two" / f)) << f;
 }
+
+namespace {
+
+// A folder shaped like the three npm package, holding what the 3D view copies: stand-ins
+// whose text must reach the site escaped (quotes, a closing script tag, a byte that is not UTF-8).
+fs::path fake_three(const fs::path& dir) {
+  for (const char* f : {"build/three.core.js", "build/three.module.js", "examples/jsm/utils/BufferGeometryUtils.js",
+                        "examples/jsm/utils/SkeletonUtils.js", "examples/jsm/loaders/GLTFLoader.js"}) {
+    fs::create_directories((dir / f).parent_path());
+    std::ofstream(dir / f) << "export const s = \"</script>'\\n\xff\";\n";
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(Catalog, ViewerRefusesAFolderWithoutThreeAndWritesNothing) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  fs::create_directories(dir / "empty");
+  fake_three(dir / "partial");
+  fs::remove(dir / "partial" / "examples/jsm/loaders/GLTFLoader.js");
+  for (const fs::path& bad : {dir / "empty", dir / "partial", dir / "missing"}) {
+    std::vector<std::string> args = {"catalog", "-o", (dir / "site").string(), "--viewer", bad.string()};
+    args.insert(args.end(), inputs.begin(), inputs.end());
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("error[CATALOG_VIEWER_MISSING]"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "site")) << bad;
+  }
+}
+
+TEST(Catalog, ViewerFilesLandInsideTheSiteOnly) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  const fs::path three = fake_three(dir / "three");
+  const auto before = file_tree(dir);
+  std::vector<std::string> args = {"catalog", "-o", (dir / "site").string(), "--viewer", three.string()};
+  args.insert(args.end(), inputs.begin(), inputs.end());
+  const CliResult r = run_cli(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::size_t viewer = 0, glb_js = 0;
+  for (const std::string& f : file_tree(dir)) {
+    if (std::find(before.begin(), before.end(), f) != before.end()) continue;
+    EXPECT_TRUE(f.starts_with("site/")) << f;
+    viewer += f.starts_with("site/viewer/");
+    glb_js += f.ends_with(".glb.js");
+    if (f.starts_with("site/m/")) {
+      EXPECT_TRUE(md2tool::model_file_name(f.substr(5))) << f;
+    }
+  }
+  EXPECT_EQ(viewer, 6u);  // five files of three, viewer.js
+  EXPECT_EQ(glb_js, 3u);  // the models that convert: not the broken one
+  const std::string core = read_text(dir / "site" / "viewer" / "three.core.js.js");
+  EXPECT_NE(core.find("md2Sources[\"build/three.core.js\"] = \"export const s = \\\"</script>'\\\\n\\ufffd\\\";\\n\";"),
+            std::string::npos)
+      << core;
+  const std::string player = page_of(dir / "site", "robot");
+  EXPECT_NE(player.find("<canvas"), std::string::npos);
+  EXPECT_NE(player.find("<script src=\"../viewer/GLTFLoader.js.js\"></script>"), std::string::npos);
+  EXPECT_NE(player.find(".glb.js\"></script>"), std::string::npos);
+  EXPECT_EQ(page_of(dir / "site", "broken").find("<canvas"), std::string::npos);
+  // Unchanged: nothing rewritten. Without --viewer: the view's files go, the pages lose it.
+  const CliResult again = run_cli(args);
+  EXPECT_NE(again.err.find("0 drawn, 0 files written"), std::string::npos) << again.err;
+  ASSERT_EQ(catalog(inputs, dir / "site").code, 0);
+  EXPECT_FALSE(fs::exists(dir / "site" / "viewer"));
+  for (const std::string& f : file_tree(dir / "site")) EXPECT_FALSE(f.ends_with(".glb.js")) << f;
+  EXPECT_EQ(page_of(dir / "site", "robot").find("<canvas"), std::string::npos);
+}

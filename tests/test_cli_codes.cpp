@@ -27,7 +27,7 @@ TEST(CliCodes, EveryCodeHasOneRowWithAUniqueNameAndADocumentedExit) {
     EXPECT_LE(c.exit, 4);
     EXPECT_FALSE(c.meaning.empty()) << c.name;
   }
-  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::CATALOG_NO_ANIMATION) + 1)
+  EXPECT_EQ(md2tool::cli_codes().size(), static_cast<std::size_t>(CliCode::CATALOG_VIEWER_MISSING) + 1)
       << "a code without a row";
   EXPECT_EQ(md2tool::cli_code_info(CliCode::GAME_PAK_SKIPPED).name, "GAME_PAK_SKIPPED");
 }

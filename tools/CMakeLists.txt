@@ -33,6 +33,7 @@ add_library(md2cli STATIC
   md2tool/catalog_model.cpp
   md2tool/catalog_page.cpp
   md2tool/catalog_render.cpp
+  md2tool/catalog_viewer.cpp
 
 )
 target_include_directories(md2cli PUBLIC md2tool)

@@ -3,7 +3,9 @@
 // pages in Debian's chromium through puppeteer-core (file:// URLs, no server) and checks from
 // the page itself: images decoded, no console error, one row per model with its verdicts,
 // sorting and filtering, every link and source resolves to a file that exists, hostile names
-// shown as text and never run, the readme shown.
+// shown as text and never run, the readme shown. A second catalog with --viewer (three from
+// NODE_MODULES) checks the 3D view in SwiftShader's WebGL: the canvas draws the model, a skin
+// variant changes its pixels, a clip plays, and no request leaves the site.
 //   node catalog_check.mjs NODE_MODULES MD2TOOL WORKDIR
 // Exits 77 (skipped) when puppeteer-core or chromium is missing.
 import fs from 'node:fs';
@@ -80,18 +82,38 @@ check(JSON.stringify(fs.readdirSync(work).sort()) === JSON.stringify([...before,
       'catalog wrote only site/');
 const site = path.join(work, 'site');
 
+// The second catalog: the sample and the player (three skins, so three variants) with --viewer.
+const three = path.join(path.resolve(nodeModules), 'three');
+try {
+  run('catalog', '-q', '-o', 'site3d', '--viewer', three, 's/sample.md2', 'p/players/robot');
+} catch (e) {
+  console.log(`FAIL: md2tool catalog --viewer: ${e.stderr}`);
+  process.exit(1);
+}
+const site3d = path.join(work, 'site3d');
+check(JSON.stringify(fs.readdirSync(work).sort()) === JSON.stringify([...before, 'site', 'site3d'].sort()),
+      'catalog --viewer wrote only site3d/');
+check(fs.readdirSync(path.join(site3d, 'viewer')).includes('viewer.js'), '--viewer: site3d/viewer/viewer.js');
+
 // ---- the browser
+// SwiftShader: WebGL without a GPU, for the 3D view.
 const browser = await puppeteer.launch({ executablePath: chromium, headless: true,
-                                         args: ['--no-sandbox', '--headless=new', '--disable-gpu-sandbox'] });
-async function open(file) {
+                                         args: ['--no-sandbox', '--headless=new', '--disable-gpu-sandbox',
+                                                '--use-angle=swiftshader', '--enable-unsafe-swiftshader'] });
+const inside = (u, dir) => u.startsWith('file:') && fileURLToPath(u.split('#')[0]).startsWith(dir + path.sep);
+async function open(file, dir = site) {
   const page = await browser.newPage();
   const problems = [];
+  // The viewer's modules are blob: URLs made by the page; anything else must be a file of the site.
+  page.on('request', (r) => {
+    if (!r.url().startsWith('blob:') && !inside(r.url(), dir)) problems.push(`request outside the site: ${r.url()}`);
+  });
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
   page.on('dialog', async (d) => { problems.push(`a dialog ran: ${d.message()}`); await d.dismiss(); });
   await page.setViewport({ width: 1200, height: 900 });
-  await page.goto(pathToFileURL(path.join(site, file)).href, { waitUntil: 'load' });
+  await page.goto(pathToFileURL(path.join(dir, file)).href, { waitUntil: 'load' });
   // Lazy images load once scrolled into view.
   await page.evaluate(async () => {
     for (const img of document.images) img.scrollIntoView();
@@ -100,7 +122,7 @@ async function open(file) {
   return { page, problems };
 }
 
-async function common(page, problems, file) {
+async function common(page, problems, file, dir = site) {
   const imgs = await page.$$eval('img', (l) => l.map((i) => ({ src: i.src, w: i.naturalWidth, lazy: i.loading })));
   for (const i of imgs) {
     check(i.w > 0, `${file}: ${i.src} decoded`);
@@ -110,11 +132,14 @@ async function common(page, problems, file) {
                                   (l) => l.map((e) => e.href || e.src));
   for (const u of links) {
     if (u.startsWith('data:')) continue;
-    const ok = u.startsWith('file:') && fs.existsSync(fileURLToPath(u.split('#')[0]));
-    check(ok && fileURLToPath(u).startsWith(site + path.sep), `${file}: link ${u} is a file inside the site`);
+    const ok = inside(u, dir) && fs.existsSync(fileURLToPath(u.split('#')[0]));
+    check(ok, `${file}: link ${u} is a file inside the site`);
   }
+  // Every script is a file of the site (checked above), catalog.js last; the viewer's only with --viewer.
   const scripts = await page.$$eval('script', (l) => l.map((s) => s.src));
-  check(scripts.length === 1 && scripts[0].endsWith('/catalog.js'), `${file}: only the site's script (${scripts})`);
+  const viewer = scripts.filter((s) => s.includes('.glb.js') || s.includes('/viewer/'));
+  check(scripts.length === 1 + viewer.length && scripts.at(-1).endsWith('/catalog.js') &&
+        (dir !== site || viewer.length === 0), `${file}: only the site's scripts (${scripts})`);
   check(problems.length === 0, `${file}: ${problems.join('; ')}`);
   return imgs.length;
 }
@@ -124,13 +149,16 @@ async function common(page, problems, file) {
   const { page, problems } = await open('index.html');
   const rows = () => page.$$eval('#models tbody tr', (l) => l.filter((r) => !r.hidden).map((r) => ({
     name: r.querySelector('.name a').textContent, severity: r.dataset.severity,
-    tris: Number(r.cells[4].dataset.v),
+    tris: Number(r.cells[4].dataset.v), skins: Number(r.cells[6].dataset.v),
     verdicts: Array.from(r.querySelectorAll('td.verdict')).map((c) => c.textContent) })));
   const all = await rows();
   check(all.length === 5, `5 rows, not ${all.length}`);
   const by = Object.fromEntries(all.map((r) => [r.name, r]));
   for (const n of ['s/sample.md2', 'p/players/robot/tris.md2', 'mod.pak:models/plain/tris.md2'])
     check(by[n] && by[n].severity === 'clean' && by[n].verdicts.join() === 'loads,loads,loads', `${n}: clean, loads everywhere (${JSON.stringify(by[n])})`);
+  check(by['p/players/robot/tris.md2'] && by['p/players/robot/tris.md2'].skins === 3,
+    `the player's row counts its three skins, not the weapon's (${by['p/players/robot/tris.md2']?.skins})`);
+  check(by['s/sample.md2'] && by['s/sample.md2'].skins === 1, 'the sample has its one skin');
   check(by['broken.md2'] && by['broken.md2'].severity === 'error', 'broken.md2: an error row');
   check(by['broken.md2'] && by['broken.md2'].verdicts.every((v) => v !== 'loads'), 'broken.md2: no engine loads it');
   check(by[`mod.pak:models/<b>x'/tris.md2`] !== undefined, 'the hostile entry name is shown as text');
@@ -186,8 +214,79 @@ for (const file of fs.readdirSync(path.join(site, 'm')).filter((f) => f.endsWith
   if (file.startsWith('p_players_robot')) check((await page.$$('img.sheet')).length === 1, `${file}: the variants sheet`);
   await page.close();
 }
+await viewerChecks();
 await browser.close();
 const outside = fs.readdirSync(work).sort();
-check(JSON.stringify(outside) === JSON.stringify([...before, 'site'].sort()), 'nothing written outside site/ while browsing');
+check(JSON.stringify(outside) === JSON.stringify([...before, 'site', 'site3d'].sort()),
+      'nothing written outside site/ and site3d/ while browsing');
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
+
+// The WebGL canvas as the test reads it: how many pixels are not the background, and a hash.
+function canvasPixels(page) {
+  return page.evaluate(() => {
+    const c = document.querySelector('#viewer canvas');
+    const d = document.createElement('canvas');
+    d.width = c.width, d.height = c.height;
+    const g = d.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const a = g.getImageData(0, 0, d.width, d.height).data;
+    let drawn = 0, hash = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      if (Math.abs(a[i] - 0x3b) + Math.abs(a[i + 1] - 0x40) + Math.abs(a[i + 2] - 0x49) > 12) drawn++;
+      hash = (Math.imul(hash, 31) + a[i] + 7 * a[i + 1] + 13 * a[i + 2]) >>> 0;
+    }
+    return { drawn, hash };
+  });
+}
+function settle(page) {
+  return page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+async function viewerReady(page, file) {
+  await page.waitForFunction(() => document.getElementById('viewer').dataset.state !== 'loading', { timeout: 60000 })
+    .catch(() => {});
+  const state = await page.$eval('#viewer', (e) => `${e.dataset.state}: ${document.getElementById('viewer-status').textContent}`);
+  check(state.startsWith('ready'), `${file}: the 3D view is ready (${state})`);
+  return state.startsWith('ready');
+}
+
+async function viewerChecks() {
+  {
+    const { page, problems } = await open('index.html', site3d);
+    await common(page, problems, 'site3d/index.html', site3d);
+    const gl = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
+    await page.close();
+    if (!gl) {
+      check(false, 'headless chromium has no WebGL (SwiftShader: --use-angle=swiftshader --enable-unsafe-swiftshader)');
+      return;
+    }
+  }
+  for (const file of fs.readdirSync(path.join(site3d, 'm')).filter((f) => f.endsWith('.html'))) {
+    const { page, problems } = await open(`m/${file}`, site3d);
+    if (await viewerReady(page, file)) {
+      await page.click('#play');  // paused: the pixels change only when something is switched
+      await settle(page);
+      const still = await canvasPixels(page);
+      check(still.drawn > 1000, `${file}: the canvas draws the model (${still.drawn} pixels)`);
+      check((await canvasPixels(page)).hash === still.hash, `${file}: paused, the canvas holds still`);
+      const skins = await page.$$eval('#variant option', (l) => l.map((o) => o.textContent));
+      if (file.startsWith('p_players_robot')) {
+        check(skins.join() === 'robot,ctf_b,ctf_r', `${file}: the variants (${skins})`);
+        await page.select('#variant', '1');
+        await page.waitForFunction(() => document.getElementById('viewer').dataset.state !== 'loading');
+        await settle(page);
+        const other = await canvasPixels(page);
+        check(other.drawn > 1000 && other.hash !== still.hash, `${file}: another variant changes the pixels`);
+        const clips = await page.$$eval('#clip option', (l) => l.map((o) => o.textContent));
+        check(clips.length === 4, `${file}: four clips (${clips})`);
+        await page.select('#clip', '1');
+        await page.click('#play');
+        await new Promise((r) => setTimeout(r, 500));
+        await settle(page);
+        check((await canvasPixels(page)).hash !== other.hash, `${file}: the clip plays`);
+      }
+    }
+    await common(page, problems, `site3d/${file}`, site3d);
+    await page.close();
+  }
+}

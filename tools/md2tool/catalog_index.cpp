@@ -73,7 +73,11 @@ void row(const CatalogEntry& e, const std::vector<std::string>& engines, std::os
   if (!e.error.empty()) h << "<div class=\"error\">" << esc(e.error) << "</div>";
   h << "</td><td class=\"folder\">" << esc(e.folder) << "</td>";
   const bool hr = e.header_read;
-  for (const int32_t n : {e.header.num_frames, e.header.num_tris, e.header.num_xyz, e.header.num_skins})
+  // skins: the model's own found and read (a player folder's every skin; not the weapon's), not
+  // the names the MD2 stores
+  const auto loaded = static_cast<int32_t>(std::count_if(
+      e.skins.begin(), e.skins.end(), [](const CatalogSkin& k) { return k.loaded && k.how != "weapon"; }));
+  for (const int32_t n : {e.header.num_frames, e.header.num_tris, e.header.num_xyz, loaded})
     h << "<td class=\"n\" data-v=\"" << (hr ? n : -1) << "\">" << (hr ? std::to_string(n) : "") << "</td>";
   for (std::size_t i = 0; i < engines.size(); ++i) {
     const md2::EngineVerdict* v = verdict_of(e, engines[i]);

@@ -41,6 +41,7 @@ struct CatalogEntry {
   std::string readme_name, readme;
   // Site-relative files (m/<id>.png, ...); empty when not made.
   std::string thumb, anim, variants, glb;
+  std::string glb_js;              // m/<id>.glb.js: the .glb for the 3D view (--viewer)
   std::string key;                 // hash of what the outputs are made from; empty when nothing was rendered
   std::vector<std::string> files;  // every file of this model in the site, the page first
   std::string severity() const;    // "error", "warning", "note" or "clean"

@@ -4,6 +4,7 @@
 
 #include "catalog_html.hpp"
 #include "catalog_page.hpp"
+#include "catalog_viewer.hpp"
 #include "verdicts.hpp"
 
 namespace md2tool {
@@ -114,6 +115,7 @@ std::string model_page(const CatalogRun& run, const CatalogEntry& e) {
   h << "<h1>" << esc(e.name) << "</h1>\n<p class=\"source\">Source: <code>" << esc(e.name) << "</code> in <code>"
     << esc(e.folder) << "</code>" << (e.weapon ? ", with its weapon" : "") << "</p>\n";
   if (!e.error.empty()) h << "<p class=\"error\" id=\"error\">" << esc(e.error) << "</p>\n";
+  h << viewer_section(e);
   previews(run, e, h);
   if (!e.glb.empty())
     h << "<section><h2>Download</h2>\n<p><a href=\"" << local(e.glb) << "\" download>" << esc(local(e.glb))

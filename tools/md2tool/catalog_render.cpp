@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "catalog_html.hpp"
+#include "catalog_viewer.hpp"
 #include "cli.hpp"
 #include "io.hpp"
 #include "render_anim.hpp"
@@ -70,8 +71,20 @@ void plan_files(const CatalogRun& run, const Prepared& p, CatalogEntry& e) {
   if (run.animate && p.loaded.result.model->frames.size() > 1) e.anim = base + ".gif";
   if (p.scene.skins.size() > 1) e.variants = base + "_variants.png";
   e.glb = base + ".glb";
-  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb})
+  if (!run.o.viewer.empty()) e.glb_js = base + ".glb.js";
+  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb, &e.glb_js})
     if (!f->empty()) e.files.push_back(*f);
+}
+
+// The .glb convert just wrote, as the classic script the 3D view reads (catalog_viewer.hpp).
+bool write_glb_script(CatalogRun& run, const CatalogEntry& e, Context& job) {
+  if (e.glb_js.empty()) return true;
+  const ReadResult glb = read_file(run.site / e.glb);
+  if (!glb.error.empty()) {
+    report_code(job.err, (run.site / e.glb).string(), CliCode::IO_READ) << glb.error << '\n';
+    return false;
+  }
+  return put_if_changed(run, e.glb_js, glb_script(glb.bytes), job);
 }
 
 }  // namespace
@@ -104,10 +117,12 @@ int make_outputs(CatalogRun& run, const Input& input, Prepared& p, CatalogEntry&
       s != kExitOk)
     return s;
   ++run.written;
+  if (!write_glb_script(run, e, job)) return kExitCannotWrite;
   md2::Renderer* r = run.renderer.get(job);
   if (!r) {  // no OpenGL: the pages go without pictures, and the next run tries again
     e.thumb.clear(), e.anim.clear(), e.variants.clear();
     e.files = {e.glb};
+    if (!e.glb_js.empty()) e.files.push_back(e.glb_js);
     run.no_gl = true;
     return kExitOk;  // kExitUnavailable would stop the batch: the other rows are still wanted
   }
@@ -115,7 +130,7 @@ int make_outputs(CatalogRun& run, const Input& input, Prepared& p, CatalogEntry&
   if (!e.anim.empty())
     if (const int s = write_gif(run, *r, input, p, e, job); s != kExitOk) return s;
   e.files.clear();
-  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb})
+  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb, &e.glb_js})
     if (!f->empty()) e.files.push_back(*f);
   e.key = key;
   return kExitOk;

@@ -10,6 +10,7 @@
 #include "catalog_manifest.hpp"
 #include "catalog_model.hpp"
 #include "catalog_page.hpp"
+#include "catalog_viewer.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include "imageio.hpp"
@@ -53,6 +54,12 @@ bool check_flags(const CatalogOptions& o, const Context& ctx) {
         << "--clips " << o.clips << ": not a clip mode (auto, stem, q2player, none) nor a file\n";
     return false;
   }
+  if (!o.viewer.empty())
+    if (const std::string missing = viewer_missing(o.viewer); !missing.empty()) {
+      report_code(ctx.err, o.viewer, CliCode::CATALOG_VIEWER_MISSING)
+          << "--viewer: no " << missing << " here: give the folder of the three npm package (node_modules/three)\n";
+      return false;
+    }
   return true;
 }
 
@@ -60,6 +67,7 @@ bool check_flags(const CatalogOptions& o, const Context& ctx) {
 bool write_site(CatalogRun& run, const std::vector<CatalogEntry>& entries, Context& ctx) {
   if (!put_if_changed(run, "catalog.css", catalog_css(), ctx)) return false;
   if (!put_if_changed(run, "catalog.js", catalog_js(), ctx)) return false;
+  if (!write_viewer(run, ctx)) return false;
   if (!put_if_changed(run, "index.html", index_page(run, entries), ctx)) return false;
   return put_if_changed(run, "catalog.json", manifest_text(entries), ctx);
 }
@@ -86,6 +94,10 @@ CLI::App* register_catalog(CLI::App& app, CatalogOptions& o) {
       ->check(CLI::ExistingDirectory);
   c->add_option("--palette", o.palette, "Palette for PCX skins that carry none (as for convert)")
       ->check(CLI::ExistingFile);
+  c->add_option("--viewer", o.viewer,
+                "A copy of the three npm package (node_modules/three): each page gets a 3D view of the .glb "
+                "playing its clips and switching its skins; the site holds a copy of the files it needs")
+      ->type_name("DIR");
   c->add_flag("--force", o.force, "Redraw and reconvert every model, even when its bytes are unchanged");
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   add_batch_flags(c, o.batch, true);

@@ -269,6 +269,7 @@ struct CatalogOptions {
   std::string palette;
   bool strict = false;
   bool force = false;  // redraw and reconvert every model, whatever the manifest says
+  std::string viewer;  // --viewer DIR: a copy of the three npm package; empty: pages without a 3D view
 };
 CLI::App* register_catalog(CLI::App& app, CatalogOptions& o);
 int run_catalog(const CatalogOptions& o, Context& ctx);
