@@ -1,6 +1,8 @@
 // md2tool catalog: escaping and file names (hostile names stay text and stay inside the site),
 // the incremental re-run, and output that does not depend on -j. The browser checks are
-// tests/clients/catalog_check.mjs (ctest clients.chromium.catalog).
+// tests/clients/catalog_check.mjs (ctest clients.chromium.catalog). The tests that draw are
+// RenderCatalog.*: Mesa's llvmpipe leaks at exit, so the sanitizer run checks them without
+// leak checking, as the other Render* tests.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -87,7 +89,7 @@ TEST(CatalogHtml, SiteNamesAreSafeAndDistinct) {
   EXPECT_EQ(md2tool::url_path("m/a b\"<.png"), "m/a%20b%22%3C.png");
 }
 
-TEST(Catalog, HostileNamesStayTextAndInsideTheSite) {
+TEST(RenderCatalog, HostileNamesStayTextAndInsideTheSite) {
   const fs::path dir = temp_dir();
   const std::vector<std::string> inputs = make_inputs(dir);
   const auto before = file_tree(dir);
@@ -118,7 +120,7 @@ TEST(Catalog, HostileNamesStayTextAndInsideTheSite) {
     }
 }
 
-TEST(Catalog, BrokenModelHasItsRowAndReadmeIsShown) {
+TEST(RenderCatalog, BrokenModelHasItsRowAndReadmeIsShown) {
   const fs::path dir = temp_dir();
   const CliResult r = catalog(make_inputs(dir), dir / "site");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -144,7 +146,7 @@ TEST(Catalog, BrokenModelHasItsRowAndReadmeIsShown) {
   EXPECT_TRUE(fs::exists(dir / "site" / "catalog.json"));
 }
 
-TEST(Catalog, RerunRewritesOnlyWhatChanged) {
+TEST(RenderCatalog, RerunRewritesOnlyWhatChanged) {
   const fs::path dir = temp_dir();
   const std::vector<std::string> inputs = make_inputs(dir);
   ASSERT_EQ(catalog(inputs, dir / "site").code, 0);
@@ -181,7 +183,7 @@ TEST(Catalog, RerunRewritesOnlyWhatChanged) {
   EXPECT_EQ(file_tree(dir / "site").size(), now.size() - had);
 }
 
-TEST(Catalog, SameBytesWhateverTheJobs) {
+TEST(RenderCatalog, SameBytesWhateverTheJobs) {
   const fs::path dir = temp_dir();
   const std::vector<std::string> inputs = make_inputs(dir);
   ASSERT_EQ(catalog(inputs, dir / "one", "1").code, 0);
@@ -223,7 +225,7 @@ TEST(Catalog, ViewerRefusesAFolderWithoutThreeAndWritesNothing) {
   }
 }
 
-TEST(Catalog, ViewerFilesLandInsideTheSiteOnly) {
+TEST(RenderCatalog, ViewerFilesLandInsideTheSiteOnly) {
   const fs::path dir = temp_dir();
   const std::vector<std::string> inputs = make_inputs(dir);
   const fs::path three = fake_three(dir / "three");
