@@ -107,10 +107,15 @@ test-unit: deps-test configure
 # would leave every core but one idle.
 NO_LEAK_CHECK = Render*:ImageIo*:DocImages*:VatFiles*
 SHARDS = $(CURDIR)/scripts/test-shards.sh $(JOBS)
+# The sanitizer passes in 4 slices a core, handed out as workers free up (their tests' times differ
+# by minutes; gtest's every-Nth-test shards left one core idle for a minute).
+ASAN_SHARDS = SHARD_SLICES=$$(( 4 * $(JOBS) )) $(SHARDS)
 test-asan: fuzz-build
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target md2_tests md2tool
-	@cd $(FUZZ_BUILD) && $(LSAN) $(SHARDS) shards/leaks ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'
-	@cd $(FUZZ_BUILD) && $(LSAN) ASAN_OPTIONS=detect_leaks=0 $(SHARDS) shards/no-leaks ./tests/md2_tests --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)'
+	@cd $(FUZZ_BUILD) && { $(LSAN) ASAN_OPTIONS=detect_leaks=0 $(ASAN_SHARDS) shards/no-leaks ./tests/md2_tests \
+	    --gtest_brief=1 --gtest_filter='$(NO_LEAK_CHECK)' & no_leaks=$$!; \
+	  $(LSAN) $(ASAN_SHARDS) shards/leaks ./tests/md2_tests --gtest_brief=1 --gtest_filter='-$(NO_LEAK_CHECK)'; \
+	  leaks=$$?; wait $$no_leaks && [ $$leaks -eq 0 ]; }
 
 fuzz-build: deps-test
 	@CXX=clang++ cmake $(FUZZ_CMAKE_ARGS) >$(FUZZ_BUILD).configure.log 2>&1 || { cat $(FUZZ_BUILD).configure.log; exit 1; }

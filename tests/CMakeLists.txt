@@ -52,6 +52,10 @@ target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # (optimised), and optimising some forty test files is most of a build's time (make test builds
 # twice: the release build and the sanitizer build).
 target_compile_options(md2_tests PRIVATE -O0)
+# The headers every test file includes, parsed once (GoogleTest, the library, JSON, the standard
+# library's containers): about half of what compiling a test file costs.
+target_precompile_headers(md2_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <md2/md2.hpp> <filesystem> <fstream>
+  <map> <sstream> <string> <vector>)
 target_compile_definitions(md2_tests PRIVATE
   MD2_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MD2_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
