@@ -8,7 +8,7 @@
 set -euo pipefail
 md2tool=$1 corpus=$2 work=$3
 now_ms() { echo $(( ${EPOCHREALTIME/[.,]/} / 1000 )); }
-mapfile -t models < <(find "$corpus" -name '*.md2' | sort)
+mapfile -t models < <(find "$corpus" -iname '*.md2' | sort)  # what catalog -r lists (.MD2 too)
 n=${#models[@]}
 row() { awk -v c="$1" -v ms="$2" -v n="$n" 'BEGIN { printf "| %s | %d | %.0f |\n", c, ms, ms / n }'; }
 echo "| $n models (\`-r\` over the corpus) | ms | ms per model |"
