@@ -74,11 +74,7 @@ std::string site_name(std::string_view name) {
   // The end of a path tells models apart (players/male/tris.md2): a long name keeps its tail.
   const std::string_view tail = name.size() > 60 ? name.substr(name.size() - 60) : name;
   std::string out;
-  for (const char c : tail) {
-    const bool keep =
-        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
-    out += keep ? c : '_';
-  }
+  for (const char c : tail) out += site_char(c) ? c : '_';
   if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
   return out + "-" + Hash64().add(name).hex().substr(0, 8);
 }
@@ -88,9 +84,7 @@ std::string url_path(std::string_view relative) {
   std::string out;
   for (const char c : relative) {
     const auto u = static_cast<unsigned char>(c);
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                       c == '_' || c == '-' || c == '/';
-    if (plain)
+    if (site_char(c) || c == '/')
       out += c;
     else
       out += '%', out += hex[u >> 4], out += hex[u & 15];

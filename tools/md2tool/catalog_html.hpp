@@ -27,6 +27,11 @@ class Hash64 {
   uint64_t h_ = 0xcbf29ce484222325ull;
 };
 
+// The characters site_name keeps and model_file_name accepts: [A-Za-z0-9._-].
+constexpr bool site_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
+}
+
 // A file name for the site from an input's name: [A-Za-z0-9._-] kept, every other byte '_',
 // no leading '.', the last 60 characters of a longer name, then '-' and 8 hex digits of the name's hash, so two
 // names that sanitise alike stay apart. Never empty, never holds '/', never "." or "..".

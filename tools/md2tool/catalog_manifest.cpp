@@ -1,9 +1,11 @@
 #include "catalog_manifest.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "catalog_html.hpp"
 #include "io.hpp"
 
 namespace md2tool {
@@ -47,13 +49,7 @@ std::string manifest_text(const std::vector<CatalogEntry>& entries) {
 
 bool model_file_name(const std::string& rel) {
   if (!rel.starts_with("m/") || rel.size() < 3 || rel[2] == '.') return false;
-  for (std::size_t i = 2; i < rel.size(); ++i) {
-    const char c = rel[i];
-    const bool ok =
-        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
+  return std::all_of(rel.begin() + 2, rel.end(), site_char);
 }
 
 std::size_t remove_stale(const fs::path& site, const std::map<std::string, CatalogPrevious>& previous,

@@ -61,24 +61,14 @@ void take_decode(const Loaded& l, CatalogEntry& e) {
       e.error = std::string(md2::code_info(g.code).name) + ": " + md2::message(g);
 }
 
-// The skins as the lookup found them, and whether each was read (skins that are not images, or
-// pictures of the wrong shape in a player folder, are found but not loaded).
-void list_skins(const CatalogRun& run, const Input& in, const Prepared& p, CatalogEntry& e) {
-  const md2::DecodeResult& d = p.loaded.result;
-  std::ostringstream sink;
-  const Context quiet{sink, sink, -1};
-  SkinLookup lookup;
-  std::string how = "named in the MD2";
-  if (in.player) {
-    lookup = player_skins(*d.model, *in.player);
-    how = "player folder";
-  } else {
-    const GameDir game = find_game_dir(in, *d.model, run.o.game_dir, quiet);
-    lookup = find_skins(*d.model, d.header, in, model_folder(in), game);
-    for (const md2::Diagnostic& g : lookup.diagnostics)
+// The skins as prepare()'s lookup found them, and whether each was read (skins that are not
+// images, or pictures of the wrong shape in a player folder, are found but not loaded).
+void list_skins(const Input& in, const Prepared& p, CatalogEntry& e) {
+  std::string how = in.player ? "player folder" : "named in the MD2";
+  if (!in.player)
+    for (const md2::Diagnostic& g : p.lookup.diagnostics)
       if (g.code == md2::Code::SKIN_GUESSED) how = "guessed from the file names (SKIN_GUESSED)";
-  }
-  for (const FoundSkin& f : lookup.skins) {
+  for (const FoundSkin& f : p.lookup.skins) {
     bool loaded = false;
     for (const md2::GltfSkin& s : p.skins) loaded = loaded || s.name == f.name;
     e.skins.push_back({f.name, f.file.shown, how, loaded});
@@ -127,7 +117,7 @@ int catalog_one(CatalogRun& run, const Input& input, Context& job, CatalogEntry&
   int status = kExitOk;
   if (e.decoded) {
     e.clips = p.clips;
-    list_skins(run, input, p, e);
+    list_skins(input, p, e);
   }
   if (prepared == kExitOk) status = make_outputs(run, input, p, e, sub);
   if (prepared != kExitOk && e.error.empty()) e.error = "not drawn: see the messages below";

@@ -64,6 +64,13 @@ int write_gif(CatalogRun& run, md2::Renderer& r, const Input& input, Prepared& p
   return s;
 }
 
+// e.files from the outputs it has (catalog_one puts the page in front once it is written).
+void list_files(CatalogEntry& e) {
+  e.files.clear();
+  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb, &e.glb_js})
+    if (!f->empty()) e.files.push_back(*f);
+}
+
 // The files this model's outputs will be: m/<id>.png, .gif, _variants.png, .glb.
 void plan_files(const CatalogRun& run, const Prepared& p, CatalogEntry& e) {
   const std::string base = "m/" + e.id;
@@ -72,8 +79,7 @@ void plan_files(const CatalogRun& run, const Prepared& p, CatalogEntry& e) {
   if (p.scene.skins.size() > 1) e.variants = base + "_variants.png";
   e.glb = base + ".glb";
   if (!run.o.viewer.empty()) e.glb_js = base + ".glb.js";
-  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb, &e.glb_js})
-    if (!f->empty()) e.files.push_back(*f);
+  list_files(e);
 }
 
 // The .glb convert just wrote, as the classic script the 3D view reads (catalog_viewer.hpp).
@@ -121,17 +127,14 @@ int make_outputs(CatalogRun& run, const Input& input, Prepared& p, CatalogEntry&
   md2::Renderer* r = run.renderer.get(job);
   if (!r) {  // no OpenGL: the pages go without pictures, and the next run tries again
     e.thumb.clear(), e.anim.clear(), e.variants.clear();
-    e.files = {e.glb};
-    if (!e.glb_js.empty()) e.files.push_back(e.glb_js);
+    list_files(e);
     run.no_gl = true;
     return kExitOk;  // kExitUnavailable would stop the batch: the other rows are still wanted
   }
   if (const int s = write_still(run, *r, p, e, job); s != kExitOk) return s;
   if (!e.anim.empty())
     if (const int s = write_gif(run, *r, input, p, e, job); s != kExitOk) return s;
-  e.files.clear();
-  for (const std::string* f : {&e.thumb, &e.anim, &e.variants, &e.glb, &e.glb_js})
-    if (!f->empty()) e.files.push_back(*f);
+  list_files(e);  // write_gif may have dropped the animation
   e.key = key;
   return kExitOk;
 }

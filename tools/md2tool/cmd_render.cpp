@@ -142,7 +142,7 @@ int prepare(const RenderCmdOptions& o, const md2::RenderOptions& ro, const Input
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
   std::vector<md2::GltfSkin> skins;
   if (ro.textured)
-    if (const int s = resolve_skins(skin_args, input, p.loaded.result, job, skins); s != kExitOk) return s;
+    if (const int s = resolve_skins(skin_args, input, p.loaded.result, job, skins, &p.lookup); s != kExitOk) return s;
   if (const int s = load_weapon(input, m, o.weapon, o.strict, ro.textured ? &skin_args : nullptr, job, p.weapon);
       s != kExitOk)
     return s;

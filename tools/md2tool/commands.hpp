@@ -101,8 +101,11 @@ struct GameDir;
 // searches), else the built-in Quake 2 palette. A --palette that is not a palette is an error
 // (reported; nullopt: the input fails); a broken colormap.pcx a warning (an error with --strict).
 std::optional<md2::Palette> engine_palette(const SkinArgs& args, const GameDir& game, const Context& ctx);
+// `found`, when given, gets the lookup itself (each skin's file and the lookup's diagnostics),
+// for a caller that shows how the skins were found (catalog).
+struct SkinLookup;
 int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
-                  std::vector<md2::GltfSkin>& out);
+                  std::vector<md2::GltfSkin>& out, SkinLookup* found = nullptr);
 // A player's weapon: the folder's weapon.* image, else the skins its MD2 names.
 int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);

@@ -65,7 +65,7 @@ int make_doc_images(const std::vector<DocImage>& list, const fs::path& out_dir, 
     std::vector<std::string> args = {"-q"};
     for (const std::string& a : d.args)
       args.push_back(replace_all(replace_all(a, "{sample}", sample.string()), "{corpus}", corpus_dir.string()));
-    const fs::path out = d.intermediate() ? sample / d.file.substr(9) : out_dir / d.file;
+    const fs::path out = d.intermediate() ? sample / d.file.substr(DocImage::kStep.size()) : out_dir / d.file;
     args.insert(args.end(), {"-o", out.string()});
     status = run_quiet(args, log);
   }

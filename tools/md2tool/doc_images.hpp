@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace md2tool {
@@ -14,7 +15,8 @@ struct DocImage {
   std::string file;               // in docs/images/, or {sample}/NAME: a step's file, not a picture
   std::vector<std::string> args;  // md2tool's, with {sample} and {corpus} in them
   bool needs_corpus = false;
-  bool intermediate() const { return file.starts_with("{sample}/"); }
+  static constexpr std::string_view kStep = "{sample}/";  // a step's file: written into the sample folder
+  bool intermediate() const { return file.starts_with(kStep); }
 };
 
 std::vector<DocImage> parse_doc_images(const std::string& text);

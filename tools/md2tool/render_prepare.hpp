@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "parts.hpp"
 #include "render_scene.hpp"
+#include "skins.hpp"
 
 namespace md2tool {
 
@@ -49,6 +50,7 @@ struct Prepared {
   Scene scene;
   std::size_t pick = 0;
   std::vector<md2::GltfSkin> skins;  // the body's skins as PNG, in variant order (scene.skins decoded)
+  SkinLookup lookup;                 // how they were found: each file, and the lookup's diagnostics
 };
 
 // Loads, checks and resolves one input as render-thumbnail does (messages to job.err); an exit code.

@@ -276,7 +276,7 @@ static void note_left_out(const PlayerFolder& p, const Context& ctx) {
 }
 
 int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
-                  std::vector<md2::GltfSkin>& skins) {
+                  std::vector<md2::GltfSkin>& skins, SkinLookup* found) {
   const GameDir game = model_game_dir(args, model, *decoded.model, ctx);
   SkinLookup lookup;
   if (!args.files.empty()) {
@@ -287,6 +287,7 @@ int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeRes
   } else {
     lookup = find_skins(*decoded.model, decoded.header, model, model_folder(model), game);
   }
+  if (found) *found = lookup;
   if (const int s = load_skins(lookup.skins, args, game, model.name, ctx, skins); s != kExitOk) return s;
   return finish_skins(args, model.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }

@@ -16,7 +16,6 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxDataUri = uint64_t{512} << 20;
-constexpr uint64_t kMaxVertexFrames = kMaxImportVertexFrames;
 
 struct Glb {
   std::string json;
@@ -302,10 +301,10 @@ bool sample_clip(const tinygltf::Model& m, const Scene& s, const Pose& rest, con
                    {"frames", std::to_string(out.frames.size() + times.size()), std::to_string(o.max_frames)}},
            false;
   const uint64_t vertex_frames = (out.frames.size() + times.size()) * uint64_t{s.texcoords.size()};
-  if (vertex_frames > kMaxVertexFrames)
+  if (vertex_frames > kMaxImportVertexFrames)
     return fail = {Code::IMPORT_OVER_LIMIT,
                    0,
-                   {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxVertexFrames)}},
+                   {"vertices x frames", std::to_string(vertex_frames), std::to_string(kMaxImportVertexFrames)}},
            false;
   const auto first = static_cast<uint32_t>(out.frames.size());
   for (const float t : times) out.frames.push_back(evaluate(m, s, pose_at(anim, rest, t), o.scale));
