@@ -23,6 +23,17 @@ option(MD2_WERROR "Treat warnings as errors" OFF)
 option(MD2_BUILD_TESTS "Build the tests" ON)
 option(MD2_FUZZ "Build the libFuzzer targets (clang)" OFF)
 set(MD2_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# The command line's and the tests' files compiled eight to a translation unit: each of them
+# parses CLI11, JSON and GoogleTest and instantiates the same templates, so a full build (make
+# test builds twice on a fresh clone) takes minutes less. Names in their anonymous namespaces
+# must therefore differ across files. -DMD2_UNITY_BUILD=OFF compiles them one by one (an edit
+# then recompiles one file, not its batch).
+option(MD2_UNITY_BUILD "Compile tools/ and tests/ sources in batches of eight" ON)
+function(md2_unity target)
+  if(MD2_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(MD2_WERROR)

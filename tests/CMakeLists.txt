@@ -48,6 +48,7 @@ target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO Pk
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
 set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+md2_unity(md2_tests)
 # The tests' own code is compiled without optimisation: they call the library as it is built
 # (optimised), and optimising some forty test files is most of a build's time (make test builds
 # twice: the release build and the sanitizer build).

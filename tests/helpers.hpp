@@ -50,6 +50,19 @@ inline md2::Model tiny_model() {
   return m;
 }
 
+// The sample and the tiny model as MD2 bytes, built once for every test that reads them.
+inline const Bytes kSample = sample_bytes();
+inline const Bytes kTiny = md2::encode(tiny_model());
+
+// The real-world models (../shared/corpus); tests that read them skip when it is absent.
+inline const std::filesystem::path kCorpus = MD2_CORPUS_DIR;
+
+// Whether an engine stops loading at a finding of this outcome (later rules are not reached).
+inline bool ends_loading(md2::EngineOutcome o) {
+  return o == md2::EngineOutcome::refuses || o == md2::EngineOutcome::undefined ||
+         o == md2::EngineOutcome::draws_nothing;
+}
+
 inline const md2::Diagnostic* find(const md2::DecodeResult& r, md2::Code c) {
   for (const md2::Diagnostic& d : r.diagnostics)
     if (d.code == c) return &d;

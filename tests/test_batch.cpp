@@ -17,9 +17,6 @@ using md2::Code;
 
 namespace {
 
-const Bytes kSample = sample_bytes();
-const Bytes kTiny = md2::encode(tiny_model());
-
 // A game archive: two models, the tank's skin next to it (named as the model names it), and
 // one entry of each hostile kind. Record i sits at directory offset + 64 * i.
 Bytes game_pak() {

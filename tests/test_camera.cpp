@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../lib/src/render/camera.hpp"  // internal: the camera is tested without GL
+#include "gl.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -179,14 +180,6 @@ TEST(Camera, FramePointsAreTheDecodedPositionsOfTheFrames) {
 
 namespace {
 
-md2::Renderer* renderer() {
-  static std::string why;
-  static std::unique_ptr<md2::Renderer> r = md2::Renderer::create(why);
-  return r.get();
-}
-#define NEED_GL() \
-  if (!renderer()) GTEST_SKIP() << "no OpenGL context, render tests skipped"
-
 // The box around the pixels that differ from the (opaque, uniform) background.
 struct Drawn {
   uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0;
@@ -223,7 +216,7 @@ TEST(RenderFraming, TracerFillsTheViewInEveryView) {
   const std::vector<glm::vec3> fit = md2::frame_points(m, 0, 0);
   const md2::Renderer::Mesh mesh{&m, &frame, nullptr};
   for (const View& v : render_views()) {
-    const md2::RgbaImage img = renderer()->render(std::span(&mesh, 1), fit, options(v));
+    const md2::RgbaImage img = md2test::renderer()->render(std::span(&mesh, 1), fit, options(v));
     const Drawn d = drawn(img);
     ASSERT_TRUE(d.any()) << describe(v);
     const std::string span = std::to_string(d.w()) + "x" + std::to_string(d.h());
@@ -246,7 +239,7 @@ TEST(RenderFraming, AnimationKeepsOneCameraThatFitsEveryFrame) {
     Drawn all;
     for (const md2::FloatFrame& f : poses) {
       const md2::Renderer::Mesh mesh{&m, &f, nullptr};
-      const md2::RgbaImage img = renderer()->render(std::span(&mesh, 1), fit, options(v));
+      const md2::RgbaImage img = md2test::renderer()->render(std::span(&mesh, 1), fit, options(v));
       const Drawn d = drawn(img);
       ASSERT_TRUE(d.any()) << describe(v);
       EXPECT_FALSE(d.touches_edge(img)) << describe(v) << ", " << f.name;
@@ -268,8 +261,8 @@ TEST(RenderFraming, BoundsFitIsItsEightCorners) {
   const auto corners = md2::detail::box_corners(box);
   const md2::Renderer::Mesh mesh{&s.model, &frame, nullptr};
   for (const View& v : views({35}, {20}, {{96, 64}})) {
-    const md2::RgbaImage a = renderer()->render(std::span(&mesh, 1), box, options(v));
-    EXPECT_EQ(a, renderer()->render(std::span(&mesh, 1), corners, options(v))) << describe(v);
-    EXPECT_EQ(a, renderer()->render(s.model, frame, box, nullptr, options(v))) << describe(v);
+    const md2::RgbaImage a = md2test::renderer()->render(std::span(&mesh, 1), box, options(v));
+    EXPECT_EQ(a, md2test::renderer()->render(std::span(&mesh, 1), corners, options(v))) << describe(v);
+    EXPECT_EQ(a, md2test::renderer()->render(s.model, frame, box, nullptr, options(v))) << describe(v);
   }
 }

@@ -35,8 +35,6 @@ std::vector<std::string> split(const std::string& line, char sep) {
   return out;
 }
 
-const fs::path kCorpus = MD2_CORPUS_DIR;
-
 std::vector<Row> manifest() {
   std::vector<Row> rows;
   std::ifstream in(kCorpus / "MANIFEST.tsv");

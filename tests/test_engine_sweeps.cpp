@@ -79,10 +79,6 @@ bool yamagi_refuses(const H& h) {
   return h.ofs_end > 64 && id_counts_refuse(h);
 }
 
-bool ends_loading(EngineOutcome o) {
-  return o == EngineOutcome::refuses || o == EngineOutcome::undefined || o == EngineOutcome::draws_nothing;
-}
-
 // The verdict is what the table's findings make it.
 void expect_consistent_with_table(const md2::EngineVerdict& v) {
   ASSERT_FALSE(v.findings.empty() && v.outcome != EngineOutcome::loads) << v.engine;

@@ -331,10 +331,6 @@ bool fired(const md2::EngineVerdict& v, std::string_view rule) {
   return false;
 }
 
-bool ends_loading(EngineOutcome o) {
-  return o == EngineOutcome::refuses || o == EngineOutcome::undefined || o == EngineOutcome::draws_nothing;
-}
-
 TEST(Engines, TheBaseFileLoadsCleanInEveryRenderer) {
   const Bytes b = md2::encode(tiny_model());
   const md2::detail::EngineFacts f = md2::detail::gather_engine_facts(b);

@@ -16,9 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const Bytes kSample = sample_bytes();
-const Bytes kTiny = md2::encode(tiny_model());
-
 md2tool::PathList list_of(const std::string& text, bool nul = false) {
   std::istringstream in(text);
   return md2tool::read_path_list(in, nul);

@@ -85,7 +85,7 @@ md2::GltfOptions options(Form form) {
 }
 
 // A body (6 frames) and two weapons: one with as many frames, one with 4 (it holds its last).
-struct Scene {
+struct MeshesScene {
   std::vector<md2::Model> models{strip_model(6, 0.0f), strip_model(6, 40.0f), strip_model(4, -40.0f)};
   std::vector<md2::Clip> clips = md2::clips_by_stem(models[0]);
   std::vector<md2::GltfSkin> body_skins{skin("red", 200), skin("blue", 40), skin("green", 120)};
@@ -136,7 +136,7 @@ void expect_frame(const std::vector<glm::dvec3>& got, const md2::Frame& frame, g
 
 // Each animation's key k of mesh m shows MD2 frame min(first + k % n, frames - 1).
 void check_follow(Form form, uint32_t base_frame = 0) {
-  const Scene s;
+  const MeshesScene s;
   md2::GltfOptions o = options(form);
   o.base_frame = base_frame;
   const Gltf g = decompress(Gltf::from_glb(md2::write_gltf_meshes(s.meshes(), s.clips, o).glb()));
@@ -172,7 +172,7 @@ void check_follow(Form form, uint32_t base_frame = 0) {
 }  // namespace
 
 TEST(GltfMeshes, EachMeshOnItsOwnNode) {
-  const Scene s;
+  const MeshesScene s;
   md2::GltfOptions o;
   o.name = "player";
   const md2::GltfOutput out = md2::write_gltf_meshes(s.meshes(), s.clips, o);
@@ -210,7 +210,7 @@ TEST(GltfMeshes, BaseFramePastAShortMeshsEnd) {
 }
 
 TEST(GltfMeshes, EachQuantizedNodeHasItsOwnDequantisation) {
-  const Scene s;
+  const MeshesScene s;
   const Gltf g = Gltf::from_glb(md2::write_gltf_meshes(s.meshes(), s.clips, options(Form::quantized)).glb());
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_TRUE(g.j["nodes"][i].contains("translation"));
@@ -220,7 +220,7 @@ TEST(GltfMeshes, EachQuantizedNodeHasItsOwnDequantisation) {
 }
 
 TEST(GltfMeshes, VariantsMapOtherMeshesByName) {
-  const Scene s;
+  const MeshesScene s;
   const Gltf g = Gltf::from_glb(md2::write_gltf_meshes(s.meshes(), s.clips, {}).glb());
   const auto& variants = g.j["extensions"]["KHR_materials_variants"]["variants"];
   ASSERT_EQ(variants.size(), 3u);
@@ -252,7 +252,7 @@ TEST(GltfMeshes, VariantsMapOtherMeshesByName) {
 }
 
 TEST(GltfMeshes, ImageUrisRunOverEveryMeshsSkins) {
-  Scene s;
+  MeshesScene s;
   s.weapon_skins = {skin("weapon", 90)};
   md2::GltfOptions o;
   o.binary = false;
@@ -264,7 +264,7 @@ TEST(GltfMeshes, ImageUrisRunOverEveryMeshsSkins) {
 }
 
 TEST(GltfMeshes, OneMeshIsWriteGltf) {
-  const Scene s;
+  const MeshesScene s;
   for (const Form form : {Form::float_, Form::quantized, Form::meshopt})
     for (const bool binary : {true, false}) {
       md2::GltfOptions o = options(form);
@@ -280,7 +280,7 @@ TEST(GltfMeshes, OneMeshIsWriteGltf) {
 }
 
 TEST(GltfMeshes, FloatFramesForAMesh) {
-  const Scene s;
+  const MeshesScene s;
   std::vector<md2::FloatFrame> frames;
   for (const md2::Frame& f : s.models[1].frames) frames.push_back(md2::decode_frame(f));
   std::vector<md2::GltfMesh> meshes = s.meshes();
@@ -315,7 +315,7 @@ TEST(GltfMeshes, DracoCompressesEachStaticMesh) {
 // installed it (build/npm): 0 errors, 0 warnings.
 TEST(GltfMeshes, ValidatorAcceptsTwoMeshScenes) {
   const fs::path dir = temp_dir();
-  Scene s;
+  MeshesScene s;
   s.models.pop_back();
   std::vector<md2::GltfMesh> meshes = s.meshes();
   meshes.pop_back();

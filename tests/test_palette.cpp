@@ -14,7 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kCorpus = MD2_CORPUS_DIR;
 const fs::path kDirty = kCorpus / "netpipe__dirtyquake2";
 
 #define SKIP_WITHOUT_CORPUS()                        \

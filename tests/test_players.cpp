@@ -385,7 +385,6 @@ TEST(RenderPlayer, TheWeaponIsDrawnWithTheBodyAndTheVariantsSheetHasACellPerSkin
 
 namespace {
 
-const fs::path kCorpus = MD2_CORPUS_DIR;
 #define NEED_CORPUS() \
   if (!fs::exists(kCorpus / "MANIFEST.tsv")) GTEST_SKIP() << "../shared/corpus is absent: corpus skin tests skipped"
 

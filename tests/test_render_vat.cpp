@@ -64,7 +64,7 @@ std::vector<glm::vec3> all_positions(const std::vector<md2::FloatFrame>& frames)
 }
 
 // The sample's baked frames, their VAT and static mesh, and the points the camera fits.
-struct Scene {
+struct VatScene {
   md2::Sample s = md2::make_sample();
   md2::RgbaImage skin = md2::to_rgba(s.skin);
   std::vector<md2::FloatFrame> frames = baked_frames(s.model);
@@ -72,7 +72,7 @@ struct Scene {
   md2::Vat vat;
   StaticMesh mesh;
   std::vector<glm::vec3> fit = all_positions(frames);
-  explicit Scene(const md2::VatOptions& o = {})
+  explicit VatScene(const md2::VatOptions& o = {})
       : options(o), vat(md2::make_vat(s.model, frames, o)), mesh(static_mesh(s.model, vat, o.scale)) {}
 };
 
@@ -100,7 +100,7 @@ struct Pose {
   float t = 0.0f;
 };
 
-md2::Renderer::VatMesh vat_mesh(const Scene& sc, const Texels& tx, Pose p) {
+md2::Renderer::VatMesh vat_mesh(const VatScene& sc, const Texels& tx, Pose p) {
   md2::Renderer::VatMesh m;
   m.positions = sc.mesh.positions;
   m.normals = sc.mesh.normals;
@@ -123,7 +123,9 @@ md2::Renderer::VatMesh vat_mesh(const Scene& sc, const Texels& tx, Pose p) {
 }
 
 // The same pose as geometry: a baked frame, or two lerped as bake_frame lerps keyframes.
-md2::FloatFrame geometry(const Scene& sc, Pose p) { return md2test::lerp_frames(sc.frames[p.a], sc.frames[p.b], p.t); }
+md2::FloatFrame geometry(const VatScene& sc, Pose p) {
+  return md2test::lerp_frames(sc.frames[p.a], sc.frames[p.b], p.t);
+}
 
 md2::RenderOptions render_options() {
   md2::RenderOptions o;
@@ -132,23 +134,23 @@ md2::RenderOptions render_options() {
   return o;
 }
 
-md2::RgbaImage draw_vat(const Scene& sc, const Texels& tx, Pose p) {
+md2::RgbaImage draw_vat(const VatScene& sc, const Texels& tx, Pose p) {
   return renderer()->render_vat(vat_mesh(sc, tx, p), sc.fit, render_options());
 }
 
-md2::RgbaImage draw_geometry(const Scene& sc, Pose p) {
+md2::RgbaImage draw_geometry(const VatScene& sc, Pose p) {
   const md2::FloatFrame f = geometry(sc, p);
   const md2::Renderer::Mesh mesh{&sc.s.model, &f, &sc.skin};
   return renderer()->render(std::span(&mesh, 1), std::span<const glm::vec3>(sc.fit), render_options());
 }
 
 // The first, a middle and the last baked frame, and halfway between a middle one and the next.
-std::vector<Pose> poses(const Scene& sc) {
+std::vector<Pose> poses(const VatScene& sc) {
   const auto n = static_cast<uint32_t>(sc.frames.size()), mid = n / 2;
   return {{0, 0, 0.0f}, {mid, mid, 0.0f}, {n - 1, n - 1, 0.0f}, {mid, mid + 1, 0.5f}};
 }
 
-void expect_matches(const Scene& sc, const Texels& tx, double min_iou, double max_diff) {
+void expect_matches(const VatScene& sc, const Texels& tx, double min_iou, double max_diff) {
   const std::size_t pixels = std::size_t{render_options().width} * render_options().height;
   for (const Pose& p : poses(sc)) {
     const Match m = compare(draw_vat(sc, tx, p), draw_geometry(sc, p));
@@ -164,32 +166,32 @@ void expect_matches(const Scene& sc, const Texels& tx, double min_iou, double ma
 
 TEST(RenderVat, FloatTexelsShowTheBakedFrames) {
   NEED_GL();
-  const Scene sc;
+  const VatScene sc;
   ASSERT_EQ(sc.vat.layout.rows_per_frame, 1u);
   expect_matches(sc, float_texels(sc.vat), 0.995, 1.0);
 }
 
 TEST(RenderVat, OffsetTexelsShowTheBakedFrames) {
   NEED_GL();
-  const Scene sc({.mode = md2::VatMode::offset});
+  const VatScene sc({.mode = md2::VatMode::offset});
   expect_matches(sc, float_texels(sc.vat), 0.995, 1.0);
 }
 
 TEST(RenderVat, RemappedSixteenBitTexelsShowTheBakedFrames) {
   NEED_GL();
-  const Scene sc;
+  const VatScene sc;
   expect_matches(sc, png_texels(sc.vat, 65535), 0.995, 1.0);
 }
 
 TEST(RenderVat, RemappedEightBitTexelsShowTheBakedFramesWithinTheirPrecision) {
   NEED_GL();
-  const Scene sc;
+  const VatScene sc;
   expect_matches(sc, png_texels(sc.vat, 255), 0.985, 3.0);
 }
 
 TEST(RenderVat, AWrappedLayoutShowsTheBakedFrames) {
   NEED_GL();
-  const Scene sc({.scale = 0.0254f, .max_width = 37});  // and a scale that is not a power of two
+  const VatScene sc({.scale = 0.0254f, .max_width = 37});  // and a scale that is not a power of two
   ASSERT_EQ(sc.vat.layout.width, 37u);
   ASSERT_EQ(sc.vat.layout.rows_per_frame, 2u);
   expect_matches(sc, float_texels(sc.vat), 0.995, 1.0);
@@ -198,7 +200,7 @@ TEST(RenderVat, AWrappedLayoutShowsTheBakedFrames) {
 // The comparison discriminates: frame 0 from the VAT is not the last baked frame's geometry.
 TEST(RenderVat, AnotherFramesGeometryDoesNotMatch) {
   NEED_GL();
-  const Scene sc;
+  const VatScene sc;
   const auto last = static_cast<uint32_t>(sc.frames.size() - 1);
   const Match m = compare(draw_vat(sc, float_texels(sc.vat), {}), draw_geometry(sc, {last, last, 0.0f}));
   std::printf("    frame 0 against frame %u: IoU %.4f\n", last, m.iou);
@@ -208,7 +210,7 @@ TEST(RenderVat, AnotherFramesGeometryDoesNotMatch) {
 // A VAT draw leaves no GL state behind (texture units, program) that changes a later render().
 TEST(RenderVat, LeavesRenderAsItWas) {
   NEED_GL();
-  const Scene sc;
+  const VatScene sc;
   const md2::RgbaImage before = draw_geometry(sc, {});
   (void)draw_vat(sc, float_texels(sc.vat), {});
   EXPECT_EQ(draw_geometry(sc, {}), before);

@@ -37,6 +37,7 @@ add_library(md2cli STATIC
 
 )
 target_include_directories(md2cli PUBLIC md2tool)
+md2_unity(md2cli)
 # In the sanitizer build the command line's own code is compiled without optimisation: CLI11's
 # header-only templates make its files the slowest to build, and the suite runs them briefly.
 if(MD2_SANITIZE)

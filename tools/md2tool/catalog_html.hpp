@@ -13,6 +13,7 @@ namespace md2tool {
 // & < > " ' as entities, so the text is inert inside an element or a quoted attribute; bytes
 // that are not valid UTF-8 and control characters (but tab and newline) become U+FFFD.
 std::string html_escape(std::string_view text);
+inline std::string esc(std::string_view text) { return html_escape(text); }
 
 // FNV-1a over bytes, 64 bits: a change detector for the incremental re-run (the manifest
 // compares the hashes of what a model's outputs are made from), not a defence.

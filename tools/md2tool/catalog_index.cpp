@@ -11,8 +11,6 @@
 namespace md2tool {
 namespace {
 
-std::string esc(std::string_view s) { return html_escape(s); }
-
 const md2::EngineVerdict* verdict_of(const CatalogEntry& e, const std::string& engine) {
   for (const md2::EngineVerdict& v : e.engines)
     if (verdict_engine(v) == engine) return &v;

@@ -12,8 +12,6 @@ namespace {
 
 using E = std::string;  // escaped text, ready for the page
 
-E esc(std::string_view s) { return html_escape(s); }
-
 // A file of the model's own beside its page: m/<id>.png -> <id>.png.
 E local(const std::string& rel) { return url_path(rel.substr(rel.find('/') + 1)); }
 
