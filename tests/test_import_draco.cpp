@@ -1,6 +1,7 @@
 // KHR_draco_mesh_compression input: md2tool's own Draco output of the sample comes back as the
 // same MD2 as its uncompressed output (within Draco's 14-bit quantisation and the MD2's step),
-// and a broken Draco buffer is a coded error with nothing written.
+// and a broken Draco buffer, or one that decodes to integers no integer type holds, is a coded error
+// with nothing written.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -73,4 +74,22 @@ TEST(ImportDraco, ABrokenDracoBufferIsACodedError) {
   EXPECT_NE(r.err.find("error[IMPORT_ACCESSOR_BAD]"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("KHR_draco_mesh_compression"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "broken.md2"));
+}
+
+// fuzz_gltf's find (fuzz/regressions/gltf): a Draco primitive whose POSITION accessor claims an
+// integer component type (5127) and whose stream decodes to 7.7e26, which the reader cast to
+// uint32_t (undefined behaviour, UBSan's report). The values of a decoded integer attribute
+// (JOINTS_n, or any accessor that says it is one) must be whole numbers its component type
+// holds, as an undecoded accessor's are by construction; else a coded error, nothing written.
+TEST(ImportDraco, DecodedIntegersPastTheirComponentTypeAreACodedError) {
+  const fs::path in = fs::path(MD2_SOURCE_DIR) / "fuzz/regressions/gltf/draco-integer-past-uint32.glb";
+  const std::string text = read_text(in);
+  ASSERT_NE(text.find("KHR_draco_mesh_compression"), std::string::npos);
+  ASSERT_NE(text.find("\"componentType\":5127"), std::string::npos);
+  const fs::path out = temp_dir() / "integers.md2";
+  const CliResult r = run_cli({"convert", in.string(), "-o", out.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error[IMPORT_ACCESSOR_BAD]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a whole number its component type holds"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -21,6 +21,23 @@ Failure draco_failure(const tinygltf::Primitive& p, int view, const std::string&
            "KHR_draco_mesh_compression in buffer view " + std::to_string(view), why}};
 }
 
+// An integer attribute's decoded values (JOINTS_n, or any accessor that claims an integer
+// type) as the whole numbers its component type can hold, as an undecoded accessor's would be;
+// false for any other value (a hostile stream decodes to 7.7e26 or 2.5 as readily, and no cast
+// to uint32_t may meet those).
+bool whole_numbers(const std::vector<float>& values, int component, std::vector<uint32_t>& out) {
+  const double most = component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 255.0
+                      : component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0
+                                                                            : 4294967295.0;
+  out.clear();
+  out.reserve(values.size());
+  for (const float f : values) {
+    if (!(f >= 0.0f) || f > most || std::floor(f) != f) return false;
+    out.push_back(static_cast<uint32_t>(f));
+  }
+  return true;
+}
+
 }  // namespace
 
 bool Accessors::draco_primitive(const tinygltf::Primitive& p, uint64_t max_points, Failure& fail) {
@@ -54,11 +71,8 @@ bool Accessors::draco_primitive(const tinygltf::Primitive& p, uint64_t max_point
       if (!std::isfinite(f) || std::fabs(f) > static_cast<float>(detail::kMaxCoordinate))
         return fail = draco_failure(p, view_index, "a value that is not a finite number within 1e30"), false;
     const bool integers = a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized;
-    if (integers) {  // JOINTS_n: whole numbers
-      std::vector<uint32_t> u;
-      for (const float f : d.attributes[i]) u.push_back(f < 0 ? 0u : static_cast<uint32_t>(f));
-      draco_uints_[accessors[i]] = std::move(u);
-    }
+    if (integers && !whole_numbers(d.attributes[i], a.componentType, draco_uints_[accessors[i]]))
+      return fail = draco_failure(p, view_index, "a value that is not a whole number its component type holds"), false;
     draco_floats_[accessors[i]] = std::move(d.attributes[i]);
   }
   for (const uint32_t i : d.indices)
