@@ -161,9 +161,14 @@ class Workers {
         ready_(list.inputs.size(), 0) {}
   ~Workers() { join(); }
 
+  // One worker is the caller's own thread: take() runs each input. A thread of its own would
+  // also get a malloc arena of its own, which glibc grows a few pages per mprotect call (~240
+  // calls for one convert of a 198-frame player, 8 ms of its 36).
   void start(unsigned threads) {
     left_ = threads;
-    for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { work(); });
+    inline_ = threads == 1;
+    if (!inline_)
+      for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { work(); });
   }
   void join() {
     for (std::thread& t : pool_)
@@ -172,6 +177,7 @@ class Workers {
   // Input i's result, once ready; nothing when the batch stopped before it started. `idle`
   // runs (with the lock held) before the first input and while waiting, for the progress bar.
   std::optional<Done> take(std::size_t i, const std::function<void(std::unique_lock<std::mutex>&)>& idle) {
+    if (inline_) return run_here(i, idle);
     std::unique_lock lock(mu_);
     if (i == 0) idle(lock);
     while (!ready_[i] && left_ > 0) {
@@ -204,13 +210,28 @@ class Workers {
     d.err = std::move(err).str();
     return d;
   }
+  std::optional<Done> run_here(std::size_t i, const std::function<void(std::unique_lock<std::mutex>&)>& idle) {
+    if (stop_.load()) return std::nullopt;
+    {
+      std::unique_lock lock(mu_);
+      current_ = list_.inputs[i].name;
+      idle(lock);
+    }
+    Done d = run_one(i);
+    stop_if_done(d);
+    finished_.fetch_add(1);
+    return d;
+  }
+  void stop_if_done(const Done& d) {
+    if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o_.fail_fast && d.status != kExitOk))
+      stop_.store(true);
+  }
   void work() {
     while (!stop_.load()) {
       const std::size_t i = next_.fetch_add(1);
       if (i >= list_.inputs.size()) break;
       Done d = run_one(i);
-      if ((d.status == kExitUnavailable && !d.stats.unavailable_here) || (o_.fail_fast && d.status != kExitOk))
-        stop_.store(true);
+      stop_if_done(d);
       {
         std::lock_guard lock(mu_);
         done_[i] = std::move(d);
@@ -237,6 +258,7 @@ class Workers {
   std::atomic<bool> stop_{false};
   std::string current_;  // the latest input started, for the progress bar
   unsigned left_ = 0;    // workers still running
+  bool inline_ = false;  // one worker: the caller's thread
   std::vector<std::thread> pool_;
 };
 

@@ -219,8 +219,12 @@ struct Model {
   bool operator==(const Model&) const = default;
 };
 
-// Position = byte * scale + translate, in Quake units (Z up).
-glm::vec3 position(const Frame& frame, uint32_t vertex);
+// Position = byte * scale + translate, in Quake units (Z up). Inline: decoding calls it per
+// vertex per frame.
+inline glm::vec3 position(const Frame& frame, uint32_t vertex) {
+  const Vertex& v = frame.verts[vertex];
+  return glm::vec3(v.v[0], v.v[1], v.v[2]) * frame.scale + frame.translate;
+}
 // The unit normal for a table index; the zero vector for an index >= 162 (see the policy).
 glm::vec3 normal(uint8_t index);
 std::span<const glm::vec3> normal_table();
@@ -501,9 +505,12 @@ ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback
 
 // The glTF position of a vertex of a frame, as write_gltf places it.
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);
-glm::vec3 gltf_direction(glm::vec3 quake);
-// The inverse: Quake (x, y, z) = glTF (z, x, y). The one home of the axes (core/axes.cpp).
-glm::vec3 quake_direction(glm::vec3 gltf);
+// Quake is Z-up with +X forward; glTF is Y-up with +Z forward and +X left, so glTF (x, y, z) =
+// Quake (y, z, x): a rotation, so the winding is kept. Inline: the writers call it per vertex
+// per frame. The one home of the axes.
+inline glm::vec3 gltf_direction(glm::vec3 quake) { return {quake.y, quake.z, quake.x}; }
+// The inverse: Quake (x, y, z) = glTF (z, x, y).
+inline glm::vec3 quake_direction(glm::vec3 gltf) { return {gltf.z, gltf.x, gltf.y}; }
 
 // ---------------------------------------------------------------------------------------------
 // Vertex animation textures (VAT), laid out as SideFX Labs' exporter writes them and Unity's,

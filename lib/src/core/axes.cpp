@@ -1,14 +1,10 @@
-// Quake <-> glTF axes, and per-frame vertex normals in glTF axes: shared by the glTF writer,
-// the OBJ writer, the VAT and the renderer. Quake is Z-up with +X forward; glTF is Y-up with +Z
-// forward and +X left, so glTF (x, y, z) = Quake (y, z, x): a rotation, so the winding is kept.
+// Quake -> glTF positions, and per-frame vertex normals in glTF axes: shared by the glTF writer,
+// the OBJ writer, the VAT and the renderer. The axes themselves are inline in md2/core.hpp.
 #include <glm/geometric.hpp>
 
 #include "internal.hpp"
 
 namespace md2 {
-
-glm::vec3 gltf_direction(glm::vec3 q) { return {q.y, q.z, q.x}; }
-glm::vec3 quake_direction(glm::vec3 g) { return {g.z, g.x, g.y}; }
 
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale) {
   return gltf_direction(position(frame, vertex)) * scale;
@@ -38,21 +34,26 @@ std::vector<glm::vec3> face_normals(const FloatFrame& f, const ExpandedMesh& e) 
 // Per-frame vertex normals in glTF axes, one per MD2 vertex. A zero normal (an index >= 162
 // in the file, or opposite normals cancelling in a bake) is replaced by the area-weighted
 // normal of the faces around that vertex.
-std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
+void xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired, std::vector<glm::vec3>& out) {
   const std::size_t n = f.positions.size();
-  std::vector<glm::vec3> out(n);
+  out.resize(n);
   bool any_zero = false;
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = gltf_direction(f.normals[i]);
     any_zero |= f.normals[i] == glm::vec3(0.0f);
   }
-  if (!any_zero) return out;
+  if (!any_zero) return;
   const std::vector<glm::vec3> face = face_normals(f, e);
   for (std::size_t i = 0; i < n; ++i) {
     if (f.normals[i] != glm::vec3(0.0f)) continue;
     ++repaired;
     out[i] = detail::normalize_or(face[i], glm::vec3(0.0f, 1.0f, 0.0f));
   }
+}
+
+std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
+  std::vector<glm::vec3> out;
+  xyz_normals(f, e, repaired, out);
   return out;
 }
 

@@ -7,11 +7,6 @@
 
 namespace md2 {
 
-glm::vec3 position(const Frame& frame, uint32_t vertex) {
-  const Vertex& v = frame.verts[vertex];
-  return glm::vec3(v.v[0], v.v[1], v.v[2]) * frame.scale + frame.translate;
-}
-
 Bounds frame_bounds(const Frame& frame) {
   Bounds b;
   for (uint32_t i = 0; i < frame.verts.size(); ++i) {

@@ -33,4 +33,6 @@ namespace md2::gltf {
 // A frame's normals in glTF axes, one per MD2 vertex, zero ones replaced by the area-weighted
 // normal of their faces (counted in `repaired`); axes.cpp, for the glTF writer, VAT and renderer.
 std::vector<glm::vec3> xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired);
+// The same into `out` (resized; its storage reused from frame to frame).
+void xyz_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired, std::vector<glm::vec3>& out);
 }  // namespace md2::gltf

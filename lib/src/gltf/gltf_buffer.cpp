@@ -2,6 +2,7 @@
 // accessors over them. meshoptimizer is used here and for vertex order (gltf_geometry.cpp).
 #include <meshoptimizer.h>
 
+#include <array>
 #include <cstring>
 #include <memory>
 
@@ -20,15 +21,26 @@ namespace {
 // a virtual machine outweighs the encoding itself (faerie.md2: ~600 faults of ~1300 in the
 // whole process). Asking the kernel to populate the range takes one call instead. A hint only:
 // on kernels without MADV_POPULATE_WRITE (< 5.14) it fails and nothing changes.
-void prefault(void* p, std::size_t n) {
+// Where transparent huge pages are on request (the kernel's "madvise" mode), a 2 MiB-aligned
+// stretch of the buffer asks for them first: one fault for 512 pages. `capacity` reaches 2 MiB
+// past what is populated, so that such a stretch lies inside it.
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+void prefault(void* p, std::size_t n, std::size_t capacity) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
   const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n) & ~(page - 1);
+  const auto at = reinterpret_cast<uintptr_t>(p);
+#if defined(MADV_HUGEPAGE)
+  const uintptr_t huge_begin = (at + kHugePage - 1) & ~(kHugePage - 1), huge_end = (at + capacity) & ~(kHugePage - 1);
+  if (huge_end > huge_begin) madvise(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin, MADV_HUGEPAGE);
+#endif
+  const uintptr_t begin = (at + page - 1) & ~(page - 1);
+  const uintptr_t end = (at + n) & ~(page - 1);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
 #else
   (void)p;
   (void)n;
+  (void)capacity;
 #endif
 }
 
@@ -71,8 +83,8 @@ Encoded encode_vertices(const std::byte* p, std::size_t count, std::size_t strid
 }  // namespace
 
 Builder::Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt) : g_(g), meshopt_(meshopt) {
-  bin_.reserve(expected_bytes);
-  prefault(bin_.data(), expected_bytes);
+  bin_.reserve(expected_bytes >= kHugePage ? expected_bytes + kHugePage : expected_bytes);
+  prefault(bin_.data(), expected_bytes, bin_.capacity());
 }
 
 int Builder::view(const void* data, std::size_t size, int target, std::size_t stride, ViewKind kind, const char* filter,
@@ -128,23 +140,63 @@ int Builder::push_accessor(const tinygltf::Accessor& a) {
   return static_cast<int>(g_.accessors.size() - 1);
 }
 
-int Builder::floats(std::span<const float> v, int type, int components, int target, bool minmax) {
+namespace {
+
+// A float accessor's bounds over `count` elements of `components` floats at `p`: found in
+// float (exact: the values are floats), stored as double.
+void float_bounds(const std::byte* p, std::size_t count, int components, tinygltf::Accessor& a) {
+  std::array<float, 4> lo{}, hi{};
+  const auto n = static_cast<std::size_t>(components);
+  if (count > 0) std::memcpy(lo.data(), p, n * sizeof(float)), hi = lo;
+  for (std::size_t i = 1; i < count; ++i) {
+    std::array<float, 4> x;
+    std::memcpy(x.data(), p + i * n * sizeof(float), n * sizeof(float));
+    for (std::size_t c = 0; c < n; ++c) {
+      lo[c] = x[c] < lo[c] ? x[c] : lo[c];
+      hi[c] = x[c] > hi[c] ? x[c] : hi[c];
+    }
+  }
+  a.minValues.assign(lo.begin(), lo.begin() + components);
+  a.maxValues.assign(hi.begin(), hi.begin() + components);
+}
+
+tinygltf::Accessor float_accessor(int view, std::size_t count, int type) {
   tinygltf::Accessor a;
-  a.bufferView = view(v.data(), v.size() * sizeof(float), target, 4 * static_cast<std::size_t>(components),
-                      target == TINYGLTF_TARGET_ARRAY_BUFFER ? ViewKind::vertex : ViewKind::other);
+  a.bufferView = view;
   a.componentType = kFloat;
   a.type = type;
-  a.count = v.size() / static_cast<std::size_t>(components);
-  if (minmax) {
-    a.minValues.assign(components, 0.0);
-    a.maxValues.assign(components, 0.0);
-    for (std::size_t i = 0; i < a.count; ++i)
-      for (int c = 0; c < components; ++c) {
-        const double x = v[i * components + c];
-        if (i == 0 || x < a.minValues[c]) a.minValues[c] = x;
-        if (i == 0 || x > a.maxValues[c]) a.maxValues[c] = x;
-      }
-  }
+  a.count = count;
+  return a;
+}
+
+}  // namespace
+
+int Builder::floats(std::span<const float> v, int type, int components, int target, bool minmax) {
+  const int bv = view(v.data(), v.size() * sizeof(float), target, 4 * static_cast<std::size_t>(components),
+                      target == TINYGLTF_TARGET_ARRAY_BUFFER ? ViewKind::vertex : ViewKind::other);
+  tinygltf::Accessor a = float_accessor(bv, v.size() / static_cast<std::size_t>(components), type);
+  if (minmax) float_bounds(reinterpret_cast<const std::byte*>(v.data()), a.count, components, a);
+  return push_accessor(a);
+}
+
+std::byte* Builder::open(std::size_t count) {
+  pad4(bin_);
+  open_at_ = bin_.size();
+  bin_.resize(open_at_ + count * sizeof(float));
+  return bin_.data() + open_at_;
+}
+
+int Builder::close(std::size_t first, std::size_t count, int type, int components, bool minmax) {
+  tinygltf::BufferView bv;
+  bv.buffer = 0;
+  bv.byteOffset = open_at_ + first * sizeof(float);
+  bv.byteLength = count * sizeof(float);
+  bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  uncompressed_ += bv.byteLength;
+  g_.bufferViews.push_back(bv);
+  tinygltf::Accessor a =
+      float_accessor(static_cast<int>(g_.bufferViews.size() - 1), count / static_cast<std::size_t>(components), type);
+  if (minmax) float_bounds(bin_.data() + bv.byteOffset, a.count, components, a);
   return push_accessor(a);
 }
 

@@ -113,10 +113,6 @@ Geometry build_geometry(const MeshInput& mesh, const GltfOptions& o, bool meshop
   return geo;
 }
 
-glm::vec3 vertex_position(const FloatFrame& f, const Geometry& geo, uint32_t v, float scale) {
-  return gltf_direction(f.positions[geo.expanded.xyz[v]]) * scale;
-}
-
 // The finest MD2 step of any frame and axis, in glTF units (budgets are half steps in Quake
 // units); 0 when there is none (no budgets, or every scale 0).
 double finest_frame_step(std::span<const glm::vec3> budgets, float scale) {
@@ -159,11 +155,11 @@ Grid quantisation_grid(const MeshInput& mesh, const Geometry& geo, float scale) 
 }
 
 // The same per output vertex.
-std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired) {
-  const std::vector<glm::vec3> xyz = xyz_normals(f, e, repaired);
-  std::vector<glm::vec3> out(e.xyz.size());
+void frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired, std::vector<glm::vec3>& xyz,
+                   std::vector<glm::vec3>& out) {
+  xyz_normals(f, e, repaired, xyz);
+  out.resize(e.xyz.size());
   for (std::size_t v = 0; v < e.xyz.size(); ++v) out[v] = xyz[e.xyz[v]];
-  return out;
 }
 
 int16_t to_i16(double v) { return static_cast<int16_t>(std::clamp(std::lround(v), -32767L, 32767L)); }

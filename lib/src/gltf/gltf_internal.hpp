@@ -80,8 +80,13 @@ struct Grid {
 Grid quantisation_grid(const MeshInput& mesh, const Geometry& geo, float scale);
 double finest_frame_step(std::span<const glm::vec3> budgets, float scale);
 
-glm::vec3 vertex_position(const FloatFrame& f, const Geometry& geo, uint32_t v, float scale);
-std::vector<glm::vec3> frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired);
+// Output vertex v of frame f in glTF axes and units (per vertex per frame: inline).
+inline glm::vec3 vertex_position(const FloatFrame& f, const Geometry& geo, uint32_t v, float scale) {
+  return gltf_direction(f.positions[geo.expanded.xyz[v]]) * scale;
+}
+// Frame f's normals per output vertex into `out`; `xyz` is scratch (both reused frame to frame).
+void frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired, std::vector<glm::vec3>& xyz,
+                   std::vector<glm::vec3>& out);
 int16_t to_i16(double v);
 int8_t to_i8(double v, uint64_t* clamped = nullptr);
 
@@ -129,6 +134,16 @@ class Builder {
 
   // A float accessor of VEC3/VEC2/SCALAR; min and max when asked (POSITION and animation input).
   int floats(std::span<const float> v, int type, int components, int target, bool minmax);
+
+  // Vertex floats written straight into the buffer instead of copied from a vector of their own
+  // (raw buffers only: with meshopt, in_place() is false and callers use floats()). open()
+  // appends `count` floats for the caller to fill (valid until the next view); close() makes
+  // the `count` floats from `first` an accessor of their own view; drop() takes back what is
+  // open.
+  bool in_place() const { return !meshopt_; }
+  std::byte* open(std::size_t count);
+  int close(std::size_t first, std::size_t count, int type, int components, bool minmax);
+  void drop() { bin_.resize(open_at_); }
   int indices(const std::vector<uint32_t>& idx, uint32_t vertex_count);
   // An accessor with no view (Draco's: the extension holds the data).
   int bare_accessor(int type, int component, uint32_t count);
@@ -148,6 +163,7 @@ class Builder {
   tinygltf::Model& g_;
   bool meshopt_;
   std::vector<std::byte> bin_;
+  std::size_t open_at_ = 0;  // where open()'s floats start
   std::vector<MeshoptView> meshopt_views_;
   std::size_t fallback_ = 0;
   uint64_t uncompressed_ = 0;

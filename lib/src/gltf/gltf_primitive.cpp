@@ -185,11 +185,22 @@ struct Targets {
   std::vector<I8x4> qnrm;
 };
 
+// What one target is computed in, reused from frame to frame: no allocation per frame.
+struct TargetScratch {
+  FloatFrame frame;
+  std::vector<glm::vec3> xyz_normals, normals;
+  std::vector<float> deltas;
+  std::vector<I16x4> qd;
+  std::vector<I8x4> qn;
+};
+
 // Frame f's quantised deltas from the base, appended to `t` unless all zero.
 bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f,
-                      const std::vector<glm::vec3>& nrm, Targets& t) {
-  std::vector<I16x4> qd(en.nv);
-  std::vector<I8x4> qn(en.nv);
+                      const std::vector<glm::vec3>& nrm, Targets& t, TargetScratch& s) {
+  std::vector<I16x4>& qd = s.qd;
+  std::vector<I8x4>& qn = s.qn;
+  qd.resize(en.nv);
+  qn.assign(en.nv, I8x4{});
   bool nonzero = false;
   for (uint32_t v = 0; v < en.nv; ++v) {
     const I16x4 q = en.quantise(frame, v);
@@ -206,20 +217,44 @@ bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, ui
   return true;
 }
 
-// Frame f's float deltas from the base as the target's own accessors, unless all zero.
-bool float_target(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
-                  std::map<std::string, int>& target) {
-  std::vector<glm::vec3> dp(en.nv), dn(en.nv);
+// Frame f's position deltas from the base into `out`, then (with target normals) its normal
+// deltas: 3 floats a vertex each. Whether any is non-zero.
+bool write_deltas(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
+                  std::byte* out) {
+  std::byte* normals = out + 3 * sizeof(float) * std::size_t{en.nv};
   bool nonzero = false;
   for (uint32_t v = 0; v < en.nv; ++v) {
-    dp[v] = en.pos(frame, v) - base.pos[v];
-    dn[v] = en.o.target_normals ? nrm[v] - base.nrm[v] : glm::vec3(0.0f);
-    nonzero |= dp[v] != glm::vec3(0.0f) || dn[v] != glm::vec3(0.0f);
+    const glm::vec3 dp = en.pos(frame, v) - base.pos[v];
+    std::memcpy(out + sizeof dp * v, &dp, sizeof dp);
+    nonzero |= dp != glm::vec3(0.0f);
+    if (!en.o.target_normals) continue;
+    const glm::vec3 dn = nrm[v] - base.nrm[v];
+    std::memcpy(normals + sizeof dn * v, &dn, sizeof dn);
+    nonzero |= dn != glm::vec3(0.0f);
   }
-  if (!nonzero) return false;
-  target["POSITION"] = en.b.floats(flatten(dp), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  if (en.o.target_normals)
-    target["NORMAL"] = en.b.floats(flatten(dn), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  return nonzero;
+}
+
+// Frame f's float deltas from the base as the target's own accessors, unless all zero. Written
+// straight into the buffer; with meshopt (a VAT's targets) through a vector, view by view.
+bool float_target(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
+                  std::map<std::string, int>& target, TargetScratch& s) {
+  const bool normals = en.o.target_normals;
+  const std::size_t n = 3 * std::size_t{en.nv};
+  if (en.b.in_place()) {
+    if (!write_deltas(en, base, frame, nrm, en.b.open(normals ? 2 * n : n))) {
+      en.b.drop();
+      return false;
+    }
+    target["POSITION"] = en.b.close(0, n, TINYGLTF_TYPE_VEC3, 3, true);
+    if (normals) target["NORMAL"] = en.b.close(n, n, TINYGLTF_TYPE_VEC3, 3, false);
+    return true;
+  }
+  s.deltas.resize(normals ? 2 * n : n);
+  if (!write_deltas(en, base, frame, nrm, reinterpret_cast<std::byte*>(s.deltas.data()))) return false;
+  const std::span<const float> d(s.deltas);
+  target["POSITION"] = en.b.floats(d.first(n), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  if (normals) target["NORMAL"] = en.b.floats(d.subspan(n), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   return true;
 }
 
@@ -241,7 +276,7 @@ void quantised_target_accessors(Encoder& en, const Targets& t, tinygltf::Primiti
 void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
   const FrameSource& frames = en.mesh.frames;
   out.target_of_frame.assign(frames.size(), -1);
-  FloatFrame scratch;
+  TargetScratch scratch;
   Targets quantised;
   if (out.quantised) {  // every target's deltas, one after another: grown once, not copied as it grows
     quantised.qpos.reserve(std::size_t{en.nv} * frames.size());
@@ -249,11 +284,12 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
   }
   for (uint32_t f = 0; f < frames.size(); ++f) {
     if (f == en.geo.base) continue;
-    const FloatFrame& frame = frames.get(f, scratch);
-    const std::vector<glm::vec3> nrm = frame_normals(frame, en.geo.expanded, en.st.normals_repaired);
+    const FloatFrame& frame = frames.get(f, scratch.frame);
+    frame_normals(frame, en.geo.expanded, en.st.normals_repaired, scratch.xyz_normals, scratch.normals);
+    const std::vector<glm::vec3>& nrm = scratch.normals;
     std::map<std::string, int> target;
-    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised)
-                        : float_target(en, base, frame, nrm, target))) {
+    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised, scratch)
+                        : float_target(en, base, frame, nrm, target, scratch))) {
       ++en.st.zero_targets_dropped;  // this frame shows as all weights zero
       continue;
     }
@@ -288,7 +324,8 @@ EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, 
   FloatFrame scratch;
   const FloatFrame& base_frame = mesh.frames.get(geo.base, scratch);
   for (uint32_t v = 0; v < en.nv; ++v) base.pos[v] = en.pos(base_frame, v);
-  base.nrm = frame_normals(base_frame, geo.expanded, st.normals_repaired);
+  std::vector<glm::vec3> xyz_normals;
+  frame_normals(base_frame, geo.expanded, st.normals_repaired, xyz_normals, base.nrm);
   if (out.quantised) {
     base_quantised(en, base, out.prim);
   } else if (out.draco && !base_draco(en, base, out.prim)) {

@@ -3,6 +3,9 @@
 // RGBA colours, which every PCX skin is; else RGB when every pixel is opaque; else RGBA. A
 // palette skin is a quarter of the RGBA bytes before compression, which is both the smaller
 // file and the faster deflate. Data textures ask for RGBA as it is.
+// A palette image is deflated at libpng's fast setting (zlib level 3; palette rows are never
+// filtered): over the corpus's 53 palette skins it is 2.0x faster than the default level 6 for
+// 5.7% more bytes (0.1% of a float convert's output), and every convert encodes its skin.
 #include <png.h>
 
 #include <cstring>
@@ -71,6 +74,7 @@ std::vector<std::byte> encode_png(const RgbaImage& img, PngLayout layout) {
   std::vector<uint8_t> colormap, indices;
   if (layout == PngLayout::smallest && palette_of(img, colormap, indices)) {
     image.format = PNG_FORMAT_RGBA_COLORMAP;
+    image.flags = PNG_IMAGE_FLAG_FAST;
     image.colormap_entries = static_cast<png_uint_32>(colormap.size() / 4);
     return write(image, indices.data(), colormap.data());
   }
