@@ -4,8 +4,11 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <cmath>
+#include <limits>
 #include <set>
 
+#include "../lib/src/gltf/rounding.hpp"  // internal: the quantiser's rounding against lround
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 
@@ -283,4 +286,29 @@ TEST(PngEncode, DecodesBackToThePixels) {
   const md2::ImageResult r = md2::decode_image(md2::encode_png(img));
   ASSERT_TRUE(r.image.has_value());
   EXPECT_EQ(*r.image, img);
+}
+
+// The quantiser's inline rounding gives what std::lround did, clamped, on every half step from
+// past -32767 to past 32767, the doubles either side of each, and NaN; to_i8 also counts the
+// same values as clamped.
+TEST(GltfRounding, TheInlineRoundingIsLroundClamped) {
+  const auto want16 = [](double v) { return static_cast<int16_t>(std::clamp(std::lround(v), -32767L, 32767L)); };
+  const auto want8 = [](double v, bool& clamped) {
+    const long r = std::lround(v);
+    clamped = r > 127 || r < -127;
+    return static_cast<int8_t>(std::clamp(r, -127L, 127L));
+  };
+  for (int k = -2 * 32770; k <= 2 * 32770; ++k)
+    for (const double v : {k * 0.5, std::nextafter(k * 0.5, -1e9), std::nextafter(k * 0.5, 1e9), k * 0.5 + 0.3}) {
+      ASSERT_EQ(md2::gltf::to_i16(v), want16(v)) << v;
+      uint64_t clamped = 0;
+      bool want_clamped = false;
+      ASSERT_EQ(md2::gltf::to_i8(v, &clamped), want8(v, want_clamped)) << v;
+      ASSERT_EQ(clamped, want_clamped ? 1u : 0u) << v;
+    }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  uint64_t clamped = 0;
+  EXPECT_EQ(md2::gltf::to_i16(nan), -32767);
+  EXPECT_EQ(md2::gltf::to_i8(nan, &clamped), -127);
+  EXPECT_EQ(clamped, 1u);
 }

@@ -162,14 +162,6 @@ void frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaire
   for (std::size_t v = 0; v < e.xyz.size(); ++v) out[v] = xyz[e.xyz[v]];
 }
 
-int16_t to_i16(double v) { return static_cast<int16_t>(std::clamp(std::lround(v), -32767L, 32767L)); }
-
-int8_t to_i8(double v, uint64_t* clamped) {
-  const long r = std::lround(v);
-  if (clamped && (r > 127 || r < -127)) ++*clamped;
-  return static_cast<int8_t>(std::clamp(r, -127L, 127L));
-}
-
 }  // namespace gltf
 
 }  // namespace md2

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "md2/gltf.hpp"
+#include "rounding.hpp"
 #include "tinygltf.hpp"
 
 namespace md2::gltf {
@@ -87,9 +88,6 @@ inline glm::vec3 vertex_position(const FloatFrame& f, const Geometry& geo, uint3
 // Frame f's normals per output vertex into `out`; `xyz` is scratch (both reused frame to frame).
 void frame_normals(const FloatFrame& f, const ExpandedMesh& e, uint32_t& repaired, std::vector<glm::vec3>& xyz,
                    std::vector<glm::vec3>& out);
-int16_t to_i16(double v);
-int8_t to_i8(double v, uint64_t* clamped = nullptr);
-
 // ---------------------------------------------------------------------------------------------
 // (b) Streams: buffer views and accessors.
 
