@@ -101,6 +101,8 @@ done
   echo
   bench/floor.sh "$md2tool" "$work" "$RUNS" "${inputs[@]:1}"
   echo
+  cat bench/convert-profile.md
+  echo
   echo "## md2tool alone (whole processes): start-up, and OpenImageIO kept off it"
   echo
   echo "OpenImageIO lives in md2tool-oiio.so, opened with dlopen only by what needs it (skins stb"
