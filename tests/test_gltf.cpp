@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <set>
 
@@ -311,4 +312,55 @@ TEST(GltfRounding, TheInlineRoundingIsLroundClamped) {
   EXPECT_EQ(md2::gltf::to_i16(nan), -32767);
   EXPECT_EQ(md2::gltf::to_i8(nan, &clamped), -127);
   EXPECT_EQ(clamped, 1u);
+}
+
+namespace {
+
+// The JSON array under a top-level key of compact JSON text, as written (the arrays compared
+// hold no strings with brackets).
+std::string raw_array(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":[");
+  if (at == std::string::npos) return {};
+  const std::size_t open = json.find('[', at);
+  int depth = 0;
+  for (std::size_t i = open; i < json.size(); ++i) {
+    depth += json[i] == '[' ? 1 : json[i] == ']' ? -1 : 0;
+    if (depth == 0) return json.substr(open, i - open + 1);
+  }
+  return {};
+}
+
+std::string glb_json(const md2::GltfOutput& out) {
+  uint32_t length = 0;
+  std::memcpy(&length, out.glb_head.data() + 12, 4);
+  return std::string(reinterpret_cast<const char*>(out.glb_head.data()) + 20, length);
+}
+
+}  // namespace
+
+// A GLB's accessors and buffer views are written as text of their own (gltf_json.cpp), a .gltf's
+// through tinygltf's tree; the GLB's must be, byte for byte, what the tree's compact dump gives:
+// the .gltf's arrays parsed and dumped compactly, for float, quantised and meshopt streams.
+TEST(GltfJson, TheDirectAccessorAndViewTextIsTheTreesCompactDump) {
+  const md2::Sample s = md2::make_sample();
+  const std::vector<md2::Clip> clips = md2::make_clips(s.model, md2::ClipMode::automatic);
+  for (const int mode : {0, 1, 2}) {
+    md2::GltfOptions o;
+    o.quantize = mode == 1;
+    o.compression = mode == 2 ? md2::GltfCompression::meshopt : md2::GltfCompression::none;
+    const md2::GltfOutput glb = md2::write_gltf(s.model, clips, {}, o);
+    o.binary = false;
+    o.bin_uri = "x.bin";
+    const md2::GltfOutput text = md2::write_gltf(s.model, clips, {}, o);
+    const nlohmann::json tree = nlohmann::json::parse(text.json);
+    const std::string direct = glb_json(glb);
+    for (const char* key : {"accessors", "bufferViews"}) {
+      ASSERT_FALSE(raw_array(direct, key).empty()) << key;
+      EXPECT_EQ(raw_array(direct, key), tree[key].dump()) << "mode " << mode << " " << key;
+    }
+    // The rest of the document: the same keys, in the same order, as the tree's.
+    nlohmann::json glb_tree = nlohmann::json::parse(direct), same = tree;
+    for (nlohmann::json* t : {&glb_tree, &same}) t->erase("buffers"), t->erase("images");
+    EXPECT_EQ(glb_tree.dump(), same.dump()) << "mode " << mode;
+  }
 }

@@ -83,9 +83,10 @@ void declare_extensions(tinygltf::Model& g, std::span<const EncodedMesh> encoded
 
 // The views' uncompressed places are in a fallback buffer with no data (the extension is
 // required, so no client reads it); their compressed bytes are in buffer 0.
-void meshopt_json(nlohmann::json& j, const Builder& b) {
+void meshopt_json(nlohmann::json& j, const Builder& b, bool views) {
   j["buffers"].push_back(
       {{"byteLength", b.fallback_size()}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+  if (!views) return;  // gltf_json.cpp writes them with the views
   for (const MeshoptView& mv : b.meshopt_views()) {
     nlohmann::json ext = {
         {"buffer", 0},       {"byteOffset", mv.offset}, {"byteLength", mv.length}, {"byteStride", mv.stride},
@@ -107,10 +108,21 @@ void integer_bounds(nlohmann::json& j) {
 // The JSON text in one pass: tinygltf serialises the model into a JSON tree (everything but
 // buffers and images, its SerializeGltfModel, which this file can call because it compiles
 // tinygltf), we add the one buffer, the images (by URI or buffer view, as tinygltf's stream
-// writer would with image writing compiled out) and the meshopt views, and dump it once.
-std::string json_text(const tinygltf::Model& g, const Builder& b, const GltfOptions& o, GltfStats& st) {
+// writer would with image writing compiled out) and the meshopt views, and dump it once. A GLB's
+// accessors and buffer views (its bulk) skip the tree: gltf_json.cpp writes their text
+// directly, the same text (a .gltf keeps the tree's indented dump for all of it).
+std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o, GltfStats& st) {
+  const bool direct = o.binary && views_as_text(g);
+  std::vector<tinygltf::Accessor> accessors;
+  std::vector<tinygltf::BufferView> views;
+  if (direct) accessors.swap(g.accessors), views.swap(g.bufferViews);
   nlohmann::json j;
   tinygltf::SerializeGltfModel(&g, j);
+  if (direct) {
+    accessors.swap(g.accessors), views.swap(g.bufferViews);
+    if (!g.accessors.empty()) j["accessors"] = nullptr;  // their places among the sorted keys
+    if (!g.bufferViews.empty()) j["bufferViews"] = nullptr;
+  }
   nlohmann::json buffer = {{"byteLength", b.bin_size()}};
   if (!o.binary) buffer["uri"] = o.bin_uri;
   j["buffers"] = nlohmann::json::array({buffer});
@@ -120,9 +132,10 @@ std::string json_text(const tinygltf::Model& g, const Builder& b, const GltfOpti
     j["images"].push_back(std::move(image));
   }
   if (o.compression == GltfCompression::meshopt) {
-    meshopt_json(j, b);
+    meshopt_json(j, b, !direct);
     st.uncompressed_bytes = b.uncompressed();
   }
+  if (direct) return dump_with_views(j, g, b);
   integer_bounds(j);
   return j.dump(o.binary ? -1 : 1);
 }

@@ -229,6 +229,12 @@ void write_materials(Builder& b, std::span<const MeshInput> meshes, std::span<En
 void write_animations(Builder& b, std::span<const MeshInput> meshes, std::span<const EncodedMesh> encoded,
                       std::span<const Clip> clips, const GltfOptions& o, GltfStats& st);
 
+// A GLB's JSON with the accessors and buffer views as text of their own (gltf_json.cpp): `j`
+// is the rest of the document, with null where they go; the text is what the tree's compact
+// dump would be. views_as_text: whether every accessor and view is one that text covers.
+bool views_as_text(const tinygltf::Model& g);
+std::string dump_with_views(const nlohmann::json& j, const tinygltf::Model& g, const Builder& b);
+
 tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygltf::Value>> kv);
 
 GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> clips, const GltfOptions& o);
