@@ -142,22 +142,35 @@ int Builder::push_accessor(const tinygltf::Accessor& a) {
 
 namespace {
 
-// A float accessor's bounds over `count` elements of `components` floats at `p`: found in
-// float (exact: the values are floats), stored as double.
-void float_bounds(const std::byte* p, std::size_t count, int components, tinygltf::Accessor& a) {
-  std::array<float, 4> lo{}, hi{};
-  const auto n = static_cast<std::size_t>(components);
-  if (count > 0) std::memcpy(lo.data(), p, n * sizeof(float)), hi = lo;
+// A float accessor's bounds over `count` elements of N floats at `p`: found in float (exact:
+// the values are floats), stored as double. N a constant, so each element is one fixed copy.
+template <std::size_t N>
+void float_bounds(const std::byte* p, std::size_t count, tinygltf::Accessor& a) {
+  std::array<float, N> lo{}, hi{};
+  if (count > 0) std::memcpy(lo.data(), p, sizeof lo), hi = lo;
   for (std::size_t i = 1; i < count; ++i) {
-    std::array<float, 4> x;
-    std::memcpy(x.data(), p + i * n * sizeof(float), n * sizeof(float));
-    for (std::size_t c = 0; c < n; ++c) {
+    std::array<float, N> x;
+    std::memcpy(x.data(), p + i * sizeof x, sizeof x);
+    for (std::size_t c = 0; c < N; ++c) {
       lo[c] = x[c] < lo[c] ? x[c] : lo[c];
       hi[c] = x[c] > hi[c] ? x[c] : hi[c];
     }
   }
-  a.minValues.assign(lo.begin(), lo.begin() + components);
-  a.maxValues.assign(hi.begin(), hi.begin() + components);
+  a.minValues.assign(lo.begin(), lo.end());
+  a.maxValues.assign(hi.begin(), hi.end());
+}
+
+void float_bounds(const std::byte* p, std::size_t count, int components, tinygltf::Accessor& a) {
+  switch (components) {
+    case 1:
+      return float_bounds<1>(p, count, a);
+    case 2:
+      return float_bounds<2>(p, count, a);
+    case 3:
+      return float_bounds<3>(p, count, a);
+    default:
+      return float_bounds<4>(p, count, a);
+  }
 }
 
 tinygltf::Accessor float_accessor(int view, std::size_t count, int type) {
