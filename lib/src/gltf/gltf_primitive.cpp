@@ -23,6 +23,17 @@ std::span<const float> flatten(const std::vector<glm::vec3>& v) {
   return {reinterpret_cast<const float*>(v.data()), v.size() * 3};
 }
 
+// One frame's quantisation error as it is measured: the largest distance per axis between a
+// decoded and an exact position (glTF units), and the vertices over budget. The divisions (by
+// the scale, then the budget) are done once a frame on the largest distances: both are
+// monotonic, so the maxima are the numbers per-vertex divisions gave.
+struct FrameError {
+  glm::vec3 budget{0.0f};  // half the frame's step per axis, Quake units (0: none)
+  glm::dvec3 cut{0.0};     // a little under budget * scale: only past it can a vertex be over
+  glm::dvec3 worst{0.0};
+  uint64_t over = 0;
+};
+
 // What every encoding step of one mesh reads, and the stats it adds to.
 struct Encoder {
   Builder& b;
@@ -38,20 +49,31 @@ struct Encoder {
     const glm::dvec3 q = (glm::dvec3(pos(f, v)) - glm::dvec3(grid.centre)) / grid.step;
     return I16x4{to_i16(q.x), to_i16(q.y), to_i16(q.z), 0};
   }
-  // The error of a decoded position against the frame's own, in Quake units, and against its
-  // budget (glTF axes are Quake's y, z, x).
-  void measure(const FloatFrame& frame, uint32_t fi, uint32_t v, const std::array<int32_t, 3>& q) const {
+  // Frame fi's error, before its first vertex (glTF axes are Quake's y, z, x).
+  FrameError frame_error(uint32_t fi) const {
+    FrameError e;
+    e.budget = mesh.budgets.empty() ? glm::vec3(0.0f) : gltf_direction(mesh.budgets[fi]);
+    e.cut = glm::dvec3(e.budget) * static_cast<double>(o.scale) * (1.0 - 1e-9);
+    return e;
+  }
+  // The error of a decoded position against the frame's own: in Quake units and against the
+  // frame's budget once the frame is done (finish).
+  void measure(FrameError& e, const FloatFrame& frame, uint32_t v, const std::array<int32_t, 3>& q) const {
     const glm::vec3 exact = pos(frame, v);
-    const glm::vec3 budget = mesh.budgets.empty() ? glm::vec3(0.0f) : gltf_direction(mesh.budgets[fi]);
     for (int k = 0; k < 3; ++k) {
       const double decoded = static_cast<double>(grid.centre[k]) + grid.step * q[static_cast<std::size_t>(k)];
-      const double err = std::fabs(decoded - exact[k]) / o.scale;
-      st.max_error = std::max(st.max_error, err);
-      if (budget[k] > 0) {
-        st.max_error_ratio = std::max(st.max_error_ratio, err / budget[k]);
-        st.over_budget += err > budget[k];
-      }
+      const double d = std::fabs(decoded - exact[k]);
+      e.worst[k] = std::max(e.worst[k], d);
+      if (e.budget[k] > 0 && d > e.cut[k]) e.over += d / o.scale > e.budget[k];
     }
+  }
+  void finish(const FrameError& e) const {
+    for (int k = 0; k < 3; ++k) {
+      const double err = e.worst[k] / o.scale;
+      st.max_error = std::max(st.max_error, err);
+      if (e.budget[k] > 0) st.max_error_ratio = std::max(st.max_error_ratio, err / e.budget[k]);
+    }
+    st.over_budget += e.over;
   }
 };
 
@@ -115,10 +137,12 @@ void base_quantised(Encoder& en, Base& base, tinygltf::Primitive& prim) {
   FloatFrame scratch;
   const FloatFrame& frame = en.mesh.frames.get(bf, scratch);
   base.qpos.resize(en.nv);
+  FrameError error = en.frame_error(bf);
   for (uint32_t v = 0; v < en.nv; ++v) {
     base.qpos[v] = en.quantise(frame, v);
-    en.measure(frame, bf, v, {base.qpos[v][0], base.qpos[v][1], base.qpos[v][2]});
+    en.measure(error, frame, v, {base.qpos[v][0], base.qpos[v][1], base.qpos[v][2]});
   }
+  en.finish(error);
   prim.attributes["POSITION"] = en.b.ints(base.qpos, TINYGLTF_COMPONENT_TYPE_SHORT, false, TINYGLTF_TYPE_VEC3, 3, true);
   base.qnrm.resize(en.nv);
   if (en.o.compression == GltfCompression::meshopt) {
@@ -202,15 +226,17 @@ bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, ui
   qd.resize(en.nv);
   qn.assign(en.nv, I8x4{});
   bool nonzero = false;
+  FrameError error = en.frame_error(f);
   for (uint32_t v = 0; v < en.nv; ++v) {
     const I16x4 q = en.quantise(frame, v);
     for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
-    en.measure(frame, f, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
+    en.measure(error, frame, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
     if (en.o.target_normals)
       for (int k = 0; k < 3; ++k)
         qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
     nonzero |= qd[v][0] || qd[v][1] || qd[v][2] || qn[v][0] || qn[v][1] || qn[v][2];
   }
+  en.finish(error);  // a frame equal to the base is measured too
   if (!nonzero) return false;
   t.qpos.insert(t.qpos.end(), qd.begin(), qd.end());
   if (en.o.target_normals) t.qnrm.insert(t.qnrm.end(), qn.begin(), qn.end());
