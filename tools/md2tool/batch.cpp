@@ -163,7 +163,7 @@ class Workers {
 
   // One worker is the caller's own thread: take() runs each input. A thread of its own would
   // also get a malloc arena of its own, which glibc grows a few pages per mprotect call (~240
-  // calls for one convert of a 198-frame player, 8 ms of its 36).
+  // calls for one convert of a 198-frame player, under a millisecond of its time here).
   void start(unsigned threads) {
     left_ = threads;
     inline_ = threads == 1;
