@@ -83,10 +83,14 @@ void declare_extensions(tinygltf::Model& g, std::span<const EncodedMesh> encoded
 
 // The views' uncompressed places are in a fallback buffer with no data (the extension is
 // required, so no client reads it); their compressed bytes are in buffer 0.
-void meshopt_json(nlohmann::json& j, const Builder& b, bool views) {
+void meshopt_fallback_buffer(nlohmann::json& j, const Builder& b) {
   j["buffers"].push_back(
       {{"byteLength", b.fallback_size()}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
-  if (!views) return;  // gltf_json.cpp writes them with the views
+}
+
+// Each compressed view's EXT_meshopt_compression in the tree (gltf_json.cpp's meshopt_extension
+// writes the same as text for a GLB).
+void meshopt_view_extensions(nlohmann::json& j, const Builder& b) {
   for (const MeshoptView& mv : b.meshopt_views()) {
     nlohmann::json ext = {
         {"buffer", 0},       {"byteOffset", mv.offset}, {"byteLength", mv.length}, {"byteStride", mv.stride},
@@ -132,7 +136,8 @@ std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o
     j["images"].push_back(std::move(image));
   }
   if (o.compression == GltfCompression::meshopt) {
-    meshopt_json(j, b, !direct);
+    meshopt_fallback_buffer(j, b);
+    if (!direct) meshopt_view_extensions(j, b);
     st.uncompressed_bytes = b.uncompressed();
   }
   if (direct) return dump_with_views(j, g, b);

@@ -89,19 +89,32 @@ Builder::Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt) :
 
 int Builder::view(const void* data, std::size_t size, int target, std::size_t stride, ViewKind kind, const char* filter,
                   std::size_t index_size) {
+  const auto* p = static_cast<const std::byte*>(data);
+  if (!meshopt_ || kind == ViewKind::image) {
+    pad4(bin_);
+    const std::size_t at = bin_.size();
+    bin_.insert(bin_.end(), p, p + size);
+    return raw_view(at, size, target);
+  }
   tinygltf::BufferView bv;
   bv.byteLength = size;
   bv.target = target;
-  const auto* p = static_cast<const std::byte*>(data);
-  if (meshopt_ && kind != ViewKind::image) {
-    meshopt_view(bv, p, size, stride, kind, filter, index_size);
-  } else {
-    pad4(bin_);
-    bv.buffer = 0;
-    bv.byteOffset = bin_.size();
-    bin_.insert(bin_.end(), p, p + size);
-  }
-  uncompressed_ += size;
+  meshopt_view(bv, p, size, stride, kind, filter, index_size);
+  return push_view(bv);
+}
+
+// A view of `size` bytes of buffer 0 at `offset`, already there.
+int Builder::raw_view(std::size_t offset, std::size_t size, int target) {
+  tinygltf::BufferView bv;
+  bv.buffer = 0;
+  bv.byteOffset = offset;
+  bv.byteLength = size;
+  bv.target = target;
+  return push_view(bv);
+}
+
+int Builder::push_view(const tinygltf::BufferView& bv) {
+  uncompressed_ += bv.byteLength;
   g_.bufferViews.push_back(bv);
   return static_cast<int>(g_.bufferViews.size() - 1);
 }
@@ -200,16 +213,10 @@ std::byte* Builder::open(std::size_t count) {
 }
 
 int Builder::close(std::size_t first, std::size_t count, int type, int components, bool minmax) {
-  tinygltf::BufferView bv;
-  bv.buffer = 0;
-  bv.byteOffset = open_at_ + first * sizeof(float);
-  bv.byteLength = count * sizeof(float);
-  bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-  uncompressed_ += bv.byteLength;
-  g_.bufferViews.push_back(bv);
-  tinygltf::Accessor a =
-      float_accessor(static_cast<int>(g_.bufferViews.size() - 1), count / static_cast<std::size_t>(components), type);
-  if (minmax) float_bounds(bin_.data() + bv.byteOffset, a.count, components, a);
+  const std::size_t at = open_at_ + first * sizeof(float);
+  tinygltf::Accessor a = float_accessor(raw_view(at, count * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
+                                        count / static_cast<std::size_t>(components), type);
+  if (minmax) float_bounds(bin_.data() + at, a.count, components, a);
   return push_accessor(a);
 }
 

@@ -156,6 +156,8 @@ class Builder {
  private:
   void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
                     const char* filter, std::size_t index_size);
+  int raw_view(std::size_t offset, std::size_t size, int target);
+  int push_view(const tinygltf::BufferView& bv);
   int push_accessor(const tinygltf::Accessor& a);
 
   tinygltf::Model& g_;
