@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include <glm/common.hpp>
+#include <meshoptimizer.h>
 
 #include "reader.hpp"
 
@@ -30,15 +31,19 @@ namespace {
 // than the encoding itself (measured on faerie.md2).
 std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Geometry> geo,
                            std::span<const Clip> clips, const GltfOptions& o) {
-  std::size_t geometry = 64 * 1024, images = 0;
+  std::size_t geometry = 64 * 1024, images = 0, largest_view = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const std::size_t nv = geo[m].vertices(), frames = meshes[m].frames.size();
     geometry += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
+    largest_view = std::max(largest_view, frames * nv * sizeof(I16x4));  // the targets' positions
     for (const GltfSkin& s : meshes[m].skins) images += s.png.size() + 4;
     for (const Clip& c : clips)
       geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
   }
-  return (o.compression == GltfCompression::meshopt ? geometry / 4 : geometry) + images;  // PNGs go in as they are
+  // With meshopt, a view is encoded in place over room for its codec's bound (gltf_buffer.cpp).
+  if (o.compression == GltfCompression::meshopt)
+    return geometry / 4 + meshopt_encodeVertexBufferBound(largest_view / sizeof(I16x4), sizeof(I16x4)) + images;
+  return geometry + images;  // PNGs go in as they are
 }
 
 void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const MeshInput& in) {

@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cstring>
-#include <memory>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -14,8 +13,6 @@
 #include "gltf_internal.hpp"
 
 namespace md2::gltf {
-
-namespace {
 
 // Touching a fresh multi-megabyte buffer page by page costs one fault per 4 KiB page, which in
 // a virtual machine outweighs the encoding itself (faerie.md2: ~600 faults of ~1300 in the
@@ -44,19 +41,16 @@ void prefault(void* p, std::size_t n, std::size_t capacity) {
 #endif
 }
 
+namespace {
+
 void pad4(std::vector<std::byte>& bin) {
   while (bin.size() % 4) bin.push_back(std::byte{0});
 }
 
-// Encoded bytes in a buffer of the encoder's bound, left uninitialised: the bound is about the
-// raw size, the output a third of it, and pages never written are never faulted in (zeroing
-// the bound first touched all of it: ~300 page faults for gekk's targets).
-struct Encoded {
-  std::unique_ptr<unsigned char[]> data;
-  std::size_t size = 0;
-};
+// meshoptimizer's codecs, writing into `out` (at least the bound's bytes): the size written.
+std::size_t index_bound(std::size_t count) { return meshopt_encodeIndexBufferBound(count, count); }
 
-Encoded encode_indices(const std::byte* p, std::size_t count, std::size_t index_size) {
+std::size_t encode_indices(std::byte* out, const std::byte* p, std::size_t count, std::size_t index_size) {
   std::vector<unsigned int> idx(count);
   for (std::size_t i = 0; i < count; ++i) {
     if (index_size == 2) {
@@ -67,17 +61,12 @@ Encoded encode_indices(const std::byte* p, std::size_t count, std::size_t index_
       std::memcpy(&idx[i], p + 4 * i, 4);
     }
   }
-  const std::size_t bound = meshopt_encodeIndexBufferBound(count, count);
-  Encoded e{std::make_unique_for_overwrite<unsigned char[]>(bound), 0};
-  e.size = meshopt_encodeIndexBuffer(e.data.get(), bound, idx.data(), count);
-  return e;
+  return meshopt_encodeIndexBuffer(reinterpret_cast<unsigned char*>(out), index_bound(count), idx.data(), count);
 }
 
-Encoded encode_vertices(const std::byte* p, std::size_t count, std::size_t stride) {
-  const std::size_t bound = meshopt_encodeVertexBufferBound(count, stride);
-  Encoded e{std::make_unique_for_overwrite<unsigned char[]>(bound), 0};
-  e.size = meshopt_encodeVertexBuffer(e.data.get(), bound, p, count, stride);
-  return e;
+std::size_t encode_vertices(std::byte* out, const std::byte* p, std::size_t count, std::size_t stride) {
+  return meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(out),
+                                    meshopt_encodeVertexBufferBound(count, stride), p, count, stride);
 }
 
 }  // namespace
@@ -128,23 +117,21 @@ void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::si
   fallback_ += size;
   MeshoptView m;
   m.view = static_cast<int>(g_.bufferViews.size());
-  Encoded enc;
-  if (kind == ViewKind::index) {
-    m.mode = "TRIANGLES";
-    m.stride = index_size;
-    m.count = size / index_size;
-    enc = encode_indices(p, m.count, index_size);
-  } else {
-    m.stride = stride ? stride : 4;
-    m.count = size / m.stride;
-    m.filter = filter;
-    enc = encode_vertices(p, m.count, m.stride);
-  }
+  m.stride = kind == ViewKind::index ? index_size : stride ? stride : 4;
+  m.count = size / m.stride;
+  if (kind == ViewKind::index) m.mode = "TRIANGLES";
+  if (kind != ViewKind::index) m.filter = filter;
+  // Encoded straight into buffer 0, over room for the codec's bound (the buffer's reserve
+  // covers the largest view's: see gltf.cpp's expected_bytes), then cut to what it wrote.
   pad4(bin_);
   m.offset = bin_.size();
-  m.length = enc.size;
-  const auto* e = reinterpret_cast<const std::byte*>(enc.data.get());
-  bin_.insert(bin_.end(), e, e + enc.size);
+  const std::size_t bound =
+      kind == ViewKind::index ? index_bound(m.count) : meshopt_encodeVertexBufferBound(m.count, m.stride);
+  bin_.resize(m.offset + bound);
+  std::byte* out = bin_.data() + m.offset;
+  m.length = kind == ViewKind::index ? encode_indices(out, p, m.count, index_size)
+                                     : encode_vertices(out, p, m.count, m.stride);
+  bin_.resize(m.offset + m.length);
   meshopt_views_.push_back(m);
 }
 

@@ -102,6 +102,17 @@ struct MeshoptView {
 
 enum class ViewKind { vertex, index, other, image };
 
+// Fault in the n bytes at p with one call (madvise) instead of one fault a page, and where
+// `capacity` holds a 2 MiB-aligned stretch, ask for huge pages there first. A hint only.
+void prefault(void* p, std::size_t n, std::size_t capacity);
+// v's storage for n elements, reserved and faulted in: for vectors of a megabyte or more that
+// are filled element by element.
+template <typename T>
+void reserve_prefaulted(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  prefault(v.data(), n * sizeof(T), v.capacity() * sizeof(T));
+}
+
 class Builder {
  public:
   Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt);
@@ -207,15 +218,19 @@ int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>>& v
   a.normalized = normalized;
   a.type = type;
   a.count = count;
-  if (minmax) {
+  if (minmax && count > 0) {  // found in T over all N (exact), the first `components` kept
+    std::array<T, N> lo = v[first], hi = lo;
+    for (std::size_t i = 1; i < count; ++i)
+      for (std::size_t c = 0; c < N; ++c) {
+        const T x = v[first + i][c];
+        lo[c] = x < lo[c] ? x : lo[c];
+        hi[c] = x > hi[c] ? x : hi[c];
+      }
+    a.minValues.assign(lo.begin(), lo.begin() + static_cast<std::ptrdiff_t>(components));
+    a.maxValues.assign(hi.begin(), hi.begin() + static_cast<std::ptrdiff_t>(components));
+  } else if (minmax) {
     a.minValues.assign(components, 0.0);
     a.maxValues.assign(components, 0.0);
-    for (std::size_t i = 0; i < count; ++i)
-      for (std::size_t c = 0; c < components; ++c) {
-        const double x = v[first + i][c];
-        if (i == 0 || x < a.minValues[c]) a.minValues[c] = x;
-        if (i == 0 || x > a.maxValues[c]) a.maxValues[c] = x;
-      }
   }
   return push_accessor(a);
 }

@@ -214,33 +214,33 @@ struct TargetScratch {
   FloatFrame frame;
   std::vector<glm::vec3> xyz_normals, normals;
   std::vector<float> deltas;
-  std::vector<I16x4> qd;
-  std::vector<I8x4> qn;
 };
 
-// Frame f's quantised deltas from the base, appended to `t` unless all zero.
+// Frame f's quantised deltas from the base, appended to `t` (written in place) unless all zero.
 bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f,
-                      const std::vector<glm::vec3>& nrm, Targets& t, TargetScratch& s) {
-  std::vector<I16x4>& qd = s.qd;
-  std::vector<I8x4>& qn = s.qn;
-  qd.resize(en.nv);
-  qn.assign(en.nv, I8x4{});
+                      const std::vector<glm::vec3>& nrm, Targets& t) {
+  const std::size_t at = t.qpos.size();
+  const bool normals = en.o.target_normals;
+  t.qpos.resize(at + en.nv);
+  if (normals) t.qnrm.resize(at + en.nv);
+  I16x4* qd = t.qpos.data() + at;
+  I8x4* qn = normals ? t.qnrm.data() + at : nullptr;
   bool nonzero = false;
   FrameError error = en.frame_error(f);
   for (uint32_t v = 0; v < en.nv; ++v) {
     const I16x4 q = en.quantise(frame, v);
     for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
     en.measure(error, frame, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
-    if (en.o.target_normals)
-      for (int k = 0; k < 3; ++k)
-        qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
-    nonzero |= qd[v][0] || qd[v][1] || qd[v][2] || qn[v][0] || qn[v][1] || qn[v][2];
+    nonzero |= qd[v][0] || qd[v][1] || qd[v][2];
+    if (!normals) continue;
+    for (int k = 0; k < 3; ++k) qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
+    nonzero |= qn[v][0] || qn[v][1] || qn[v][2];
   }
   en.finish(error);  // a frame equal to the base is measured too
-  if (!nonzero) return false;
-  t.qpos.insert(t.qpos.end(), qd.begin(), qd.end());
-  if (en.o.target_normals) t.qnrm.insert(t.qnrm.end(), qn.begin(), qn.end());
-  return true;
+  if (nonzero) return true;
+  t.qpos.resize(at);
+  if (normals) t.qnrm.resize(at);
+  return false;
 }
 
 // Frame f's position deltas from the base into `out`, then (with target normals) its normal
@@ -305,8 +305,8 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
   TargetScratch scratch;
   Targets quantised;
   if (out.quantised) {  // every target's deltas, one after another: grown once, not copied as it grows
-    quantised.qpos.reserve(std::size_t{en.nv} * frames.size());
-    if (en.o.target_normals) quantised.qnrm.reserve(std::size_t{en.nv} * frames.size());
+    reserve_prefaulted(quantised.qpos, std::size_t{en.nv} * frames.size());
+    if (en.o.target_normals) reserve_prefaulted(quantised.qnrm, std::size_t{en.nv} * frames.size());
   }
   for (uint32_t f = 0; f < frames.size(); ++f) {
     if (f == en.geo.base) continue;
@@ -314,7 +314,7 @@ void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
     frame_normals(frame, en.geo.expanded, en.st.normals_repaired, scratch.xyz_normals, scratch.normals);
     const std::vector<glm::vec3>& nrm = scratch.normals;
     std::map<std::string, int> target;
-    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised, scratch)
+    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised)
                         : float_target(en, base, frame, nrm, target, scratch))) {
       ++en.st.zero_targets_dropped;  // this frame shows as all weights zero
       continue;
