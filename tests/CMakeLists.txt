@@ -22,6 +22,7 @@ add_executable(md2_tests
   test_corpus.cpp
   test_gltf.cpp
   test_gltf_meshes.cpp
+  test_gltf_threads.cpp
   test_convert.cpp
   test_bake.cpp
   test_render.cpp

@@ -104,7 +104,10 @@ std::string summary_json(std::size_t inputs, std::size_t ok, std::size_t warned,
 
 void add_batch_flags(CLI::App* c, BatchOptions& o, bool generic_json) {
   c->add_flag("-r,--recursive", o.recursive, "Folders: take every subfolder's models too");
-  c->add_option("-j,--jobs", o.jobs, "Worker threads (default: the number of cores); output does not depend on it")
+  c->add_option(
+       "-j,--jobs", o.jobs,
+       "Threads (default: the number of cores): one input per thread; with fewer inputs than threads, a convert "
+       "uses the rest for its own encoding. Output does not depend on it")
       ->check(CLI::Range(1u, 256u));
   CLI::Option* fail_fast =
       c->add_flag("--fail-fast", o.fail_fast, "Stop at the first failed input (default: keep going)");
@@ -164,9 +167,11 @@ class Workers {
   // One worker is the caller's own thread: take() runs each input. A thread of its own would
   // also get a malloc arena of its own, which glibc grows a few pages per mprotect call (~240
   // calls for one convert of a 198-frame player, under a millisecond of its time here).
-  void start(unsigned threads) {
+  // `job_threads`: what each job may use itself (Context::threads).
+  void start(unsigned threads, unsigned job_threads) {
     left_ = threads;
     inline_ = threads == 1;
+    job_threads_ = job_threads;
     if (!inline_)
       for (unsigned t = 0; t < threads; ++t) pool_.emplace_back([this] { work(); });
   }
@@ -204,7 +209,7 @@ class Workers {
       current_ = list_.inputs[i].name;
     }
     std::ostringstream out, err;
-    Context job_ctx{out, err, ctx_.verbosity, ctx_.max_output, &d.stats, false};
+    Context job_ctx{out, err, ctx_.verbosity, ctx_.max_output, &d.stats, false, job_threads_};
     d.status = job_(list_.inputs[i], job_ctx);
     d.out = std::move(out).str();
     d.err = std::move(err).str();
@@ -258,6 +263,7 @@ class Workers {
   std::atomic<bool> stop_{false};
   std::string current_;  // the latest input started, for the progress bar
   unsigned left_ = 0;    // workers still running
+  unsigned job_threads_ = 1;
   bool inline_ = false;  // one worker: the caller's thread
   std::vector<std::thread> pool_;
 };
@@ -350,7 +356,10 @@ int run_batch(const InputList& list, const BatchOptions& o, const BatchSpec& spe
   if (n == 0 && list.failed.empty()) return run_empty(list, o, ctx);
   Workers workers(list, o, spec, ctx, job);
   unsigned threads = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  workers.start(static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1))));
+  // -j is the threads in all: fewer inputs than threads leave the rest to each job (one
+  // convert encodes its frames on them).
+  const auto running = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+  workers.start(running, std::max(1u, threads / running));
 
   const bool bar = ctx.progress && ctx.verbosity >= 0 && n > 1;
   bool bar_shown = false;

@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <ostream>
+#include <span>
 
 #include <CLI/CLI.hpp>
 
@@ -95,10 +97,42 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 
 }  // namespace
 
+// The skins of a single .glb convert with threads to spare and no weapon to load, resolved on
+// another thread while the glTF's streams are encoded (a tenth to a fifth of a convert is the
+// skin's decode and PNG encode). Nothing else prints until the writer has them, so the
+// messages keep their order; a skin that fails still fails the convert, before any write.
+struct SkinsAside {
+  std::vector<md2::GltfSkin> skins;
+  int status = kExitOk;
+  std::future<void> done;  // last: destroyed first, so the thread is done before the rest goes
+  // The skins once resolved (none when they failed: the convert returns `status` unwritten).
+  std::span<const md2::GltfSkin> wait() {
+    if (done.valid()) done.get();
+    return status == kExitOk ? std::span<const md2::GltfSkin>(skins) : std::span<const md2::GltfSkin>();
+  }
+};
+
+namespace {
+
+bool skins_aside(const ConvertOptions& o, const Input& input, const fs::path& out_path, const Context& ctx) {
+  return ctx.threads > 1 && out_path.extension() == ".glb" && (!input.player || o.weapon.no_weapon);
+}
+
+// About the PNG bytes of a model's skins, for the buffer's one reserve: RGBA at the header's
+// size, which the palette PNGs of most skins are a fraction of.
+std::size_t skin_bytes(const md2::Model& m) {
+  const std::size_t w = static_cast<std::size_t>(std::max(m.skinwidth, 1)),
+                    h = static_cast<std::size_t>(std::max(m.skinheight, 1));
+  return std::min<std::size_t>(std::max<std::size_t>(m.skins.size(), 1) * (4 * w * h + h + 4096), 64u << 20);
+}
+
+}  // namespace
+
 int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,
                  const std::vector<md2::GltfSkin>& skins, const std::optional<Weapon>& weapon, const fs::path& out_path,
-                 Context& ctx) {
+                 Context& ctx, SkinsAside* aside) {
   md2::GltfOptions g = gltf_options(o, input);
+  g.threads = ctx.threads;
   name_gltf_files(out_path, skins.size() + (weapon ? weapon->skins.size() : 0), g);
   md2::Model body_one, weapon_one;
   const md2::Model* body = &m;
@@ -113,7 +147,9 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   }
   std::vector<md2::GltfMesh> meshes = {{body, {}, skins, g.name, {}, {}}};
   if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
+  if (aside) meshes[0].skins_later = [aside] { return aside->wait(); }, meshes[0].skin_bytes = skin_bytes(m);
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
+  if (aside && (aside->wait(), aside->status != kExitOk)) return aside->status;
   if (out.stats.draco_skipped) {
     report_code(ctx.err, input.name, CliCode::GLTF_DRACO_SKIPPED)
         << "KHR_draco_mesh_compression cannot hold morph targets, so the " << out.stats.targets
@@ -121,7 +157,7 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
         << "--compress meshopt for the animation\n";
     if (ctx.stats) ++ctx.stats->warnings;
   }
-  std::vector<md2::GltfSkin> all = skins;
+  std::vector<md2::GltfSkin> all = aside ? aside->skins : skins;
   if (weapon) all.insert(all.end(), weapon->skins.begin(), weapon->skins.end());
   const std::vector<OutFile> files = gltf_files(out_path, g, out, all);
   OutputSet set(ctx);
@@ -157,6 +193,12 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   std::vector<md2::Clip> clips;
   if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
+  if (skins_aside(o, input, out_path, ctx)) {
+    SkinsAside aside;
+    aside.done = std::async(std::launch::async,
+                            [&] { aside.status = resolve_skins(skin_args, input, l.result, ctx, aside.skins); });
+    return convert_gltf(o, input, m, std::move(clips), {}, std::nullopt, out_path, ctx, &aside);
+  }
   std::vector<md2::GltfSkin> skins;
   if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;
   if (out_path.extension() == ".obj")

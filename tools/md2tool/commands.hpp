@@ -48,6 +48,7 @@ struct Context {
   uint64_t max_output = uint64_t{1} << 30;  // --max-output: the largest file md2tool writes
   JobStats* stats = nullptr;                // set for a batch job
   bool progress = false;                    // stderr is a terminal: a batch may draw a progress bar
+  unsigned threads = 1;                     // threads one job may use: a batch of one, the cores
 };
 
 // ---- shared helpers (cli.cpp; promote and has_error in resolve.cpp)
@@ -191,10 +192,13 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const std::files
 bool valid_skin_size(const std::string& s);  // empty or WxH within the image limits
 // An MD2 (and a player's weapon) with its clips and skins to a .glb or .gltf at `out_path`, as
 // convert writes it (catalog calls it too); an exit code.
+// `aside`: the model's skins still being resolved on another thread (cmd_convert.cpp), in
+// place of `skins`: the writer waits for them when it writes the materials.
 struct Weapon;
+struct SkinsAside;
 int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,
                  const std::vector<md2::GltfSkin>& skins, const std::optional<Weapon>& weapon,
-                 const std::filesystem::path& out_path, Context& ctx);
+                 const std::filesystem::path& out_path, Context& ctx, SkinsAside* aside = nullptr);
 
 // ---- md2tool bake-frames
 struct BakeOptions {

@@ -2,6 +2,8 @@
 // and the glTF reader back to an ImportedMesh. Builds on the core.
 #pragma once
 
+#include <functional>
+
 #include "md2/core.hpp"
 
 namespace md2 {
@@ -40,6 +42,10 @@ struct GltfOptions {
   std::string bin_uri;                  // .gltf only: the buffer's file name
   std::vector<std::string> image_uris;  // .gltf only: one per skin
   std::string generator = "md2tool";
+  // Threads the writer may use, this one among them: the morph targets' frames are encoded in
+  // runs side by side, and their compressed views too (1: this thread alone). The output is
+  // the same bytes whatever the number.
+  unsigned threads = 1;
 };
 
 struct GltfSkin {
@@ -96,6 +102,12 @@ struct GltfMesh {
   // Optional: a JSON object, the mesh node's extras (three.js userData, Blender's custom
   // properties). Must parse; an invalid text is dropped.
   std::string extras;
+  // Optional, for skins still being prepared (on another thread, say): called once, on the
+  // writer's thread, when the materials are written (after every mesh's streams), and used
+  // instead of `skins`. `skin_bytes`: about how many PNG bytes it will give (the buffer is
+  // reserved once; more is correct, only slower).
+  std::function<std::span<const GltfSkin>()> skins_later = {};
+  std::size_t skin_bytes = 0;
 };
 // Several meshes, each on its own node, driven by the same animations, as the engine draws a
 // player and its weapon: clips index the first mesh's frames, and every other mesh shows its

@@ -8,6 +8,7 @@
 
 #include "glb.hpp"
 #include "gltf_internal.hpp"
+#include "parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +38,7 @@ std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Ge
     geometry += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
     largest_view = std::max(largest_view, frames * nv * sizeof(I16x4));  // the targets' positions
     for (const GltfSkin& s : meshes[m].skins) images += s.png.size() + 4;
+    images += meshes[m].skin_bytes;
     for (const Clip& c : clips)
       geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
   }
@@ -44,6 +46,26 @@ std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Ge
   if (o.compression == GltfCompression::meshopt)
     return geometry / 4 + meshopt_encodeVertexBufferBound(largest_view / sizeof(I16x4), sizeof(I16x4)) + images;
   return geometry + images;  // PNGs go in as they are
+}
+
+// Helpers pay for their start (tens of microseconds, more on a virtual machine) where the
+// morph targets are quantised (and compressed) and thousands of vertex-frames; float targets
+// are a copy each, faster than a helper starts (measured: slower with one).
+constexpr std::size_t kHelperVertexFrames = 32768;
+
+unsigned helper_threads(std::span<const MeshInput> meshes, const GltfOptions& o) {
+  if (!o.quantize && o.compression != GltfCompression::meshopt) return 0;
+  std::size_t work = 0;
+  for (const MeshInput& m : meshes) work += static_cast<std::size_t>(m.model->num_xyz) * m.frames.size();
+  return o.threads > 1 && work >= kHelperVertexFrames ? o.threads - 1 : 0;
+}
+
+// The meshes with the skins of any still being prepared, asked for now (GltfMesh::skins_later).
+std::vector<MeshInput> with_skins(std::span<const MeshInput> meshes) {
+  std::vector<MeshInput> in(meshes.begin(), meshes.end());
+  for (MeshInput& m : in)
+    if (m.skins_later) m.skins = m.skins_later(), m.skins_later = nullptr;
+  return in;
 }
 
 void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const MeshInput& in) {
@@ -170,16 +192,19 @@ GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfS
 
 // (a) the scene's geometry, (b) each mesh's streams, (c) materials, nodes, animations, JSON.
 GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> clips, const GltfOptions& o) {
+  Helpers helpers(helper_threads(meshes, o));  // first: they start while the geometry is built
   const bool meshopt = o.compression == GltfCompression::meshopt;
   const uint32_t base0 = o.base_frame < meshes[0].frames.size() ? o.base_frame : 0;
   std::vector<Geometry> geo;
   for (const MeshInput& m : meshes)  // another mesh's base is what it shows with the first's
     geo.push_back(build_geometry(m, o, meshopt, std::min(base0, static_cast<uint32_t>(m.frames.size() - 1))));
   tinygltf::Model g;
-  Builder b(g, expected_bytes(meshes, geo, clips, o), meshopt);
+  Builder b(g, expected_bytes(meshes, geo, clips, o), meshopt, helpers);
   GltfStats st;
   std::vector<EncodedMesh> encoded;
   for (std::size_t m = 0; m < meshes.size(); ++m) encoded.push_back(encode_mesh(b, meshes[m], geo[m], o, st));
+  const std::vector<MeshInput> skinned = with_skins(meshes);
+  meshes = skinned;
   write_materials(b, meshes, encoded, o, st);
   declare_extensions(g, encoded, o);
   tinygltf::Scene scene;
@@ -229,7 +254,7 @@ GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const C
     if (m.frames.empty()) budgets[i] = budgets_of(*m.model);
     const gltf::FrameSource frames =
         m.frames.empty() ? gltf::FrameSource(std::span<const Frame>(m.model->frames)) : gltf::FrameSource(m.frames);
-    in.push_back({m.model, frames, budgets[i], m.skins, m.name, m.texcoord1, m.extras});
+    in.push_back({m.model, frames, budgets[i], m.skins, m.name, m.texcoord1, m.extras, m.skins_later, m.skin_bytes});
   }
   return gltf::write_scene(in, clips, o);
 }

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstring>
+#include <memory>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -11,6 +12,7 @@
 #endif
 
 #include "gltf_internal.hpp"
+#include "parallel.hpp"
 
 namespace md2::gltf {
 
@@ -71,7 +73,8 @@ std::size_t encode_vertices(std::byte* out, const std::byte* p, std::size_t coun
 
 }  // namespace
 
-Builder::Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt) : g_(g), meshopt_(meshopt) {
+Builder::Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt, Helpers& helpers)
+    : g_(g), meshopt_(meshopt), helpers_(helpers) {
   bin_.reserve(expected_bytes >= kHugePage ? expected_bytes + kHugePage : expected_bytes);
   prefault(bin_.data(), expected_bytes, bin_.capacity());
 }
@@ -108,9 +111,10 @@ int Builder::push_view(const tinygltf::BufferView& bv) {
   return static_cast<int>(g_.bufferViews.size() - 1);
 }
 
-// The view's own place is in the fallback buffer 1; its compressed bytes go into buffer 0.
-void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride,
-                           ViewKind kind, const char* filter, std::size_t index_size) {
+// The view's own place is in the fallback buffer 1 (its compressed bytes go into buffer 0),
+// and its record but for where in buffer 0 its bytes are.
+MeshoptView Builder::meshopt_record(tinygltf::BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
+                                    const char* filter, std::size_t index_size) {
   fallback_ = (fallback_ + 3) / 4 * 4;
   bv.buffer = 1;
   bv.byteOffset = fallback_;
@@ -121,6 +125,12 @@ void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::si
   m.count = size / m.stride;
   if (kind == ViewKind::index) m.mode = "TRIANGLES";
   if (kind != ViewKind::index) m.filter = filter;
+  return m;
+}
+
+void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride,
+                           ViewKind kind, const char* filter, std::size_t index_size) {
+  MeshoptView m = meshopt_record(bv, size, stride, kind, filter, index_size);
   // Encoded straight into buffer 0, over room for the codec's bound (the buffer's reserve
   // covers the largest view's: see gltf.cpp's expected_bytes), then cut to what it wrote.
   pad4(bin_);
@@ -135,8 +145,62 @@ void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::si
   meshopt_views_.push_back(m);
 }
 
-int Builder::push_accessor(const tinygltf::Accessor& a) {
-  g_.accessors.push_back(a);
+namespace {
+
+// A view compressed into memory of its own, of the codec's bound but left unwritten where the
+// codec does not write (never faulted in).
+struct Encoded {
+  std::unique_ptr<std::byte[]> data;
+  std::size_t size = 0;
+};
+
+}  // namespace
+
+// With meshopt and helpers, the views are compressed side by side: view 0 in place (as view()
+// does), the others into memory of their own, copied after it in order.
+std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
+  std::vector<int> ids;
+  if (!meshopt_ || views.size() < 2 || !helpers_.any()) {
+    for (const VertexData& v : views) {
+      ids.push_back(view(v.data, v.size, TINYGLTF_TARGET_ARRAY_BUFFER, v.stride, ViewKind::vertex, v.filter));
+      if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(ids.back())].byteStride = v.stride;
+    }
+    return ids;
+  }
+  std::vector<Encoded> encoded(views.size());
+  pad4(bin_);
+  const std::size_t at = bin_.size();
+  bin_.resize(at + meshopt_encodeVertexBufferBound(views[0].size / views[0].stride, views[0].stride));
+  helpers_.for_each(views.size(), [&](std::size_t i) {
+    const VertexData& v = views[i];
+    const std::size_t count = v.size / v.stride;
+    std::byte* out = bin_.data() + at;
+    if (i > 0) {
+      encoded[i].data = std::make_unique_for_overwrite<std::byte[]>(meshopt_encodeVertexBufferBound(count, v.stride));
+      out = encoded[i].data.get();
+    }
+    encoded[i].size = encode_vertices(out, static_cast<const std::byte*>(v.data), count, v.stride);
+  });
+  bin_.resize(at + encoded[0].size);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const VertexData& v = views[i];
+    tinygltf::BufferView bv;
+    bv.byteLength = v.size;
+    bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+    MeshoptView m = meshopt_record(bv, v.size, v.stride, ViewKind::vertex, v.filter, 4);
+    if (i > 0) pad4(bin_);
+    m.offset = i == 0 ? at : bin_.size();
+    m.length = encoded[i].size;
+    if (i > 0) bin_.insert(bin_.end(), encoded[i].data.get(), encoded[i].data.get() + encoded[i].size);
+    meshopt_views_.push_back(m);
+    ids.push_back(push_view(bv));
+    if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(ids.back())].byteStride = v.stride;
+  }
+  return ids;
+}
+
+int Builder::push_accessor(tinygltf::Accessor&& a) {
+  g_.accessors.push_back(std::move(a));
   return static_cast<int>(g_.accessors.size() - 1);
 }
 
@@ -189,7 +253,7 @@ int Builder::floats(std::span<const float> v, int type, int components, int targ
                       target == TINYGLTF_TARGET_ARRAY_BUFFER ? ViewKind::vertex : ViewKind::other);
   tinygltf::Accessor a = float_accessor(bv, v.size() / static_cast<std::size_t>(components), type);
   if (minmax) float_bounds(reinterpret_cast<const std::byte*>(v.data()), a.count, components, a);
-  return push_accessor(a);
+  return push_accessor(std::move(a));
 }
 
 std::byte* Builder::open(std::size_t count) {
@@ -199,12 +263,17 @@ std::byte* Builder::open(std::size_t count) {
   return bin_.data() + open_at_;
 }
 
-int Builder::close(std::size_t first, std::size_t count, int type, int components, bool minmax) {
+int Builder::close(std::size_t first, std::size_t count, int type, int components, bool minmax, const Bounds3* known) {
   const std::size_t at = open_at_ + first * sizeof(float);
   tinygltf::Accessor a = float_accessor(raw_view(at, count * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
                                         count / static_cast<std::size_t>(components), type);
-  if (minmax) float_bounds(bin_.data() + at, a.count, components, a);
-  return push_accessor(a);
+  if (minmax && known) {
+    a.minValues.assign(known->lo.begin(), known->lo.end());
+    a.maxValues.assign(known->hi.begin(), known->hi.end());
+  } else if (minmax) {
+    float_bounds(bin_.data() + at, a.count, components, a);
+  }
+  return push_accessor(std::move(a));
 }
 
 int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
@@ -220,7 +289,7 @@ int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
         view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, 0, ViewKind::index, nullptr, 4);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   }
-  return push_accessor(a);
+  return push_accessor(std::move(a));
 }
 
 int Builder::bare_accessor(int type, int component, uint32_t count) {
@@ -228,7 +297,7 @@ int Builder::bare_accessor(int type, int component, uint32_t count) {
   a.componentType = component;
   a.type = type;
   a.count = count;
-  return push_accessor(a);
+  return push_accessor(std::move(a));
 }
 
 }  // namespace md2::gltf

@@ -58,6 +58,8 @@ struct MeshInput {
   std::string name;
   std::span<const glm::vec2> texcoord1;  // GltfMesh's
   std::string extras;
+  std::function<std::span<const GltfSkin>()> skins_later = {};  // GltfMesh's
+  std::size_t skin_bytes = 0;
 };
 
 // A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the
@@ -102,6 +104,14 @@ struct MeshoptView {
 
 enum class ViewKind { vertex, index, other, image };
 
+// A vertex view's data for Builder::vertex_views: `size` bytes of elements `stride` apart,
+// each `packed` bytes of components (the view gets a byteStride where the two differ).
+struct VertexData {
+  const void* data = nullptr;
+  std::size_t size = 0, stride = 0, packed = 0;
+  const char* filter = nullptr;
+};
+
 // Fault in the n bytes at p with one call (madvise) instead of one fault a page, and where
 // `capacity` holds a 2 MiB-aligned stretch, ask for huge pages there first. A hint only.
 void prefault(void* p, std::size_t n, std::size_t capacity);
@@ -113,9 +123,18 @@ void reserve_prefaulted(std::vector<T>& v, std::size_t n) {
   prefault(v.data(), n * sizeof(T), v.capacity() * sizeof(T));
 }
 
+class Helpers;  // parallel.hpp
+
+// A VEC3 accessor's min and max, per component.
+struct Bounds3 {
+  std::array<float, 3> lo{}, hi{};
+};
+
 class Builder {
  public:
-  Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt);
+  // `helpers`: the threads the scene's writing may share work with (vertex_views, and the
+  // morph targets' frames).
+  Builder(tinygltf::Model& g, std::size_t expected_bytes, bool meshopt, Helpers& helpers);
 
   // A buffer view of `size` bytes of elements `stride` apart (0: tightly packed scalars of 4
   // bytes or indices). With meshopt, the data is compressed into buffer 0 and the view points
@@ -151,8 +170,15 @@ class Builder {
   // open.
   bool in_place() const { return !meshopt_; }
   std::byte* open(std::size_t count);
-  int close(std::size_t first, std::size_t count, int type, int components, bool minmax);
+  // `known`: VEC3 bounds found as the floats were written (the same as minmax would find).
+  int close(std::size_t first, std::size_t count, int type, int components, bool minmax,
+            const Bounds3* known = nullptr);
   void drop() { bin_.resize(open_at_); }
+  void shrink_open(std::size_t count) { bin_.resize(open_at_ + count * sizeof(float)); }  // keep `count` floats
+  // Vertex views one after another, as view() makes them; with meshopt, compressed side by
+  // side on the helpers (the same bytes).
+  std::vector<int> vertex_views(std::span<const VertexData> views);
+  Helpers& helpers() { return helpers_; }
   int indices(const std::vector<uint32_t>& idx, uint32_t vertex_count);
   // An accessor with no view (Draco's: the extension holds the data).
   int bare_accessor(int type, int component, uint32_t count);
@@ -165,14 +191,17 @@ class Builder {
   uint64_t uncompressed() const { return uncompressed_; }
 
  private:
+  MeshoptView meshopt_record(tinygltf::BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
+                             const char* filter, std::size_t index_size);
   void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
                     const char* filter, std::size_t index_size);
   int raw_view(std::size_t offset, std::size_t size, int target);
   int push_view(const tinygltf::BufferView& bv);
-  int push_accessor(const tinygltf::Accessor& a);
+  int push_accessor(tinygltf::Accessor&& a);
 
   tinygltf::Model& g_;
   bool meshopt_;
+  Helpers& helpers_;
   std::vector<std::byte> bin_;
   std::size_t open_at_ = 0;  // where open()'s floats start
   std::vector<MeshoptView> meshopt_views_;
@@ -232,7 +261,7 @@ int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>>& v
     a.minValues.assign(components, 0.0);
     a.maxValues.assign(components, 0.0);
   }
-  return push_accessor(a);
+  return push_accessor(std::move(a));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,12 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "gltf_internal.hpp"
+#include "gltf_encoder.hpp"
 #include "draco.hpp"
 #include "internal.hpp"
 
@@ -22,67 +21,6 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "vec3 arrays are read as p
 std::span<const float> flatten(const std::vector<glm::vec3>& v) {
   return {reinterpret_cast<const float*>(v.data()), v.size() * 3};
 }
-
-// One frame's quantisation error as it is measured: the largest distance per axis between a
-// decoded and an exact position (glTF units), and the vertices over budget. The divisions (by
-// the scale, then the budget) are done once a frame on the largest distances: both are
-// monotonic, so the maxima are the numbers per-vertex divisions gave.
-struct FrameError {
-  glm::vec3 budget{0.0f};  // half the frame's step per axis, Quake units (0: none)
-  glm::dvec3 cut{0.0};     // a little under budget * scale: only past it can a vertex be over
-  glm::dvec3 worst{0.0};
-  uint64_t over = 0;
-};
-
-// What every encoding step of one mesh reads, and the stats it adds to.
-struct Encoder {
-  Builder& b;
-  const MeshInput& mesh;
-  const Geometry& geo;
-  const GltfOptions& o;
-  GltfStats& st;
-  Grid grid;
-  uint32_t nv = 0;
-
-  glm::vec3 pos(const FloatFrame& f, uint32_t v) const { return vertex_position(f, geo, v, o.scale); }
-  I16x4 quantise(const FloatFrame& f, uint32_t v) const {
-    const glm::dvec3 q = (glm::dvec3(pos(f, v)) - glm::dvec3(grid.centre)) / grid.step;
-    return I16x4{to_i16(q.x), to_i16(q.y), to_i16(q.z), 0};
-  }
-  // Frame fi's error, before its first vertex (glTF axes are Quake's y, z, x).
-  FrameError frame_error(uint32_t fi) const {
-    FrameError e;
-    e.budget = mesh.budgets.empty() ? glm::vec3(0.0f) : gltf_direction(mesh.budgets[fi]);
-    e.cut = glm::dvec3(e.budget) * static_cast<double>(o.scale) * (1.0 - 1e-9);
-    return e;
-  }
-  // The error of a decoded position against the frame's own: in Quake units and against the
-  // frame's budget once the frame is done (finish).
-  void measure(FrameError& e, const FloatFrame& frame, uint32_t v, const std::array<int32_t, 3>& q) const {
-    const glm::vec3 exact = pos(frame, v);
-    for (int k = 0; k < 3; ++k) {
-      const double decoded = static_cast<double>(grid.centre[k]) + grid.step * q[static_cast<std::size_t>(k)];
-      const double d = std::fabs(decoded - exact[k]);
-      e.worst[k] = std::max(e.worst[k], d);
-      if (e.budget[k] > 0 && d > e.cut[k]) e.over += d / o.scale > e.budget[k];
-    }
-  }
-  void finish(const FrameError& e) const {
-    for (int k = 0; k < 3; ++k) {
-      const double err = e.worst[k] / o.scale;
-      st.max_error = std::max(st.max_error, err);
-      if (e.budget[k] > 0) st.max_error_ratio = std::max(st.max_error_ratio, err / e.budget[k]);
-    }
-    st.over_budget += e.over;
-  }
-};
-
-// The base frame as the primitive's own attributes.
-struct Base {
-  std::vector<glm::vec3> pos, nrm;  // float, glTF axes
-  std::vector<I16x4> qpos;          // quantised: what targets are deltas from
-  std::vector<I8x4> qnrm;
-};
 
 void base_float(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   prim.attributes["POSITION"] =
@@ -199,132 +137,6 @@ bool base_draco(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   en.st.max_error = std::max(en.st.max_error, half_step / en.o.scale);
   if (finest > 0) en.st.max_error_ratio = std::max(en.st.max_error_ratio, half_step / (finest / 2));
   return true;
-}
-
-// The morph targets' data as encoded, before it is written: quantised deltas go into one view
-// per attribute for all targets (not two per target): a fraction of the JSON, and one long
-// stream per attribute for the codec.
-struct Targets {
-  std::vector<I16x4> qpos;
-  std::vector<I8x4> qnrm;
-};
-
-// What one target is computed in, reused from frame to frame: no allocation per frame.
-struct TargetScratch {
-  FloatFrame frame;
-  std::vector<glm::vec3> xyz_normals, normals;
-  std::vector<float> deltas;
-};
-
-// Frame f's quantised deltas from the base, appended to `t` (written in place) unless all zero.
-bool quantised_target(Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f,
-                      const std::vector<glm::vec3>& nrm, Targets& t) {
-  const std::size_t at = t.qpos.size();
-  const bool normals = en.o.target_normals;
-  t.qpos.resize(at + en.nv);
-  if (normals) t.qnrm.resize(at + en.nv);
-  I16x4* qd = t.qpos.data() + at;
-  I8x4* qn = normals ? t.qnrm.data() + at : nullptr;
-  bool nonzero = false;
-  FrameError error = en.frame_error(f);
-  for (uint32_t v = 0; v < en.nv; ++v) {
-    const I16x4 q = en.quantise(frame, v);
-    for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
-    en.measure(error, frame, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
-    nonzero |= qd[v][0] || qd[v][1] || qd[v][2];
-    if (!normals) continue;
-    for (int k = 0; k < 3; ++k) qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
-    nonzero |= qn[v][0] || qn[v][1] || qn[v][2];
-  }
-  en.finish(error);  // a frame equal to the base is measured too
-  if (nonzero) return true;
-  t.qpos.resize(at);
-  if (normals) t.qnrm.resize(at);
-  return false;
-}
-
-// Frame f's position deltas from the base into `out`, then (with target normals) its normal
-// deltas: 3 floats a vertex each. Whether any is non-zero.
-bool write_deltas(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
-                  std::byte* out) {
-  std::byte* normals = out + 3 * sizeof(float) * std::size_t{en.nv};
-  bool nonzero = false;
-  for (uint32_t v = 0; v < en.nv; ++v) {
-    const glm::vec3 dp = en.pos(frame, v) - base.pos[v];
-    std::memcpy(out + sizeof dp * v, &dp, sizeof dp);
-    nonzero |= dp != glm::vec3(0.0f);
-    if (!en.o.target_normals) continue;
-    const glm::vec3 dn = nrm[v] - base.nrm[v];
-    std::memcpy(normals + sizeof dn * v, &dn, sizeof dn);
-    nonzero |= dn != glm::vec3(0.0f);
-  }
-  return nonzero;
-}
-
-// Frame f's float deltas from the base as the target's own accessors, unless all zero. Written
-// straight into the buffer; with meshopt (a VAT's targets) through a vector, view by view.
-bool float_target(Encoder& en, const Base& base, const FloatFrame& frame, const std::vector<glm::vec3>& nrm,
-                  std::map<std::string, int>& target, TargetScratch& s) {
-  const bool normals = en.o.target_normals;
-  const std::size_t n = 3 * std::size_t{en.nv};
-  if (en.b.in_place()) {
-    if (!write_deltas(en, base, frame, nrm, en.b.open(normals ? 2 * n : n))) {
-      en.b.drop();
-      return false;
-    }
-    target["POSITION"] = en.b.close(0, n, TINYGLTF_TYPE_VEC3, 3, true);
-    if (normals) target["NORMAL"] = en.b.close(n, n, TINYGLTF_TYPE_VEC3, 3, false);
-    return true;
-  }
-  s.deltas.resize(normals ? 2 * n : n);
-  if (!write_deltas(en, base, frame, nrm, reinterpret_cast<std::byte*>(s.deltas.data()))) return false;
-  const std::span<const float> d(s.deltas);
-  target["POSITION"] = en.b.floats(d.first(n), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  if (normals) target["NORMAL"] = en.b.floats(d.subspan(n), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  return true;
-}
-
-void quantised_target_accessors(Encoder& en, const Targets& t, tinygltf::Primitive& prim) {
-  const std::size_t count = prim.targets.size();
-  if (count == 0) return;
-  const bool normals = en.o.target_normals;
-  const int pos_view = en.b.int_view(t.qpos, 3), nrm_view = normals ? en.b.int_view(t.qnrm, 3) : -1;
-  for (std::size_t k = 0; k < count; ++k) {
-    prim.targets[k]["POSITION"] = en.b.int_accessor(pos_view, t.qpos, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_SHORT,
-                                                    false, TINYGLTF_TYPE_VEC3, 3, true);
-    if (normals)
-      prim.targets[k]["NORMAL"] = en.b.int_accessor(nrm_view, t.qnrm, k * en.nv, en.nv, TINYGLTF_COMPONENT_TYPE_BYTE,
-                                                    true, TINYGLTF_TYPE_VEC3, 3, false);
-  }
-}
-
-// One morph target per frame other than the base, unless it equals the base exactly.
-void morph_targets(Encoder& en, const Base& base, EncodedMesh& out) {
-  const FrameSource& frames = en.mesh.frames;
-  out.target_of_frame.assign(frames.size(), -1);
-  TargetScratch scratch;
-  Targets quantised;
-  if (out.quantised) {  // every target's deltas, one after another: grown once, not copied as it grows
-    reserve_prefaulted(quantised.qpos, std::size_t{en.nv} * frames.size());
-    if (en.o.target_normals) reserve_prefaulted(quantised.qnrm, std::size_t{en.nv} * frames.size());
-  }
-  for (uint32_t f = 0; f < frames.size(); ++f) {
-    if (f == en.geo.base) continue;
-    const FloatFrame& frame = frames.get(f, scratch.frame);
-    frame_normals(frame, en.geo.expanded, en.st.normals_repaired, scratch.xyz_normals, scratch.normals);
-    const std::vector<glm::vec3>& nrm = scratch.normals;
-    std::map<std::string, int> target;
-    if (!(out.quantised ? quantised_target(en, base, frame, f, nrm, quantised)
-                        : float_target(en, base, frame, nrm, target, scratch))) {
-      ++en.st.zero_targets_dropped;  // this frame shows as all weights zero
-      continue;
-    }
-    out.target_of_frame[f] = static_cast<int>(out.prim.targets.size());
-    out.prim.targets.push_back(std::move(target));
-    out.target_names.emplace_back(frames.name(f).empty() ? "frame" + std::to_string(f) : frames.name(f));
-  }
-  if (out.quantised) quantised_target_accessors(en, quantised, out.prim);
-  en.st.targets += static_cast<uint32_t>(out.prim.targets.size());
 }
 
 }  // namespace

@@ -1,0 +1,94 @@
+// Helper threads that wait for work spinning, then sleeping (parallel.hpp).
+#include "parallel.hpp"
+
+#include <chrono>
+#include <system_error>
+
+namespace md2::gltf {
+
+namespace {
+
+// How long a helper spins for the next job before it sleeps. Briefly: the frames' runs and the
+// views' compression come within a fraction of a millisecond of each other, and a spinning
+// helper takes its CPU from other work (a convert resolves its skin on another thread
+// meanwhile). Measured on the 2-CPU VM, a 198-frame player with meshopt: 20 ms of spinning
+// 22.3 ms a convert, 0.2 ms 20.7 ms, none 20.8 ms (in-process medians of 15).
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+}  // namespace
+
+Helpers::Helpers(unsigned count) {
+  try {
+    for (unsigned i = 0; i < count; ++i) threads_.emplace_back([this] { serve(); });
+  } catch (const std::system_error&) {  // no more threads to be had: fewer helpers
+  }
+}
+
+Helpers::~Helpers() {
+  {
+    std::lock_guard lock(mu_);
+    stop_ = true;
+  }
+  posted_.fetch_add(1, std::memory_order_release);
+  wake_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+std::size_t Helpers::work(Job& job) {
+  std::size_t ran = 0;
+  for (std::size_t i; (i = job.next.fetch_add(1)) < job.count; ++ran) {
+    try {
+      (*job.fn)(i);
+    } catch (...) {
+      std::lock_guard lock(mu_);
+      if (!job.error) job.error = std::current_exception();
+    }
+  }
+  return ran;
+}
+
+void Helpers::serve() {
+  uint64_t seen = 0;
+  for (;;) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    while (posted_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
+      std::this_thread::yield();
+    std::unique_lock lock(mu_);
+    wake_.wait(lock, [&] { return stop_ || posted_.load() != seen; });
+    if (stop_) return;
+    seen = posted_.load();
+    Job* job = job_;
+    if (!job) continue;  // it was done before this helper looked
+    ++job->users;
+    lock.unlock();
+    const std::size_t ran = work(*job);
+    lock.lock();
+    job->done += ran;
+    --job->users;
+    finished_.notify_all();
+  }
+}
+
+void Helpers::for_each(std::size_t count, const std::function<void(std::size_t)>& fn) {
+  if (threads_.empty() || count < 2) {
+    for (std::size_t i = 0; i < count; ++i) fn(i);
+    return;
+  }
+  Job job;
+  job.count = count;
+  job.fn = &fn;
+  {
+    std::lock_guard lock(mu_);
+    job_ = &job;
+  }
+  posted_.fetch_add(1, std::memory_order_release);
+  wake_.notify_all();
+  const std::size_t ran = work(job);
+  std::unique_lock lock(mu_);
+  job.done += ran;
+  job_ = nullptr;  // no helper takes it up from here on
+  finished_.wait(lock, [&] { return job.done == job.count && job.users == 0; });
+  if (job.error) std::rethrow_exception(job.error);
+}
+
+}  // namespace md2::gltf

@@ -1,0 +1,55 @@
+// Helper threads for the glTF writer, started when a scene's writing begins rather than when
+// work is ready: on a virtual machine a thread started at the moment its work is ready can
+// wait milliseconds for its virtual CPU to wake, which is as long as the work itself (a
+// 198-frame player's quantised targets take ~5 ms). Work is shared by claiming: the calling
+// thread takes items too, so a helper that is late, busy or absent only means the caller does
+// more of them, and no item waits for a thread to wake.
+// Internal to the glTF part.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace md2::gltf {
+
+class Helpers {
+ public:
+  // `count` threads besides the caller's (0: none; every for_each runs on the caller alone).
+  explicit Helpers(unsigned count);
+  ~Helpers();
+  Helpers(const Helpers&) = delete;
+  Helpers& operator=(const Helpers&) = delete;
+
+  // fn(0) ... fn(count - 1), each once, on this thread and any helper that is free; returns
+  // when all are done, rethrowing the first exception one threw. Items must be independent.
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& fn);
+  bool any() const { return !threads_.empty(); }
+
+ private:
+  struct Job {
+    std::size_t count = 0;
+    const std::function<void(std::size_t)>* fn = nullptr;
+    std::atomic<std::size_t> next{0};
+    std::size_t done = 0;  // under mu_
+    unsigned users = 0;    // helpers working on it, under mu_
+    std::exception_ptr error;
+  };
+  void serve();
+  std::size_t work(Job& job);  // claims items until none is left: how many it ran
+
+  std::mutex mu_;
+  std::condition_variable wake_, finished_;
+  Job* job_ = nullptr;               // under mu_
+  std::atomic<uint64_t> posted_{0};  // for_each calls so far: what a spinning helper watches
+  bool stop_ = false;                // under mu_
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace md2::gltf
