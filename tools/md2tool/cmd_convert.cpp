@@ -101,6 +101,9 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 // another thread while the glTF's streams are encoded (a tenth to a fifth of a convert is the
 // skin's decode and PNG encode). Nothing else prints until the writer has them, so the
 // messages keep their order; a skin that fails still fails the convert, before any write.
+// Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the
+// skin; float targets take ~4 ms, and there a second thread measured slower than none (its
+// start, its fresh malloc arena's page faults, and two threads on one core's siblings).
 struct SkinsAside {
   std::vector<md2::GltfSkin> skins;
   int status = kExitOk;
@@ -114,8 +117,11 @@ struct SkinsAside {
 
 namespace {
 
-bool skins_aside(const ConvertOptions& o, const Input& input, const fs::path& out_path, const Context& ctx) {
-  return ctx.threads > 1 && out_path.extension() == ".glb" && (!input.player || o.weapon.no_weapon);
+bool skins_aside(const ConvertOptions& o, const Input& input, const md2::Model& m, const fs::path& out_path,
+                 const Context& ctx) {
+  const bool quantised = o.quantize || o.compress == "meshopt";
+  return ctx.threads > 1 && quantised && o.frame < 0 && m.frames.size() > 1 && out_path.extension() == ".glb" &&
+         (!input.player || o.weapon.no_weapon);
 }
 
 // About the PNG bytes of a model's skins, for the buffer's one reserve: RGBA at the header's
@@ -193,7 +199,7 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   std::vector<md2::Clip> clips;
   if (!resolve_clips(o.clips, o.fps, m, ctx, clips)) return kExitBadInput;
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
-  if (skins_aside(o, input, out_path, ctx)) {
+  if (skins_aside(o, input, m, out_path, ctx)) {
     SkinsAside aside;
     aside.done = std::async(std::launch::async,
                             [&] { aside.status = resolve_skins(skin_args, input, l.result, ctx, aside.skins); });

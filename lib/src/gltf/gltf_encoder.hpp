@@ -46,13 +46,15 @@ struct Encoder {
   }
   // The error of a decoded position against the frame's own: in Quake units and against the
   // frame's budget once the frame is done (finish).
-  void measure(FrameError& e, const FloatFrame& frame, uint32_t v, const std::array<int32_t, 3>& q) const {
+  // `copies`: how many output vertices the position stands for (their over-budget tally).
+  void measure(FrameError& e, const FloatFrame& frame, uint32_t v, const std::array<int32_t, 3>& q,
+               uint32_t copies = 1) const {
     const glm::vec3 exact = pos(frame, v);
     for (int k = 0; k < 3; ++k) {
       const double decoded = static_cast<double>(grid.centre[k]) + grid.step * q[static_cast<std::size_t>(k)];
       const double d = std::fabs(decoded - exact[k]);
       e.worst[k] = std::max(e.worst[k], d);
-      if (e.budget[k] > 0 && d > e.cut[k]) e.over += d / o.scale > e.budget[k];
+      if (e.budget[k] > 0 && d > e.cut[k]) e.over += d / o.scale > e.budget[k] ? copies : 0;
     }
   }
   void finish(const FrameError& e) const {

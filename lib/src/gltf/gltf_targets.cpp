@@ -12,6 +12,7 @@
 #include <map>
 
 #include "gltf_encoder.hpp"
+#include "internal.hpp"  // core: xyz_normals
 #include "parallel.hpp"
 
 namespace md2::gltf {
@@ -28,29 +29,67 @@ struct Slots {
   Bounds3* bounds = nullptr;                      // float: each slot's position bounds, found as they are written
 };
 
+// The MD2 vertices the output vertices copy (their xyz index): a quantised delta depends on
+// nothing else (position, normal and base are the xyz vertex's), so each is computed once and
+// copied to every output vertex of it (a seam's copies: ~30% of a player's output vertices).
+// The over-budget and clamped tallies still count output vertices: `copies` of each.
+struct Sources {
+  std::vector<uint32_t> first;   // per used xyz vertex, in first-use order: its first output vertex
+  std::vector<uint32_t> copies;  // how many output vertices copy it
+  std::vector<uint32_t> of;      // per output vertex: its entry in `first`
+};
+
+Sources sources_of(const Geometry& geo, uint32_t nv) {
+  const std::vector<uint32_t>& xyz = geo.expanded.xyz;
+  Sources s;
+  std::vector<uint32_t> entry(xyz.empty() ? 0 : *std::max_element(xyz.begin(), xyz.end()) + 1, UINT32_MAX);
+  s.of.resize(nv);
+  for (uint32_t v = 0; v < nv; ++v) {
+    uint32_t& e = entry[xyz[v]];
+    if (e == UINT32_MAX) e = static_cast<uint32_t>(s.first.size()), s.first.push_back(v), s.copies.push_back(0);
+    ++s.copies[e];
+    s.of[v] = e;
+  }
+  return s;
+}
+
 // What a run of frames is computed in: no allocation per frame.
 struct RunScratch {
   FloatFrame frame;
   std::vector<glm::vec3> xyz_normals, normals;
+  std::vector<I16x4> qd;  // per Sources entry
+  std::vector<I8x4> qn;
 };
 
-// Frame f's quantised deltas from the base into qd (and qn); whether any is non-zero.
-bool quantised_deltas(const Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f,
-                      const std::vector<glm::vec3>& nrm, I16x4* qd, I8x4* qn) {
+// Frame f's quantised deltas from the base into qd (and qn), computed per xyz vertex (`src`)
+// into the scratch and copied out; whether any is non-zero. Normals: s.xyz_normals.
+bool quantised_deltas(const Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f, const Sources& src,
+                      RunScratch& s, I16x4* qd, I8x4* qn) {
+  const std::vector<uint32_t>& xyz = en.geo.expanded.xyz;
+  s.qd.assign(src.first.size(), I16x4{});
+  s.qn.assign(qn ? src.first.size() : 0, I8x4{});
   bool nonzero = false;
   FrameError error = en.frame_error(f);
-  for (uint32_t v = 0; v < en.nv; ++v) {
+  for (std::size_t i = 0; i < src.first.size(); ++i) {
+    const uint32_t v = src.first[i];
     const I16x4 q = en.quantise(frame, v);
-    qd[v] = I16x4{};
-    for (int k = 0; k < 3; ++k) qd[v][k] = to_i16(double(q[k]) - base.qpos[v][k]);
-    en.measure(error, frame, v, {base.qpos[v][0] + qd[v][0], base.qpos[v][1] + qd[v][1], base.qpos[v][2] + qd[v][2]});
-    nonzero |= qd[v][0] || qd[v][1] || qd[v][2];
+    I16x4& d = s.qd[i];
+    for (int k = 0; k < 3; ++k)  // to_i16 of the difference, which is whole: a clamp
+      d[k] = static_cast<int16_t>(std::clamp(int{q[k]} - int{base.qpos[v][k]}, -32767, 32767));
+    en.measure(error, frame, v, {base.qpos[v][0] + d[0], base.qpos[v][1] + d[1], base.qpos[v][2] + d[2]},
+               src.copies[i]);
+    nonzero |= d[0] || d[1] || d[2];
     if (!qn) continue;
-    qn[v] = I8x4{};
-    for (int k = 0; k < 3; ++k) qn[v][k] = to_i8(nrm[v][k] * 127.0 - base.qnrm[v][k], &en.st.normal_components_clamped);
-    nonzero |= qn[v][0] || qn[v][1] || qn[v][2];
+    uint64_t clamped = 0;
+    const glm::vec3& n = s.xyz_normals[xyz[v]];
+    for (int k = 0; k < 3; ++k) s.qn[i][k] = to_i8(n[k] * 127.0 - base.qnrm[v][k], &clamped);
+    en.st.normal_components_clamped += clamped * src.copies[i];
+    nonzero |= s.qn[i][0] || s.qn[i][1] || s.qn[i][2];
   }
   en.finish(error);  // a frame equal to the base is measured too
+  for (uint32_t v = 0; v < en.nv; ++v) qd[v] = s.qd[src.of[v]];
+  if (qn)
+    for (uint32_t v = 0; v < en.nv; ++v) qn[v] = s.qn[src.of[v]];
   return nonzero;
 }
 
@@ -86,7 +125,8 @@ struct Run {
   std::vector<uint8_t> kept;
 };
 
-void encode_run(const Encoder& shared, const Base& base, bool quantised, const Slots& slots, Run& run) {
+// `src`: quantised only.
+void encode_run(const Encoder& shared, const Base& base, const Sources* src, const Slots& slots, Run& run) {
   const Encoder en{shared.b, shared.mesh, shared.geo, shared.o, run.st, shared.grid, shared.nv};
   const uint32_t b = en.geo.base;
   RunScratch s;
@@ -94,13 +134,16 @@ void encode_run(const Encoder& shared, const Base& base, bool quantised, const S
     if (f == b) continue;
     const std::size_t slot = f - (f > b ? 1 : 0);
     const FloatFrame& frame = en.mesh.frames.get(f, s.frame);
-    frame_normals(frame, en.geo.expanded, run.st.normals_repaired, s.xyz_normals, s.normals);
     std::byte* out = slots.first + slot * slots.first_bytes;
-    const bool kept =
-        quantised ? quantised_deltas(
-                        en, base, frame, f, s.normals, reinterpret_cast<I16x4*>(out),
-                        slots.second ? reinterpret_cast<I8x4*>(slots.second + slot * slots.second_bytes) : nullptr)
-                  : float_deltas(en, base, frame, s.normals, out, slots.bounds[slot]);
+    bool kept;
+    if (src) {
+      xyz_normals(frame, en.geo.expanded, run.st.normals_repaired, s.xyz_normals);
+      I8x4* qn = slots.second ? reinterpret_cast<I8x4*>(slots.second + slot * slots.second_bytes) : nullptr;
+      kept = quantised_deltas(en, base, frame, f, *src, s, reinterpret_cast<I16x4*>(out), qn);
+    } else {
+      frame_normals(frame, en.geo.expanded, run.st.normals_repaired, s.xyz_normals, s.normals);
+      kept = float_deltas(en, base, frame, s.normals, out, slots.bounds[slot]);
+    }
     run.kept.push_back(kept ? 1 : 0);
   }
 }
@@ -109,13 +152,13 @@ void encode_run(const Encoder& shared, const Base& base, bool quantised, const S
 constexpr uint32_t kRunsPerThread = 8;
 
 // Every frame's slot filled, run by run on this thread and the helpers; per slot, kept.
-std::vector<uint8_t> fill_slots(Encoder& en, const Base& base, bool quantised, const Slots& slots) {
+std::vector<uint8_t> fill_slots(Encoder& en, const Base& base, const Sources* src, const Slots& slots) {
   const auto frames = static_cast<uint32_t>(en.mesh.frames.size());
   Helpers& helpers = en.b.helpers();
   const uint32_t n = helpers.any() ? std::min(frames, kRunsPerThread * en.o.threads) : 1;
   std::vector<Run> runs(n);
   for (uint32_t r = 0; r < n; ++r) runs[r].first = frames * r / n, runs[r].last = frames * (r + 1) / n;
-  helpers.for_each(n, [&](std::size_t r) { encode_run(en, base, quantised, slots, runs[r]); });
+  helpers.for_each(n, [&](std::size_t r) { encode_run(en, base, src, slots, runs[r]); });
   std::vector<uint8_t> kept;
   for (const Run& r : runs) {  // in order: sums and maxima, the same whoever ran what
     en.st.max_error = std::max(en.st.max_error, r.st.max_error);
@@ -178,7 +221,7 @@ std::vector<uint8_t> float_targets(Encoder& en, const Base& base, std::size_t co
   }
   std::vector<Bounds3> bounds(count);
   const Slots slots{at, nullptr, per * sizeof(float), 0, bounds.data()};
-  std::vector<uint8_t> kept = fill_slots(en, base, false, slots);
+  std::vector<uint8_t> kept = fill_slots(en, base, nullptr, slots);
   const std::size_t k = close_up(slots, kept);
   if (en.b.in_place()) en.b.shrink_open(k * per);
   float_accessors(en, k, area, bounds, targets);
@@ -197,7 +240,8 @@ std::vector<uint8_t> quantised_targets(Encoder& en, const Base& base, std::size_
   const Slots slots{reinterpret_cast<std::byte*>(qpos.data()),
                     normals ? reinterpret_cast<std::byte*>(qnrm.data()) : nullptr, en.nv * sizeof(I16x4),
                     en.nv * sizeof(I8x4)};
-  std::vector<uint8_t> kept = fill_slots(en, base, true, slots);
+  const Sources src = sources_of(en.geo, en.nv);
+  std::vector<uint8_t> kept = fill_slots(en, base, &src, slots);
   const std::size_t k = close_up(slots, kept);
   if (k == 0) return kept;
   qpos.resize(en.nv * k);
