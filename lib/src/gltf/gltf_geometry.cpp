@@ -19,9 +19,11 @@ void decode_into(const Frame& f, FloatFrame& out) {
   out.name = f.name;
   out.positions.resize(f.verts.size());
   out.normals.resize(f.verts.size());
+  const std::span<const glm::vec3> table = normal_table();  // normal(), without a call a vertex
   for (uint32_t i = 0; i < f.verts.size(); ++i) {
     out.positions[i] = position(f, i);
-    out.normals[i] = normal(f.verts[i].normal);
+    const uint8_t n = f.verts[i].normal;
+    out.normals[i] = n < table.size() ? table[n] : glm::vec3(0.0f);
   }
 }
 
@@ -102,6 +104,19 @@ void texcoords(Geometry& geo, const Model& m, UvMode mode) {
 
 }  // namespace
 
+Sources sources_of(const std::vector<uint32_t>& xyz) {
+  Sources s;
+  std::vector<uint32_t> entry(xyz.empty() ? 0 : *std::max_element(xyz.begin(), xyz.end()) + 1, UINT32_MAX);
+  s.of.resize(xyz.size());
+  for (uint32_t v = 0; v < xyz.size(); ++v) {
+    uint32_t& e = entry[xyz[v]];
+    if (e == UINT32_MAX) e = static_cast<uint32_t>(s.first.size()), s.first.push_back(v), s.copies.push_back(0);
+    ++s.copies[e];
+    s.of[v] = e;
+  }
+  return s;
+}
+
 Geometry build_geometry(const MeshInput& mesh, const GltfOptions& o, bool meshopt, uint32_t base) {
   Geometry geo;
   geo.expanded = expand(*mesh.model);
@@ -109,6 +124,7 @@ Geometry build_geometry(const MeshInput& mesh, const GltfOptions& o, bool meshop
   geo.indices = counter_clockwise(geo.expanded.indices);
   FloatFrame scratch;
   if (meshopt && !geo.indices.empty()) optimise_order(geo, mesh.frames.get(base, scratch));
+  geo.sources = sources_of(geo.expanded.xyz);
   texcoords(geo, *mesh.model, o.uv);
   return geo;
 }
@@ -128,17 +144,26 @@ double finest_frame_step(std::span<const glm::vec3> budgets, float scale) {
 // One uniform step for every frame, so that position deltas (at most the whole extent) fit
 // int16 and base + delta is exactly the frame's own rounding.
 Grid quantisation_grid(const MeshInput& mesh, const Geometry& geo, float scale) {
+  // Each xyz vertex once, in the order of its first output vertex: the bounds output vertex by
+  // output vertex would find (a copy repeats a value, which changes no minimum, -0 included).
+  // A keyframe's positions are read from it as decoding computes them, not decoded whole.
   glm::vec3 lo(0.0f), hi(0.0f);
   bool first = true;
+  const auto add = [&](glm::vec3 quake) {
+    const glm::vec3 p = gltf_direction(quake) * scale;
+    lo = first ? p : glm::min(lo, p);
+    hi = first ? p : glm::max(hi, p);
+    first = false;
+  };
+  const std::vector<uint32_t>& xyz = geo.expanded.xyz;
   FloatFrame scratch;
   for (std::size_t i = 0; i < mesh.frames.size(); ++i) {
-    const FloatFrame& f = mesh.frames.get(i, scratch);
-    for (uint32_t v = 0; v < geo.vertices(); ++v) {
-      const glm::vec3 p = vertex_position(f, geo, v, scale);
-      lo = first ? p : glm::min(lo, p);
-      hi = first ? p : glm::max(hi, p);
-      first = false;
+    if (const Frame* k = mesh.frames.packed(i)) {
+      for (const uint32_t v : geo.sources.first) add(position(*k, xyz[v]));
+      continue;
     }
+    const FloatFrame& f = mesh.frames.get(i, scratch);
+    for (const uint32_t v : geo.sources.first) add(f.positions[xyz[v]]);
   }
   Grid grid;
   grid.centre = (lo + hi) * 0.5f;

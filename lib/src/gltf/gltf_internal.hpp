@@ -41,6 +41,7 @@ class FrameSource {
   // next get with the same scratch).
   const FloatFrame& get(std::size_t i, FloatFrame& scratch) const;
   const std::string& name(std::size_t i) const { return is_packed_ ? packed_[i].name : floats_[i].name; }
+  const Frame* packed(std::size_t i) const { return is_packed_ ? &packed_[i] : nullptr; }  // the keyframe itself
 
  private:
   std::span<const FloatFrame> floats_;
@@ -64,8 +65,18 @@ struct MeshInput {
 
 // A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the
 // normal repair walks; `indices` are the written (counter-clockwise, maybe reordered) ones.
+// The MD2 vertices the output vertices copy (their xyz index), each once: what depends on a
+// position or normal alone (a quantised delta, the bounds) is computed per entry, and copied
+// to every output vertex of it (a seam's copies: ~30% of a player's output vertices).
+struct Sources {
+  std::vector<uint32_t> first;   // per used xyz vertex, in first-use order: its first output vertex
+  std::vector<uint32_t> copies;  // how many output vertices copy it
+  std::vector<uint32_t> of;      // per output vertex: its entry in `first`
+};
+
 struct Geometry {
   ExpandedMesh expanded;
+  Sources sources;  // of `expanded`'s vertices, in their written order
   std::vector<uint32_t> indices;
   std::vector<float> uv;  // two per vertex
   bool uv_unit = true;    // every texcoord in [0, 1]: quantisable

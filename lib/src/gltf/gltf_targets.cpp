@@ -29,30 +29,6 @@ struct Slots {
   Bounds3* bounds = nullptr;                      // float: each slot's position bounds, found as they are written
 };
 
-// The MD2 vertices the output vertices copy (their xyz index): a quantised delta depends on
-// nothing else (position, normal and base are the xyz vertex's), so each is computed once and
-// copied to every output vertex of it (a seam's copies: ~30% of a player's output vertices).
-// The over-budget and clamped tallies still count output vertices: `copies` of each.
-struct Sources {
-  std::vector<uint32_t> first;   // per used xyz vertex, in first-use order: its first output vertex
-  std::vector<uint32_t> copies;  // how many output vertices copy it
-  std::vector<uint32_t> of;      // per output vertex: its entry in `first`
-};
-
-Sources sources_of(const Geometry& geo, uint32_t nv) {
-  const std::vector<uint32_t>& xyz = geo.expanded.xyz;
-  Sources s;
-  std::vector<uint32_t> entry(xyz.empty() ? 0 : *std::max_element(xyz.begin(), xyz.end()) + 1, UINT32_MAX);
-  s.of.resize(nv);
-  for (uint32_t v = 0; v < nv; ++v) {
-    uint32_t& e = entry[xyz[v]];
-    if (e == UINT32_MAX) e = static_cast<uint32_t>(s.first.size()), s.first.push_back(v), s.copies.push_back(0);
-    ++s.copies[e];
-    s.of[v] = e;
-  }
-  return s;
-}
-
 // What a run of frames is computed in: no allocation per frame.
 struct RunScratch {
   FloatFrame frame;
@@ -61,8 +37,10 @@ struct RunScratch {
   std::vector<I8x4> qn;
 };
 
-// Frame f's quantised deltas from the base into qd (and qn), computed per xyz vertex (`src`)
-// into the scratch and copied out; whether any is non-zero. Normals: s.xyz_normals.
+// Frame f's quantised deltas from the base into qd (and qn), computed once per xyz vertex
+// (`src`: the position, normal and base are the xyz vertex's) into the scratch and copied out;
+// the over-budget and clamped tallies still count output vertices. Whether any is non-zero.
+// Normals: s.xyz_normals.
 bool quantised_deltas(const Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f, const Sources& src,
                       RunScratch& s, I16x4* qd, I8x4* qn) {
   const std::vector<uint32_t>& xyz = en.geo.expanded.xyz;
@@ -240,8 +218,7 @@ std::vector<uint8_t> quantised_targets(Encoder& en, const Base& base, std::size_
   const Slots slots{reinterpret_cast<std::byte*>(qpos.data()),
                     normals ? reinterpret_cast<std::byte*>(qnrm.data()) : nullptr, en.nv * sizeof(I16x4),
                     en.nv * sizeof(I8x4)};
-  const Sources src = sources_of(en.geo, en.nv);
-  std::vector<uint8_t> kept = fill_slots(en, base, &src, slots);
+  std::vector<uint8_t> kept = fill_slots(en, base, &en.geo.sources, slots);
   const std::size_t k = close_up(slots, kept);
   if (k == 0) return kept;
   qpos.resize(en.nv * k);
