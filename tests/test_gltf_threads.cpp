@@ -1,8 +1,9 @@
 // The glTF writer on several threads gives the same bytes and stats as on one, in every
 // encoding, with frames equal to the base (targets dropped and closed up) spread over the
-// runs; skins handed over late (GltfMesh::skins_later) give the same file; the helper pool
-// runs every item once and passes an item's exception on; a single convert, whose skin is
-// resolved beside the encoding, writes what -j 1 writes and still fails on a bad skin.
+// runs (a VAT's float targets too); skins handed over late (GltfMesh::skins_later) give the
+// same file; the helper pool runs every item once and passes an item's exception on; a lone
+// quantised convert, whose skin is resolved beside the encoding, writes what -j 1 writes and
+// still fails on a bad skin.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -138,6 +139,27 @@ TEST(GltfThreads, EveryKeptFrameIsBasePlusItsOwnTarget) {
   }
 }
 
+// A VAT's mesh keeps float targets even compressed (written view by view, not in place): its
+// frames' runs are shared with the helpers too.
+TEST(GltfThreads, AVatsFloatTargetsAreTheSameBytesOnAnyNumberOfThreads) {
+  const md2::Model m = many_frames();
+  const std::vector<glm::vec2> texel(m.num_xyz, glm::vec2(0.5f, 0.25f));
+  for (const md2::GltfCompression c : {md2::GltfCompression::meshopt, md2::GltfCompression::none}) {
+    md2::GltfOptions o;
+    o.compression = c;
+    o.quantize = true;  // ignored for a VAT's mesh, but it asks for helpers
+    const std::vector<md2::GltfMesh> mesh = {{&m, {}, {}, o.name, texel, {}}};
+    const md2::GltfOutput one = md2::write_gltf_meshes(mesh, md2::clips_by_stem(m), o);
+    uint32_t copies = 0;
+    for (uint32_t i = 1; i < m.frames.size(); ++i) copies += copy_of_base(i) ? 1 : 0;
+    EXPECT_EQ(one.stats.zero_targets_dropped, copies);
+    o.threads = 3;
+    const md2::GltfOutput three = md2::write_gltf_meshes(mesh, md2::clips_by_stem(m), o);
+    EXPECT_TRUE(one.glb() == three.glb());
+    expect_same_stats(one.stats, three.stats);
+  }
+}
+
 TEST(GltfThreads, SkinsHandedOverLateAreWrittenAsSkinsGivenAtOnce) {
   const md2::Model m = many_frames();
   const std::vector<md2::Clip> clips = md2::clips_by_stem(m);
@@ -218,8 +240,8 @@ TEST(GltfThreads, ABadSkinStillFailsASingleConvertAndWritesNothing) {
   const auto dir = temp_dir();
   write_bytes(dir / "many.md2", md2::encode(many_frames()));
   write_bytes(dir / "skin.pcx", Bytes(40, std::byte{0x0A}));  // a PCX header and nothing else
-  const CliResult r =
-      run_cli({"convert", "--strict", "-j", "2", (dir / "many.md2").string(), "-o", (dir / "out.glb").string()});
+  const CliResult r = run_cli(
+      {"convert", "--strict", "--quantize", "-j", "2", (dir / "many.md2").string(), "-o", (dir / "out.glb").string()});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("skin.pcx:@"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out.glb"));

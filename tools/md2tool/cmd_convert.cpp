@@ -6,6 +6,7 @@
 #include <future>
 #include <ostream>
 #include <span>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 
@@ -97,9 +98,10 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 
 }  // namespace
 
-// The skins of a single .glb convert with threads to spare and no weapon to load, resolved on
-// another thread while the glTF's streams are encoded (a tenth to a fifth of a convert is the
-// skin's decode and PNG encode). Nothing else prints until the writer has them, so the
+// The skins of a .glb convert with threads to spare (a job of a batch with fewer inputs than
+// -j threads: Context::threads > 1) and no weapon to load, resolved on another thread while the
+// glTF's streams are encoded (a tenth to a fifth of a convert is the skin's decode and PNG
+// encode); that thread comes on top of the writer's helpers. Nothing else prints until the writer has them, so the
 // messages keep their order; a skin that fails still fails the convert, before any write.
 // Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the
 // skin; float targets take ~4 ms, and there a second thread measured slower than none (its
@@ -125,11 +127,12 @@ bool skins_aside(const ConvertOptions& o, const Input& input, const md2::Model& 
 }
 
 // About the PNG bytes of a model's skins, for the buffer's one reserve: RGBA at the header's
-// size, which the palette PNGs of most skins are a fraction of.
+// size, which the palette PNGs of most skins are a fraction of; 8 MiB at most (more is still
+// right, one reallocation slower).
 std::size_t skin_bytes(const md2::Model& m) {
   const std::size_t w = static_cast<std::size_t>(std::max(m.skinwidth, 1)),
                     h = static_cast<std::size_t>(std::max(m.skinheight, 1));
-  return std::min<std::size_t>(std::max<std::size_t>(m.skins.size(), 1) * (4 * w * h + h + 4096), 64u << 20);
+  return std::min<std::size_t>(std::max<std::size_t>(m.skins.size(), 1) * (4 * w * h + h + 4096), 8u << 20);
 }
 
 }  // namespace
@@ -201,9 +204,12 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
   if (skins_aside(o, input, m, out_path, ctx)) {
     SkinsAside aside;
-    aside.done = std::async(std::launch::async,
-                            [&] { aside.status = resolve_skins(skin_args, input, l.result, ctx, aside.skins); });
-    return convert_gltf(o, input, m, std::move(clips), {}, std::nullopt, out_path, ctx, &aside);
+    try {
+      aside.done = std::async(std::launch::async,
+                              [&] { aside.status = resolve_skins(skin_args, input, l.result, ctx, aside.skins); });
+    } catch (const std::system_error&) {  // no thread to be had: the skins first, here
+    }
+    if (aside.done.valid()) return convert_gltf(o, input, m, std::move(clips), {}, std::nullopt, out_path, ctx, &aside);
   }
   std::vector<md2::GltfSkin> skins;
   if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;

@@ -42,9 +42,10 @@ struct GltfOptions {
   std::string bin_uri;                  // .gltf only: the buffer's file name
   std::vector<std::string> image_uris;  // .gltf only: one per skin
   std::string generator = "md2tool";
-  // Threads the writer may use, this one among them: the morph targets' frames are encoded in
-  // runs side by side, and their compressed views too (1: this thread alone). The output is
-  // the same bytes whatever the number.
+  // Threads the writer may use, this one among them (1: this thread alone). Quantised or
+  // compressed morph targets of some size (tens of thousands of vertex-frames) are encoded
+  // in runs of frames side by side, and their compressed views too; helpers are started one
+  // for each 32768 vertex-frames, 15 at most. The output is the same bytes whatever the number.
   unsigned threads = 1;
 };
 

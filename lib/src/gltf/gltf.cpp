@@ -49,15 +49,17 @@ std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Ge
 }
 
 // Helpers pay for their start (tens of microseconds, more on a virtual machine) where the
-// morph targets are quantised (and compressed) and thousands of vertex-frames; float targets
-// are a copy each, faster than a helper starts (measured: slower with one).
+// output is quantised or compressed and of thousands of vertex-frames: one a 32768 of them, so
+// that each has runs of its own, and 15 at most. Float targets (not compressed) are a copy a
+// vertex, quicker than a helper starts (measured: slower with one).
 constexpr std::size_t kHelperVertexFrames = 32768;
+constexpr std::size_t kMostHelpers = 15;
 
 unsigned helper_threads(std::span<const MeshInput> meshes, const GltfOptions& o) {
-  if (!o.quantize && o.compression != GltfCompression::meshopt) return 0;
+  if ((!o.quantize && o.compression != GltfCompression::meshopt) || o.threads < 2) return 0;
   std::size_t work = 0;
   for (const MeshInput& m : meshes) work += static_cast<std::size_t>(m.model->num_xyz) * m.frames.size();
-  return o.threads > 1 && work >= kHelperVertexFrames ? o.threads - 1 : 0;
+  return static_cast<unsigned>(std::min({std::size_t{o.threads} - 1, work / kHelperVertexFrames, kMostHelpers}));
 }
 
 // The meshes with the skins of any still being prepared, asked for now (GltfMesh::skins_later).

@@ -154,10 +154,44 @@ struct Encoded {
   std::size_t size = 0;
 };
 
+// The views compressed side by side on the helpers: view 0 into `bin` at `at` (grown to its
+// bound here, before any thread writes), the others into memory of their own.
+std::vector<Encoded> encode_side_by_side(std::span<const VertexData> views, std::vector<std::byte>& bin, std::size_t at,
+                                         Helpers& helpers) {
+  std::vector<Encoded> encoded(views.size());
+  bin.resize(at + meshopt_encodeVertexBufferBound(views[0].size / views[0].stride, views[0].stride));
+  helpers.for_each(views.size(), [&](std::size_t i) {
+    const VertexData& v = views[i];
+    const std::size_t count = v.size / v.stride;
+    std::byte* out = bin.data() + at;
+    if (i > 0) {
+      encoded[i].data = std::make_unique_for_overwrite<std::byte[]>(meshopt_encodeVertexBufferBound(count, v.stride));
+      out = encoded[i].data.get();
+    }
+    encoded[i].size = encode_vertices(out, static_cast<const std::byte*>(v.data), count, v.stride);
+  });
+  bin.resize(at + encoded[0].size);
+  return encoded;
+}
+
 }  // namespace
 
-// With meshopt and helpers, the views are compressed side by side: view 0 in place (as view()
-// does), the others into memory of their own, copied after it in order.
+// A compressed vertex view's records: `length` bytes at `offset` of buffer 0, already there.
+int Builder::encoded_vertex_view(const VertexData& v, std::size_t offset, std::size_t length) {
+  tinygltf::BufferView bv;
+  bv.byteLength = v.size;
+  bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
+  MeshoptView m = meshopt_record(bv, v.size, v.stride, ViewKind::vertex, v.filter, 4);
+  m.offset = offset;
+  m.length = length;
+  meshopt_views_.push_back(m);
+  const int id = push_view(bv);
+  if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(id)].byteStride = v.stride;
+  return id;
+}
+
+// With meshopt and helpers, the views are compressed side by side, then recorded in order:
+// view 0 where it was compressed (as view() would), the others copied after it.
 std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
   std::vector<int> ids;
   if (!meshopt_ || views.size() < 2 || !helpers_.any()) {
@@ -167,34 +201,15 @@ std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
     }
     return ids;
   }
-  std::vector<Encoded> encoded(views.size());
   pad4(bin_);
   const std::size_t at = bin_.size();
-  bin_.resize(at + meshopt_encodeVertexBufferBound(views[0].size / views[0].stride, views[0].stride));
-  helpers_.for_each(views.size(), [&](std::size_t i) {
-    const VertexData& v = views[i];
-    const std::size_t count = v.size / v.stride;
-    std::byte* out = bin_.data() + at;
-    if (i > 0) {
-      encoded[i].data = std::make_unique_for_overwrite<std::byte[]>(meshopt_encodeVertexBufferBound(count, v.stride));
-      out = encoded[i].data.get();
-    }
-    encoded[i].size = encode_vertices(out, static_cast<const std::byte*>(v.data), count, v.stride);
-  });
-  bin_.resize(at + encoded[0].size);
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    const VertexData& v = views[i];
-    tinygltf::BufferView bv;
-    bv.byteLength = v.size;
-    bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-    MeshoptView m = meshopt_record(bv, v.size, v.stride, ViewKind::vertex, v.filter, 4);
-    if (i > 0) pad4(bin_);
-    m.offset = i == 0 ? at : bin_.size();
-    m.length = encoded[i].size;
-    if (i > 0) bin_.insert(bin_.end(), encoded[i].data.get(), encoded[i].data.get() + encoded[i].size);
-    meshopt_views_.push_back(m);
-    ids.push_back(push_view(bv));
-    if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(ids.back())].byteStride = v.stride;
+  const std::vector<Encoded> encoded = encode_side_by_side(views, bin_, at, helpers_);
+  ids.push_back(encoded_vertex_view(views[0], at, encoded[0].size));
+  for (std::size_t i = 1; i < views.size(); ++i) {
+    pad4(bin_);
+    const std::size_t offset = bin_.size();
+    bin_.insert(bin_.end(), encoded[i].data.get(), encoded[i].data.get() + encoded[i].size);
+    ids.push_back(encoded_vertex_view(views[i], offset, encoded[i].size));
   }
   return ids;
 }

@@ -74,8 +74,8 @@ struct Base {
   std::vector<I8x4> qnrm;
 };
 
-// One morph target per frame other than the base, unless it equals the base exactly; with
-// o.threads > 1 the frames are encoded on that many threads (the same bytes as on one).
+// One morph target per frame other than the base, unless it equals the base exactly; runs of
+// frames are shared with the Builder's helpers, where it has any (the same bytes as on one).
 void morph_targets(Encoder& en, const Base& base, EncodedMesh& out);
 
 }  // namespace md2::gltf

@@ -63,8 +63,6 @@ struct MeshInput {
   std::size_t skin_bytes = 0;
 };
 
-// A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the
-// normal repair walks; `indices` are the written (counter-clockwise, maybe reordered) ones.
 // The MD2 vertices the output vertices copy (their xyz index), each once: what depends on a
 // position or normal alone (a quantised delta, the bounds) is computed per entry, and copied
 // to every output vertex of it (a seam's copies: ~30% of a player's output vertices).
@@ -74,6 +72,8 @@ struct Sources {
   std::vector<uint32_t> of;      // per output vertex: its entry in `first`
 };
 
+// A mesh's output vertices and triangles. `expanded` keeps expand()'s triangles, which the
+// normal repair walks; `indices` are the written (counter-clockwise, maybe reordered) ones.
 struct Geometry {
   ExpandedMesh expanded;
   Sources sources;  // of `expanded`'s vertices, in their written order
@@ -202,6 +202,7 @@ class Builder {
   uint64_t uncompressed() const { return uncompressed_; }
 
  private:
+  int encoded_vertex_view(const VertexData& v, std::size_t offset, std::size_t length);
   MeshoptView meshopt_record(tinygltf::BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
                              const char* filter, std::size_t index_size);
   void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,

@@ -4,7 +4,8 @@
 //
 // Every frame's deltas are written into a slot of their own first (slot s: the s-th frame
 // other than the base), so that contiguous runs of frames can be encoded on the scene's helper
-// threads (o.threads > 1). Slots of frames equal to the base are closed up afterwards, in order,
+// threads (gltf.cpp starts them for quantised or compressed output of some size, with
+// o.threads > 1). Slots of frames equal to the base are closed up afterwards, in order,
 // and the runs' stats merged (sums and maxima): the output is the same bytes on any number of
 // threads.
 #include <algorithm>
@@ -133,9 +134,10 @@ constexpr uint32_t kRunsPerThread = 8;
 std::vector<uint8_t> fill_slots(Encoder& en, const Base& base, const Sources* src, const Slots& slots) {
   const auto frames = static_cast<uint32_t>(en.mesh.frames.size());
   Helpers& helpers = en.b.helpers();
-  const uint32_t n = helpers.any() ? std::min(frames, kRunsPerThread * en.o.threads) : 1;
+  const std::size_t n = helpers.any() ? std::min<std::size_t>(frames, kRunsPerThread * (helpers.size() + 1)) : 1;
   std::vector<Run> runs(n);
-  for (uint32_t r = 0; r < n; ++r) runs[r].first = frames * r / n, runs[r].last = frames * (r + 1) / n;
+  for (std::size_t r = 0; r < n; ++r)
+    runs[r].first = static_cast<uint32_t>(frames * r / n), runs[r].last = static_cast<uint32_t>(frames * (r + 1) / n);
   helpers.for_each(n, [&](std::size_t r) { encode_run(en, base, src, slots, runs[r]); });
   std::vector<uint8_t> kept;
   for (const Run& r : runs) {  // in order: sums and maxima, the same whoever ran what

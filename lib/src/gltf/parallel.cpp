@@ -28,8 +28,8 @@ Helpers::~Helpers() {
   {
     std::lock_guard lock(mu_);
     stop_ = true;
+    posted_.fetch_add(1, std::memory_order_release);
   }
-  posted_.fetch_add(1, std::memory_order_release);
   wake_.notify_all();
   for (std::thread& t : threads_) t.join();
 }
@@ -77,11 +77,11 @@ void Helpers::for_each(std::size_t count, const std::function<void(std::size_t)>
   Job job;
   job.count = count;
   job.fn = &fn;
-  {
+  {  // posted under the lock: a helper between its wait's test and its sleep sees it
     std::lock_guard lock(mu_);
     job_ = &job;
+    posted_.fetch_add(1, std::memory_order_release);
   }
-  posted_.fetch_add(1, std::memory_order_release);
   wake_.notify_all();
   const std::size_t ran = work(job);
   std::unique_lock lock(mu_);

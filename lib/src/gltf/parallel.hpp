@@ -28,9 +28,12 @@ class Helpers {
   Helpers& operator=(const Helpers&) = delete;
 
   // fn(0) ... fn(count - 1), each once, on this thread and any helper that is free; returns
-  // when all are done, rethrowing the first exception one threw. Items must be independent.
+  // when all are done. Items must be independent. An exception from an item reaches the
+  // caller: with helpers after every other item has run (the first thrown, in time), on the
+  // caller alone at once.
   void for_each(std::size_t count, const std::function<void(std::size_t)>& fn);
   bool any() const { return !threads_.empty(); }
+  unsigned size() const { return static_cast<unsigned>(threads_.size()); }
 
  private:
   struct Job {
