@@ -101,8 +101,9 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 // The skins of a .glb convert with threads to spare (a job of a batch with fewer inputs than
 // -j threads: Context::threads > 1) and no weapon to load, resolved on another thread while the
 // glTF's streams are encoded (a tenth to a fifth of a convert is the skin's decode and PNG
-// encode); that thread comes on top of the writer's helpers. Nothing else prints until the writer has them, so the
-// messages keep their order; a skin that fails still fails the convert, before any write.
+// encode); that thread comes on top of the writer's helpers. Nothing else prints until the
+// writer has them, so the messages keep their order; a skin that fails still fails the
+// convert, before any write.
 // Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the
 // skin; float targets take ~4 ms, and there a second thread measured slower than none (its
 // start, its fresh malloc arena's page faults, and two threads on one core's siblings).
@@ -158,7 +159,10 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
   if (aside) meshes[0].skins_later = [aside] { return aside->wait(); }, meshes[0].skin_bytes = skin_bytes(m);
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
-  if (aside && (aside->wait(), aside->status != kExitOk)) return aside->status;
+  if (aside) {  // the writer has waited for the skins already; a failed one fails the convert
+    aside->wait();
+    if (aside->status != kExitOk) return aside->status;
+  }
   if (out.stats.draco_skipped) {
     report_code(ctx.err, input.name, CliCode::GLTF_DRACO_SKIPPED)
         << "KHR_draco_mesh_compression cannot hold morph targets, so the " << out.stats.targets
@@ -249,6 +253,27 @@ void add_reverse_flags(CLI::App* c, ConvertOptions& o) {
       ->check(CLI::Range(3u, 1u << 20));
 }
 
+// How the glTF's streams are encoded: the weights' layout, quantisation, compression, normals.
+void add_encoding_flags(CLI::App* c, ConvertOptions& o) {
+  c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
+      ->check(CLI::IsMember({"sparse", "dense"}))
+      ->capture_default_str();
+  c->add_flag(
+      "--quantize", o.quantize,
+      "KHR_mesh_quantization: int16 positions and deltas, int8 normals, uint16 texcoords (about half the size)");
+  c->add_option(
+       "--compress", o.compress,
+       "meshopt: EXT_meshopt_compression on quantised data (implies --quantize; smallest animated output); "
+       "draco: KHR_draco_mesh_compression of a static mesh (glTF only; not applied when morph targets are present)")
+      ->check(CLI::IsMember({"none", "meshopt", "draco"}))
+      ->capture_default_str();
+  c->add_option("--target-normals", o.target_normals,
+                "keep: each frame's normals animate too; drop: morph targets hold positions only, lit with the base "
+                "frame's normals (about 40% smaller with meshopt)")
+      ->check(CLI::IsMember({"keep", "drop"}))
+      ->capture_default_str();
+}
+
 // An input that goes the reverse way: its output is an .md2.
 bool reverse(const Input& in) { return !in.pak && is_import_input(in.file); }
 
@@ -302,23 +327,7 @@ CLI::App* register_convert(CLI::App& app, ConvertOptions& o) {
                 "game folder's pics/colormap.pcx, else the built-in Quake 2 palette")
       ->check(CLI::ExistingFile);
   add_weapon_flags(c, o.weapon);
-  c->add_option("--weights", o.weights, "Animation weights layout: sparse (small) or dense")
-      ->check(CLI::IsMember({"sparse", "dense"}))
-      ->capture_default_str();
-  c->add_flag(
-      "--quantize", o.quantize,
-      "KHR_mesh_quantization: int16 positions and deltas, int8 normals, uint16 texcoords (about half the size)");
-  c->add_option(
-       "--compress", o.compress,
-       "meshopt: EXT_meshopt_compression on quantised data (implies --quantize; smallest animated output); "
-       "draco: KHR_draco_mesh_compression of a static mesh (glTF only; not applied when morph targets are present)")
-      ->check(CLI::IsMember({"none", "meshopt", "draco"}))
-      ->capture_default_str();
-  c->add_option("--target-normals", o.target_normals,
-                "keep: each frame's normals animate too; drop: morph targets hold positions only, lit with the base "
-                "frame's normals (about 40% smaller with meshopt)")
-      ->check(CLI::IsMember({"keep", "drop"}))
-      ->capture_default_str();
+  add_encoding_flags(c, o);
   c->add_flag("--strict", o.strict, "Treat warnings as errors");
   c->add_option("--frame", o.frame, "One frame only: OBJ's frame (default 0); for glTF a static mesh without animation")
       ->check(CLI::Range(int64_t{0}, int64_t{UINT32_MAX}));

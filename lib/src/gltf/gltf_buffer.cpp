@@ -186,7 +186,7 @@ int Builder::encoded_vertex_view(const VertexData& v, std::size_t offset, std::s
   m.length = length;
   meshopt_views_.push_back(m);
   const int id = push_view(bv);
-  if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(id)].byteStride = v.stride;
+  stride_if_padded(id, v.stride, v.packed);
   return id;
 }
 
@@ -197,7 +197,7 @@ std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
   if (!meshopt_ || views.size() < 2 || !helpers_.any()) {
     for (const VertexData& v : views) {
       ids.push_back(view(v.data, v.size, TINYGLTF_TARGET_ARRAY_BUFFER, v.stride, ViewKind::vertex, v.filter));
-      if (v.stride != v.packed) g_.bufferViews[static_cast<std::size_t>(ids.back())].byteStride = v.stride;
+      stride_if_padded(ids.back(), v.stride, v.packed);
     }
     return ids;
   }

@@ -177,15 +177,14 @@ class Builder {
   // Vertex floats written straight into the buffer instead of copied from a vector of their own
   // (raw buffers only: with meshopt, in_place() is false and callers use floats()). open()
   // appends `count` floats for the caller to fill (valid until the next view); close() makes
-  // the `count` floats from `first` an accessor of their own view; drop() takes back what is
-  // open.
+  // the `count` floats from `first` an accessor of their own view; shrink_open() keeps the
+  // first `count` of what is open and takes back the rest.
   bool in_place() const { return !meshopt_; }
   std::byte* open(std::size_t count);
   // `known`: VEC3 bounds found as the floats were written (the same as minmax would find).
   int close(std::size_t first, std::size_t count, int type, int components, bool minmax,
             const Bounds3* known = nullptr);
-  void drop() { bin_.resize(open_at_); }
-  void shrink_open(std::size_t count) { bin_.resize(open_at_ + count * sizeof(float)); }  // keep `count` floats
+  void shrink_open(std::size_t count) { bin_.resize(open_at_ + count * sizeof(float)); }
   // Vertex views one after another, as view() makes them; with meshopt, compressed side by
   // side on the helpers (the same bytes).
   std::vector<int> vertex_views(std::span<const VertexData> views);
@@ -208,6 +207,10 @@ class Builder {
   void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
                     const char* filter, std::size_t index_size);
   int raw_view(std::size_t offset, std::size_t size, int target);
+  // A vertex view whose elements are padded (`stride` past their `packed` bytes) says so.
+  void stride_if_padded(int view, std::size_t stride, std::size_t packed) {
+    if (stride != packed) g_.bufferViews[static_cast<std::size_t>(view)].byteStride = stride;
+  }
   int push_view(const tinygltf::BufferView& bv);
   int push_accessor(tinygltf::Accessor&& a);
 
@@ -244,7 +247,7 @@ int Builder::int_view(const std::vector<std::array<T, N>>& v, std::size_t compon
     for (std::size_t i = 0; i < v.size(); ++i) std::memcpy(data.data() + i * stride, v[i].data(), width);
     view_index = view(data.data(), data.size(), TINYGLTF_TARGET_ARRAY_BUFFER, stride, ViewKind::vertex, filter);
   }
-  if (stride != sizeof(T) * components) g_.bufferViews[static_cast<std::size_t>(view_index)].byteStride = stride;
+  stride_if_padded(view_index, stride, sizeof(T) * components);
   return view_index;
 }
 
