@@ -42,6 +42,11 @@ FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null || find be
 
 all: build
 
+# The targets here are steps in order (install, configure, build, run); the compiling inside
+# each is already parallel (cmake --build -j $(JOBS)). `make -j2 build` must not configure
+# before the packages are installed, nor run two apt-gets at once.
+.NOTPARALLEL:
+
 deps:
 	@scripts/install-deps.sh build
 
