@@ -1,5 +1,6 @@
 // Micro-benchmarks (Google Benchmark) of each library stage, in-process, on the project's
-// sample and, when MD2_BENCH_FILE names one, on that MD2 file too.
+// sample and, when MD2_BENCH_FILE names one, on that MD2 file too; MD2_BENCH_SKIN names an
+// image (PCX, BMP, TGA, PNG...) whose decode and PNG encode are timed as a convert does them.
 //   build/bench/md2-bench-stages [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
@@ -19,22 +20,39 @@ struct Input {
   std::vector<md2::Clip> clips;
 };
 
+std::vector<std::byte> read_bytes(const char* path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::vector<std::byte> b(text.size());
+  std::copy(text.begin(), text.end(), reinterpret_cast<char*>(b.data()));
+  return b;
+}
+
 std::vector<Input>& inputs() {
   static std::vector<Input> all = [] {
     std::vector<Input> v;
     const md2::Sample s = md2::make_sample();
     v.push_back({"sample", md2::encode(s.model), s.model, md2::make_clips(s.model, md2::ClipMode::automatic)});
     if (const char* path = std::getenv("MD2_BENCH_FILE")) {
-      std::ifstream in(path, std::ios::binary);
-      std::string text((std::istreambuf_iterator<char>(in)), {});
-      std::vector<std::byte> b(text.size());
-      std::copy(text.begin(), text.end(), reinterpret_cast<char*>(b.data()));
+      std::vector<std::byte> b = read_bytes(path);
       md2::DecodeResult r = md2::decode(b);
       if (r.ok()) v.push_back({"file", std::move(b), *r.model, md2::make_clips(*r.model, md2::ClipMode::automatic)});
     }
     return v;
   }();
   return all;
+}
+
+// The skin file's decode, and its PNG encode as a convert embeds it.
+void register_skin(const std::vector<std::byte>& bytes) {
+  const md2::ImageResult decoded = md2::decode_image(bytes);
+  if (!decoded.image) return;
+  benchmark::RegisterBenchmark("decode_image/file_skin", [bytes](benchmark::State& st) {
+    for (auto _ : st) benchmark::DoNotOptimize(md2::decode_image(bytes));
+  });
+  benchmark::RegisterBenchmark("encode_png/file_skin", [img = *decoded.image](benchmark::State& st) {
+    for (auto _ : st) benchmark::DoNotOptimize(md2::encode_png(img));
+  });
 }
 
 void register_all() {
@@ -71,6 +89,7 @@ void register_all() {
   benchmark::RegisterBenchmark("encode_png/sample_skin", [skin](benchmark::State& st) {
     for (auto _ : st) benchmark::DoNotOptimize(md2::encode_png(skin));
   });
+  if (const char* path = std::getenv("MD2_BENCH_SKIN")) register_skin(read_bytes(path));
   benchmark::RegisterBenchmark("render/sample_256", [skin](benchmark::State& st) {
     std::string why;
     auto r = md2::Renderer::create(why);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,7 @@ inline const md2::Diagnostic* find(const md2::DecodeResult& r, md2::Code c) {
   return nullptr;
 }
 
-inline void write_bytes(const std::filesystem::path& p, const Bytes& b) {
+inline void write_bytes(const std::filesystem::path& p, std::span<const std::byte> b) {
   std::ofstream out(p, std::ios::binary);
   out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
 }

@@ -27,14 +27,14 @@ md2::ImportResult import_bytes(const Bytes& b, const md2::ImportOptions& o = {})
 // Serves one file: a text glTF's .bin.
 struct Served {
   std::string uri;
-  const std::vector<std::byte>* bytes = nullptr;
+  std::span<const std::byte> bytes;
   int calls = 0;
 };
 bool serve(void* user, std::string_view uri, std::vector<std::byte>& bytes, std::string& error) {
   auto* s = static_cast<Served*>(user);
   ++s->calls;
   if (uri != s->uri) return error = "not served", false;
-  bytes = *s->bytes;
+  bytes.assign(s->bytes.begin(), s->bytes.end());
   return true;
 }
 
@@ -84,7 +84,7 @@ TEST(ImportGltf, EveryWriterOptionRoundTripsTheSample) {
     const md2::GltfOutput out = md2::write_gltf(m, clips, {}, o);
     md2::ImportOptions io;
     io.scale = o.scale;
-    Served served{"model.bin", &out.bin};
+    Served served{"model.bin", out.bin};
     const md2::ImportResult r = md2::import_gltf(gltf_bytes(out, o.binary), &serve, &served, io);
     EXPECT_EQ(served.calls, o.binary ? 0 : 1);
     ASSERT_TRUE(r.mesh) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));

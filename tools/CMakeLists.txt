@@ -5,6 +5,7 @@ add_library(md2cli STATIC
   md2tool/batch.cpp
   md2tool/inputs.cpp
   md2tool/io.cpp
+  md2tool/malloc_policy.cpp
   md2tool/cmd_info.cpp
   md2tool/verdicts.cpp
   md2tool/cmd_sample.cpp

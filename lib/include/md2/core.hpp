@@ -11,9 +11,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <optional>
-#include <utility>
 #include <span>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +26,31 @@
 namespace md2 {
 
 inline constexpr std::string_view kLibraryVersion = "0.1.0";
+
+// ---------------------------------------------------------------------------------------------
+// An allocator whose resize() leaves the new elements default-initialised, which for bytes and
+// other trivial types means unwritten: for large buffers that are filled right after (a glTF's
+// binary chunk), where zeroing first is a pass over megabytes that is thrown away.
+template <typename T>
+struct UninitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <typename U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+// Bytes that resize() does not zero (see UninitAllocator).
+using Bytes = std::vector<std::byte, UninitAllocator<std::byte>>;
 
 // ---------------------------------------------------------------------------------------------
 // File layout constants (Quake 2 qfiles.h).

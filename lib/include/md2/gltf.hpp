@@ -79,7 +79,7 @@ struct GltfOutput {
   // not binary: json is the .gltf text and bin the .bin file.
   std::vector<std::byte> glb_head;  // GLB header, JSON chunk, BIN chunk header
   std::string json;
-  std::vector<std::byte> bin;
+  Bytes bin;  // resize() leaves it unwritten: the writer fills all it grows by
   GltfStats stats;
   std::vector<std::byte> glb() const;  // the whole .glb in one piece
 };

@@ -177,7 +177,7 @@ std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o
 GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfStats st) {
   g.asset.version = "2.0";
   g.asset.generator = o.generator;
-  std::vector<std::byte>& bin = b.bin();
+  Bytes& bin = b.bin();
   while (bin.size() % 4) bin.push_back(std::byte{0});
   GltfOutput out;
   std::string json = json_text(g, b, o, st);

@@ -45,8 +45,15 @@ void prefault(void* p, std::size_t n, std::size_t capacity) {
 
 namespace {
 
-void pad4(std::vector<std::byte>& bin) {
+void pad4(Bytes& bin) {
   while (bin.size() % 4) bin.push_back(std::byte{0});
+}
+
+// Appends `size` bytes at p (resize leaves them unwritten; one memcpy writes them).
+void append(Bytes& bin, const std::byte* p, std::size_t size) {
+  const std::size_t at = bin.size();
+  bin.resize(at + size);
+  if (size) std::memcpy(bin.data() + at, p, size);
 }
 
 // meshoptimizer's codecs, writing into `out` (at least the bound's bytes): the size written.
@@ -85,7 +92,7 @@ int Builder::view(const void* data, std::size_t size, int target, std::size_t st
   if (!meshopt_ || kind == ViewKind::image) {
     pad4(bin_);
     const std::size_t at = bin_.size();
-    bin_.insert(bin_.end(), p, p + size);
+    append(bin_, p, size);
     return raw_view(at, size, target);
   }
   tinygltf::BufferView bv;
@@ -156,7 +163,7 @@ struct Encoded {
 
 // The views compressed side by side on the helpers: view 0 into `bin` at `at` (grown to its
 // bound here, before any thread writes), the others into memory of their own.
-std::vector<Encoded> encode_side_by_side(std::span<const VertexData> views, std::vector<std::byte>& bin, std::size_t at,
+std::vector<Encoded> encode_side_by_side(std::span<const VertexData> views, Bytes& bin, std::size_t at,
                                          Helpers& helpers) {
   std::vector<Encoded> encoded(views.size());
   bin.resize(at + meshopt_encodeVertexBufferBound(views[0].size / views[0].stride, views[0].stride));
@@ -208,7 +215,7 @@ std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
   for (std::size_t i = 1; i < views.size(); ++i) {
     pad4(bin_);
     const std::size_t offset = bin_.size();
-    bin_.insert(bin_.end(), encoded[i].data.get(), encoded[i].data.get() + encoded[i].size);
+    append(bin_, encoded[i].data.get(), encoded[i].size);
     ids.push_back(encoded_vertex_view(views[i], offset, encoded[i].size));
   }
   return ids;

@@ -128,8 +128,8 @@ struct VertexData {
 void prefault(void* p, std::size_t n, std::size_t capacity);
 // v's storage for n elements, reserved and faulted in: for vectors of a megabyte or more that
 // are filled element by element.
-template <typename T>
-void reserve_prefaulted(std::vector<T>& v, std::size_t n) {
+template <typename T, typename A>
+void reserve_prefaulted(std::vector<T, A>& v, std::size_t n) {
   v.reserve(n);
   prefault(v.data(), n * sizeof(T), v.capacity() * sizeof(T));
 }
@@ -155,17 +155,17 @@ class Builder {
 
   // A view of integer elements, each an N-wide array (so with padding: the stride rounded up
   // to 4 bytes, as vertex attributes need), for accessors of `components` each.
-  template <typename T, std::size_t N>
-  int int_view(const std::vector<std::array<T, N>>& v, std::size_t components, const char* filter = nullptr);
+  template <typename T, std::size_t N, typename A>
+  int int_view(const std::vector<std::array<T, N>, A>& v, std::size_t components, const char* filter = nullptr);
 
   // An integer accessor of `count` elements from element `first` of an int_view; min and max
   // (of the first `components`) when asked.
-  template <typename T, std::size_t N>
-  int int_accessor(int view_index, const std::vector<std::array<T, N>>& v, std::size_t first, std::size_t count,
+  template <typename T, std::size_t N, typename A>
+  int int_accessor(int view_index, const std::vector<std::array<T, N>, A>& v, std::size_t first, std::size_t count,
                    int component, bool normalized, int type, std::size_t components, bool minmax);
 
-  template <typename T, std::size_t N>
-  int ints(const std::vector<std::array<T, N>>& v, int component, bool normalized, int type, std::size_t components,
+  template <typename T, std::size_t N, typename A>
+  int ints(const std::vector<std::array<T, N>, A>& v, int component, bool normalized, int type, std::size_t components,
            bool minmax, const char* filter = nullptr) {
     return int_accessor(int_view(v, components, filter), v, 0, v.size(), component, normalized, type, components,
                         minmax);
@@ -194,7 +194,7 @@ class Builder {
   int bare_accessor(int type, int component, uint32_t count);
 
   tinygltf::Model& model() { return g_; }
-  std::vector<std::byte>& bin() { return bin_; }
+  Bytes& bin() { return bin_; }
   std::size_t bin_size() const { return bin_.size(); }
   const std::vector<MeshoptView>& meshopt_views() const { return meshopt_views_; }
   std::size_t fallback_size() const { return (fallback_ + 3) / 4 * 4; }
@@ -217,7 +217,7 @@ class Builder {
   tinygltf::Model& g_;
   bool meshopt_;
   Helpers& helpers_;
-  std::vector<std::byte> bin_;
+  Bytes bin_;                // grown unwritten (UninitAllocator): every byte it grows by is written
   std::size_t open_at_ = 0;  // where open()'s floats start
   std::vector<MeshoptView> meshopt_views_;
   std::size_t fallback_ = 0;
@@ -235,8 +235,8 @@ struct EncodedMesh {
 };
 EncodedMesh encode_mesh(Builder& b, const MeshInput& mesh, const Geometry& geo, const GltfOptions& o, GltfStats& st);
 
-template <typename T, std::size_t N>
-int Builder::int_view(const std::vector<std::array<T, N>>& v, std::size_t components, const char* filter) {
+template <typename T, std::size_t N, typename A>
+int Builder::int_view(const std::vector<std::array<T, N>, A>& v, std::size_t components, const char* filter) {
   constexpr std::size_t width = sizeof(T) * N, stride = (width + 3) / 4 * 4;
   static_assert(sizeof(std::array<T, N>) == width);
   int view_index;
@@ -251,9 +251,10 @@ int Builder::int_view(const std::vector<std::array<T, N>>& v, std::size_t compon
   return view_index;
 }
 
-template <typename T, std::size_t N>
-int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>>& v, std::size_t first, std::size_t count,
-                          int component, bool normalized, int type, std::size_t components, bool minmax) {
+template <typename T, std::size_t N, typename A>
+int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>, A>& v, std::size_t first,
+                          std::size_t count, int component, bool normalized, int type, std::size_t components,
+                          bool minmax) {
   constexpr std::size_t stride = (sizeof(T) * N + 3) / 4 * 4;
   tinygltf::Accessor a;
   a.bufferView = view_index;

@@ -212,9 +212,11 @@ std::vector<uint8_t> float_targets(Encoder& en, const Base& base, std::size_t co
 // by side with threads), an accessor per target into each.
 std::vector<uint8_t> quantised_targets(Encoder& en, const Base& base, std::size_t count, std::vector<Target>& targets) {
   const bool normals = en.o.target_normals;
-  std::vector<I16x4> qpos;
-  std::vector<I8x4> qnrm;
-  reserve_prefaulted(qpos, en.nv * count);  // the largest vectors of a convert: faulted in at once
+  // The largest vectors of a convert: faulted in at once, and not zeroed (every slot is
+  // written whole before it is read).
+  std::vector<I16x4, UninitAllocator<I16x4>> qpos;
+  std::vector<I8x4, UninitAllocator<I8x4>> qnrm;
+  reserve_prefaulted(qpos, en.nv * count);
   qpos.resize(en.nv * count);
   if (normals) reserve_prefaulted(qnrm, en.nv * count), qnrm.resize(en.nv * count);
   const Slots slots{reinterpret_cast<std::byte*>(qpos.data()),
