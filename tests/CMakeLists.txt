@@ -15,6 +15,7 @@ add_executable(md2_tests
   test_cli.cpp
   test_cli_docs.cpp
   test_cli_codes.cpp
+  test_io.cpp
   test_catalog.cpp
   test_batch.cpp
   test_files_from.cpp

@@ -51,7 +51,7 @@ bool read_resource(void* user, std::string_view uri, std::vector<std::byte>& byt
   if ((f->bytes += r.bytes.size()) > kMaxResources)
     return error = "the files this glTF names exceed 1 GiB together", false;
   f->files->push_back(f->dir / std::string(uri));
-  bytes = std::move(r.bytes);
+  bytes.assign(r.bytes.begin(), r.bytes.end());
   return true;
 }
 
@@ -71,7 +71,7 @@ std::string next_in_sequence(const std::string& name) {
 }
 
 // The first map_Kd of an .mtl, or "".
-std::string map_kd(const std::vector<std::byte>& mtl) {
+std::string map_kd(std::span<const std::byte> mtl) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(mtl.data()), mtl.size()));
   std::string line;
   while (std::getline(in, line)) {
@@ -116,7 +116,7 @@ ImportSource read_obj(const fs::path& file, const md2::ImportOptions& o) {
   const std::string rel = (fs::path(mtl).parent_path() / tex).generic_string();  // map_Kd is relative to the .mtl
   ReadResult img = read_inside(file.parent_path(), rel, outside);
   if (!img.error.empty()) return src;
-  m.image = std::move(img.bytes);
+  m.image.assign(img.bytes.begin(), img.bytes.end());
   m.image_name = rel;
   return src;
 }

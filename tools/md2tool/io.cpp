@@ -1,6 +1,9 @@
 #include "io.hpp"
 
 #include <csignal>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -61,38 +64,69 @@ void install_interrupt_cleanup() {
   std::signal(SIGTERM, remove_tmp_and_die);
 }
 
+namespace {
+
+// An open file descriptor, closed when it goes.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// Opens `path` for reading, without blocking on a FIFO (its fstat then says it is not a
+// regular file, which every read here refuses); fills `st`. An error message, or empty.
+std::string open_regular(const fs::path& path, Fd& f, struct stat& st) {
+  f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (f.fd < 0)
+    return errno == ENOENT ? "cannot open: no such file" : std::string("cannot open: ") + std::strerror(errno);
+  if (::fstat(f.fd, &st) != 0) return std::string("cannot read size: ") + std::strerror(errno);
+  if (!S_ISREG(st.st_mode)) return "cannot open: not a regular file";
+  return {};
+}
+
+// `length` bytes from `offset` into r.bytes, grown unwritten (md2::Bytes) and faulted in with
+// one call before the kernel copies into it; false on a short read.
+bool read_at(int fd, uint64_t offset, uint64_t length, ReadResult& r) {
+  r.bytes.resize(length);
+  prefault_pages(r.bytes.data(), r.bytes.size());
+  std::size_t done = 0;
+  while (done < length) {
+    const ssize_t n = ::pread(fd, r.bytes.data() + done, length - done, static_cast<off_t>(offset + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  if (done == length) return true;
+  r.bytes.clear();
+  return false;
+}
+
+}  // namespace
+
+void prefault_pages(void* p, std::size_t n) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + n) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
 ReadResult read_file(const fs::path& path, uint64_t max_bytes) {
   ReadResult r;
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) {
-    r.error = "cannot open: no such file";
-    return r;
-  }
-  if (!fs::is_regular_file(status)) {
-    r.error = "cannot open: not a regular file";
-    return r;
-  }
-  const uint64_t size = fs::file_size(path, ec);
-  if (ec) {
-    r.error = "cannot read size: " + ec.message();
-    return r;
-  }
+  Fd f;
+  struct stat st {};
+  if (r.error = open_regular(path, f, st); !r.error.empty()) return r;
+  const auto size = static_cast<uint64_t>(st.st_size);
   if (size > max_bytes) {
     r.error = "file is " + std::to_string(size) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
     return r;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    r.error = std::string("cannot open: ") + std::strerror(errno);
-    return r;
-  }
-  r.bytes.resize(size);
-  in.read(reinterpret_cast<char*>(r.bytes.data()), static_cast<std::streamsize>(size));
-  if (static_cast<uint64_t>(in.gcount()) != size) {
-    r.bytes.clear();
-    r.error = "read failed";
-  }
+  if (!read_at(f.fd, 0, size, r)) r.error = "read failed";
   return r;
 }
 
@@ -103,18 +137,11 @@ ReadResult read_range(const fs::path& path, uint64_t offset, uint64_t length, ui
         "entry is " + std::to_string(length) + " bytes, over the " + std::to_string(max_bytes) + "-byte input limit";
     return r;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    r.error = std::string("cannot open: ") + std::strerror(errno);
-    return r;
-  }
-  in.seekg(static_cast<std::streamoff>(offset));
-  r.bytes.resize(length);
-  in.read(reinterpret_cast<char*>(r.bytes.data()), static_cast<std::streamsize>(length));
-  if (!in || static_cast<uint64_t>(in.gcount()) != length) {
-    r.bytes.clear();
+  Fd f;
+  struct stat st {};
+  if (r.error = open_regular(path, f, st); !r.error.empty()) return r;
+  if (!read_at(f.fd, offset, length, r))
     r.error = "read failed: the file is shorter than its directory says (did it change?)";
-  }
   return r;
 }
 

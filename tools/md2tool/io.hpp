@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "md2/core.hpp"  // md2::Bytes
+
 namespace md2tool {
 
 struct ReadResult {
-  std::vector<std::byte> bytes;
+  md2::Bytes bytes;   // grown unwritten: read straight into
   std::string error;  // empty on success
 };
 // Reads a whole regular file, refusing anything over max_bytes.
@@ -18,6 +20,9 @@ ReadResult read_file(const std::filesystem::path& path, uint64_t max_bytes = uin
 // Reads `length` bytes at `offset` (a PAK entry), refusing a length over max_bytes.
 ReadResult read_range(const std::filesystem::path& path, uint64_t offset, uint64_t length,
                       uint64_t max_bytes = uint64_t{1} << 30);
+// Faults in the whole pages of [p, p + n) with one call (Linux; elsewhere nothing): for a buffer
+// about to be filled, instead of a fault a page as it is.
+void prefault_pages(void* p, std::size_t n);
 
 // Writes to a temporary name in the destination folder, then renames it into place: a failure
 // leaves no partial file, and an existing file is replaced only whole. Returns an error message

@@ -115,7 +115,7 @@ namespace {
 // need), so that float images all take one linear-to-sRGB path. Without the module, PSD and HDR
 // fall back to stb; `unavailable` is set, with the reason printed, when stb cannot read the file
 // either. IMAGE_UNSUPPORTED only when neither reads it.
-md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const FileRef& file, const Context& ctx,
+md2::ImageResult decode_with_imageio(std::span<const std::byte> bytes, const FileRef& file, const Context& ctx,
                                      bool& unavailable) {
   std::string why;
   const ImageIo* io = ImageIo::get(why);
@@ -138,7 +138,7 @@ md2::ImageResult decode_with_imageio(const std::vector<std::byte>& bytes, const 
 }
 
 // One image decoded, with the engine's palette when a PCX has none of its own.
-md2::ImageResult decode_skin(const std::vector<std::byte>& bytes, const FileRef& file, const SkinArgs& args,
+md2::ImageResult decode_skin(std::span<const std::byte> bytes, const FileRef& file, const SkinArgs& args,
                              const GameDir& game, const Context& ctx, Fallback& fb, bool& unavailable) {
   if (needs_imageio(bytes)) return decode_with_imageio(bytes, file, ctx, unavailable);
   md2::ImageResult img = md2::decode_image(bytes);
