@@ -85,7 +85,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME libmd2-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "${MD2_LIB_PACKAGE} (= ${MD2_DEB_VERSION}), libglm-dev")
 # What a static link of libmd2.a needs besides (see Libs.private in md2.pc).
-set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "libstb-dev, libepoxy-dev, libpng-dev, libmeshoptimizer-dev, libdraco-dev")
+set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "libstb-dev, libepoxy-dev, libpng-dev, libdeflate-dev, libmeshoptimizer-dev, libdraco-dev")
 set(CPACK_DEBIAN_DEV_DESCRIPTION "Quake 2 MD2 model library (development files)
 libmd2 decodes and validates Quake 2 MD2 models from bytes, and writes
 glTF 2.0, OBJ and MD2. It opens no file and prints nothing.

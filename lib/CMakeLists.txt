@@ -1,10 +1,11 @@
 # The library in four parts, each its own object library that sees only its own dependencies
-# (docs/architecture.md): core (std + GLM), image (+ stb, libpng), glTF (+ tinygltf,
+# (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate), glTF (+ tinygltf,
 # nlohmann/json, meshoptimizer, Draco), render (+ EGL through libepoxy, which loads libEGL only
 # when used). tinygltf is compiled into gltf/gltf.cpp alone.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(PNG REQUIRED)
 
 file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -25,7 +26,7 @@ target_link_libraries(md2_core_objects PUBLIC glm::glm)
 
 add_library(md2_image_objects OBJECT ${MD2_IMAGE_SOURCES})
 target_include_directories(md2_image_objects PUBLIC include PRIVATE src/image src/core)
-target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG)
+target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG PkgConfig::DEFLATE)
 
 add_library(md2_gltf_objects OBJECT ${MD2_GLTF_SOURCES})
 target_include_directories(md2_gltf_objects PUBLIC include PRIVATE src/gltf src/core)
@@ -48,7 +49,7 @@ foreach(part ${MD2_PARTS})
 endforeach()
 set(MD2_OBJECTS $<TARGET_OBJECTS:md2_core_objects> $<TARGET_OBJECTS:md2_image_objects>
   $<TARGET_OBJECTS:md2_gltf_objects> $<TARGET_OBJECTS:md2_render_objects>)
-set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG PkgConfig::DEFLATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 
 include(GNUInstallDirs)
 # The static md2core (which the tools, tests, fuzzers and benchmarks link, installed as
@@ -72,7 +73,7 @@ target_link_libraries(md2_shared PRIVATE ${MD2_PRIVATE_DEPS})
 foreach(dep ${MD2_PRIVATE_DEPS})
   target_link_libraries(md2core INTERFACE $<BUILD_INTERFACE:$<LINK_ONLY:${dep}>>)
 endforeach()
-set(MD2_STATIC_LINK_LIBS stb epoxy png meshoptimizer draco)
+set(MD2_STATIC_LINK_LIBS stb epoxy png deflate meshoptimizer draco)
 foreach(lib ${MD2_STATIC_LINK_LIBS})
   target_link_libraries(md2core INTERFACE $<INSTALL_INTERFACE:${lib}>)
 endforeach()

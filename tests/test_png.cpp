@@ -1,8 +1,11 @@
 // encode_png: exact in every layout, and the smallest one that holds the pixels (IHDR's colour
 // type: 3 palette, 2 RGB, 6 RGBA), read back with stb (decode_image) independently of libpng.
 #include <gtest/gtest.h>
+#include <png.h>
+#include <zlib.h>
 
 #include <cstdint>
+#include <cstring>
 
 #include "helpers.hpp"
 
@@ -32,7 +35,59 @@ void expect_exact(const md2::RgbaImage& img, const std::vector<std::byte>& png) 
   EXPECT_EQ(r.image->pixels, img.pixels);
 }
 
+// Each chunk's type in order, after checking its CRC (zlib's crc32 over type and data).
+std::vector<std::string> checked_chunks(const std::vector<std::byte>& png) {
+  std::vector<std::string> types;
+  const auto* p = reinterpret_cast<const unsigned char*>(png.data());
+  auto be32 = [p](std::size_t at) {
+    return uint32_t{p[at]} << 24 | uint32_t{p[at + 1]} << 16 | uint32_t{p[at + 2]} << 8 | p[at + 3];
+  };
+  for (std::size_t at = 8; at + 12 <= png.size();) {
+    const uint32_t length = be32(at);
+    if (at + 12 + length > png.size()) return {"truncated"};
+    const uLong crc = crc32(0, p + at + 4, 4 + length);
+    types.emplace_back(reinterpret_cast<const char*>(p + at + 4), 4);
+    if (crc != be32(at + 8 + length)) types.back() += " (bad CRC)";
+    at += 12 + length;
+  }
+  return types;
+}
+
+// The PNG as libpng reads it (which checks every CRC and the zlib stream), as RGBA.
+md2::RgbaImage read_with_libpng(const std::vector<std::byte>& png) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, png.data(), png.size())) return {};
+  image.format = PNG_FORMAT_RGBA;
+  md2::RgbaImage out{image.width, image.height, std::vector<uint8_t>(PNG_IMAGE_SIZE(image))};
+  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) return {};
+  return out;
+}
+
 }  // namespace
+
+// The palette layout's chunks are framed by encode_png itself (its IDAT deflated by
+// libdeflate): libpng, which checks what stb does not, reads them to the same pixels.
+TEST(Png, APalettePngIsWhatLibpngReadsAndEveryCrcHolds) {
+  md2::RgbaImage one_translucent = image_of(40, false, 7, 5);
+  one_translucent.pixels[3] = 0;  // colour 0 alone: tRNS stops after it
+  for (const md2::RgbaImage& img :
+       {image_of(1, false, 1, 1), image_of(256, false, 333, 17), image_of(180, true), one_translucent}) {
+    const std::vector<std::byte> png = md2::encode_png(img);
+    ASSERT_EQ(colour_type(png), 3);
+    const std::vector<std::string> chunks = checked_chunks(png);
+    const bool alpha = img.pixels[3] != 255;
+    std::vector<std::string> want = {"IHDR", "sRGB", "PLTE", "tRNS", "IDAT", "IEND"};
+    if (!alpha) want.erase(want.begin() + 3);
+    EXPECT_EQ(chunks, want) << img.width << "x" << img.height;
+    EXPECT_EQ(read_with_libpng(png), img) << img.width << "x" << img.height;
+  }
+  const std::vector<std::byte> png = md2::encode_png(one_translucent);
+  const std::string text(reinterpret_cast<const char*>(png.data()), png.size());
+  const std::size_t trns = text.find("tRNS");
+  ASSERT_NE(trns, std::string::npos);
+  EXPECT_EQ(std::to_integer<int>(png[trns - 1]), 1) << "tRNS holds the entries up to the last translucent one";
+}
 
 TEST(Png, AtMost256ColoursIsAPalettePng) {
   for (const uint32_t colours : {1u, 2u, 200u, 256u}) {

@@ -1,16 +1,19 @@
-// PNG encode with libpng's simplified API, in the smallest of three layouts that is exact: an
-// 8-bit palette (with tRNS when some colour is not opaque) for images of at most 256 distinct
-// RGBA colours, which every PCX skin is; else RGB when every pixel is opaque; else RGBA. A
-// palette skin is a quarter of the RGBA bytes before compression, which is both the smaller
-// file and the faster deflate. Data textures ask for RGBA as it is.
-// A palette image is deflated at libpng's fast setting (zlib level 3; palette rows are never
-// filtered): over the corpus's 53 palette skins it is 2.0x faster than the default level 6 for
-// 5.7% more bytes (0.1% of a float convert's output), and every convert encodes its skin.
+// PNG encode in the smallest of three layouts that is exact: an 8-bit palette (with tRNS when
+// some colour is not opaque) for images of at most 256 distinct RGBA colours, which every PCX
+// skin is; else RGB when every pixel is opaque; else RGBA. A palette skin is a quarter of the
+// RGBA bytes before compression, which is both the smaller file and the faster deflate. Data
+// textures ask for RGBA as it is.
+// RGB and RGBA are written with libpng's simplified API. A palette image's rows are never
+// filtered, and are deflated with libdeflate at level 1, its chunks (IHDR, sRGB, PLTE, tRNS,
+// one IDAT, IEND) framed here as libpng frames them: over the corpus's 46 palette skins that
+// is 3.1x faster than libpng's fast setting (zlib level 3) and 0.9% smaller (7.3 ms against
+// 22.4 ms, 608 KB against 614 KB; docs/performance.md), and every convert encodes its skins.
+#include <libdeflate.h>
 #include <png.h>
 
 #include <cstring>
 #include <memory>
-#include <unordered_map>
+#include <array>
 
 #include "md2/image.hpp"
 
@@ -23,29 +26,97 @@ uint32_t rgba_at(const RgbaImage& img, std::size_t i) {
   return c;
 }
 
-// The image's colours (RGBA bytes, in first-seen order) and each pixel's index; false with more
-// than 256 colours.
-bool palette_of(const RgbaImage& img, std::vector<uint8_t>& colormap, std::vector<uint8_t>& indices) {
-  const std::size_t n = std::size_t{img.width} * img.height;
-  std::unordered_map<uint32_t, uint8_t> index;
-  index.reserve(512);
-  indices.resize(n);
+// The image's colours (RGBA bytes, in first-seen order) and each pixel's index, as PNG rows of
+// filter type 0 (a zero byte, then the row's indices); false with more than 256 colours.
+// Colours are found in a table of 512 slots (open addressing): at most 256 are ever in it.
+bool palette_of(const RgbaImage& img, std::vector<uint8_t>& colormap, std::vector<uint8_t>& rows) {
+  constexpr uint32_t kSlots = 512;
+  std::array<uint32_t, kSlots> colour{};
+  std::array<int16_t, kSlots> slot_index;
+  slot_index.fill(-1);
+  const std::size_t w = img.width;
+  rows.resize((w + 1) * img.height);
   uint32_t last = 0;
-  uint8_t last_index = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const uint32_t c = rgba_at(img, i);
-    if (i > 0 && c == last) {  // runs of one colour are the common case in skins
-      indices[i] = last_index;
-      continue;
+  int last_index = -1;
+  for (std::size_t y = 0; y < img.height; ++y) {
+    uint8_t* row = rows.data() + y * (w + 1);
+    *row++ = 0;
+    for (std::size_t x = 0; x < w; ++x) {
+      const uint32_t c = rgba_at(img, y * w + x);
+      if (c != last || last_index < 0) {  // runs of one colour are the common case in skins
+        uint32_t h = (c * 0x9E3779B1u) >> 23;
+        while (slot_index[h] >= 0 && colour[h] != c) h = (h + 1) % kSlots;
+        if (slot_index[h] < 0) {
+          if (colormap.size() == 4 * 256) return false;
+          colour[h] = c;
+          slot_index[h] = static_cast<int16_t>(colormap.size() / 4);
+          colormap.insert(colormap.end(), img.pixels.data() + 4 * (y * w + x), img.pixels.data() + 4 * (y * w + x) + 4);
+        }
+        last = c;
+        last_index = slot_index[h];
+      }
+      row[x] = static_cast<uint8_t>(last_index);
     }
-    auto [it, added] = index.try_emplace(c, static_cast<uint8_t>(index.size() & 0xFF));
-    if (added && index.size() > 256) return false;
-    if (added) colormap.insert(colormap.end(), img.pixels.data() + 4 * i, img.pixels.data() + 4 * i + 4);
-    indices[i] = it->second;
-    last = c;
-    last_index = it->second;
   }
   return true;
+}
+
+void put_be32(std::vector<std::byte>& out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::byte>((v >> shift) & 0xFF));
+}
+
+// One chunk: its length, type and data, then the CRC of type and data.
+void put_chunk(std::vector<std::byte>& out, const char* type, const uint8_t* data, std::size_t size) {
+  put_be32(out, static_cast<uint32_t>(size));
+  const std::size_t at = out.size();
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::byte>(type[i]));
+  const auto* p = reinterpret_cast<const std::byte*>(data);
+  if (size) out.insert(out.end(), p, p + size);
+  put_be32(out, libdeflate_crc32(0, out.data() + at, 4 + size));
+}
+
+// The rows, deflated (zlib format) at libdeflate's level 1; empty when it fails.
+std::vector<uint8_t> deflate_rows(const std::vector<uint8_t>& rows) {
+  const std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> z(libdeflate_alloc_compressor(1),
+                                                                                   libdeflate_free_compressor);
+  if (!z) return {};
+  std::vector<uint8_t> out(libdeflate_zlib_compress_bound(z.get(), rows.size()));
+  out.resize(libdeflate_zlib_compress(z.get(), rows.data(), rows.size(), out.data(), out.size()));
+  return out;
+}
+
+// IHDR, sRGB, PLTE, tRNS (up to the last colour that is not opaque), IDAT, IEND: the chunks
+// libpng's simplified API writes for a palette image (8 bits an index).
+std::vector<std::byte> palette_png(const RgbaImage& img, const std::vector<uint8_t>& colormap,
+                                   const std::vector<uint8_t>& rows) {
+  const std::vector<uint8_t> idat = deflate_rows(rows);
+  if (idat.empty()) return {};
+  std::vector<std::byte> out;
+  out.reserve(8 + 25 + 13 + (12 + 768) + (12 + 256) + (12 + idat.size()) + 12);
+  constexpr std::array<uint8_t, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  for (const uint8_t b : kSignature) out.push_back(static_cast<std::byte>(b));
+  std::array<uint8_t, 13> ihdr{};  // width, height, bit depth 8, colour type 3, the rest 0
+  for (int i = 0; i < 4; ++i) {
+    ihdr[static_cast<std::size_t>(i)] = static_cast<uint8_t>(img.width >> (24 - 8 * i));
+    ihdr[static_cast<std::size_t>(4 + i)] = static_cast<uint8_t>(img.height >> (24 - 8 * i));
+  }
+  ihdr[8] = 8, ihdr[9] = 3;
+  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  const uint8_t perceptual = 0;
+  put_chunk(out, "sRGB", &perceptual, 1);
+  const std::size_t entries = colormap.size() / 4;
+  std::vector<uint8_t> rgb, alpha;
+  for (std::size_t i = 0; i < entries; ++i) {
+    rgb.insert(rgb.end(), colormap.begin() + static_cast<std::ptrdiff_t>(4 * i),
+               colormap.begin() + static_cast<std::ptrdiff_t>(4 * i + 3));
+    alpha.push_back(colormap[4 * i + 3]);
+  }
+  put_chunk(out, "PLTE", rgb.data(), rgb.size());
+  while (!alpha.empty() && alpha.back() == 255) alpha.pop_back();
+  if (!alpha.empty()) put_chunk(out, "tRNS", alpha.data(), alpha.size());
+  put_chunk(out, "IDAT", idat.data(), idat.size());
+  put_chunk(out, "IEND", nullptr, 0);
+  return out;
 }
 
 bool opaque(const RgbaImage& img) {
@@ -71,13 +142,8 @@ std::vector<std::byte> encode_png(const RgbaImage& img, PngLayout layout) {
   image.version = PNG_IMAGE_VERSION;
   image.width = img.width;
   image.height = img.height;
-  std::vector<uint8_t> colormap, indices;
-  if (layout == PngLayout::smallest && palette_of(img, colormap, indices)) {
-    image.format = PNG_FORMAT_RGBA_COLORMAP;
-    image.flags = PNG_IMAGE_FLAG_FAST;
-    image.colormap_entries = static_cast<png_uint_32>(colormap.size() / 4);
-    return write(image, indices.data(), colormap.data());
-  }
+  std::vector<uint8_t> colormap, rows;
+  if (layout == PngLayout::smallest && palette_of(img, colormap, rows)) return palette_png(img, colormap, rows);
   if (layout == PngLayout::smallest && opaque(img)) {
     std::vector<uint8_t> rgb(std::size_t{img.width} * img.height * 3);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) std::memcpy(&rgb[3 * i], &img.pixels[4 * i], 3);
