@@ -2,9 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <future>
+#include <optional>
 #include <ostream>
-#include <thread>
 #include <utility>
 
 #include "cli.hpp"
@@ -150,23 +149,6 @@ md2::ImageResult decode_skin(std::span<const std::byte> bytes, const FileRef& fi
   return img;
 }
 
-// Each image as PNG, several at once: deflate is most of a skin's cost (gekk's three 320x200
-// PCX skins, ~5 ms each), and a model's skins do not depend on each other. In input order;
-// each image is freed once it is encoded, so the peak holds the encoder's working set only.
-std::vector<std::vector<std::byte>> encode_pngs(std::vector<md2::RgbaImage>& images) {
-  std::vector<std::vector<std::byte>> png(images.size());
-  const std::size_t threads = std::min<std::size_t>(images.size(), std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::future<void>> workers;
-  for (std::size_t t = 1; t < threads; ++t)  // this thread is the first worker
-    workers.push_back(std::async(std::launch::async, [&, t] {
-      for (std::size_t i = t; i < images.size(); i += threads) png[i] = md2::encode_png(std::exchange(images[i], {}));
-    }));
-  for (std::size_t i = 0; i < images.size(); i += std::max<std::size_t>(threads, 1))
-    png[i] = md2::encode_png(std::exchange(images[i], {}));
-  for (auto& w : workers) w.get();
-  return png;
-}
-
 }  // namespace
 
 // Whether a player folder's image has the shape of the MD2's skin (within 2%): the engine maps
@@ -178,70 +160,89 @@ static bool skin_shaped(const md2::RgbaImage& img, const std::array<int32_t, 2>&
   return std::fabs(have / want - 1.0) <= 0.02;
 }
 
+// A decoded skin on its way to PNG: encoded as soon as it is decoded (so the next skin's
+// decode reuses its memory: on a virtual machine a fresh page costs microseconds), except a
+// player folder's image of another shape than the skin, which waits for drop_pictures.
+struct SkinPng {
+  const FoundSkin* found = nullptr;
+  std::string size;  // "WxH", for -v
+  std::vector<std::byte> png;
+  std::optional<md2::RgbaImage> waiting;
+};
+
 // A player folder's images of another shape than the skin are pictures (a screenshot, artwork):
 // they are dropped with a note, but only when some image has the skin's shape. When none has,
 // the header's skin size is what is off (the engines stretch any skin over it), and all stay.
-static void drop_pictures(std::vector<const FoundSkin*>& used, std::vector<md2::RgbaImage>& images,
-                          std::vector<std::string>& sizes, const Context& ctx) {
-  bool any_shaped = false;
-  for (std::size_t i = 0; i < used.size(); ++i)
-    any_shaped = any_shaped || (used[i]->aspect_of && skin_shaped(images[i], *used[i]->aspect_of));
-  if (!any_shaped) return;
+static void drop_pictures(std::vector<SkinPng>& skins, bool any_shaped, const Context& ctx) {
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    if (!used[i]->aspect_of || skin_shaped(images[i], *used[i]->aspect_of)) {
-      if (kept != i) used[kept] = used[i], images[kept] = std::move(images[i]), sizes[kept] = sizes[i];
-      ++kept;
+  for (std::size_t i = 0; i < skins.size(); ++i) {
+    SkinPng& s = skins[i];
+    if (s.waiting && any_shaped) {
+      const auto [sw, sh] = *s.found->aspect_of;
+      if (ctx.verbosity >= 0)
+        report_code(ctx.err, s.found->file.shown, CliCode::PLAYER_IMAGE_SKIPPED)
+            << s.size << " is not the shape of the model's " << sw << "x" << sh
+            << " skin: a picture, not a skin or a variant\n";
       continue;
     }
-    const auto [sw, sh] = *used[i]->aspect_of;
-    if (ctx.verbosity >= 0)
-      report_code(ctx.err, used[i]->file.shown, CliCode::PLAYER_IMAGE_SKIPPED)
-          << sizes[i] << " is not the shape of the model's " << sw << "x" << sh
-          << " skin: a picture, not a skin or a variant\n";
+    if (s.waiting) s.png = md2::encode_png(*s.waiting), s.waiting.reset();
+    if (kept != i) skins[kept] = std::move(s);
+    ++kept;
   }
-  used.resize(kept), images.resize(kept), sizes.resize(kept);
+  skins.resize(kept);
+}
+
+// One found skin read and decoded: kExitOk with `img` (empty when it is skipped with a
+// warning), or the convert's exit code.
+int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fallback,
+              std::optional<md2::RgbaImage>& img) {
+  const std::string& where = f.file.shown;
+  ReadResult in = read_ref(f.file, kMaxImageFile);
+  if (!in.error.empty()) {
+    report_code(ctx.err, where, CliCode::SKIN_UNREADABLE, {}, args.strict) << in.error << '\n';
+    if (ctx.stats && !args.strict) ++ctx.stats->warnings;
+    return args.strict ? kExitBadInput : kExitOk;
+  }
+  bool unavailable = false;
+  md2::ImageResult r = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
+  if (unavailable) {
+    if (ctx.stats) ctx.stats->unavailable_here = true;
+    return kExitUnavailable;
+  }
+  if (!fallback.ok) return kExitBadInput;
+  std::vector<md2::Diagnostic> d = r.notes;
+  if (r.error) d.push_back(*r.error);
+  promote(d, args.strict);
+  report_diagnostics(ctx, where, d);
+  if (has_error(d)) return kExitBadInput;
+  img = std::move(r.image);
+  return kExitOk;
 }
 
 int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game,
                const std::string& model_file, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
-  bool unavailable = false;
-  std::vector<const FoundSkin*> used;
-  std::vector<md2::RgbaImage> images;
-  std::vector<std::string> sizes;  // "WxH", for -v
+  std::vector<SkinPng> loaded;
+  bool any_shaped = false;
   for (const FoundSkin& f : found) {
-    const std::string& where = f.file.shown;
-    ReadResult in = read_ref(f.file, kMaxImageFile);
-    if (!in.error.empty()) {
-      report_code(ctx.err, where, CliCode::SKIN_UNREADABLE, {}, args.strict) << in.error << '\n';
-      if (ctx.stats && !args.strict) ++ctx.stats->warnings;
-      if (args.strict) return kExitBadInput;
-      continue;
-    }
-    md2::ImageResult img = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
-    if (unavailable) {
-      if (ctx.stats) ctx.stats->unavailable_here = true;
-      return kExitUnavailable;
-    }
-    if (!fallback.ok) return kExitBadInput;
-    std::vector<md2::Diagnostic> d = img.notes;
-    if (img.error) d.push_back(*img.error);
-    promote(d, args.strict);
-    report_diagnostics(ctx, where, d);
-    if (has_error(d)) return kExitBadInput;
-    if (!img.image) continue;
-    used.push_back(&f);
-    sizes.push_back(std::to_string(img.image->width) + "x" + std::to_string(img.image->height));
-    images.push_back(std::move(*img.image));
+    std::optional<md2::RgbaImage> img;
+    if (const int s = read_skin(f, args, game, ctx, fallback, img); s != kExitOk) return s;
+    if (!img) continue;
+    SkinPng& p = loaded.emplace_back();
+    p.found = &f;
+    p.size = std::to_string(img->width) + "x" + std::to_string(img->height);
+    const bool shaped = f.aspect_of && skin_shaped(*img, *f.aspect_of);
+    any_shaped = any_shaped || shaped;
+    if (f.aspect_of && !shaped)
+      p.waiting = std::move(img);
+    else
+      p.png = md2::encode_png(*img);
   }
-  drop_pictures(used, images, sizes, ctx);
-  std::vector<std::vector<std::byte>> png = encode_pngs(images);
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    skins.push_back({used[i]->name, std::move(png[i])});
+  drop_pictures(loaded, any_shaped, ctx);
+  for (SkinPng& p : loaded) {
+    skins.push_back({p.found->name, std::move(p.png)});
     if (ctx.verbosity > 0)
-      ctx.err << model_file << ": skin " << used[i]->name << " from " << used[i]->file.shown << " (" << sizes[i]
-              << ")\n";
+      ctx.err << model_file << ": skin " << p.found->name << " from " << p.found->file.shown << " (" << p.size << ")\n";
   }
   return kExitOk;
 }
