@@ -136,3 +136,35 @@ TEST(Png, AnImageWithoutItsPixelsIsNotEncoded) {
   EXPECT_TRUE(md2::encode_png({}).empty());
   EXPECT_TRUE(md2::encode_png({4, 4, std::vector<uint8_t>(15)}).empty());
 }
+
+// A PCX skin goes to PNG from its indices: the same bytes as through its RGBA, palette entries
+// of one colour merged as the RGBA's colours are.
+TEST(Png, AnIndexedImageIsThePngOfItsRgba) {
+  md2::IndexedImage img = md2::make_sample().skin;
+  EXPECT_EQ(md2::encode_palette_png(img), md2::encode_png(md2::to_rgba(img)));
+  img.palette[7] = img.palette[3];  // two indices, one colour
+  for (std::size_t i = 0; i < img.pixels.size(); i += 5) img.pixels[i] = static_cast<uint8_t>(i % 2 ? 7 : 3);
+  EXPECT_EQ(md2::encode_palette_png(img), md2::encode_png(md2::to_rgba(img)));
+  const md2::IndexedImage odd{3, 1, {200, 7, 3}, img.palette};
+  EXPECT_EQ(md2::encode_palette_png(odd), md2::encode_png(md2::to_rgba(odd)));
+  EXPECT_TRUE(md2::encode_palette_png(md2::IndexedImage{3, 2, {1, 2}, img.palette}).empty())
+      << "pixels not width * height";
+}
+
+// decode_pcx is decode_pcx_indexed then to_rgba, findings included.
+TEST(Png, APcxDecodedAsIndicesIsThePcxDecoded) {
+  const std::vector<std::byte> pcx = md2::encode_pcx(md2::make_sample().skin);
+  const md2::IndexedResult indexed = md2::decode_pcx_indexed(pcx);
+  const md2::ImageResult rgba = md2::decode_pcx(pcx);
+  ASSERT_TRUE(indexed.image && rgba.image);
+  EXPECT_EQ(md2::to_rgba(*indexed.image), *rgba.image);
+  EXPECT_EQ(*indexed.image, md2::make_sample().skin);
+  const std::vector<std::byte> cut(pcx.begin(), pcx.end() - 769);  // no palette
+  const md2::IndexedResult none = md2::decode_pcx_indexed(cut);
+  ASSERT_TRUE(none.error);
+  EXPECT_EQ(none.error->code, md2::decode_pcx(cut).error->code);
+  const md2::IndexedResult fallback = md2::decode_pcx_indexed(cut, &md2::quake2_palette());
+  ASSERT_TRUE(fallback.image);
+  EXPECT_TRUE(fallback.used_fallback_palette);
+  EXPECT_EQ(fallback.image->palette, md2::quake2_palette());
+}

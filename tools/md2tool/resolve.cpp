@@ -1,5 +1,6 @@
 // Clips and skins for the commands that write models (convert, bake-frames).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -149,14 +150,36 @@ md2::ImageResult decode_skin(std::span<const std::byte> bytes, const FileRef& fi
   return img;
 }
 
-}  // namespace
+// A PCX decoded as its indices (it goes on to a palette PNG as it is), with the engine's
+// palette when it has none of its own, as decode_skin does.
+md2::IndexedResult decode_pcx_skin(std::span<const std::byte> bytes, const SkinArgs& args, const GameDir& game,
+                                   const Context& ctx, Fallback& fb) {
+  md2::IndexedResult img = md2::decode_pcx_indexed(bytes);
+  if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
+  resolve_fallback(args, game, ctx, fb);
+  if (!fb.ok) return img;
+  img = md2::decode_pcx_indexed(bytes, &fb.palette);
+  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {fb.source}});
+  return img;
+}
+
+// A decoded skin: a PCX as its indices, anything else as RGBA.
+struct SkinImage {
+  std::optional<md2::IndexedImage> indexed;
+  std::optional<md2::RgbaImage> rgba;
+  bool empty() const { return !indexed && !rgba; }
+  std::array<uint32_t, 2> size() const {
+    return indexed ? std::array{indexed->width, indexed->height} : std::array{rgba->width, rgba->height};
+  }
+  std::vector<std::byte> png() const { return indexed ? md2::encode_palette_png(*indexed) : md2::encode_png(*rgba); }
+};
 
 // Whether a player folder's image has the shape of the MD2's skin (within 2%): the engine maps
 // texcoords by skinwidth and skinheight, so a skin may be larger but not of another shape.
-static bool skin_shaped(const md2::RgbaImage& img, const std::array<int32_t, 2>& skin) {
+bool skin_shaped(uint32_t width, uint32_t height, const std::array<int32_t, 2>& skin) {
   const auto [sw, sh] = skin;
   if (sw <= 0 || sh <= 0) return true;
-  const double want = static_cast<double>(sw) / sh, have = static_cast<double>(img.width) / img.height;
+  const double want = static_cast<double>(sw) / sh, have = static_cast<double>(width) / height;
   return std::fabs(have / want - 1.0) <= 0.02;
 }
 
@@ -167,13 +190,13 @@ struct SkinPng {
   const FoundSkin* found = nullptr;
   std::string size;  // "WxH", for -v
   std::vector<std::byte> png;
-  std::optional<md2::RgbaImage> waiting;
+  std::optional<SkinImage> waiting;
 };
 
 // A player folder's images of another shape than the skin are pictures (a screenshot, artwork):
 // they are dropped with a note, but only when some image has the skin's shape. When none has,
 // the header's skin size is what is off (the engines stretch any skin over it), and all stay.
-static void drop_pictures(std::vector<SkinPng>& skins, bool any_shaped, const Context& ctx) {
+void drop_pictures(std::vector<SkinPng>& skins, bool any_shaped, const Context& ctx) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < skins.size(); ++i) {
     SkinPng& s = skins[i];
@@ -185,23 +208,40 @@ static void drop_pictures(std::vector<SkinPng>& skins, bool any_shaped, const Co
             << " skin: a picture, not a skin or a variant\n";
       continue;
     }
-    if (s.waiting) s.png = md2::encode_png(*s.waiting), s.waiting.reset();
+    if (s.waiting) s.png = s.waiting->png(), s.waiting.reset();
     if (kept != i) skins[kept] = std::move(s);
     ++kept;
   }
   skins.resize(kept);
 }
 
+// A decode's notes and error reported: kExitOk, or kExitBadInput at an error.
+template <typename Result>
+int report_decode(const Result& r, const std::string& where, const SkinArgs& args, const Context& ctx) {
+  std::vector<md2::Diagnostic> d = r.notes;
+  if (r.error) d.push_back(*r.error);
+  promote(d, args.strict);
+  report_diagnostics(ctx, where, d);
+  return has_error(d) ? kExitBadInput : kExitOk;
+}
+
 // One found skin read and decoded: kExitOk with `img` (empty when it is skipped with a
 // warning), or the convert's exit code.
 int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fallback,
-              std::optional<md2::RgbaImage>& img) {
+              SkinImage& img) {
   const std::string& where = f.file.shown;
   ReadResult in = read_ref(f.file, kMaxImageFile);
   if (!in.error.empty()) {
     report_code(ctx.err, where, CliCode::SKIN_UNREADABLE, {}, args.strict) << in.error << '\n';
     if (ctx.stats && !args.strict) ++ctx.stats->warnings;
     return args.strict ? kExitBadInput : kExitOk;
+  }
+  if (!in.bytes.empty() && in.bytes[0] == std::byte{0x0A}) {  // PCX, as decode_image tells it
+    md2::IndexedResult r = decode_pcx_skin(in.bytes, args, game, ctx, fallback);
+    if (!fallback.ok) return kExitBadInput;
+    if (const int s = report_decode(r, where, args, ctx); s != kExitOk) return s;
+    img.indexed = std::move(r.image);
+    return kExitOk;
   }
   bool unavailable = false;
   md2::ImageResult r = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
@@ -210,14 +250,12 @@ int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, con
     return kExitUnavailable;
   }
   if (!fallback.ok) return kExitBadInput;
-  std::vector<md2::Diagnostic> d = r.notes;
-  if (r.error) d.push_back(*r.error);
-  promote(d, args.strict);
-  report_diagnostics(ctx, where, d);
-  if (has_error(d)) return kExitBadInput;
-  img = std::move(r.image);
+  if (const int s = report_decode(r, where, args, ctx); s != kExitOk) return s;
+  img.rgba = std::move(r.image);
   return kExitOk;
 }
+
+}  // namespace
 
 int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game,
                const std::string& model_file, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
@@ -225,18 +263,19 @@ int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const 
   std::vector<SkinPng> loaded;
   bool any_shaped = false;
   for (const FoundSkin& f : found) {
-    std::optional<md2::RgbaImage> img;
+    SkinImage img;
     if (const int s = read_skin(f, args, game, ctx, fallback, img); s != kExitOk) return s;
-    if (!img) continue;
+    if (img.empty()) continue;
     SkinPng& p = loaded.emplace_back();
     p.found = &f;
-    p.size = std::to_string(img->width) + "x" + std::to_string(img->height);
-    const bool shaped = f.aspect_of && skin_shaped(*img, *f.aspect_of);
+    const auto [w, h] = img.size();
+    p.size = std::to_string(w) + "x" + std::to_string(h);
+    const bool shaped = f.aspect_of && skin_shaped(w, h, *f.aspect_of);
     any_shaped = any_shaped || shaped;
     if (f.aspect_of && !shaped)
       p.waiting = std::move(img);
     else
-      p.png = md2::encode_png(*img);
+      p.png = img.png();
   }
   drop_pictures(loaded, any_shaped, ctx);
   for (SkinPng& p : loaded) {

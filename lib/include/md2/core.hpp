@@ -529,6 +529,15 @@ inline constexpr uint32_t kMaxImageSize = 16384;  // width and height
 // 0x0C marker precedes them (a note when it does not). With fewer, the image has no palette:
 // it is decoded with `fallback` when given (used_fallback_palette), else IMAGE_PCX_NO_PALETTE.
 ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
+// The same, kept as its indices and palette (decode_pcx is this, then to_rgba): for a PCX that
+// goes on to a palette PNG (encode_palette_png), with no RGBA in between.
+struct IndexedResult {
+  std::optional<IndexedImage> image;
+  std::optional<Diagnostic> error;  // set when image is not
+  std::vector<Diagnostic> notes;
+  bool used_fallback_palette = false;
+};
+IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
 
 // The glTF position of a vertex of a frame, as write_gltf places it.
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);

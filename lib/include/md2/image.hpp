@@ -16,6 +16,10 @@ ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallba
 // Empty when the image is empty or its pixels are not width * height * 4 bytes.
 enum class PngLayout : uint8_t { smallest, rgba };
 std::vector<std::byte> encode_png(const RgbaImage& image, PngLayout layout = PngLayout::smallest);
+// An indexed image (a PCX as decode_pcx_indexed reads it) as the palette PNG that
+// encode_png(to_rgba(image)) writes, byte for byte, without the RGBA in between. Empty when the
+// image is empty or its pixels are not width * height.
+std::vector<std::byte> encode_palette_png(const IndexedImage& image);
 // Truecolour to a palette: each pixel the nearest palette colour (squared RGB distance, the
 // lowest index on a tie; alpha ignored), or with dither Floyd-Steinberg error diffusion in
 // serpentine order. The image's palette is `palette`.

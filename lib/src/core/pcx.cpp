@@ -126,10 +126,14 @@ void read_palette(const detail::Reader& r, uint64_t from, Palette& out) {
 // file's last 768 bytes as the palette and never looks for the 0x0C marker before them; some
 // tools write no marker (the netpipe/dirtyquake2 skins end image data, then 768 bytes). So the
 // palette is the last 768 bytes whenever that many follow the image data.
-ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback) {
+IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette* fallback) {
   const detail::Reader r(bytes);
   PcxHeader h;
-  if (auto bad = check_header(r, h)) return std::move(*bad);
+  IndexedResult res;
+  if (auto bad = check_header(r, h)) {
+    res.error = bad->error;
+    return res;
+  }
   const uint64_t size = r.size();
   // With a marker where a palette's would be, the image data must end before the palette: a
   // file whose pixels run short is truncated, not palette-less, as the decoder always held.
@@ -140,9 +144,10 @@ ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback
   img.width = h.width;
   img.height = h.height;
   const RleEnd e = decode_rle(r, h, marked ? size - kPalette : size, img.pixels);
-  if (!e.complete)
-    return failure(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)});
-  ImageResult res;
+  if (!e.complete) {
+    res.error = failure(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)}).error;
+    return res;
+  }
   if (size - e.end >= kPalette) {
     read_palette(r, size - kPalette, img.palette);
     if (!marked || e.end > size - kPalette - 1)
@@ -151,9 +156,20 @@ ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback
     img.palette = *fallback;  // the caller says which palette it was (IMAGE_PCX_FALLBACK_PALETTE)
     res.used_fallback_palette = true;
   } else {
-    return failure(Code::IMAGE_PCX_NO_PALETTE, e.end, {});
+    res.error = failure(Code::IMAGE_PCX_NO_PALETTE, e.end, {}).error;
+    return res;
   }
-  res.image = to_rgba(img);
+  res.image = std::move(img);
+  return res;
+}
+
+ImageResult decode_pcx(std::span<const std::byte> bytes, const Palette* fallback) {
+  IndexedResult in = decode_pcx_indexed(bytes, fallback);
+  ImageResult res;
+  res.error = std::move(in.error);
+  res.notes = std::move(in.notes);
+  res.used_fallback_palette = in.used_fallback_palette;
+  if (in.image) res.image = to_rgba(*in.image);
   return res;
 }
 

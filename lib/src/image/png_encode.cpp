@@ -61,6 +61,32 @@ bool palette_of(const RgbaImage& img, std::vector<uint8_t>& colormap, std::vecto
   return true;
 }
 
+// An indexed image's rows and colours as palette_of finds them in its RGBA (to_rgba: opaque):
+// the colours in first-seen order, indices of one colour sharing its entry. Each index is
+// looked up once, on its first pixel.
+void indexed_rows(const IndexedImage& img, std::vector<uint8_t>& colormap, std::vector<uint8_t>& rows) {
+  std::array<int16_t, 256> entry;
+  entry.fill(-1);
+  const std::size_t w = img.width;
+  rows.resize((w + 1) * img.height);
+  for (std::size_t y = 0; y < img.height; ++y) {
+    uint8_t* row = rows.data() + y * (w + 1);
+    *row++ = 0;
+    for (std::size_t x = 0; x < w; ++x) {
+      const uint8_t i = img.pixels[y * w + x];
+      if (entry[i] < 0) {
+        const std::array<uint8_t, 3>& c = img.palette[i];
+        std::size_t k = 0;
+        while (k < colormap.size() && !(colormap[k] == c[0] && colormap[k + 1] == c[1] && colormap[k + 2] == c[2]))
+          k += 4;
+        if (k == colormap.size()) colormap.insert(colormap.end(), {c[0], c[1], c[2], 255});
+        entry[i] = static_cast<int16_t>(k / 4);
+      }
+      row[x] = static_cast<uint8_t>(entry[i]);
+    }
+  }
+}
+
 void put_be32(std::vector<std::byte>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::byte>((v >> shift) & 0xFF));
 }
@@ -87,7 +113,7 @@ std::vector<uint8_t> deflate_rows(const std::vector<uint8_t>& rows) {
 
 // IHDR, sRGB, PLTE, tRNS (up to the last colour that is not opaque), IDAT, IEND: the chunks
 // libpng's simplified API writes for a palette image (8 bits an index).
-std::vector<std::byte> palette_png(const RgbaImage& img, const std::vector<uint8_t>& colormap,
+std::vector<std::byte> palette_png(uint32_t width, uint32_t height, const std::vector<uint8_t>& colormap,
                                    const std::vector<uint8_t>& rows) {
   const std::vector<uint8_t> idat = deflate_rows(rows);
   if (idat.empty()) return {};
@@ -97,8 +123,8 @@ std::vector<std::byte> palette_png(const RgbaImage& img, const std::vector<uint8
   for (const uint8_t b : kSignature) out.push_back(static_cast<std::byte>(b));
   std::array<uint8_t, 13> ihdr{};  // width, height, bit depth 8, colour type 3, the rest 0
   for (int i = 0; i < 4; ++i) {
-    ihdr[static_cast<std::size_t>(i)] = static_cast<uint8_t>(img.width >> (24 - 8 * i));
-    ihdr[static_cast<std::size_t>(4 + i)] = static_cast<uint8_t>(img.height >> (24 - 8 * i));
+    ihdr[static_cast<std::size_t>(i)] = static_cast<uint8_t>(width >> (24 - 8 * i));
+    ihdr[static_cast<std::size_t>(4 + i)] = static_cast<uint8_t>(height >> (24 - 8 * i));
   }
   ihdr[8] = 8, ihdr[9] = 3;
   put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
@@ -143,7 +169,8 @@ std::vector<std::byte> encode_png(const RgbaImage& img, PngLayout layout) {
   image.width = img.width;
   image.height = img.height;
   std::vector<uint8_t> colormap, rows;
-  if (layout == PngLayout::smallest && palette_of(img, colormap, rows)) return palette_png(img, colormap, rows);
+  if (layout == PngLayout::smallest && palette_of(img, colormap, rows))
+    return palette_png(img.width, img.height, colormap, rows);
   if (layout == PngLayout::smallest && opaque(img)) {
     std::vector<uint8_t> rgb(std::size_t{img.width} * img.height * 3);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) std::memcpy(&rgb[3 * i], &img.pixels[4 * i], 3);
@@ -152,6 +179,13 @@ std::vector<std::byte> encode_png(const RgbaImage& img, PngLayout layout) {
   }
   image.format = PNG_FORMAT_RGBA;
   return write(image, img.pixels.data(), nullptr);
+}
+
+std::vector<std::byte> encode_palette_png(const IndexedImage& img) {
+  if (img.width == 0 || img.height == 0 || img.pixels.size() != std::size_t{img.width} * img.height) return {};
+  std::vector<uint8_t> colormap, rows;
+  indexed_rows(img, colormap, rows);
+  return palette_png(img.width, img.height, colormap, rows);
 }
 
 }  // namespace md2
