@@ -137,30 +137,32 @@ md2::ImageResult decode_with_imageio(std::span<const std::byte> bytes, const Fil
   return {std::move(img), std::nullopt, {}};
 }
 
+// `decode(palette)` (an ImageResult or an IndexedResult), again with the engine's palette when
+// a PCX has none of its own (decode(nullptr) said IMAGE_PCX_NO_PALETTE).
+template <typename Decode>
+auto with_engine_palette(Decode decode, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fb) {
+  auto img = decode(nullptr);
+  if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
+  resolve_fallback(args, game, ctx, fb);
+  if (!fb.ok) return img;
+  img = decode(&fb.palette);
+  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {fb.source}});
+  return img;
+}
+
 // One image decoded, with the engine's palette when a PCX has none of its own.
 md2::ImageResult decode_skin(std::span<const std::byte> bytes, const FileRef& file, const SkinArgs& args,
                              const GameDir& game, const Context& ctx, Fallback& fb, bool& unavailable) {
   if (needs_imageio(bytes)) return decode_with_imageio(bytes, file, ctx, unavailable);
-  md2::ImageResult img = md2::decode_image(bytes);
-  if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
-  resolve_fallback(args, game, ctx, fb);
-  if (!fb.ok) return img;
-  img = md2::decode_image(bytes, &fb.palette);
-  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {fb.source}});
-  return img;
+  return with_engine_palette([&](const md2::Palette* p) { return md2::decode_image(bytes, p); }, args, game, ctx, fb);
 }
 
 // A PCX decoded as its indices (it goes on to a palette PNG as it is), with the engine's
 // palette when it has none of its own, as decode_skin does.
 md2::IndexedResult decode_pcx_skin(std::span<const std::byte> bytes, const SkinArgs& args, const GameDir& game,
                                    const Context& ctx, Fallback& fb) {
-  md2::IndexedResult img = md2::decode_pcx_indexed(bytes);
-  if (img.image || !img.error || img.error->code != md2::Code::IMAGE_PCX_NO_PALETTE) return img;
-  resolve_fallback(args, game, ctx, fb);
-  if (!fb.ok) return img;
-  img = md2::decode_pcx_indexed(bytes, &fb.palette);
-  if (img.image) img.notes.push_back({md2::Code::IMAGE_PCX_FALLBACK_PALETTE, md2::Severity::note, 0, {fb.source}});
-  return img;
+  return with_engine_palette([&](const md2::Palette* p) { return md2::decode_pcx_indexed(bytes, p); }, args, game, ctx,
+                             fb);
 }
 
 // A decoded skin: a PCX as its indices, anything else as RGBA.
