@@ -99,7 +99,7 @@ done
   echo "already about assimp's whole run, so a float convert of every frame cannot match assimp's"
   echo "wall time here; \`--compress meshopt\` writes a quarter of the bytes."
   echo
-  bench/floor.sh "$md2tool" "$work" "$RUNS" "${inputs[@]:1}"
+  bench/floor.sh "$md2tool" "$work" "$(( RUNS > 15 ? RUNS : 15 ))" "${inputs[@]:1}"  # a ratio wants more runs
   echo
   cat bench/convert-profile.md
   echo
