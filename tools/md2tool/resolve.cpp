@@ -238,7 +238,7 @@ int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, con
     if (ctx.stats && !args.strict) ++ctx.stats->warnings;
     return args.strict ? kExitBadInput : kExitOk;
   }
-  if (!in.bytes.empty() && in.bytes[0] == std::byte{0x0A}) {  // PCX, as decode_image tells it
+  if (md2::is_pcx(in.bytes)) {
     md2::IndexedResult r = decode_pcx_skin(in.bytes, args, game, ctx, fallback);
     if (!fallback.ok) return kExitBadInput;
     if (const int s = report_decode(r, where, args, ctx); s != kExitOk) return s;

@@ -538,6 +538,8 @@ struct IndexedResult {
   bool used_fallback_palette = false;
 };
 IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
+// Whether bytes are a PCX as decode_image tells one (its first byte, the manufacturer 0x0A).
+inline bool is_pcx(std::span<const std::byte> bytes) { return !bytes.empty() && bytes[0] == std::byte{0x0A}; }
 
 // The glTF position of a vertex of a frame, as write_gltf places it.
 glm::vec3 gltf_position(const Frame& frame, uint32_t vertex, float scale);

@@ -145,7 +145,7 @@ IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette
   img.height = h.height;
   const RleEnd e = decode_rle(r, h, marked ? size - kPalette : size, img.pixels);
   if (!e.complete) {
-    res.error = failure(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)}).error;
+    res.error = diagnostic(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)});
     return res;
   }
   if (size - e.end >= kPalette) {
@@ -156,7 +156,7 @@ IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette
     img.palette = *fallback;  // the caller says which palette it was (IMAGE_PCX_FALLBACK_PALETTE)
     res.used_fallback_palette = true;
   } else {
-    res.error = failure(Code::IMAGE_PCX_NO_PALETTE, e.end, {}).error;
+    res.error = diagnostic(Code::IMAGE_PCX_NO_PALETTE, e.end, {});
     return res;
   }
   res.image = std::move(img);

@@ -11,7 +11,7 @@
 namespace md2 {
 
 ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback) {
-  if (!bytes.empty() && bytes[0] == std::byte{0x0A}) return decode_pcx(bytes, fallback);
+  if (is_pcx(bytes)) return decode_pcx(bytes, fallback);
   ImageResult res;
   const auto fail = [&](std::string why) {
     res.error = diagnostic(Code::IMAGE_UNSUPPORTED, 0, {std::move(why)});

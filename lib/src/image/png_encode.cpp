@@ -11,9 +11,9 @@
 #include <libdeflate.h>
 #include <png.h>
 
+#include <array>
 #include <cstring>
 #include <memory>
-#include <array>
 
 #include "md2/image.hpp"
 
@@ -153,10 +153,10 @@ bool opaque(const RgbaImage& img) {
 
 // Into a buffer of libpng's bound, uninitialised (pages the encoder does not reach are never
 // touched), then copied at its real size.
-std::vector<std::byte> write(png_image& image, const void* pixels, const void* colormap) {
+std::vector<std::byte> write(png_image& image, const void* pixels) {
   png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(image);
   const auto buffer = std::make_unique_for_overwrite<std::byte[]>(size);
-  if (!png_image_write_to_memory(&image, buffer.get(), &size, 0, pixels, 0, colormap)) return {};
+  if (!png_image_write_to_memory(&image, buffer.get(), &size, 0, pixels, 0, nullptr)) return {};
   return {buffer.get(), buffer.get() + size};
 }
 
@@ -175,10 +175,10 @@ std::vector<std::byte> encode_png(const RgbaImage& img, PngLayout layout) {
     std::vector<uint8_t> rgb(std::size_t{img.width} * img.height * 3);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) std::memcpy(&rgb[3 * i], &img.pixels[4 * i], 3);
     image.format = PNG_FORMAT_RGB;
-    return write(image, rgb.data(), nullptr);
+    return write(image, rgb.data());
   }
   image.format = PNG_FORMAT_RGBA;
-  return write(image, img.pixels.data(), nullptr);
+  return write(image, img.pixels.data());
 }
 
 std::vector<std::byte> encode_palette_png(const IndexedImage& img) {
