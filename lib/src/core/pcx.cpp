@@ -1,5 +1,7 @@
 // PCX (ZSoft version 5, 8 bits, one plane, RLE, 256-colour palette after a 0x0C byte): the
 // format of Quake 2 skins. The palette is found as Quake 2 finds it (see decode_pcx).
+#include <algorithm>
+#include <cstring>
 #include <optional>
 #include <string>
 
@@ -86,31 +88,42 @@ struct RleEnd {
   uint32_t row = 0;
 };
 
+// One scanline from `at`, reading no byte at or after `limit`: its first `width` pixels into
+// `row`, the padding up to bytes_per_line dropped. A run may not cross into the next scanline
+// (ZSoft's rule); its extra pixels are dropped too. False when the data runs out first.
+bool decode_row(const uint8_t* data, uint64_t limit, const PcxHeader& h, uint64_t& at, uint8_t* row) {
+  const uint32_t w = h.width, bpl = h.bytes_per_line;
+  uint32_t x = 0;
+  while (x < bpl) {
+    if (at >= limit) return false;
+    uint8_t v = data[at++];
+    if ((v & 0xC0) != 0xC0) {  // one pixel: most bytes of a skin's data
+      if (x < w) row[x] = v;
+      ++x;
+      continue;
+    }
+    const uint32_t run = v & 0x3Fu;
+    if (at >= limit) return false;
+    v = data[at++];
+    const uint32_t n = std::min(run, bpl - x);
+    if (x < w) std::memset(row + x, v, std::min(n, w - x));
+    x += n;
+  }
+  return true;
+}
+
 // Decodes the scanlines from byte 128, reading no byte at or after `limit`. The pixels grow a
 // row at a time (reserved up front only when the data could fill them), so a hostile header
 // cannot make a small file allocate the 256 MiB of a 16384 x 16384 image.
-RleEnd decode_rle(const detail::Reader& r, const PcxHeader& h, uint64_t limit, std::vector<uint8_t>& pixels) {
+RleEnd decode_rle(std::span<const std::byte> bytes, const PcxHeader& h, uint64_t limit, std::vector<uint8_t>& pixels) {
   const uint64_t min_row_bytes = (h.bytes_per_line + 62) / 63;  // one byte yields at most 63 pixels
   if (limit > kHeader && min_row_bytes * h.height <= limit - kHeader)
     pixels.reserve(static_cast<std::size_t>(h.width) * h.height);
+  const auto* data = reinterpret_cast<const uint8_t*>(bytes.data());
   uint64_t at = kHeader;
   for (uint32_t y = 0; y < h.height; ++y) {
     pixels.resize(pixels.size() + h.width);
-    uint8_t* row = pixels.data() + static_cast<std::size_t>(y) * h.width;
-    uint32_t x = 0;
-    while (x < h.bytes_per_line) {
-      if (at >= limit) return {false, at, y};
-      uint8_t v = r.at<uint8_t>(at++);
-      uint32_t run = 1;
-      if ((v & 0xC0) == 0xC0) {
-        run = v & 0x3Fu;
-        if (at >= limit) return {false, at, y};
-        v = r.at<uint8_t>(at++);
-      }
-      // A run may not cross into the next scanline (ZSoft's rule); extra bytes are dropped.
-      for (uint32_t k = 0; k < run && x < h.bytes_per_line; ++k, ++x)
-        if (x < h.width) row[x] = v;
-    }
+    if (!decode_row(data, limit, h, at, pixels.data() + static_cast<std::size_t>(y) * h.width)) return {false, at, y};
   }
   return {true, at, 0};
 }
@@ -143,7 +156,7 @@ IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette
   IndexedImage img;
   img.width = h.width;
   img.height = h.height;
-  const RleEnd e = decode_rle(r, h, marked ? size - kPalette : size, img.pixels);
+  const RleEnd e = decode_rle(bytes, h, marked ? size - kPalette : size, img.pixels);
   if (!e.complete) {
     res.error = diagnostic(Code::IMAGE_PCX_TRUNCATED, marked ? size - kPalette - 1 : e.end, {std::to_string(e.row)});
     return res;
