@@ -236,6 +236,27 @@ TEST(GltfThreads, ASingleConvertWritesWhatOneThreadWrites) {
   }
 }
 
+// A player folder without weapon.md2 (gekk's) has no weapon to load on the convert's own
+// thread, so its skins are read beside the encoding too: the same bytes, every skin a variant.
+TEST(GltfThreads, APlayerWithoutAWeaponWritesWhatOneThreadWrites) {
+  const auto dir = temp_dir() / "monster";
+  fs::create_directories(dir);
+  write_bytes(dir / "tris.md2", md2::encode(many_frames()));
+  md2::IndexedImage skin = md2::make_sample().skin;
+  write_bytes(dir / "skin.pcx", md2::encode_pcx(skin));
+  write_bytes(dir / "skin_i.pcx", md2::encode_pcx(skin));
+  skin.pixels[0] ^= 1;  // another image: a variant of its own
+  write_bytes(dir / "pain.pcx", md2::encode_pcx(skin));
+  const CliResult one = run_cli({"convert", "-j", "1", "--compress", "meshopt", (dir / "tris.md2").string(), "-o",
+                                 (dir.parent_path() / "one.glb").string()});
+  const CliResult two = run_cli({"convert", "-j", "2", "--compress", "meshopt", (dir / "tris.md2").string(), "-o",
+                                 (dir.parent_path() / "two.glb").string()});
+  ASSERT_EQ(one.code, 0) << one.err;
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_TRUE(read_bytes(dir.parent_path() / "one.glb") == read_bytes(dir.parent_path() / "two.glb"));
+  EXPECT_EQ(Gltf::from_glb(read_bytes(dir.parent_path() / "two.glb")).j["images"].size(), 2u);
+}
+
 TEST(GltfThreads, ABadSkinStillFailsASingleConvertAndWritesNothing) {
   const auto dir = temp_dir();
   write_bytes(dir / "many.md2", md2::encode(many_frames()));

@@ -99,14 +99,13 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 }  // namespace
 
 // The skins of a .glb convert with threads to spare (a job of a batch with fewer inputs than
-// -j threads: Context::threads > 1) and no weapon to load, resolved on another thread while the
-// glTF's streams are encoded (a tenth to a fifth of a convert is the skin's decode and PNG
-// encode); that thread comes on top of the writer's helpers. Nothing else prints until the
-// writer has them, so the messages keep their order; a skin that fails still fails the
-// convert, before any write.
-// Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the
-// skin; float targets take ~4 ms, and there a second thread measured slower than none (its
-// start, its fresh malloc arena's page faults, and two threads on one core's siblings).
+// -j threads: Context::threads > 1) and no weapon to load (a player folder may have none),
+// resolved on another thread while the glTF's streams are encoded (a tenth to a fifth of a
+// convert is the skin's decode and PNG encode); that thread comes on top of the writer's helpers. Nothing else prints
+// until the writer has them, so the messages keep their order; a skin that fails still fails the convert, before any
+// write. Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the skin; float targets
+// take ~4 ms, and there a second thread measured slower than none (its start, its fresh malloc arena's page faults, and
+// two threads on one core's siblings).
 struct SkinsAside {
   std::vector<md2::GltfSkin> skins;
   int status = kExitOk;
@@ -124,7 +123,7 @@ bool skins_aside(const ConvertOptions& o, const Input& input, const md2::Model& 
                  const Context& ctx) {
   const bool quantised = o.quantize || o.compress == "meshopt";
   return ctx.threads > 1 && quantised && o.frame < 0 && m.frames.size() > 1 && out_path.extension() == ".glb" &&
-         (!input.player || o.weapon.no_weapon);
+         !wants_weapon(input, o.weapon);
 }
 
 // About the PNG bytes of a model's skins, for the buffer's one reserve: RGBA at the header's

@@ -36,10 +36,14 @@ const FileRef* pick(const PlayerFolder& p, const WeaponArgs& w, const std::strin
 
 }  // namespace
 
+bool wants_weapon(const Input& body, const WeaponArgs& w) {
+  return body.player && !w.no_weapon && (!w.weapon.empty() || body.player->weapon);
+}
+
 int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict,
                 const SkinArgs* skins, const Context& ctx, std::optional<Weapon>& out) {
   out.reset();
-  if (!body.player || w.no_weapon) return kExitOk;
+  if (!wants_weapon(body, w)) return kExitOk;
   bool bad = false;
   const FileRef* file = pick(*body.player, w, body.name, ctx, bad);
   if (!file) return bad ? kExitUsage : kExitOk;

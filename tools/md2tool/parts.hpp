@@ -28,6 +28,10 @@ struct Weapon {
 int load_weapon(const Input& body, const md2::Model& body_model, const WeaponArgs& w, bool strict,
                 const SkinArgs* skins, const Context& ctx, std::optional<Weapon>& out);
 
+// Whether load_weapon looks for a weapon at all: a player's body without --no-weapon that has
+// weapon.md2 or names one with --weapon. False: it sets nothing and says nothing.
+bool wants_weapon(const Input& body, const WeaponArgs& w);
+
 // The weapon's frame shown with the body's frame k: its own k, or its last when it has fewer.
 inline uint32_t weapon_frame(const md2::Model& weapon, uint32_t k) {
   return std::min<uint32_t>(k, static_cast<uint32_t>(weapon.frames.size() - 1));
