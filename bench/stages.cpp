@@ -43,8 +43,20 @@ std::vector<Input>& inputs() {
   return all;
 }
 
-// The skin file's decode, and its PNG encode as a convert embeds it.
+// The skin file's decode, and its PNG encode as a convert embeds it: a PCX as indices
+// straight to a palette PNG, any other image through RGBA.
 void register_skin(const std::vector<std::byte>& bytes) {
+  if (md2::is_pcx(bytes)) {
+    const md2::IndexedResult indexed = md2::decode_pcx_indexed(bytes);
+    if (!indexed.image) return;
+    benchmark::RegisterBenchmark("decode_pcx_indexed/file_skin", [bytes](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::decode_pcx_indexed(bytes));
+    });
+    benchmark::RegisterBenchmark("encode_palette_png/file_skin", [img = *indexed.image](benchmark::State& st) {
+      for (auto _ : st) benchmark::DoNotOptimize(md2::encode_palette_png(img));
+    });
+    return;
+  }
   const md2::ImageResult decoded = md2::decode_image(bytes);
   if (!decoded.image) return;
   benchmark::RegisterBenchmark("decode_image/file_skin", [bytes](benchmark::State& st) {
@@ -76,6 +88,14 @@ void register_all() {
     benchmark::RegisterBenchmark(("write_gltf/" + n).c_str(), [i](benchmark::State& st) {
       for (auto _ : st) benchmark::DoNotOptimize(md2::write_gltf(inputs()[i].model, inputs()[i].clips, {}, {}));
     });
+    for (const unsigned threads : {1u, 2u})  // the animation compressed, as --compress meshopt writes it
+      benchmark::RegisterBenchmark(
+          ("write_gltf_meshopt_j" + std::to_string(threads) + "/" + n).c_str(), [i, threads](benchmark::State& st) {
+            md2::GltfOptions o;
+            o.compression = md2::GltfCompression::meshopt;
+            o.threads = threads;
+            for (auto _ : st) benchmark::DoNotOptimize(md2::write_gltf(inputs()[i].model, inputs()[i].clips, {}, o));
+          });
     benchmark::RegisterBenchmark(("encode_md2/" + n).c_str(), [i](benchmark::State& st) {
       for (auto _ : st) benchmark::DoNotOptimize(md2::encode(inputs()[i].model));
     });
