@@ -3,16 +3,20 @@
 // runs (a VAT's float targets too); skins handed over late (GltfMesh::skins_later) give the
 // same file; the helper pool runs every item once and passes an item's exception on; a lone
 // quantised convert, whose skin is resolved beside the encoding, writes what -j 1 writes and
-// still fails on a bad skin.
+// still fails on a bad skin; a meshopt view encoded range by range is the whole view's bytes.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
 #include <atomic>
 #include <map>
+#include <random>
 #include <stdexcept>
 
-#include "../lib/src/gltf/parallel.hpp"  // internal: the helper pool itself
+#include <meshoptimizer.h>
+
+#include "../lib/src/gltf/meshopt_stream.hpp"  // internal: a view encoded range by range
+#include "../lib/src/gltf/parallel.hpp"        // internal: the helper pool itself
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 
@@ -267,4 +271,34 @@ TEST(GltfThreads, ABadSkinStillFailsASingleConvertAndWritesNothing) {
   EXPECT_NE(r.err.find("skin.pcx:@"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out.glb"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);  // no temporary left
+}
+
+// The targets' views are encoded range by range (gltf_targets_chunked.cpp): every split of a
+// stream gives the bytes of meshopt_encodeVertexBuffer over the whole of it, whatever the
+// vertex size, however the ranges fall against the codec's blocks, and for a stream shorter
+// than one block.
+TEST(GltfThreads, AStreamEncodedRangeByRangeIsTheWholeStreamsBytes) {
+  std::mt19937 rng(29);
+  for (const std::size_t size : {4u, 8u})
+    for (const std::size_t count : {1u, 255u, 256u, 257u, 5000u, 40000u})
+      for (const std::size_t per : {1u, 256u, 700u, 4096u, 100000u}) {
+        SCOPED_TRACE(testing::Message() << size << "-byte vertices, " << count << " of them, ranges of " << per);
+        std::vector<std::byte> v(count * size);  // deltas as targets have them: small, often zero
+        std::normal_distribution<double> d(0.0, 20.0);
+        for (std::byte& b : v) b = static_cast<std::byte>(static_cast<int>(std::lround(d(rng))) & 0xFF);
+        std::vector<std::byte> whole(meshopt_encodeVertexBufferBound(count, size));
+        whole.resize(meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(whole.data()), whole.size(), v.data(),
+                                                count, size));
+        md2::gltf::ChunkedStream s(count, size, per);
+        EXPECT_EQ(s.first(0), 0u);
+        EXPECT_EQ(s.last(s.ranges() - 1), count);
+        std::vector<std::byte> room(s.room());
+        for (std::size_t r = s.ranges(); r-- > 0;) {  // last first: any order will do
+          EXPECT_EQ(s.first(r) % md2::gltf::block_vertices(size), 0u);
+          ASSERT_TRUE(s.encode(r, v.data() + (s.first(r) - s.lead(r)) * size, room.data()));
+        }
+        const std::size_t n = s.assemble(room.data(), room.data());
+        room.resize(n);
+        EXPECT_TRUE(room == whole) << n << " bytes against " << whole.size();
+      }
 }

@@ -8,13 +8,13 @@
 
 #include "glb.hpp"
 #include "gltf_internal.hpp"
+#include "gltf_targets.hpp"
 #include "parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/common.hpp>
-#include <meshoptimizer.h>
 
 #include "reader.hpp"
 
@@ -29,22 +29,22 @@ tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygl
 namespace {
 
 // Reserve the buffer once: reallocating a megabyte buffer as it grows costs more page faults
-// than the encoding itself (measured on faerie.md2).
+// than the encoding itself (measured on faerie.md2). `threads`: the helpers and this one.
 std::size_t expected_bytes(std::span<const MeshInput> meshes, std::span<const Geometry> geo,
-                           std::span<const Clip> clips, const GltfOptions& o) {
-  std::size_t geometry = 64 * 1024, images = 0, largest_view = 0;
+                           std::span<const Clip> clips, const GltfOptions& o, unsigned threads) {
+  std::size_t geometry = 64 * 1024, images = 0, rooms = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const std::size_t nv = geo[m].vertices(), frames = meshes[m].frames.size();
     geometry += nv * 32 + geo[m].expanded.indices.size() * 4 + frames * nv * 24;
-    largest_view = std::max(largest_view, frames * nv * sizeof(I16x4));  // the targets' positions
+    rooms += chunked_room(frames > 1 ? (frames - 1) * nv : 0, threads);
     for (const GltfSkin& s : meshes[m].skins) images += s.png.size() + 4;
     images += meshes[m].skin_bytes;
     for (const Clip& c : clips)
       geometry += (c.last - c.first + 2) * (o.weights == WeightsLayout::dense ? 4 * frames : 12);
   }
-  // With meshopt, a view is encoded in place over room for its codec's bound (gltf_buffer.cpp).
-  if (o.compression == GltfCompression::meshopt)
-    return geometry / 4 + meshopt_encodeVertexBufferBound(largest_view / sizeof(I16x4), sizeof(I16x4)) + images;
+  // With meshopt, the targets' views are encoded over room for their codec's bounds, range by
+  // range (gltf_targets_chunked.cpp), which also covers a view encoded whole in its stead.
+  if (o.compression == GltfCompression::meshopt) return geometry / 4 + rooms + images;
   return geometry + images;  // PNGs go in as they are
 }
 
@@ -201,7 +201,7 @@ GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> 
   for (const MeshInput& m : meshes)  // another mesh's base is what it shows with the first's
     geo.push_back(build_geometry(m, o, meshopt, std::min(base0, static_cast<uint32_t>(m.frames.size() - 1))));
   tinygltf::Model g;
-  Builder b(g, expected_bytes(meshes, geo, clips, o), meshopt, helpers);
+  Builder b(g, expected_bytes(meshes, geo, clips, o, helpers.size() + 1), meshopt, helpers);
   GltfStats st;
   std::vector<EncodedMesh> encoded;
   for (std::size_t m = 0; m < meshes.size(); ++m) encoded.push_back(encode_mesh(b, meshes[m], geo[m], o, st));

@@ -12,6 +12,7 @@
 #endif
 
 #include "gltf_internal.hpp"
+#include "meshopt_stream.hpp"
 #include "parallel.hpp"
 
 namespace md2::gltf {
@@ -218,6 +219,31 @@ std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
     append(bin_, encoded[i].data.get(), encoded[i].size);
     ids.push_back(encoded_vertex_view(views[i], offset, encoded[i].size));
   }
+  return ids;
+}
+
+std::vector<std::byte*> Builder::open_room(std::span<const ChunkedStream* const> streams) {
+  pad4(bin_);
+  room_at_ = bin_.size();
+  std::size_t size = 0;
+  for (const ChunkedStream* s : streams) size += s->room();
+  bin_.resize(room_at_ + size);
+  std::vector<std::byte*> rooms;
+  for (std::size_t i = 0, at = room_at_; i < streams.size(); at += streams[i++]->room())
+    rooms.push_back(bin_.data() + at);
+  return rooms;
+}
+
+std::vector<int> Builder::close_room(std::span<const ChunkedStream* const> streams, std::span<const VertexData> views) {
+  std::vector<int> ids;
+  std::size_t at = room_at_, room = room_at_;  // each stream is moved down to `at` from its room
+  for (std::size_t i = 0; i < streams.size(); room += streams[i++]->room()) {
+    while (at % 4) bin_[at++] = std::byte{0};  // pad4's padding: at is never past the room
+    const std::size_t length = streams[i]->assemble(bin_.data() + at, bin_.data() + room);
+    ids.push_back(encoded_vertex_view(views[i], at, length));
+    at += length;
+  }
+  bin_.resize(at);
   return ids;
 }
 

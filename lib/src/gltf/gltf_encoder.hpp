@@ -47,8 +47,9 @@ struct Encoder {
   // The error of a decoded position against the frame's own: in Quake units and against the
   // frame's budget once the frame is done (finish).
   // `copies`: how many output vertices the position stands for (their over-budget tally).
-  void measure(FrameError& e, const FloatFrame& frame, uint32_t v, const std::array<int32_t, 3>& q,
-               uint32_t copies = 1) const {
+  // Inlined into each vertex loop, so that the frame's maxima stay in registers.
+  [[gnu::always_inline]] void measure(FrameError& e, const FloatFrame& frame, uint32_t v,
+                                      const std::array<int32_t, 3>& q, uint32_t copies = 1) const {
     const glm::vec3 exact = pos(frame, v);
     for (int k = 0; k < 3; ++k) {
       const double decoded = static_cast<double>(grid.centre[k]) + grid.step * q[static_cast<std::size_t>(k)];

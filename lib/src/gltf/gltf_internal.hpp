@@ -134,7 +134,8 @@ void reserve_prefaulted(std::vector<T, A>& v, std::size_t n) {
   prefault(v.data(), n * sizeof(T), v.capacity() * sizeof(T));
 }
 
-class Helpers;  // parallel.hpp
+class Helpers;        // parallel.hpp
+class ChunkedStream;  // meshopt_stream.hpp
 
 // A VEC3 accessor's min and max, per component.
 struct Bounds3 {
@@ -188,6 +189,15 @@ class Builder {
   // Vertex views one after another, as view() makes them; with meshopt, compressed side by
   // side on the helpers (the same bytes).
   std::vector<int> vertex_views(std::span<const VertexData> views);
+  // Compressed vertex views encoded range by range elsewhere (gltf_targets_chunked.cpp):
+  // open_room() appends, unwritten, each stream's room for its ranges (valid until the next
+  // view); close_room() makes the streams encoded there views one after another, as
+  // vertex_views() would (`views`: their sizes and strides), the room given back; drop_room()
+  // gives it back unused.
+  std::vector<std::byte*> open_room(std::span<const ChunkedStream* const> streams);
+  std::vector<int> close_room(std::span<const ChunkedStream* const> streams, std::span<const VertexData> views);
+  void drop_room() { bin_.resize(room_at_); }
+  int accessor(tinygltf::Accessor&& a) { return push_accessor(std::move(a)); }
   Helpers& helpers() { return helpers_; }
   int indices(const std::vector<uint32_t>& idx, uint32_t vertex_count);
   // An accessor with no view (Draco's: the extension holds the data).
@@ -219,6 +229,7 @@ class Builder {
   Helpers& helpers_;
   Bytes bin_;                // grown unwritten (UninitAllocator): every byte it grows by is written
   std::size_t open_at_ = 0;  // where open()'s floats start
+  std::size_t room_at_ = 0;  // where open_room()'s rooms start
   std::vector<MeshoptView> meshopt_views_;
   std::size_t fallback_ = 0;
   uint64_t uncompressed_ = 0;

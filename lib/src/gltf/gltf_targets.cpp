@@ -12,7 +12,7 @@
 #include <cstring>
 #include <map>
 
-#include "gltf_encoder.hpp"
+#include "gltf_targets.hpp"
 #include "internal.hpp"  // core: xyz_normals
 #include "parallel.hpp"
 
@@ -30,42 +30,10 @@ struct Slots {
   Bounds3* bounds = nullptr;                      // float: each slot's position bounds, found as they are written
 };
 
-// What a run of frames is computed in: no allocation per frame.
-struct RunScratch {
-  FloatFrame frame;
-  std::vector<glm::vec3> xyz_normals, normals;
-  std::vector<I16x4> qd;  // per Sources entry
-  std::vector<I8x4> qn;
-};
-
-// Frame f's quantised deltas from the base into qd (and qn), computed once per xyz vertex
-// (`src`: the position, normal and base are the xyz vertex's) into the scratch and copied out;
-// the over-budget and clamped tallies still count output vertices. Whether any is non-zero.
-// Normals: s.xyz_normals.
+// Frame f's quantised deltas, per xyz vertex (source_deltas), copied to every output vertex.
 bool quantised_deltas(const Encoder& en, const Base& base, const FloatFrame& frame, uint32_t f, const Sources& src,
                       RunScratch& s, I16x4* qd, I8x4* qn) {
-  const std::vector<uint32_t>& xyz = en.geo.expanded.xyz;
-  s.qd.assign(src.first.size(), I16x4{});
-  s.qn.assign(qn ? src.first.size() : 0, I8x4{});
-  bool nonzero = false;
-  FrameError error = en.frame_error(f);
-  for (std::size_t i = 0; i < src.first.size(); ++i) {
-    const uint32_t v = src.first[i];
-    const I16x4 q = en.quantise(frame, v);
-    I16x4& d = s.qd[i];
-    for (int k = 0; k < 3; ++k)  // to_i16 of the difference, which is whole: a clamp
-      d[k] = static_cast<int16_t>(std::clamp(int{q[k]} - int{base.qpos[v][k]}, -32767, 32767));
-    en.measure(error, frame, v, {base.qpos[v][0] + d[0], base.qpos[v][1] + d[1], base.qpos[v][2] + d[2]},
-               src.copies[i]);
-    nonzero |= d[0] || d[1] || d[2];
-    if (!qn) continue;
-    uint64_t clamped = 0;
-    const glm::vec3& n = s.xyz_normals[xyz[v]];
-    for (int k = 0; k < 3; ++k) s.qn[i][k] = to_i8(n[k] * 127.0 - base.qnrm[v][k], &clamped);
-    en.st.normal_components_clamped += clamped * src.copies[i];
-    nonzero |= s.qn[i][0] || s.qn[i][1] || s.qn[i][2];
-  }
-  en.finish(error);  // a frame equal to the base is measured too
+  const bool nonzero = source_deltas(en, base, frame, f, src, qn != nullptr, s);
   for (uint32_t v = 0; v < en.nv; ++v) qd[v] = s.qd[src.of[v]];
   if (qn)
     for (uint32_t v = 0; v < en.nv; ++v) qn[v] = s.qn[src.of[v]];
@@ -167,8 +135,6 @@ std::size_t close_up(const Slots& slots, const std::vector<uint8_t>& kept) {
   return to;
 }
 
-using Target = std::map<std::string, int>;
-
 // Float targets: their accessors over the kept slots, in the buffer already (in place) or
 // copied from `area` view by view (meshopt: a VAT's targets).
 void float_accessors(Encoder& en, std::size_t kept, const std::vector<float>& area, const std::vector<Bounds3>& bounds,
@@ -210,7 +176,10 @@ std::vector<uint8_t> float_targets(Encoder& en, const Base& base, std::size_t co
 
 // Quantised targets: one view per attribute over every kept target (the two compressed side
 // by side with threads), an accessor per target into each.
+// Compressed, they are computed and encoded range by range (chunked_targets) unless a frame
+// equals the base.
 std::vector<uint8_t> quantised_targets(Encoder& en, const Base& base, std::size_t count, std::vector<Target>& targets) {
+  if (std::vector<uint8_t> kept; !en.b.in_place() && chunked_targets(en, base, count, targets, kept)) return kept;
   const bool normals = en.o.target_normals;
   // The largest vectors of a convert: faulted in at once, and not zeroed (every slot is
   // written whole before it is read).

@@ -9,11 +9,12 @@ namespace md2::gltf {
 
 // std::lround of a value within (-2^52, 2^52): truncate, then step away from zero when the
 // exact remainder is at least a half, as lround rounds halves.
+// Without branches: which way a value rounds is a coin toss the branch predictor loses half
+// the time (a third of the targets' deltas went to it).
 inline long round_half_away(double v) {
-  long r = static_cast<long>(v);
+  const long r = static_cast<long>(v);
   const double rest = v - static_cast<double>(r);
-  r += rest >= 0.5 ? 1 : rest <= -0.5 ? -1 : 0;
-  return r;
+  return r + static_cast<long>(rest >= 0.5) - static_cast<long>(rest <= -0.5);
 }
 // v rounded to the nearest integer (halves away from zero) and clamped to +-32767; NaN gives
 // -32767, as lround's LONG_MIN did.
