@@ -1,17 +1,20 @@
 // The glTF writer on several threads gives the same bytes and stats as on one, in every
 // encoding, with frames equal to the base (targets dropped and closed up) spread over the
 // runs (a VAT's float targets too); skins handed over late (GltfMesh::skins_later) give the
-// same file; the helper pool runs every item once and passes an item's exception on; a lone
-// quantised convert, whose skin is resolved beside the encoding, writes what -j 1 writes and
-// still fails on a bad skin; a meshopt view encoded range by range is the whole view's bytes.
+// same file; the helper pool runs every item once, and a side job once beside them, and passes
+// their exceptions on; a lone quantised convert, whose skin is resolved beside the encoding,
+// writes what -j 1 writes and still fails on a bad skin; a meshopt view encoded range by range
+// is the whole view's bytes.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include <meshoptimizer.h>
 
@@ -199,6 +202,34 @@ TEST(GltfThreads, HelpersRunEveryItemOnceOnAnyNumberOfThreads) {
       for (int round = 0; round < 20; ++round) pool.for_each(count, [&](std::size_t i) { ++ran[i]; });
       for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(ran[i].load(), 20) << i;
     }
+  }
+}
+
+// A side job (the skins a convert resolves beside the encoding) runs once, whether a helper
+// takes it up or the join runs it, while for_each calls still run every item once; its
+// exception reaches the join, and the pool is still good after it.
+TEST(GltfThreads, ASideJobRunsOnceBesideForEachAndItsExceptionReachesTheJoin) {
+  for (unsigned helpers : {0u, 1u, 3u}) {
+    SCOPED_TRACE(helpers);
+    md2::gltf::Helpers pool(helpers);
+    for (int round = 0; round < 50; ++round) {
+      std::atomic<int> side{0};
+      std::vector<std::atomic<int>> ran(100);
+      pool.start_side([&] {
+        std::this_thread::sleep_for(std::chrono::microseconds(round % 5 * 100));  // before or after the items
+        ++side;
+      });
+      pool.for_each(ran.size(), [&](std::size_t i) { ++ran[i]; });
+      pool.join_side();
+      EXPECT_EQ(side.load(), 1);
+      for (const std::atomic<int>& r : ran) EXPECT_EQ(r.load(), 1);
+    }
+    pool.start_side([] { throw std::runtime_error("side"); });
+    EXPECT_THROW(pool.join_side(), std::runtime_error);
+    pool.join_side();  // nothing left to join
+    std::atomic<int> ran{0};
+    pool.for_each(8, [&](std::size_t) { ++ran; });
+    EXPECT_EQ(ran.load(), 8);
   }
 }
 

@@ -3,10 +3,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <future>
+#include <functional>
 #include <ostream>
 #include <span>
-#include <system_error>
 
 #include <CLI/CLI.hpp>
 
@@ -100,19 +99,22 @@ md2::Model single_frame(const md2::Model& m, uint32_t frame) {
 
 // The skins of a .glb convert with threads to spare (a job of a batch with fewer inputs than
 // -j threads: Context::threads > 1) and no weapon to load (a player folder may have none),
-// resolved on another thread while the glTF's streams are encoded (a tenth to a fifth of a
-// convert is the skin's decode and PNG encode); that thread comes on top of the writer's helpers. Nothing else prints
-// until the writer has them, so the messages keep their order; a skin that fails still fails the convert, before any
-// write. Only for quantised animations: their encoding (~10 ms for a 198-frame player) outlasts the skin; float targets
-// take ~4 ms, and there a second thread measured slower than none (its start, its fresh malloc arena's page faults, and
-// two threads on one core's siblings).
+// resolved by the glTF writer on one of its helper threads while the streams are encoded
+// (GltfMesh::skins_later; a tenth to a fifth of a convert is the skins' decode and PNG
+// encode). Nothing else prints until the writer has them, so the messages keep their order;
+// a skin that fails still fails the convert, before any write.
+// Only for quantised animations, whose encoding the writer shares with helpers: float output
+// has none, and a thread of the skins' own measured slower than none there (its start, and its
+// fresh malloc arena's page faults).
 struct SkinsAside {
+  std::function<int(std::vector<md2::GltfSkin>&)> resolve;
   std::vector<md2::GltfSkin> skins;
   int status = kExitOk;
-  std::future<void> done;  // last: destroyed first, so the thread is done before the rest goes
-  // The skins once resolved (none when they failed: the convert returns `status` unwritten).
-  std::span<const md2::GltfSkin> wait() {
-    if (done.valid()) done.get();
+  bool resolved = false;
+  // The skins, resolved on the first call (none when they failed: the convert returns
+  // `status` unwritten).
+  std::span<const md2::GltfSkin> get() {
+    if (!resolved) status = resolve(skins), resolved = true;
     return status == kExitOk ? std::span<const md2::GltfSkin>(skins) : std::span<const md2::GltfSkin>();
   }
 };
@@ -156,10 +158,10 @@ int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& 
   }
   std::vector<md2::GltfMesh> meshes = {{body, {}, skins, g.name, {}, {}}};
   if (arm) meshes.push_back({arm, {}, weapon->skins, "weapon", {}, {}});
-  if (aside) meshes[0].skins_later = [aside] { return aside->wait(); }, meshes[0].skin_bytes = skin_bytes(m);
+  if (aside) meshes[0].skins_later = [aside] { return aside->get(); }, meshes[0].skin_bytes = skin_bytes(m);
   const md2::GltfOutput out = md2::write_gltf_meshes(meshes, clips, g);
-  if (aside) {  // the writer has waited for the skins already; a failed one fails the convert
-    aside->wait();
+  if (aside) {  // the writer has asked for the skins already; a failed one fails the convert
+    aside->get();
     if (aside->status != kExitOk) return aside->status;
   }
   if (out.stats.draco_skipped) {
@@ -207,12 +209,10 @@ int convert_one(const ConvertOptions& o, const Input& input, const fs::path& out
   const SkinArgs skin_args{o.skins, o.game_dir, o.strict, &o.palette};
   if (skins_aside(o, input, m, out_path, ctx)) {
     SkinsAside aside;
-    try {
-      aside.done = std::async(std::launch::async,
-                              [&] { aside.status = resolve_skins(skin_args, input, l.result, ctx, aside.skins); });
-    } catch (const std::system_error&) {  // no thread to be had: the skins first, here
-    }
-    if (aside.done.valid()) return convert_gltf(o, input, m, std::move(clips), {}, std::nullopt, out_path, ctx, &aside);
+    aside.resolve = [&](std::vector<md2::GltfSkin>& out) {
+      return resolve_skins(skin_args, input, l.result, ctx, out);
+    };
+    return convert_gltf(o, input, m, std::move(clips), {}, std::nullopt, out_path, ctx, &aside);
   }
   std::vector<md2::GltfSkin> skins;
   if (const int s = resolve_skins(skin_args, input, l.result, ctx, skins); s != kExitOk) return s;

@@ -192,8 +192,8 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const std::files
 bool valid_skin_size(const std::string& s);  // empty or WxH within the image limits
 // An MD2 (and a player's weapon) with its clips and skins to a .glb or .gltf at `out_path`, as
 // convert writes it (catalog calls it too); an exit code.
-// `aside`: the model's skins still being resolved on another thread (cmd_convert.cpp), in
-// place of `skins`: the writer waits for them when it writes the materials.
+// `aside`: the model's skins still to be resolved (cmd_convert.cpp), in place of `skins`: the
+// writer resolves them on a helper thread beside the encoding, or when it writes the materials.
 struct Weapon;
 struct SkinsAside;
 int convert_gltf(const ConvertOptions& o, const Input& input, const md2::Model& m, std::vector<md2::Clip> clips,

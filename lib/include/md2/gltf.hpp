@@ -103,10 +103,11 @@ struct GltfMesh {
   // Optional: a JSON object, the mesh node's extras (three.js userData, Blender's custom
   // properties). Must parse; an invalid text is dropped.
   std::string extras;
-  // Optional, for skins still being prepared (on another thread, say): called once, on the
-  // writer's thread, when the materials are written (after every mesh's streams), and used
-  // instead of `skins`. `skin_bytes`: about how many PNG bytes it will give (the buffer is
-  // reserved once; more is correct, only slower).
+  // Optional, for skins still to be prepared: called once and used instead of `skins`. Where
+  // the writer has helper threads (GltfOptions::threads > 1 and quantised or compressed output
+  // of some size), on one of them as soon as the writing starts, beside the encoding of every
+  // mesh's streams; else on the writer's thread when the materials are written. `skin_bytes`: about how many PNG bytes
+  // it will give (the buffer is reserved once; more is correct, only slower).
   std::function<std::span<const GltfSkin>()> skins_later = {};
   std::size_t skin_bytes = 0;
 };

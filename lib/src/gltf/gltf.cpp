@@ -62,11 +62,28 @@ unsigned helper_threads(std::span<const MeshInput> meshes, const GltfOptions& o)
   return static_cast<unsigned>(std::min({std::size_t{o.threads} - 1, work / kHelperVertexFrames, kMostHelpers}));
 }
 
-// The meshes with the skins of any still being prepared, asked for now (GltfMesh::skins_later).
-std::vector<MeshInput> with_skins(std::span<const MeshInput> meshes) {
+// The skins still to be prepared (GltfMesh::skins_later) are, on a helper while the streams
+// are encoded: `later` their results, per mesh.
+void start_skins(std::span<const MeshInput> meshes, std::vector<std::span<const GltfSkin>>& later, Helpers& helpers) {
+  later.resize(meshes.size());
+  const bool any = std::any_of(meshes.begin(), meshes.end(), [](const MeshInput& m) { return bool(m.skins_later); });
+  if (any && helpers.any())
+    helpers.start_side([meshes, &later] {
+      for (std::size_t m = 0; m < meshes.size(); ++m)
+        if (meshes[m].skins_later) later[m] = meshes[m].skins_later();
+    });
+}
+
+// The meshes with those skins, once prepared (here, without helpers).
+std::vector<MeshInput> with_skins(std::span<const MeshInput> meshes, std::vector<std::span<const GltfSkin>>& later,
+                                  Helpers& helpers) {
+  helpers.join_side();
   std::vector<MeshInput> in(meshes.begin(), meshes.end());
-  for (MeshInput& m : in)
-    if (m.skins_later) m.skins = m.skins_later(), m.skins_later = nullptr;
+  for (std::size_t m = 0; m < in.size(); ++m) {
+    if (!in[m].skins_later) continue;
+    in[m].skins = helpers.any() ? later[m] : in[m].skins_later();
+    in[m].skins_later = nullptr;
+  }
   return in;
 }
 
@@ -194,7 +211,9 @@ GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfS
 
 // (a) the scene's geometry, (b) each mesh's streams, (c) materials, nodes, animations, JSON.
 GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> clips, const GltfOptions& o) {
-  Helpers helpers(helper_threads(meshes, o));  // first: they start while the geometry is built
+  std::vector<std::span<const GltfSkin>> later;  // before the helpers: a side job writes it
+  Helpers helpers(helper_threads(meshes, o));    // first: they start while the geometry is built
+  start_skins(meshes, later, helpers);
   const bool meshopt = o.compression == GltfCompression::meshopt;
   const uint32_t base0 = o.base_frame < meshes[0].frames.size() ? o.base_frame : 0;
   std::vector<Geometry> geo;
@@ -205,7 +224,7 @@ GltfOutput write_scene(std::span<const MeshInput> meshes, std::span<const Clip> 
   GltfStats st;
   std::vector<EncodedMesh> encoded;
   for (std::size_t m = 0; m < meshes.size(); ++m) encoded.push_back(encode_mesh(b, meshes[m], geo[m], o, st));
-  const std::vector<MeshInput> skinned = with_skins(meshes);
+  const std::vector<MeshInput> skinned = with_skins(meshes, later, helpers);
   meshes = skinned;
   write_materials(b, meshes, encoded, o, st);
   declare_extensions(g, encoded, o);

@@ -57,16 +57,46 @@ void Helpers::serve() {
     wake_.wait(lock, [&] { return stop_ || posted_.load() != seen; });
     if (stop_) return;
     seen = posted_.load();
-    Job* job = job_;
-    if (!job) continue;  // it was done before this helper looked
-    ++job->users;
-    lock.unlock();
-    const std::size_t ran = work(*job);
-    lock.lock();
-    job->done += ran;
-    --job->users;
-    finished_.notify_all();
+    while (Job* job = claimable()) {  // a side job and a for_each job may both be waiting
+      ++job->users;
+      lock.unlock();
+      const std::size_t ran = work(*job);
+      lock.lock();
+      job->done += ran;
+      --job->users;
+      finished_.notify_all();
+    }
   }
+}
+
+Helpers::Job* Helpers::claimable() {
+  if (side_fn_ && side_.next.load() < side_.count) return &side_;
+  if (job_ && job_->next.load() < job_->count) return job_;
+  return nullptr;
+}
+
+void Helpers::start_side(std::function<void()> fn) {
+  {
+    std::lock_guard lock(mu_);
+    side_fn_ = [f = std::move(fn)](std::size_t) { f(); };
+    side_.count = 1;
+    side_.fn = &side_fn_;
+    side_.next = 0;
+    side_.done = 0;
+    side_.error = nullptr;
+    posted_.fetch_add(1, std::memory_order_release);
+  }
+  wake_.notify_one();
+}
+
+void Helpers::join_side() {
+  if (!side_fn_) return;
+  const std::size_t ran = work(side_);  // claims it if no helper has
+  std::unique_lock lock(mu_);
+  side_.done += ran;
+  finished_.wait(lock, [&] { return side_.done == side_.count && side_.users == 0; });
+  side_fn_ = nullptr;
+  if (side_.error) std::rethrow_exception(side_.error);
 }
 
 void Helpers::for_each(std::size_t count, const std::function<void(std::size_t)>& fn) {

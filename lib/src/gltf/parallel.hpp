@@ -32,6 +32,12 @@ class Helpers {
   // caller: with helpers after every other item has run (the first thrown, in time), on the
   // caller alone at once.
   void for_each(std::size_t count, const std::function<void(std::size_t)>& fn);
+  // fn on a helper from now on, beside whatever this thread does next (for_each calls among
+  // it: the other helpers take their items); join_side() returns once it has run, running it
+  // here if no helper has taken it up yet (always, without helpers), and passes its exception
+  // on. One side job at a time; `fn` must outlive the join.
+  void start_side(std::function<void()> fn);
+  void join_side();
   bool any() const { return !threads_.empty(); }
   unsigned size() const { return static_cast<unsigned>(threads_.size()); }
 
@@ -46,10 +52,13 @@ class Helpers {
   };
   void serve();
   std::size_t work(Job& job);  // claims items until none is left: how many it ran
+  Job* claimable();            // under mu_: the side job or the for_each job, while items are left
 
   std::mutex mu_;
   std::condition_variable wake_, finished_;
-  Job* job_ = nullptr;               // under mu_
+  Job* job_ = nullptr;  // under mu_
+  Job side_;            // start_side's, while side_fn_ is set
+  std::function<void(std::size_t)> side_fn_;
   std::atomic<uint64_t> posted_{0};  // for_each calls so far: what a spinning helper watches
   bool stop_ = false;                // under mu_
   std::vector<std::thread> threads_;
