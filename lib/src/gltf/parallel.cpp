@@ -10,9 +10,10 @@ namespace {
 
 // How long a helper spins for the next job before it sleeps. Briefly: the frames' runs and the
 // views' compression come within a fraction of a millisecond of each other, and a spinning
-// helper takes its CPU from other work (a convert resolves its skin on another thread
-// meanwhile). Measured on the 2-CPU VM, a 198-frame player with meshopt: 20 ms of spinning
-// 22.3 ms a convert, 0.2 ms 20.7 ms, none 20.8 ms (in-process medians of 15).
+// helper takes its CPU from other work (when measured, a convert resolved its skin on a
+// thread of its own meanwhile; now another helper's side job). Measured on the 2-CPU VM, a
+// 198-frame player with meshopt: 20 ms of spinning 22.3 ms a convert, 0.2 ms 20.7 ms, none
+// 20.8 ms (in-process medians of 15).
 constexpr auto kSpin = std::chrono::microseconds(200);
 
 }  // namespace
