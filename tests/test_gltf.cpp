@@ -226,6 +226,7 @@ TEST(Gltf, SeparateFilesNameTheirBinAndImages) {
   const std::vector<md2::GltfSkin> sk = {{"skin", md2::encode_png(md2::to_rgba(s.skin))}};
   const md2::GltfOutput out = md2::write_gltf(s.model, md2::clips_by_stem(s.model), sk, o);
   EXPECT_TRUE(out.glb_head.empty());
+  EXPECT_TRUE(out.glb_bin_head.empty());
   const auto j = nlohmann::json::parse(out.json);
   EXPECT_EQ(j["buffers"][0]["uri"], "robot.bin");
   EXPECT_EQ(j["buffers"][0]["byteLength"], out.bin.size());
@@ -331,9 +332,10 @@ std::string raw_array(const std::string& json, const std::string& key) {
 }
 
 std::string glb_json(const md2::GltfOutput& out) {
+  const std::vector<std::byte> glb = out.glb();
   uint32_t length = 0;
-  std::memcpy(&length, out.glb_head.data() + 12, 4);
-  return std::string(reinterpret_cast<const char*>(out.glb_head.data()) + 20, length);
+  std::memcpy(&length, glb.data() + 12, 4);
+  return std::string(reinterpret_cast<const char*>(glb.data()) + 20, length);
 }
 
 }  // namespace

@@ -274,6 +274,7 @@ TEST(GltfMeshes, OneMeshIsWriteGltf) {
       const md2::GltfOutput a = md2::write_gltf(s.models[0], s.clips, s.body_skins, o);
       const md2::GltfOutput b = md2::write_gltf_meshes(std::span(&one, 1), s.clips, o);
       EXPECT_EQ(a.glb_head, b.glb_head);
+      EXPECT_EQ(a.glb_bin_head, b.glb_bin_head);
       EXPECT_EQ(a.json, b.json);
       EXPECT_EQ(a.bin, b.bin);
     }

@@ -1,5 +1,5 @@
 // The command line's file reads (tools/md2tool/io.cpp): whole files and ranges, read into a
-// buffer that grows unwritten (md2::Bytes), and what they refuse.
+// buffer that grows unwritten (md2::Bytes), and what they refuse; a file written from pieces.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -82,3 +82,20 @@ TEST(Io, BytesKeepWhatTheyHoldAndTakeTheValuesGiven) {
 }
 
 }  // namespace
+
+// A file written from pieces (a .glb's four; more than one writev takes, empty ones among
+// them) holds them in order, and no temporary file is left beside it.
+TEST(Io, AFileWrittenFromPiecesHoldsThemInOrder) {
+  const fs::path dir = md2test::temp_dir();
+  for (const std::size_t count : {std::size_t{1}, std::size_t{4}, std::size_t{3000}}) {
+    const std::vector<std::byte> all = counting(count * 7);
+    std::vector<std::span<const std::byte>> pieces;
+    for (std::size_t i = 0; i < count; ++i) {
+      pieces.push_back(std::span(all).subspan(i * 7, 7));
+      if (i % 3 == 0) pieces.emplace_back();  // nothing to write
+    }
+    ASSERT_EQ(md2tool::write_file_atomic(dir / "out.bin", pieces, uint64_t{1} << 30), "") << count;
+    EXPECT_TRUE(md2test::read_bytes(dir / "out.bin") == all) << count;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << count;
+  }
+}

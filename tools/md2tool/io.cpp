@@ -4,16 +4,20 @@
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <random>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace md2tool {
 
@@ -102,6 +106,23 @@ bool read_at(int fd, uint64_t offset, uint64_t length, ReadResult& r) {
   return false;
 }
 
+// Every piece, in order, in as few writev calls as the kernel takes (one for a .glb's four
+// pieces): short writes go on from where they stopped.
+bool write_all(int fd, std::span<const std::span<const std::byte>> pieces) {
+  std::vector<iovec> iov;
+  for (const std::span<const std::byte> p : pieces)
+    if (!p.empty()) iov.push_back({const_cast<std::byte*>(p.data()), p.size()});
+  for (std::size_t i = 0; i < iov.size();) {
+    const ssize_t n = ::writev(fd, iov.data() + i, static_cast<int>(std::min<std::size_t>(iov.size() - i, IOV_MAX)));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    auto left = static_cast<std::size_t>(n);
+    for (; i < iov.size() && left >= iov[i].iov_len; ++i) left -= iov[i].iov_len;
+    if (left) iov[i].iov_base = static_cast<std::byte*>(iov[i].iov_base) + left, iov[i].iov_len -= left;
+  }
+  return true;
+}
+
 }  // namespace
 
 void prefault_pages(void* p, std::size_t n) {
@@ -162,16 +183,15 @@ std::string write_file_atomic(const fs::path& path, std::span<const std::span<co
   const fs::path tmp = dir / (".md2tool-" + path.filename().string() + "." + std::to_string(rd()) + ".tmp");
   const TmpGuard guard(tmp);
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot create " + tmp.string() + ": " + std::strerror(errno);
-    for (const auto& bytes : pieces)
-      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
+    Fd out;
+    out.fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (out.fd < 0) return "cannot create " + tmp.string() + ": " + std::strerror(errno);
+    const bool written = write_all(out.fd, pieces);
+    const int err = errno;
+    if (!written || ::close(std::exchange(out.fd, -1)) != 0) {
       std::error_code ignored;
       fs::remove(tmp, ignored);
-      return "cannot write " + tmp.string();
+      return "cannot write " + tmp.string() + ": " + std::strerror(written ? errno : err);
     }
   }
   // Fault injection for the interrupt test: the signal arrives with the whole temporary file

@@ -380,7 +380,10 @@ void name_gltf_files(const fs::path& out, std::size_t skins, md2::GltfOptions& g
 
 std::vector<OutFile> gltf_files(const fs::path& out, const md2::GltfOptions& g, const md2::GltfOutput& w,
                                 const std::vector<md2::GltfSkin>& skins) {
-  if (g.binary) return {{out, {w.glb_head, w.bin}}};
+  if (g.binary) {
+    const auto pieces = w.glb_pieces();
+    return {{out, {pieces.begin(), pieces.end()}}};
+  }
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   std::vector<OutFile> files = {{dir / g.bin_uri, {w.bin}}};
   for (std::size_t i = 0; i < skins.size(); ++i) {

@@ -75,12 +75,16 @@ struct GltfStats {
 };
 
 struct GltfOutput {
-  // binary: the .glb is glb_head followed by bin (kept apart so the buffer is never copied);
-  // not binary: json is the .gltf text and bin the .bin file.
-  std::vector<std::byte> glb_head;  // GLB header, JSON chunk, BIN chunk header
+  // binary: the .glb is glb_pieces(): glb_head, json (padded with spaces to 4 bytes),
+  // glb_bin_head, then bin, kept apart so that neither the JSON nor the buffer is copied (one
+  // writev writes them); glb() joins them. Not binary: json is the .gltf text and bin the .bin
+  // file, and the two heads are empty.
+  std::vector<std::byte> glb_head;  // GLB header, JSON chunk header
   std::string json;
-  Bytes bin;  // resize() leaves it unwritten: the writer fills all it grows by
+  std::vector<std::byte> glb_bin_head;  // BIN chunk header
+  Bytes bin;                            // resize() leaves it unwritten: the writer fills all it grows by
   GltfStats stats;
+  std::array<std::span<const std::byte>, 4> glb_pieces() const;
   std::vector<std::byte> glb() const;  // the whole .glb in one piece
 };
 

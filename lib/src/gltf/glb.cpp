@@ -1,8 +1,6 @@
 // The GLB container's header and chunk headers (glb.hpp).
 #include "glb.hpp"
 
-#include <span>
-
 #include "reader.hpp"
 
 namespace md2::glb {
@@ -16,11 +14,13 @@ std::vector<std::byte> head(std::string& json, std::optional<std::size_t> bin_si
   w.put(static_cast<uint32_t>(kHeaderSize + kChunkHeaderSize + json.size() + bin_part));
   w.put(static_cast<uint32_t>(json.size()));
   w.put(kChunkJson);
-  w.put_bytes(std::as_bytes(std::span(json)));
-  if (bin_size) {
-    w.put(static_cast<uint32_t>(*bin_size));
-    w.put(kChunkBin);
-  }
+  return w.take();
+}
+
+std::vector<std::byte> bin_head(std::size_t bin_size) {
+  detail::Writer w;
+  w.put(static_cast<uint32_t>(bin_size));
+  w.put(kChunkBin);
   return w.take();
 }
 

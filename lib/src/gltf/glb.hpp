@@ -17,8 +17,10 @@ inline constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 inline constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 inline constexpr uint32_t kHeaderSize = 12, kChunkHeaderSize = 8;
 
-// The header, the JSON chunk (`json` padded with spaces to 4 bytes) and, when there is a BIN
-// chunk of `bin_size` bytes (a multiple of 4), its chunk header: the BIN data follows.
+// The header and the JSON chunk's header, for `json` padded here with spaces to 4 bytes and,
+// when there is a BIN chunk of `bin_size` bytes (a multiple of 4), the BIN chunk after it.
 std::vector<std::byte> head(std::string& json, std::optional<std::size_t> bin_size);
+// The BIN chunk's header: its data follows.
+std::vector<std::byte> bin_head(std::size_t bin_size);
 
 }  // namespace md2::glb

@@ -197,11 +197,8 @@ GltfOutput serialise(tinygltf::Model& g, Builder& b, const GltfOptions& o, GltfS
   Bytes& bin = b.bin();
   while (bin.size() % 4) bin.push_back(std::byte{0});
   GltfOutput out;
-  std::string json = json_text(g, b, o, st);
-  if (o.binary)
-    out.glb_head = glb::head(json, bin.size());
-  else
-    out.json = std::move(json);
+  out.json = json_text(g, b, o, st);
+  if (o.binary) out.glb_head = glb::head(out.json, bin.size()), out.glb_bin_head = glb::bin_head(bin.size());
   out.bin = std::move(bin);
   out.stats = st;
   return out;
@@ -280,11 +277,13 @@ GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const C
   return gltf::write_scene(in, clips, o);
 }
 
+std::array<std::span<const std::byte>, 4> GltfOutput::glb_pieces() const {
+  return {glb_head, std::as_bytes(std::span(json)), glb_bin_head, bin};
+}
+
 std::vector<std::byte> GltfOutput::glb() const {
   std::vector<std::byte> all;
-  all.reserve(glb_head.size() + bin.size());
-  all.insert(all.end(), glb_head.begin(), glb_head.end());
-  all.insert(all.end(), bin.begin(), bin.end());
+  for (const std::span<const std::byte> piece : glb_pieces()) all.insert(all.end(), piece.begin(), piece.end());
   return all;
 }
 

@@ -185,6 +185,12 @@ std::vector<std::byte> make_glb(const std::string& text, std::span<const std::by
   std::string js = text;
   const std::size_t padded = (bin.size() + 3) / 4 * 4;
   std::vector<std::byte> out = glb::head(js, bin.empty() ? std::nullopt : std::optional<std::size_t>(padded));
+  const auto* text_bytes = reinterpret_cast<const std::byte*>(js.data());
+  out.insert(out.end(), text_bytes, text_bytes + js.size());
+  if (!bin.empty()) {
+    const std::vector<std::byte> chunk = glb::bin_head(padded);
+    out.insert(out.end(), chunk.begin(), chunk.end());
+  }
   out.insert(out.end(), bin.begin(), bin.end());
   out.resize(out.size() + (bin.empty() ? 0 : padded - bin.size()));
   return out;
