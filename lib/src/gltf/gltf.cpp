@@ -162,16 +162,16 @@ void integer_bounds(nlohmann::json& j) {
 // accessors and buffer views (its bulk) skip the tree: gltf_json.cpp writes their text
 // directly, the same text (a .gltf keeps the tree's indented dump for all of it).
 std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o, GltfStats& st) {
-  const bool direct = o.binary && views_as_text(g);
-  std::vector<tinygltf::Accessor> accessors;
-  std::vector<tinygltf::BufferView> views;
-  if (direct) accessors.swap(g.accessors), views.swap(g.bufferViews);
+  const bool direct = o.binary;
+  if (!direct) {  // the tree's: tinygltf's own records
+    for (const Accessor& a : b.accessors()) g.accessors.push_back(to_tinygltf(a));
+    for (const BufferView& v : b.buffer_views()) g.bufferViews.push_back(to_tinygltf(v));
+  }
   nlohmann::json j;
   tinygltf::SerializeGltfModel(&g, j);
   if (direct) {
-    accessors.swap(g.accessors), views.swap(g.bufferViews);
-    if (!g.accessors.empty()) j["accessors"] = nullptr;  // their places among the sorted keys
-    if (!g.bufferViews.empty()) j["bufferViews"] = nullptr;
+    if (!b.accessors().empty()) j["accessors"] = nullptr;  // their places among the sorted keys
+    if (!b.buffer_views().empty()) j["bufferViews"] = nullptr;
   }
   nlohmann::json buffer = {{"byteLength", b.bin_size()}};
   if (!o.binary) buffer["uri"] = o.bin_uri;
@@ -186,7 +186,7 @@ std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o
     if (!direct) meshopt_view_extensions(j, b);
     st.uncompressed_bytes = b.uncompressed();
   }
-  if (direct) return dump_with_views(j, g, b);
+  if (direct) return dump_with_views(j, b);
   integer_bounds(j);
   return j.dump(o.binary ? -1 : 1);
 }

@@ -82,7 +82,7 @@ struct Views {
 };
 
 int key_times(Builder& b, const Streams& s, const ClipKeys& ck, int view) {
-  tinygltf::Accessor in;
+  Accessor in;
   in.bufferView = view;
   in.byteOffset = ck.first_time * 4;
   in.componentType = kFloat;
@@ -90,13 +90,12 @@ int key_times(Builder& b, const Streams& s, const ClipKeys& ck, int view) {
   in.count = ck.keys;
   in.minValues = {s.times[ck.first_time]};
   in.maxValues = {s.times[ck.first_time + ck.keys - 1]};
-  b.model().accessors.push_back(in);
-  return static_cast<int>(b.model().accessors.size() - 1);
+  return b.accessor(std::move(in));
 }
 
 int key_weights(Builder& b, const ClipKeys& ck, const MeshKeys& mk, std::size_t targets, const Views& v,
                 WeightsLayout layout) {
-  tinygltf::Accessor w;
+  Accessor w;
   w.componentType = kFloat;
   w.type = TINYGLTF_TYPE_SCALAR;
   w.count = ck.keys * targets;
@@ -112,8 +111,7 @@ int key_weights(Builder& b, const ClipKeys& ck, const MeshKeys& mk, std::size_t 
     w.sparse.values.bufferView = v.ones;
     w.sparse.values.byteOffset = static_cast<int>(mk.first_one * 4);
   }
-  b.model().accessors.push_back(w);
-  return static_cast<int>(b.model().accessors.size() - 1);
+  return b.accessor(std::move(w));
 }
 
 tinygltf::Animation clip_animation(Builder& b, const Streams& s, const ClipKeys& ck,

@@ -96,7 +96,7 @@ int Builder::view(const void* data, std::size_t size, int target, std::size_t st
     append(bin_, p, size);
     return raw_view(at, size, target);
   }
-  tinygltf::BufferView bv;
+  BufferView bv;
   bv.byteLength = size;
   bv.target = target;
   meshopt_view(bv, p, size, stride, kind, filter, index_size);
@@ -105,7 +105,7 @@ int Builder::view(const void* data, std::size_t size, int target, std::size_t st
 
 // A view of `size` bytes of buffer 0 at `offset`, already there.
 int Builder::raw_view(std::size_t offset, std::size_t size, int target) {
-  tinygltf::BufferView bv;
+  BufferView bv;
   bv.buffer = 0;
   bv.byteOffset = offset;
   bv.byteLength = size;
@@ -113,22 +113,22 @@ int Builder::raw_view(std::size_t offset, std::size_t size, int target) {
   return push_view(bv);
 }
 
-int Builder::push_view(const tinygltf::BufferView& bv) {
+int Builder::push_view(const BufferView& bv) {
   uncompressed_ += bv.byteLength;
-  g_.bufferViews.push_back(bv);
-  return static_cast<int>(g_.bufferViews.size() - 1);
+  views_.push_back(bv);
+  return static_cast<int>(views_.size() - 1);
 }
 
 // The view's own place is in the fallback buffer 1 (its compressed bytes go into buffer 0),
 // and its record but for where in buffer 0 its bytes are.
-MeshoptView Builder::meshopt_record(tinygltf::BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
+MeshoptView Builder::meshopt_record(BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
                                     const char* filter, std::size_t index_size) {
   fallback_ = (fallback_ + 3) / 4 * 4;
   bv.buffer = 1;
   bv.byteOffset = fallback_;
   fallback_ += size;
   MeshoptView m;
-  m.view = static_cast<int>(g_.bufferViews.size());
+  m.view = static_cast<int>(views_.size());
   m.stride = kind == ViewKind::index ? index_size : stride ? stride : 4;
   m.count = size / m.stride;
   if (kind == ViewKind::index) m.mode = "TRIANGLES";
@@ -136,8 +136,8 @@ MeshoptView Builder::meshopt_record(tinygltf::BufferView& bv, std::size_t size, 
   return m;
 }
 
-void Builder::meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride,
-                           ViewKind kind, const char* filter, std::size_t index_size) {
+void Builder::meshopt_view(BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
+                           const char* filter, std::size_t index_size) {
   MeshoptView m = meshopt_record(bv, size, stride, kind, filter, index_size);
   // Encoded straight into buffer 0, over room for the codec's bound (the buffer's reserve
   // covers the largest view's: see gltf.cpp's expected_bytes), then cut to what it wrote.
@@ -186,7 +186,7 @@ std::vector<Encoded> encode_side_by_side(std::span<const VertexData> views, Byte
 
 // A compressed vertex view's records: `length` bytes at `offset` of buffer 0, already there.
 int Builder::encoded_vertex_view(const VertexData& v, std::size_t offset, std::size_t length) {
-  tinygltf::BufferView bv;
+  BufferView bv;
   bv.byteLength = v.size;
   bv.target = TINYGLTF_TARGET_ARRAY_BUFFER;
   MeshoptView m = meshopt_record(bv, v.size, v.stride, ViewKind::vertex, v.filter, 4);
@@ -247,9 +247,9 @@ std::vector<int> Builder::close_room(std::span<const ChunkedStream* const> strea
   return ids;
 }
 
-int Builder::push_accessor(tinygltf::Accessor&& a) {
-  g_.accessors.push_back(std::move(a));
-  return static_cast<int>(g_.accessors.size() - 1);
+int Builder::push_accessor(Accessor&& a) {
+  accessors_.push_back(std::move(a));
+  return static_cast<int>(accessors_.size() - 1);
 }
 
 namespace {
@@ -257,7 +257,7 @@ namespace {
 // A float accessor's bounds over `count` elements of N floats at `p`: found in float (exact:
 // the values are floats), stored as double. N a constant, so each element is one fixed copy.
 template <std::size_t N>
-void float_bounds(const std::byte* p, std::size_t count, tinygltf::Accessor& a) {
+void float_bounds(const std::byte* p, std::size_t count, Accessor& a) {
   std::array<float, N> lo{}, hi{};
   if (count > 0) std::memcpy(lo.data(), p, sizeof lo), hi = lo;
   for (std::size_t i = 1; i < count; ++i) {
@@ -272,7 +272,7 @@ void float_bounds(const std::byte* p, std::size_t count, tinygltf::Accessor& a) 
   a.maxValues.assign(hi.begin(), hi.end());
 }
 
-void float_bounds(const std::byte* p, std::size_t count, int components, tinygltf::Accessor& a) {
+void float_bounds(const std::byte* p, std::size_t count, int components, Accessor& a) {
   switch (components) {
     case 1:
       return float_bounds<1>(p, count, a);
@@ -285,8 +285,8 @@ void float_bounds(const std::byte* p, std::size_t count, int components, tinyglt
   }
 }
 
-tinygltf::Accessor float_accessor(int view, std::size_t count, int type) {
-  tinygltf::Accessor a;
+Accessor float_accessor(int view, std::size_t count, int type) {
+  Accessor a;
   a.bufferView = view;
   a.componentType = kFloat;
   a.type = type;
@@ -299,7 +299,7 @@ tinygltf::Accessor float_accessor(int view, std::size_t count, int type) {
 int Builder::floats(std::span<const float> v, int type, int components, int target, bool minmax) {
   const int bv = view(v.data(), v.size() * sizeof(float), target, 4 * static_cast<std::size_t>(components),
                       target == TINYGLTF_TARGET_ARRAY_BUFFER ? ViewKind::vertex : ViewKind::other);
-  tinygltf::Accessor a = float_accessor(bv, v.size() / static_cast<std::size_t>(components), type);
+  Accessor a = float_accessor(bv, v.size() / static_cast<std::size_t>(components), type);
   if (minmax) float_bounds(reinterpret_cast<const std::byte*>(v.data()), a.count, components, a);
   return push_accessor(std::move(a));
 }
@@ -313,8 +313,8 @@ std::byte* Builder::open(std::size_t count) {
 
 int Builder::close(std::size_t first, std::size_t count, int type, int components, bool minmax, const Bounds3* known) {
   const std::size_t at = open_at_ + first * sizeof(float);
-  tinygltf::Accessor a = float_accessor(raw_view(at, count * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
-                                        count / static_cast<std::size_t>(components), type);
+  Accessor a = float_accessor(raw_view(at, count * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
+                              count / static_cast<std::size_t>(components), type);
   if (minmax && known) {
     a.minValues.assign(known->lo.begin(), known->lo.end());
     a.maxValues.assign(known->hi.begin(), known->hi.end());
@@ -325,7 +325,7 @@ int Builder::close(std::size_t first, std::size_t count, int type, int component
 }
 
 int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
-  tinygltf::Accessor a;
+  Accessor a;
   a.type = TINYGLTF_TYPE_SCALAR;
   a.count = idx.size();
   if (vertex_count <= 65535) {  // 65535 is the restart index for uint16
@@ -341,11 +341,45 @@ int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
 }
 
 int Builder::bare_accessor(int type, int component, uint32_t count) {
-  tinygltf::Accessor a;
+  Accessor a;
   a.componentType = component;
   a.type = type;
   a.count = count;
   return push_accessor(std::move(a));
+}
+
+}  // namespace md2::gltf
+
+namespace md2::gltf {
+
+tinygltf::Accessor to_tinygltf(const Accessor& a) {
+  tinygltf::Accessor t;
+  t.bufferView = a.bufferView;
+  t.byteOffset = a.byteOffset;
+  t.componentType = a.componentType;
+  t.normalized = a.normalized;
+  t.count = a.count;
+  t.type = a.type;
+  t.minValues = a.minValues;
+  t.maxValues = a.maxValues;
+  t.sparse.isSparse = a.sparse.isSparse;
+  t.sparse.count = a.sparse.count;
+  t.sparse.indices.bufferView = a.sparse.indices.bufferView;
+  t.sparse.indices.byteOffset = a.sparse.indices.byteOffset;
+  t.sparse.indices.componentType = a.sparse.indices.componentType;
+  t.sparse.values.bufferView = a.sparse.values.bufferView;
+  t.sparse.values.byteOffset = a.sparse.values.byteOffset;
+  return t;
+}
+
+tinygltf::BufferView to_tinygltf(const BufferView& v) {
+  tinygltf::BufferView t;
+  t.buffer = v.buffer;
+  t.byteOffset = v.byteOffset;
+  t.byteLength = v.byteLength;
+  t.byteStride = v.byteStride;
+  t.target = v.target;
+  return t;
 }
 
 }  // namespace md2::gltf

@@ -4,7 +4,8 @@
 // EXT_meshopt_compression; gltf_primitive.cpp: attributes and morph targets as float,
 // KHR_mesh_quantization or Draco), then each glTF element is written by its own function
 // (gltf_materials.cpp, gltf_animation.cpp, gltf.cpp: nodes, JSON and the GLB container).
-// tinygltf is the writer's model (tinygltf.hpp configures it).
+// tinygltf is the writer's model (tinygltf.hpp configures it), but for the accessors and
+// buffer views, which the Builder records in lean structs of its own.
 #pragma once
 
 #include <array>
@@ -137,6 +138,38 @@ void reserve_prefaulted(std::vector<T, A>& v, std::size_t n) {
 class Helpers;        // parallel.hpp
 class ChunkedStream;  // meshopt_stream.hpp
 
+// An accessor and a buffer view as the writer records them: the fields of tinygltf's that it
+// uses, under their names, at a sixth of their size (tinygltf's Accessor is 416 bytes with
+// its extras and extensions, its BufferView 344: a 198-frame model has about 400 of each,
+// which the writer touched as fresh memory). gltf_json.cpp writes a GLB's as text;
+// to_tinygltf() gives a .gltf's tree tinygltf's own.
+struct Accessor {
+  int bufferView = -1;
+  std::size_t byteOffset = 0;
+  int componentType = -1;
+  bool normalized = false;
+  std::size_t count = 0;
+  int type = -1;
+  std::vector<double> minValues, maxValues;
+  struct Sparse {
+    bool isSparse = false;
+    int count = 0;
+    struct {
+      int bufferView = -1, byteOffset = 0, componentType = -1;
+    } indices;
+    struct {
+      int bufferView = -1, byteOffset = 0;
+    } values;
+  } sparse;
+};
+struct BufferView {
+  int buffer = -1;
+  std::size_t byteOffset = 0, byteLength = 0, byteStride = 0;
+  int target = 0;
+};
+tinygltf::Accessor to_tinygltf(const Accessor& a);
+tinygltf::BufferView to_tinygltf(const BufferView& v);
+
 // A VEC3 accessor's min and max, per component.
 struct Bounds3 {
   std::array<float, 3> lo{}, hi{};
@@ -197,13 +230,15 @@ class Builder {
   std::vector<std::byte*> open_room(std::span<const ChunkedStream* const> streams);
   std::vector<int> close_room(std::span<const ChunkedStream* const> streams, std::span<const VertexData> views);
   void drop_room() { bin_.resize(room_at_); }
-  int accessor(tinygltf::Accessor&& a) { return push_accessor(std::move(a)); }
+  int accessor(Accessor&& a) { return push_accessor(std::move(a)); }
   Helpers& helpers() { return helpers_; }
   int indices(const std::vector<uint32_t>& idx, uint32_t vertex_count);
   // An accessor with no view (Draco's: the extension holds the data).
   int bare_accessor(int type, int component, uint32_t count);
 
   tinygltf::Model& model() { return g_; }
+  const std::vector<Accessor>& accessors() const { return accessors_; }
+  const std::vector<BufferView>& buffer_views() const { return views_; }
   Bytes& bin() { return bin_; }
   std::size_t bin_size() const { return bin_.size(); }
   const std::vector<MeshoptView>& meshopt_views() const { return meshopt_views_; }
@@ -212,17 +247,17 @@ class Builder {
 
  private:
   int encoded_vertex_view(const VertexData& v, std::size_t offset, std::size_t length);
-  MeshoptView meshopt_record(tinygltf::BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind,
-                             const char* filter, std::size_t index_size);
-  void meshopt_view(tinygltf::BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
+  MeshoptView meshopt_record(BufferView& bv, std::size_t size, std::size_t stride, ViewKind kind, const char* filter,
+                             std::size_t index_size);
+  void meshopt_view(BufferView& bv, const std::byte* p, std::size_t size, std::size_t stride, ViewKind kind,
                     const char* filter, std::size_t index_size);
   int raw_view(std::size_t offset, std::size_t size, int target);
   // A vertex view whose elements are padded (`stride` past their `packed` bytes) says so.
   void stride_if_padded(int view, std::size_t stride, std::size_t packed) {
-    if (stride != packed) g_.bufferViews[static_cast<std::size_t>(view)].byteStride = stride;
+    if (stride != packed) views_[static_cast<std::size_t>(view)].byteStride = stride;
   }
-  int push_view(const tinygltf::BufferView& bv);
-  int push_accessor(tinygltf::Accessor&& a);
+  int push_view(const BufferView& bv);
+  int push_accessor(Accessor&& a);
 
   tinygltf::Model& g_;
   bool meshopt_;
@@ -230,6 +265,8 @@ class Builder {
   Bytes bin_;                // grown unwritten (UninitAllocator): every byte it grows by is written
   std::size_t open_at_ = 0;  // where open()'s floats start
   std::size_t room_at_ = 0;  // where open_room()'s rooms start
+  std::vector<Accessor> accessors_;
+  std::vector<BufferView> views_;
   std::vector<MeshoptView> meshopt_views_;
   std::size_t fallback_ = 0;
   uint64_t uncompressed_ = 0;
@@ -267,7 +304,7 @@ int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>, A>
                           std::size_t count, int component, bool normalized, int type, std::size_t components,
                           bool minmax) {
   constexpr std::size_t stride = (sizeof(T) * N + 3) / 4 * 4;
-  tinygltf::Accessor a;
+  Accessor a;
   a.bufferView = view_index;
   a.byteOffset = first * stride;
   a.componentType = component;
@@ -304,9 +341,8 @@ void write_animations(Builder& b, std::span<const MeshInput> meshes, std::span<c
 
 // A GLB's JSON with the accessors and buffer views as text of their own (gltf_json.cpp): `j`
 // is the rest of the document, with null where they go; the text is what the tree's compact
-// dump would be. views_as_text: whether every accessor and view is one that text covers.
-bool views_as_text(const tinygltf::Model& g);
-std::string dump_with_views(const nlohmann::json& j, const tinygltf::Model& g, const Builder& b);
+// dump would be.
+std::string dump_with_views(const nlohmann::json& j, const Builder& b);
 
 tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygltf::Value>> kv);
 

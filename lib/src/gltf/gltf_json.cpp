@@ -73,7 +73,7 @@ const char* type_name(int type) {
 }
 
 // Sparse accessors: the animations' weights (gltf_animation.cpp).
-void sparse(std::string& s, const tinygltf::Accessor& a) {
+void sparse(std::string& s, const Accessor& a) {
   const auto& sp = a.sparse;
   s += "{\"count\":";
   put_int(s, sp.count);
@@ -90,7 +90,7 @@ void sparse(std::string& s, const tinygltf::Accessor& a) {
   s += "}}";
 }
 
-void accessor(std::string& s, const tinygltf::Accessor& a) {
+void accessor(std::string& s, const Accessor& a) {
   bool first = true;
   s += '{';
   if (a.bufferView >= 0) key(s, "bufferView", first), put_int(s, a.bufferView);
@@ -118,7 +118,7 @@ void meshopt_extension(std::string& s, const MeshoptView& m) {
   s += ",\"mode\":\"", s += m.mode, s += "\"}}";
 }
 
-void buffer_view(std::string& s, const tinygltf::BufferView& v, const MeshoptView* m) {
+void buffer_view(std::string& s, const BufferView& v, const MeshoptView* m) {
   bool first = true;
   s += '{';
   key(s, "buffer", first), put_int(s, v.buffer);
@@ -131,7 +131,7 @@ void buffer_view(std::string& s, const tinygltf::BufferView& v, const MeshoptVie
   s += '}';
 }
 
-void accessors_text(std::string& s, const std::vector<tinygltf::Accessor>& all) {
+void accessors_text(std::string& s, const std::vector<Accessor>& all) {
   s += '[';
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (i) s += ',';
@@ -140,7 +140,7 @@ void accessors_text(std::string& s, const std::vector<tinygltf::Accessor>& all) 
   s += ']';
 }
 
-void views_text(std::string& s, const std::vector<tinygltf::BufferView>& all, const std::vector<MeshoptView>& meshopt) {
+void views_text(std::string& s, const std::vector<BufferView>& all, const std::vector<MeshoptView>& meshopt) {
   std::vector<const MeshoptView*> ext(all.size(), nullptr);
   for (const MeshoptView& m : meshopt)
     if (m.view >= 0 && static_cast<std::size_t>(m.view) < all.size()) ext[static_cast<std::size_t>(m.view)] = &m;
@@ -154,27 +154,17 @@ void views_text(std::string& s, const std::vector<tinygltf::BufferView>& all, co
 
 }  // namespace
 
-bool views_as_text(const tinygltf::Model& g) {
-  for (const tinygltf::Accessor& a : g.accessors)
-    if (!a.name.empty() || a.extras.Type() != tinygltf::NULL_TYPE || !a.extensions.empty() ||
-        a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
-      return false;
-  for (const tinygltf::BufferView& v : g.bufferViews)
-    if (!v.name.empty() || v.extras.Type() != tinygltf::NULL_TYPE) return false;
-  return true;
-}
-
-std::string dump_with_views(const nlohmann::json& j, const tinygltf::Model& g, const Builder& b) {
+std::string dump_with_views(const nlohmann::json& j, const Builder& b) {
   std::string s;
-  s.reserve(256 * (g.accessors.size() + g.bufferViews.size()) + 4096);
+  s.reserve(256 * (b.accessors().size() + b.buffer_views().size()) + 4096);
   s += '{';
   bool first = true;
   for (auto it = j.begin(); it != j.end(); ++it) {
     key(s, it.key().c_str(), first);
     if (it.key() == "accessors")
-      accessors_text(s, g.accessors);
+      accessors_text(s, b.accessors());
     else if (it.key() == "bufferViews")
-      views_text(s, g.bufferViews, b.meshopt_views());
+      views_text(s, b.buffer_views(), b.meshopt_views());
     else
       s += it.value().dump();
   }

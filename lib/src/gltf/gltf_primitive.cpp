@@ -116,10 +116,13 @@ bool base_draco(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   dm.position_bits = draco_position_bits(extent, finest);
   const detail::DracoEncoded enc = detail::draco_encode(dm);
   if (!enc.error.empty()) return false;
-  tinygltf::Model& g = en.b.model();
-  prim.attributes["POSITION"] = en.b.bare_accessor(TINYGLTF_TYPE_VEC3, kFloat, enc.points);
-  g.accessors.back().minValues = {lo.x, lo.y, lo.z};
-  g.accessors.back().maxValues = {hi.x, hi.y, hi.z};
+  Accessor position;  // Draco's: no view, the extension holds the data
+  position.componentType = kFloat;
+  position.type = TINYGLTF_TYPE_VEC3;
+  position.count = enc.points;
+  position.minValues = {lo.x, lo.y, lo.z};
+  position.maxValues = {hi.x, hi.y, hi.z};
+  prim.attributes["POSITION"] = en.b.accessor(std::move(position));
   prim.attributes["NORMAL"] = en.b.bare_accessor(TINYGLTF_TYPE_VEC3, kFloat, enc.points);
   prim.attributes["TEXCOORD_0"] = en.b.bare_accessor(TINYGLTF_TYPE_VEC2, kFloat, enc.points);
   prim.indices = en.b.bare_accessor(

@@ -104,9 +104,9 @@ void merge(GltfStats& into, const GltfStats& r) {  // sums and maxima: the same 
   into.normals_repaired += r.normals_repaired;
 }
 
-tinygltf::Accessor target_accessor(int view, std::size_t first, std::size_t stride, std::size_t count, int component,
-                                   bool normalized) {
-  tinygltf::Accessor a;
+Accessor target_accessor(int view, std::size_t first, std::size_t stride, std::size_t count, int component,
+                         bool normalized) {
+  Accessor a;
   a.bufferView = view;
   a.byteOffset = first * stride;
   a.componentType = component;
@@ -120,8 +120,7 @@ tinygltf::Accessor target_accessor(int view, std::size_t first, std::size_t stri
 void accessors(Encoder& en, const Ranges& rs, const std::vector<int>& views, std::vector<Target>& targets) {
   for (std::size_t t = 0; t < rs.slots.size(); ++t) {
     Target& target = targets.emplace_back();
-    tinygltf::Accessor p =
-        target_accessor(views[0], t * en.nv, sizeof(I16x4), en.nv, TINYGLTF_COMPONENT_TYPE_SHORT, false);
+    Accessor p = target_accessor(views[0], t * en.nv, sizeof(I16x4), en.nv, TINYGLTF_COMPONENT_TYPE_SHORT, false);
     p.minValues.assign(rs.slots[t].lo.begin(), rs.slots[t].lo.end());
     p.maxValues.assign(rs.slots[t].hi.begin(), rs.slots[t].hi.end());
     target["POSITION"] = en.b.accessor(std::move(p));
