@@ -115,6 +115,7 @@ bool write_all(int fd, std::span<const std::span<const std::byte>> pieces) {
   for (std::size_t i = 0; i < iov.size();) {
     const ssize_t n = ::writev(fd, iov.data() + i, static_cast<int>(std::min<std::size_t>(iov.size() - i, IOV_MAX)));
     if (n < 0 && errno == EINTR) continue;
+    if (n == 0) errno = EIO;  // no progress, and no error said
     if (n <= 0) return false;
     auto left = static_cast<std::size_t>(n);
     for (; i < iov.size() && left >= iov[i].iov_len; ++i) left -= iov[i].iov_len;
@@ -187,11 +188,13 @@ std::string write_file_atomic(const fs::path& path, std::span<const std::span<co
     out.fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (out.fd < 0) return "cannot create " + tmp.string() + ": " + std::strerror(errno);
     const bool written = write_all(out.fd, pieces);
-    const int err = errno;
-    if (!written || ::close(std::exchange(out.fd, -1)) != 0) {
+    int err = errno;
+    const bool closed = ::close(std::exchange(out.fd, -1)) == 0;
+    if (written && !closed) err = errno;
+    if (!written || !closed) {
       std::error_code ignored;
       fs::remove(tmp, ignored);
-      return "cannot write " + tmp.string() + ": " + std::strerror(written ? errno : err);
+      return "cannot write " + tmp.string() + ": " + std::strerror(err);
     }
   }
   // Fault injection for the interrupt test: the signal arrives with the whole temporary file

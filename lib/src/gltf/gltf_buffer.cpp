@@ -222,14 +222,23 @@ std::vector<int> Builder::vertex_views(std::span<const VertexData> views) {
   return ids;
 }
 
+namespace {
+
+// Each stream's room in open_room()'s stretch is its ranges' bounds and 4 bytes more, so that
+// the padding written before a stream (after one that filled its own bounds) never reaches the
+// next room's bytes, which are moved only after it.
+std::size_t room_with_slack(const ChunkedStream& s) { return s.room() + 4; }
+
+}  // namespace
+
 std::vector<std::byte*> Builder::open_room(std::span<const ChunkedStream* const> streams) {
   pad4(bin_);
   room_at_ = bin_.size();
   std::size_t size = 0;
-  for (const ChunkedStream* s : streams) size += s->room();
+  for (const ChunkedStream* s : streams) size += room_with_slack(*s);
   bin_.resize(room_at_ + size);
   std::vector<std::byte*> rooms;
-  for (std::size_t i = 0, at = room_at_; i < streams.size(); at += streams[i++]->room())
+  for (std::size_t i = 0, at = room_at_; i < streams.size(); at += room_with_slack(*streams[i++]))
     rooms.push_back(bin_.data() + at);
   return rooms;
 }
@@ -237,8 +246,8 @@ std::vector<std::byte*> Builder::open_room(std::span<const ChunkedStream* const>
 std::vector<int> Builder::close_room(std::span<const ChunkedStream* const> streams, std::span<const VertexData> views) {
   std::vector<int> ids;
   std::size_t at = room_at_, room = room_at_;  // each stream is moved down to `at` from its room
-  for (std::size_t i = 0; i < streams.size(); room += streams[i++]->room()) {
-    while (at % 4) bin_[at++] = std::byte{0};  // pad4's padding: at is never past the room
+  for (std::size_t i = 0; i < streams.size(); room += room_with_slack(*streams[i++])) {
+    while (at % 4) bin_[at++] = std::byte{0};  // pad4's padding, at most 3 bytes into the slack
     const std::size_t length = streams[i]->assemble(bin_.data() + at, bin_.data() + room);
     ids.push_back(encoded_vertex_view(views[i], at, length));
     at += length;

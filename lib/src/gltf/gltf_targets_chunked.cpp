@@ -139,8 +139,8 @@ ChunkedStream normals(std::size_t total, unsigned threads) {
 
 }  // namespace
 
-std::size_t chunked_room(std::size_t vertices, unsigned threads) {
-  return vertices ? positions(vertices, threads).room() + normals(vertices, threads).room() : 0;
+std::size_t chunked_room(std::size_t vertices, unsigned threads) {  // with open_room()'s slack
+  return vertices ? positions(vertices, threads).room() + normals(vertices, threads).room() + 8 : 0;
 }
 
 bool chunked_targets(Encoder& en, const Base& base, std::size_t count, std::vector<Target>& targets,
