@@ -295,12 +295,7 @@ void float_bounds(const std::byte* p, std::size_t count, int components, Accesso
 }
 
 Accessor float_accessor(int view, std::size_t count, int type) {
-  Accessor a;
-  a.bufferView = view;
-  a.componentType = kFloat;
-  a.type = type;
-  a.count = count;
-  return a;
+  return view_accessor(view, 0, kFloat, false, type, count);
 }
 
 }  // namespace
@@ -350,11 +345,7 @@ int Builder::indices(const std::vector<uint32_t>& idx, uint32_t vertex_count) {
 }
 
 int Builder::bare_accessor(int type, int component, uint32_t count) {
-  Accessor a;
-  a.componentType = component;
-  a.type = type;
-  a.count = count;
-  return push_accessor(std::move(a));
+  return push_accessor(view_accessor(-1, 0, component, false, type, count));
 }
 
 }  // namespace md2::gltf

@@ -167,6 +167,18 @@ struct BufferView {
   std::size_t byteOffset = 0, byteLength = 0, byteStride = 0;
   int target = 0;
 };
+// An accessor of `count` elements at `byte_offset` into `view` (-1: none), without bounds.
+inline Accessor view_accessor(int view, std::size_t byte_offset, int component, bool normalized, int type,
+                              std::size_t count) {
+  Accessor a;
+  a.bufferView = view;
+  a.byteOffset = byte_offset;
+  a.componentType = component;
+  a.normalized = normalized;
+  a.type = type;
+  a.count = count;
+  return a;
+}
 tinygltf::Accessor to_tinygltf(const Accessor& a);
 tinygltf::BufferView to_tinygltf(const BufferView& v);
 
@@ -304,13 +316,7 @@ int Builder::int_accessor(int view_index, const std::vector<std::array<T, N>, A>
                           std::size_t count, int component, bool normalized, int type, std::size_t components,
                           bool minmax) {
   constexpr std::size_t stride = (sizeof(T) * N + 3) / 4 * 4;
-  Accessor a;
-  a.bufferView = view_index;
-  a.byteOffset = first * stride;
-  a.componentType = component;
-  a.normalized = normalized;
-  a.type = type;
-  a.count = count;
+  Accessor a = view_accessor(view_index, first * stride, component, normalized, type, count);
   if (minmax && count > 0) {  // found in T over all N (exact), the first `components` kept
     std::array<T, N> lo = v[first], hi = lo;
     for (std::size_t i = 1; i < count; ++i)

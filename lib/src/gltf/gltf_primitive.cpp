@@ -116,10 +116,7 @@ bool base_draco(Encoder& en, const Base& base, tinygltf::Primitive& prim) {
   dm.position_bits = draco_position_bits(extent, finest);
   const detail::DracoEncoded enc = detail::draco_encode(dm);
   if (!enc.error.empty()) return false;
-  Accessor position;  // Draco's: no view, the extension holds the data
-  position.componentType = kFloat;
-  position.type = TINYGLTF_TYPE_VEC3;
-  position.count = enc.points;
+  Accessor position = view_accessor(-1, 0, kFloat, false, TINYGLTF_TYPE_VEC3, enc.points);  // Draco's: no view
   position.minValues = {lo.x, lo.y, lo.z};
   position.maxValues = {hi.x, hi.y, hi.z};
   prim.attributes["POSITION"] = en.b.accessor(std::move(position));

@@ -108,12 +108,8 @@ std::vector<uint8_t> fill_slots(Encoder& en, const Base& base, const Sources* sr
     runs[r].first = static_cast<uint32_t>(frames * r / n), runs[r].last = static_cast<uint32_t>(frames * (r + 1) / n);
   helpers.for_each(n, [&](std::size_t r) { encode_run(en, base, src, slots, runs[r]); });
   std::vector<uint8_t> kept;
-  for (const Run& r : runs) {  // in order: sums and maxima, the same whoever ran what
-    en.st.max_error = std::max(en.st.max_error, r.st.max_error);
-    en.st.max_error_ratio = std::max(en.st.max_error_ratio, r.st.max_error_ratio);
-    en.st.over_budget += r.st.over_budget;
-    en.st.normal_components_clamped += r.st.normal_components_clamped;
-    en.st.normals_repaired += r.st.normals_repaired;
+  for (const Run& r : runs) {  // in order, for the kept flags
+    merge_run_stats(en.st, r.st);
     kept.insert(kept.end(), r.kept.begin(), r.kept.end());
   }
   return kept;

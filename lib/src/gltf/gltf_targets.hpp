@@ -23,6 +23,16 @@ struct RunScratch {
   std::vector<I8x4> qn;
 };
 
+// A run's (or a range's) stats added to the whole's: sums and maxima, so the same whoever ran
+// what and in whatever order.
+inline void merge_run_stats(GltfStats& into, const GltfStats& r) {
+  into.max_error = std::max(into.max_error, r.max_error);
+  into.max_error_ratio = std::max(into.max_error_ratio, r.max_error_ratio);
+  into.over_budget += r.over_budget;
+  into.normal_components_clamped += r.normal_components_clamped;
+  into.normals_repaired += r.normals_repaired;
+}
+
 // The frame other than the base in slot s (slots skip the base frame).
 inline uint32_t frame_of_slot(std::size_t slot, uint32_t base) {
   return static_cast<uint32_t>(slot) + (slot >= base ? 1 : 0);

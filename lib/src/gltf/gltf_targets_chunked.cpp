@@ -96,37 +96,18 @@ bool all_kept_and_encoded(const Ranges& rs) {
   return true;
 }
 
-void merge(GltfStats& into, const GltfStats& r) {  // sums and maxima: the same whoever ran what
-  into.max_error = std::max(into.max_error, r.max_error);
-  into.max_error_ratio = std::max(into.max_error_ratio, r.max_error_ratio);
-  into.over_budget += r.over_budget;
-  into.normal_components_clamped += r.normal_components_clamped;
-  into.normals_repaired += r.normals_repaired;
-}
-
-Accessor target_accessor(int view, std::size_t first, std::size_t stride, std::size_t count, int component,
-                         bool normalized) {
-  Accessor a;
-  a.bufferView = view;
-  a.byteOffset = first * stride;
-  a.componentType = component;
-  a.normalized = normalized;
-  a.type = TINYGLTF_TYPE_VEC3;
-  a.count = count;
-  return a;
-}
-
 // An accessor per target into each view, as quantised_targets makes them.
 void accessors(Encoder& en, const Ranges& rs, const std::vector<int>& views, std::vector<Target>& targets) {
   for (std::size_t t = 0; t < rs.slots.size(); ++t) {
     Target& target = targets.emplace_back();
-    Accessor p = target_accessor(views[0], t * en.nv, sizeof(I16x4), en.nv, TINYGLTF_COMPONENT_TYPE_SHORT, false);
+    Accessor p = view_accessor(views[0], t * en.nv * sizeof(I16x4), TINYGLTF_COMPONENT_TYPE_SHORT, false,
+                               TINYGLTF_TYPE_VEC3, en.nv);
     p.minValues.assign(rs.slots[t].lo.begin(), rs.slots[t].lo.end());
     p.maxValues.assign(rs.slots[t].hi.begin(), rs.slots[t].hi.end());
     target["POSITION"] = en.b.accessor(std::move(p));
     if (en.o.target_normals)
-      target["NORMAL"] =
-          en.b.accessor(target_accessor(views[1], t * en.nv, sizeof(I8x4), en.nv, TINYGLTF_COMPONENT_TYPE_BYTE, true));
+      target["NORMAL"] = en.b.accessor(view_accessor(views[1], t * en.nv * sizeof(I8x4), TINYGLTF_COMPONENT_TYPE_BYTE,
+                                                     true, TINYGLTF_TYPE_VEC3, en.nv));
   }
 }
 
@@ -166,7 +147,7 @@ bool chunked_targets(Encoder& en, const Base& base, std::size_t count, std::vect
   const std::array<VertexData, 2> data{{{nullptr, total * sizeof(I16x4), sizeof(I16x4), 6, nullptr},
                                         {nullptr, total * sizeof(I8x4), sizeof(I8x4), 3, nullptr}}};
   const std::vector<int> views = en.b.close_room(std::span(streams).first(n), std::span(data).first(n));
-  for (const GltfStats& s : rs.stats) merge(en.st, s);
+  for (const GltfStats& s : rs.stats) merge_run_stats(en.st, s);
   accessors(en, rs, views, targets);
   kept.assign(count, 1);
   return true;
