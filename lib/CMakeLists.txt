@@ -8,31 +8,47 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(PNG REQUIRED)
 
-file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+# Each part's folders (docs/architecture.md's layout table). Quoted includes name a header of
+# another folder from src/ ("core/format/reader.hpp"); a header in the same folder by its name.
+file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*/*.cpp)
+file(GLOB MD2_CORE_HEADERS CONFIGURE_DEPENDS src/core/*/*.hpp)
 file(GLOB MD2_IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.cpp)
-file(GLOB MD2_GLTF_SOURCES CONFIGURE_DEPENDS src/gltf/*.cpp)
+file(GLOB MD2_GLTF_COMMON_SOURCES CONFIGURE_DEPENDS src/gltf/common/*.cpp)
+file(GLOB MD2_GLTF_WRITER_SOURCES CONFIGURE_DEPENDS src/gltf/writer/*.cpp)
+file(GLOB MD2_GLTF_READER_SOURCES CONFIGURE_DEPENDS src/gltf/reader/*.cpp)
+set(MD2_GLTF_SOURCES ${MD2_GLTF_COMMON_SOURCES} ${MD2_GLTF_WRITER_SOURCES} ${MD2_GLTF_READER_SOURCES})
 file(GLOB MD2_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 
-# The core may include the standard library, GLM, its own headers and md2/core.hpp, nothing
+# The core may include the standard library, GLM, its own headers, md2/core.hpp and md2/content.hpp, nothing
 # else: checked here, so a core file that reaches for another library fails the build.
 include(${PROJECT_SOURCE_DIR}/cmake/check_core_includes.cmake)
-md2_check_core_includes(${CMAKE_CURRENT_SOURCE_DIR}/include/md2/core.hpp ${MD2_CORE_SOURCES}
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/engine_rules.hpp ${CMAKE_CURRENT_SOURCE_DIR}/src/core/internal.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/reader.hpp)
+md2_check_core_includes(${CMAKE_CURRENT_SOURCE_DIR}/include/md2/core.hpp ${CMAKE_CURRENT_SOURCE_DIR}/include/md2/content.hpp
+  ${MD2_CORE_SOURCES} ${MD2_CORE_HEADERS})
 
 add_library(md2_core_objects OBJECT ${MD2_CORE_SOURCES})
-target_include_directories(md2_core_objects PUBLIC include PRIVATE src/core)
+target_include_directories(md2_core_objects PUBLIC include PRIVATE src)
 target_link_libraries(md2_core_objects PUBLIC glm::glm)
 
 add_library(md2_image_objects OBJECT ${MD2_IMAGE_SOURCES})
-target_include_directories(md2_image_objects PUBLIC include PRIVATE src/image src/core)
+target_include_directories(md2_image_objects PUBLIC include PRIVATE src)
 target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG PkgConfig::DEFLATE)
 
-add_library(md2_gltf_objects OBJECT ${MD2_GLTF_SOURCES})
-target_include_directories(md2_gltf_objects PUBLIC include PRIVATE src/gltf src/core)
-target_link_libraries(md2_gltf_objects PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+# The glTF part in three folders, each its own object library: common (tinygltf's one
+# configuration and implementation, the GLB container, Draco, the helper threads), the writer,
+# and the reader with the fitting. The writer and the reader never include each other; the
+# writer's gltf.cpp compiles tinygltf for both.
+add_library(md2_gltf_common_objects OBJECT ${MD2_GLTF_COMMON_SOURCES})
+target_link_libraries(md2_gltf_common_objects PRIVATE nlohmann_json::nlohmann_json draco::draco)
+add_library(md2_gltf_writer_objects OBJECT ${MD2_GLTF_WRITER_SOURCES})
+target_link_libraries(md2_gltf_writer_objects PRIVATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+add_library(md2_gltf_reader_objects OBJECT ${MD2_GLTF_READER_SOURCES})
+target_link_libraries(md2_gltf_reader_objects PRIVATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+foreach(part md2_gltf_common_objects md2_gltf_writer_objects md2_gltf_reader_objects)
+  target_include_directories(${part} PUBLIC include PRIVATE src)
+  target_link_libraries(${part} PUBLIC glm::glm)
+endforeach()
 # Draco's and tinygltf's headers do not build cleanly under the project's warnings.
-set_source_files_properties(src/gltf/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
+set_source_files_properties(src/gltf/common/draco.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 foreach(f ${MD2_GLTF_SOURCES})
   if(NOT f MATCHES "draco.cpp$")
     set_source_files_properties(${f} PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra")
@@ -40,15 +56,16 @@ foreach(f ${MD2_GLTF_SOURCES})
 endforeach()
 
 add_library(md2_render_objects OBJECT ${MD2_RENDER_SOURCES})
-target_include_directories(md2_render_objects PUBLIC include PRIVATE src/render src/core)
+target_include_directories(md2_render_objects PUBLIC include PRIVATE src)
 target_link_libraries(md2_render_objects PUBLIC glm::glm PRIVATE PkgConfig::EPOXY)
 
-set(MD2_PARTS md2_core_objects md2_image_objects md2_gltf_objects md2_render_objects)
+set(MD2_PARTS md2_core_objects md2_image_objects md2_gltf_common_objects md2_gltf_writer_objects
+  md2_gltf_reader_objects md2_render_objects)
+set(MD2_OBJECTS)
 foreach(part ${MD2_PARTS})
   set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  list(APPEND MD2_OBJECTS $<TARGET_OBJECTS:${part}>)
 endforeach()
-set(MD2_OBJECTS $<TARGET_OBJECTS:md2_core_objects> $<TARGET_OBJECTS:md2_image_objects>
-  $<TARGET_OBJECTS:md2_gltf_objects> $<TARGET_OBJECTS:md2_render_objects>)
 set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG PkgConfig::DEFLATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 
 include(GNUInstallDirs)
@@ -108,5 +125,5 @@ install(CODE "
       \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:md2core>\" COMMAND_ERROR_IS_FATAL ANY)
   endif()
 " COMPONENT dev)
-install(FILES include/md2/md2.hpp include/md2/core.hpp include/md2/gltf.hpp include/md2/image.hpp include/md2/render.hpp
+install(FILES include/md2/md2.hpp include/md2/core.hpp include/md2/content.hpp include/md2/gltf.hpp include/md2/image.hpp include/md2/render.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/md2 COMPONENT dev)

@@ -6,6 +6,7 @@ set_source_files_properties(test_compact.cpp PROPERTIES COMPILE_OPTIONS "-Wno-co
 add_executable(md2_tests
   helpers.cpp
   test_decode.cpp
+  test_content.cpp
   test_engines.cpp
   test_engine_sweeps.cpp
   test_engine_outputs.cpp
@@ -49,7 +50,8 @@ pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO PkgConfig::TEST_STB GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
 set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
-target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The library's internal headers some tests reach for name their folder from lib/src.
+target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/src)
 md2_unity(md2_tests)
 # The tests' own code is compiled without optimisation: they call the library as it is built
 # (optimised), and optimising some forty test files is most of a build's time (make test builds

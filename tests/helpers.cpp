@@ -1,7 +1,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "helpers.hpp"
 
 namespace md2test {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 

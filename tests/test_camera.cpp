@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "../lib/src/render/camera.hpp"  // internal: the camera is tested without GL
 #include "gl.hpp"
 #include "helpers.hpp"
+#include "render/camera.hpp"  // internal: the camera is tested without GL
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <map>
 
-#include "catalog_html.hpp"
-#include "catalog_manifest.hpp"
+#include "catalog/catalog_html.hpp"
+#include "catalog/catalog_manifest.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;

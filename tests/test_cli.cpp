@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;

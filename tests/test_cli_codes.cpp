@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "cli.hpp"
-#include "cli_codes.hpp"
+#include "base/cli_codes.hpp"
+#include "cli/cli.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;
@@ -54,7 +54,7 @@ TEST(CliCodes, TheListInCliMdIsUpToDate) {
 TEST(CliCodes, NoToolSourcePrintsACodeByHand) {
   const fs::path dir = fs::path(MD2_SOURCE_DIR) / "tools" / "md2tool";
   std::size_t files = 0;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".cpp" || name == "manpages.cpp" || name == "cli_codes.cpp") continue;
     ++files;

@@ -6,8 +6,8 @@
 #include <cctype>
 #include <set>
 
-#include "clidocs.hpp"
-#include "cli.hpp"
+#include "cli/cli.hpp"
+#include "cli/clidocs.hpp"
 #include "helpers.hpp"
 
 using namespace md2test;

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "doc_images.hpp"
+#include "cli/doc_images.hpp"
 #include "helpers.hpp"
 #include "oiio_frames.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../lib/src/core/engine_rules.hpp"  // internal: the tables the verdicts must agree with
+#include "core/engines/engine_rules.hpp"  // internal: the tables the verdicts must agree with
 #include "helpers.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../lib/src/core/engine_rules.hpp"  // internal: each renderer's table on its own
+#include "core/engines/engine_rules.hpp"  // internal: each renderer's table on its own
 #include "helpers.hpp"
 
 namespace {

@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "batch.hpp"
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "helpers.hpp"
-#include "inputs.hpp"
+#include "inputs/batch.hpp"
+#include "inputs/inputs.hpp"
 
 using namespace md2test;
 namespace fs = std::filesystem;

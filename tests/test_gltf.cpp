@@ -9,7 +9,7 @@
 #include <limits>
 #include <set>
 
-#include "../lib/src/gltf/rounding.hpp"  // internal: the quantiser's rounding against lround
+#include "gltf/writer/rounding.hpp"  // internal: the quantiser's rounding against lround
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 

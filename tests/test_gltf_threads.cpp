@@ -18,8 +18,8 @@
 
 #include <meshoptimizer.h>
 
-#include "../lib/src/gltf/meshopt_stream.hpp"  // internal: a view encoded range by range
-#include "../lib/src/gltf/parallel.hpp"        // internal: the helper pool itself
+#include "gltf/common/parallel.hpp"        // internal: the helper pool itself
+#include "gltf/writer/meshopt_stream.hpp"  // internal: a view encoded range by range
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 

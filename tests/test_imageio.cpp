@@ -13,8 +13,8 @@
 #include "gltf_reader.hpp"
 #include "helpers.hpp"
 #include "oiio_frames.hpp"
+#include "preview/render_anim.hpp"
 #include "shell.hpp"
-#include "render_anim.hpp"
 
 using namespace md2test;
 using md2tool::AnimPlan;

@@ -13,7 +13,7 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "import_fit.hpp"
+#include "import/import_fit.hpp"
 
 using namespace md2test;
 namespace fs = std::filesystem;

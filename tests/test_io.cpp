@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include "base/io.hpp"
 #include "helpers.hpp"
-#include "io.hpp"
 
 namespace {
 

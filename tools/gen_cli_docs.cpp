@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "cli_codes.hpp"
-#include "clidocs.hpp"
+#include "base/cli_codes.hpp"
+#include "cli/clidocs.hpp"
 #include "splice.hpp"
 
 int main(int argc, char** argv) {

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "doc_images.hpp"
+#include "cli/doc_images.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
-#include "io.hpp"
-#include "malloc_policy.hpp"
+#include "base/io.hpp"
+#include "base/malloc_policy.hpp"
+#include "cli/cli.hpp"
 
 int main(int argc, char** argv) {
   md2tool::tune_malloc();

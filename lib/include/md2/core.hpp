@@ -1,6 +1,7 @@
 // md2tool library, core part: the MD2 model, limits and diagnostics, decode (and the engine
 // verdicts), encode, expand, clips, bake, normals, OBJ text, PAK, PCX and palettes, the VAT
-// layout, the OBJ sequence reader and build_model, the sample. Standard library and GLM alone
+// layout, the OBJ sequence reader and build_model, the sample; with md2/content.hpp (included at
+// the end), the rules of Quake 2 content: players, skin lookup, game folders. Standard library and GLM alone
 // (libmd2-core); the build checks that no core file includes anything else.
 //
 // The library is pure: it takes bytes and returns values, and writers return bytes. It opens
@@ -692,3 +693,5 @@ struct Sample {
 Sample make_sample();
 
 }  // namespace md2
+
+#include "md2/content.hpp"
