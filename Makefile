@@ -82,7 +82,7 @@ $(NPM_STAMP): tests/clients/package.json
 	@cd $(NPM_DIR) && npm install --no-audit --no-fund --loglevel=error >/dev/null
 	@touch $@
 
-# Everything CI runs: the format check (seconds), a fuzz smoke, the suite under ASan + UBSan,
+# Everything CI runs: the format and layout checks (seconds), a fuzz smoke, the suite under ASan + UBSan,
 # then the suite and the real clients (last, so the run ends on ctest's summary).
 test: format-check fuzz-smoke test-asan test-unit
 
@@ -91,6 +91,7 @@ format: deps-test
 
 format-check: deps-test
 	@$(CLANG_FORMAT) --dry-run --Werror $(FORMAT_FILES) || { echo "format-check: run 'make format'"; exit 1; }
+	@cmake -DSOURCE_DIR=$(CURDIR) -P cmake/check_layout.cmake
 
 # The GoogleTest suite runs as one process per core (scripts/test-shards.sh): ctest would start
 # one process per test, and each start loads OpenImageIO's 261 libraries (half a second).

@@ -144,9 +144,11 @@ foreach(i RANGE ${last})
 endforeach()
 
 # ---- 2. Every source folder is a row ---------------------------------------
-file(GLOB_RECURSE sources LIST_DIRECTORIES false RELATIVE "${SOURCE_DIR}"
-  "${SOURCE_DIR}/lib/src/*.cpp" "${SOURCE_DIR}/lib/src/*.hpp" "${SOURCE_DIR}/lib/src/*.h"
-  "${SOURCE_DIR}/tools/md2tool/*.cpp" "${SOURCE_DIR}/tools/md2tool/*.hpp" "${SOURCE_DIR}/tools/md2tool/*.h")
+set(globs "")
+foreach(top lib/src tools tests bench fuzz)
+  list(APPEND globs "${SOURCE_DIR}/${top}/*.cpp" "${SOURCE_DIR}/${top}/*.hpp" "${SOURCE_DIR}/${top}/*.h")
+endforeach()
+file(GLOB_RECURSE sources LIST_DIRECTORIES false RELATIVE "${SOURCE_DIR}" ${globs})
 set(source_dirs "")
 foreach(source IN LISTS sources)
   get_filename_component(dir "${source}" DIRECTORY)
@@ -162,7 +164,7 @@ endforeach()
 # ---- 3. Folder size, 4. includes point down or sideways --------------------
 # Include roots in the build's order; the including file's own folder is tried
 # first so that a bare name of a sibling header still resolves.
-set(roots lib/include lib/src tools/md2tool tools/imageio tools)
+set(roots lib/include lib/src tools/md2tool tools/imageio tools tests)
 foreach(i RANGE ${last})
   list(GET rows ${i} row)
   if(NOT IS_DIRECTORY "${SOURCE_DIR}/${row}")

@@ -1,55 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# test_compact.cpp decodes Draco with Draco's own decoder; its headers need the warnings off.
-set_source_files_properties(test_compact.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
+# gltf/test_compact.cpp decodes Draco with Draco's own decoder; its headers need the warnings off.
+set_source_files_properties(gltf/test_compact.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-unused-parameter;-Wno-extra;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
+# One folder per part, as the library and the command line are (docs/architecture.md).
 add_executable(md2_tests
-  helpers.cpp
-  test_decode.cpp
-  test_content.cpp
-  test_engines.cpp
-  test_engine_sweeps.cpp
-  test_engine_outputs.cpp
-  test_diagnostics.cpp
-  test_encode.cpp
-  test_clips.cpp
-  test_cli.cpp
-  test_cli_docs.cpp
-  test_cli_codes.cpp
-  test_io.cpp
-  test_catalog.cpp
-  test_batch.cpp
-  test_files_from.cpp
-  test_compact.cpp
-  test_corpus.cpp
-  test_gltf.cpp
-  test_gltf_meshes.cpp
-  test_gltf_threads.cpp
-  test_convert.cpp
-  test_bake.cpp
-  test_render.cpp
-  test_render_vat.cpp
-  test_camera.cpp
-  test_palette.cpp
-  test_players.cpp
-  test_player_folders.cpp
-  test_imageio.cpp
-  test_doc_images.cpp
-  test_vat.cpp
-  test_png.cpp
-  test_image_convert.cpp
-  test_import_obj.cpp
-  test_import_gltf.cpp
-  test_import_fit.cpp
-  test_import_merge.cpp
-  test_import_draco.cpp
+  support/helpers.cpp
+  core/test_decode.cpp core/test_content.cpp core/test_diagnostics.cpp core/test_encode.cpp core/test_clips.cpp core/test_engines.cpp core/test_engine_sweeps.cpp core/test_engine_outputs.cpp core/test_import_obj.cpp core/test_corpus.cpp
+  gltf/test_gltf.cpp gltf/test_gltf_meshes.cpp gltf/test_gltf_threads.cpp gltf/test_compact.cpp gltf/test_import_gltf.cpp gltf/test_import_fit.cpp gltf/test_import_merge.cpp gltf/test_import_draco.cpp
+  image/test_png.cpp image/test_image_convert.cpp image/test_palette.cpp image/test_imageio.cpp
+  render/test_render.cpp render/test_render_vat.cpp render/test_camera.cpp render/test_vat.cpp render/test_doc_images.cpp
+  cli/test_cli.cpp cli/test_cli_codes.cpp cli/test_cli_docs.cpp cli/test_io.cpp cli/test_batch.cpp cli/test_files_from.cpp cli/test_convert.cpp cli/test_bake.cpp cli/test_catalog.cpp cli/test_players.cpp cli/test_player_folders.cpp
 )
-# stb_image_write: test_player_folders.cpp writes JPEG skins as downloaded folders hold them.
+# stb_image_write: cli/test_player_folders.cpp writes JPEG skins as downloaded folders hold them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO PkgConfig::TEST_STB GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
-set_source_files_properties(test_imageio.cpp test_doc_images.cpp test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
+set_source_files_properties(image/test_imageio.cpp render/test_doc_images.cpp render/test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 # The library's internal headers some tests reach for name their folder from lib/src.
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/src)
 md2_unity(md2_tests)
@@ -159,9 +127,9 @@ add_test(NAME cli_docs.man_groff
   COMMAND sh -c "status=0; for p in \"$1\"/docs/man/*.1; do w=$(groff -ww -z -man \"$p\" 2>&1); if [ -n \"$w\" ]; then echo \"$p: $w\"; status=1; fi; done; exit $status"
     sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_docs.bash_completion
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh bash ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/completion-check)
-add_test(NAME cli_docs.zsh_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh zsh ${PROJECT_SOURCE_DIR})
-add_test(NAME cli_docs.fish_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_completions.sh fish ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_completions.sh bash ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/completion-check)
+add_test(NAME cli_docs.zsh_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_completions.sh zsh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_docs.fish_syntax COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_completions.sh fish ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_docs.zsh_syntax cli_docs.fish_syntax PROPERTIES SKIP_RETURN_CODE 77)
 
 # What `make install` puts in place, used from outside the build: a DESTDIR install with prefix
@@ -177,3 +145,12 @@ add_test(NAME batch.parallel_recipe
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/parallel_recipe.sh $<TARGET_FILE:md2tool> ${PROJECT_SOURCE_DIR}/../shared/corpus
           ${CMAKE_BINARY_DIR}/parallel-recipe)
 set_tests_properties(batch.parallel_recipe PROPERTIES SKIP_REGULAR_EXPRESSION "^SKIP:")
+
+# The layout of docs/architecture.md's table: every quoted include of lib/, tools/, tests/,
+# bench/ and fuzz/ points down or sideways, every source folder has a row, no folder is over 16
+# files (cmake/check_layout.cmake; make format-check runs it too, before anything is built).
+# Its own test gives it small trees that break each rule and expects each to fail.
+add_test(NAME layout.includes
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layout.cmake)
+add_test(NAME layout.check_fails_when_it_should
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layout-check)

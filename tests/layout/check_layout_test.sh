@@ -13,9 +13,10 @@ check="$repo/cmake/check_layout.cmake"
 mkdir -p "$scratch"
 failures=0
 
-# The clean table: lib/src/core/format/ at the bottom, then base/, cli/ on base/,
-# and the tool's own folder (main.cpp) on top.
+# The clean table: lib/src/core/format/ at the bottom, the imageio module, then
+# base/, cli/ on base/, and the tool's own folder (main.cpp) on top.
 clean_table='| `lib/src/core/format/` | reads | `lib/include/md2/core.hpp` |
+| `tools/imageio/` | the module | nothing |
 | `tools/md2tool/base/` | context, io | `lib/include/md2/` |
 | `tools/md2tool/cli/` | the command line | `lib/include/md2/`, `tools/md2tool/base/` |
 | `tools/md2tool/` | main | `lib/include/md2/`, `tools/md2tool/base/`, `tools/md2tool/cli/`, `tools/imageio/` |'

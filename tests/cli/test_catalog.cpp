@@ -1,0 +1,265 @@
+// md2tool catalog: escaping and file names (hostile names stay text and stay inside the site),
+// the incremental re-run, and output that does not depend on -j. The browser checks are
+// tests/clients/catalog_check.mjs (ctest clients.chromium.catalog). The tests that draw are
+// RenderCatalog.*: Mesa's llvmpipe leaks at exit, so the sanitizer run checks them without
+// leak checking, as the other Render* tests.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "catalog/catalog_html.hpp"
+#include "catalog/catalog_manifest.hpp"
+#include "support/helpers.hpp"
+
+using namespace md2test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A model whose skin and frame names try to be markup and paths.
+Bytes hostile_model() {
+  md2::Model m = md2::make_sample().model;
+  m.skins = {"../../<script>alert(1)</script>\"'.pcx"};
+  m.frames[0].name = "<script>'\"../x";
+  return md2::encode(m);
+}
+
+// The sample, the sample player, a broken MD2 and a PAK holding the hostile model.
+std::vector<std::string> make_inputs(const fs::path& dir) {
+  fs::create_directories(dir / "s");
+  write_sample(dir / "s");
+  std::ofstream(dir / "s" / "sample.txt") << "Author: <b>Someone</b> & co.\n";
+  EXPECT_EQ(run_cli({"make-sample", "--player", "-q", "-o", (dir / "p").string()}).code, 0);
+  Bytes broken = sample_bytes();
+  broken.resize(100);
+  write_bytes(dir / "broken.md2", broken);
+  write_bytes(dir / "mod.pak", make_pak({{"models/<i>x'/tris.md2", hostile_model()}}));
+  return {(dir / "s" / "sample.md2").string(), (dir / "p" / "players" / "robot").string(),
+          (dir / "broken.md2").string(), (dir / "mod.pak").string()};
+}
+
+CliResult catalog(const std::vector<std::string>& inputs, const fs::path& site, const std::string& jobs = "2") {
+  std::vector<std::string> args = {"catalog", "-o", site.string(), "-j", jobs};
+  args.insert(args.end(), inputs.begin(), inputs.end());
+  return run_cli(args);
+}
+
+std::map<std::string, fs::file_time_type> mtimes(const fs::path& site) {
+  std::map<std::string, fs::file_time_type> t;
+  for (const std::string& f : file_tree(site)) t[f] = fs::last_write_time(site / f);
+  return t;
+}
+
+std::string page_of(const fs::path& site, const std::string& part) {
+  for (const std::string& f : file_tree(site))
+    if (f.ends_with(".html") && f.find(part) != std::string::npos) return read_text(site / f);
+  ADD_FAILURE() << "no page for " << part;
+  return {};
+}
+
+}  // namespace
+
+TEST(CatalogHtml, EscapesMarkupQuotesAndBadBytes) {
+  EXPECT_EQ(md2tool::html_escape("<script>a&b</script>\"'"), "&lt;script&gt;a&amp;b&lt;/script&gt;&quot;&#39;");
+  EXPECT_EQ(md2tool::html_escape("caf\xc3\xa9\ttab\nline"), "caf\xc3\xa9\ttab\nline");
+  EXPECT_EQ(md2tool::html_escape(std::string("a\xff"
+                                             "b\x01"
+                                             "c\xc0\x80",
+                                             7)),
+            "a\xef\xbf\xbd"
+            "b\xef\xbf\xbd"
+            "c\xef\xbf\xbd\xef\xbf\xbd");
+}
+
+TEST(CatalogHtml, SiteNamesAreSafeAndDistinct) {
+  for (const std::string& name :
+       std::vector<std::string>{"../../etc/passwd", "..", ".", "", "a/b", "a_b", "<script>", std::string(300, 'x')}) {
+    const std::string s = md2tool::site_name(name);
+    EXPECT_FALSE(s.empty());
+    EXPECT_NE(s[0], '.') << s;
+    EXPECT_LE(s.size(), 70u) << s;
+    EXPECT_TRUE(md2tool::model_file_name("m/" + s + ".html")) << s;
+  }
+  EXPECT_NE(md2tool::site_name("a/b"), md2tool::site_name("a_b"));  // they sanitise alike; the hash parts them
+  EXPECT_EQ(md2tool::site_name("a/b"), md2tool::site_name("a/b"));
+  EXPECT_FALSE(md2tool::model_file_name("m/../x"));
+  EXPECT_FALSE(md2tool::model_file_name("../x"));
+  EXPECT_FALSE(md2tool::model_file_name("m/.hidden"));
+  EXPECT_EQ(md2tool::url_path("m/a b\"<.png"), "m/a%20b%22%3C.png");
+}
+
+TEST(RenderCatalog, HostileNamesStayTextAndInsideTheSite) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  const auto before = file_tree(dir);
+  const CliResult r = catalog(inputs, dir / "site");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Everything new is below site/, and only where catalog puts files.
+  for (const std::string& f : file_tree(dir))
+    if (std::find(before.begin(), before.end(), f) == before.end()) {
+      EXPECT_TRUE(f.starts_with("site/")) << f;
+      const std::string rel = f.substr(5);
+      EXPECT_TRUE(md2tool::model_file_name(rel) || !rel.starts_with("m/")) << f;
+    }
+  const std::string page = page_of(dir / "site", "tris.md2");  // the PAK's entry
+  EXPECT_EQ(page.find("<script>alert"), std::string::npos);
+  EXPECT_EQ(page.find("<script>'"), std::string::npos);
+  EXPECT_NE(page.find("&lt;script&gt;alert(1)&lt;/script&gt;&quot;&#39;.pcx"), std::string::npos);
+  EXPECT_NE(page.find("&lt;script&gt;&#39;&quot;../x"), std::string::npos);
+  EXPECT_NE(page.find("mod.pak:models/&lt;i&gt;x&#39;/tris.md2"), std::string::npos);
+  const std::string index = read_text(dir / "site" / "index.html");
+  EXPECT_EQ(index.find("<i>"), std::string::npos);
+  // The only script elements are the site's own.
+  for (const std::string& f : file_tree(dir / "site"))
+    if (f.ends_with(".html")) {
+      const std::string t = read_text(dir / "site" / f);
+      std::size_t n = 0;
+      for (std::size_t at = t.find("<script"); at != std::string::npos; at = t.find("<script", at + 1)) ++n;
+      EXPECT_EQ(n, 1u) << f;
+    }
+}
+
+TEST(RenderCatalog, BrokenModelHasItsRowAndReadmeIsShown) {
+  const fs::path dir = temp_dir();
+  const CliResult r = catalog(make_inputs(dir), dir / "site");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string index = read_text(dir / "site" / "index.html");
+  std::size_t rows = 0;
+  for (std::size_t at = index.find("<tr data-severity"); at != std::string::npos;
+       at = index.find("<tr data-severity", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 4u);
+  EXPECT_NE(index.find("<tr data-severity=\"error\" data-codes=\"MD2_SECTION_OUT_OF_BOUNDS"), std::string::npos)
+      << index;
+  const std::string broken = page_of(dir / "site", "broken");
+  EXPECT_NE(broken.find("id=\"error\""), std::string::npos);
+  EXPECT_NE(broken.find("MD2_SECTION_OUT_OF_BOUNDS"), std::string::npos);
+  // The diagnostics table's explanation (the text docs/diagnostics.md is made from).
+  const md2::CodeInfo& info = md2::code_info(md2::Code::MD2_SECTION_OUT_OF_BOUNDS);
+  EXPECT_NE(broken.find(md2tool::html_escape(info.repair)), std::string::npos);
+  const std::string sample = page_of(dir / "site", "sample.md2");
+  EXPECT_NE(sample.find("<pre>Author: &lt;b&gt;Someone&lt;/b&gt; &amp; co.\n</pre>"), std::string::npos);
+  const std::string player = page_of(dir / "site", "robot");
+  EXPECT_NE(player.find("_variants.png"), std::string::npos);
+  EXPECT_NE(player.find(".gif"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "site" / "catalog.json"));
+}
+
+TEST(RenderCatalog, RerunRewritesOnlyWhatChanged) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  ASSERT_EQ(catalog(inputs, dir / "site").code, 0);
+  const auto first = mtimes(dir / "site");
+  const CliResult again = catalog(inputs, dir / "site");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("0 drawn, 0 files written"), std::string::npos) << again.err;
+  EXPECT_EQ(mtimes(dir / "site"), first);
+  // One source changes: its outputs and page, the index and the manifest are rewritten.
+  md2::Model m = md2::make_sample().model;
+  m.frames[0].name = "changed";
+  write_bytes(dir / "s" / "sample.md2", md2::encode(m));
+  const CliResult third = catalog(inputs, dir / "site");
+  ASSERT_EQ(third.code, 0) << third.err;
+  EXPECT_NE(third.err.find(" 1 drawn, "), std::string::npos) << third.err;
+  const auto now = mtimes(dir / "site");
+  std::vector<std::string> changed;
+  for (const auto& [f, t] : now)
+    if (first.at(f) != t) changed.push_back(f);
+  for (const std::string& f : changed)
+    EXPECT_TRUE(f.find("sample.md2") != std::string::npos || f == "index.html" || f == "catalog.json") << f;
+  EXPECT_NE(std::find_if(
+                changed.begin(), changed.end(),
+                [](const std::string& f) { return f.find("sample.md2") != std::string::npos && f.ends_with(".html"); }),
+            changed.end());
+  // A source that is gone takes its files with it.
+  const CliResult fewer = catalog({inputs[0], inputs[1], inputs[2]}, dir / "site");
+  ASSERT_EQ(fewer.code, 0) << fewer.err;
+  const std::string gone = md2tool::site_name(inputs[3] + ":models/<i>x'/tris.md2");
+  std::size_t had = 0;
+  for (const auto& [f, t] : now) had += f.find(gone) != std::string::npos;
+  EXPECT_EQ(had, 4u);  // its page, still, animation and .glb
+  for (const std::string& f : file_tree(dir / "site")) EXPECT_EQ(f.find(gone), std::string::npos) << f;
+  EXPECT_EQ(file_tree(dir / "site").size(), now.size() - had);
+}
+
+TEST(RenderCatalog, SameBytesWhateverTheJobs) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  ASSERT_EQ(catalog(inputs, dir / "one", "1").code, 0);
+  ASSERT_EQ(catalog(inputs, dir / "two", "2").code, 0);
+  const auto files = file_tree(dir / "one");
+  ASSERT_EQ(files, file_tree(dir / "two"));
+  EXPECT_GE(files.size(), 14u);
+  for (const std::string& f : files) EXPECT_EQ(read_bytes(dir / "one" / f), read_bytes(dir / "two" / f)) << f;
+}
+
+namespace {
+
+// A folder shaped like the three npm package, holding what the 3D view copies: stand-ins
+// whose text must reach the site escaped (quotes, a closing script tag, a byte that is not UTF-8).
+fs::path fake_three(const fs::path& dir) {
+  for (const char* f : {"build/three.core.js", "build/three.module.js", "examples/jsm/utils/BufferGeometryUtils.js",
+                        "examples/jsm/utils/SkeletonUtils.js", "examples/jsm/loaders/GLTFLoader.js"}) {
+    fs::create_directories((dir / f).parent_path());
+    std::ofstream(dir / f) << "export const s = \"</script>'\\n\xff\";\n";
+  }
+  return dir;
+}
+
+}  // namespace
+
+TEST(Catalog, ViewerRefusesAFolderWithoutThreeAndWritesNothing) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  fs::create_directories(dir / "empty");
+  fake_three(dir / "partial");
+  fs::remove(dir / "partial" / "examples/jsm/loaders/GLTFLoader.js");
+  for (const fs::path& bad : {dir / "empty", dir / "partial", dir / "missing"}) {
+    std::vector<std::string> args = {"catalog", "-o", (dir / "site").string(), "--viewer", bad.string()};
+    args.insert(args.end(), inputs.begin(), inputs.end());
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("error[CATALOG_VIEWER_MISSING]"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "site")) << bad;
+  }
+}
+
+TEST(RenderCatalog, ViewerFilesLandInsideTheSiteOnly) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> inputs = make_inputs(dir);
+  const fs::path three = fake_three(dir / "three");
+  const auto before = file_tree(dir);
+  std::vector<std::string> args = {"catalog", "-o", (dir / "site").string(), "--viewer", three.string()};
+  args.insert(args.end(), inputs.begin(), inputs.end());
+  const CliResult r = run_cli(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::size_t viewer = 0, glb_js = 0;
+  for (const std::string& f : file_tree(dir)) {
+    if (std::find(before.begin(), before.end(), f) != before.end()) continue;
+    EXPECT_TRUE(f.starts_with("site/")) << f;
+    viewer += f.starts_with("site/viewer/");
+    glb_js += f.ends_with(".glb.js");
+    if (f.starts_with("site/m/")) {
+      EXPECT_TRUE(md2tool::model_file_name(f.substr(5))) << f;
+    }
+  }
+  EXPECT_EQ(viewer, 6u);  // five files of three, viewer.js
+  EXPECT_EQ(glb_js, 3u);  // the models that convert: not the broken one
+  const std::string core = read_text(dir / "site" / "viewer" / "three.core.js.js");
+  EXPECT_NE(core.find("md2Sources[\"build/three.core.js\"] = \"export const s = \\\"</script>'\\\\n\\ufffd\\\";\\n\";"),
+            std::string::npos)
+      << core;
+  const std::string player = page_of(dir / "site", "robot");
+  EXPECT_NE(player.find("<canvas"), std::string::npos);
+  EXPECT_NE(player.find("<script src=\"../viewer/GLTFLoader.js.js\"></script>"), std::string::npos);
+  EXPECT_NE(player.find(".glb.js\"></script>"), std::string::npos);
+  EXPECT_EQ(page_of(dir / "site", "broken").find("<canvas"), std::string::npos);
+  // Unchanged: nothing rewritten. Without --viewer: the view's files go, the pages lose it.
+  const CliResult again = run_cli(args);
+  EXPECT_NE(again.err.find("0 drawn, 0 files written"), std::string::npos) << again.err;
+  ASSERT_EQ(catalog(inputs, dir / "site").code, 0);
+  EXPECT_FALSE(fs::exists(dir / "site" / "viewer"));
+  for (const std::string& f : file_tree(dir / "site")) EXPECT_FALSE(f.ends_with(".glb.js")) << f;
+  EXPECT_EQ(page_of(dir / "site", "robot").find("<canvas"), std::string::npos);
+}
