@@ -59,8 +59,8 @@ TEST(Convert, OutDirForSeveralInputs) {
   const auto dir = temp_dir();
   write_sample(dir);
   fs::copy_file(dir / "sample.md2", dir / "second.md2");
-  const Result r =
-      run_md2tool({"convert", (dir / "sample.md2").string(), (dir / "second.md2").string(), "--out-dir", (dir / "o").string()});
+  const Result r = run_md2tool(
+      {"convert", (dir / "sample.md2").string(), (dir / "second.md2").string(), "--out-dir", (dir / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(files_in(dir / "o"), (std::vector<std::string>{"sample.glb", "second.glb"}));
 }
@@ -78,8 +78,8 @@ TEST(Convert, SkinFoundUnderGameDirAndByOtherExtension) {
   md2::IndexedImage blue = s.skin;
   blue.palette[1] = {20, 20, 230};
   write_bytes(dir / "model" / "BLUE.PNG", md2::encode_png(md2::to_rgba(blue)));
-  const Result r = run_md2tool({"convert", (dir / "model" / "tris.md2").string(), "--game-dir", (dir / "game").string(), "-o",
-                        (dir / "t.glb").string()});
+  const Result r = run_md2tool({"convert", (dir / "model" / "tris.md2").string(), "--game-dir", (dir / "game").string(),
+                                "-o", (dir / "t.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const Gltf g = Gltf::from_glb(read_bytes(dir / "t.glb"));
@@ -148,8 +148,8 @@ TEST(Convert, SkinFlagOverrides) {
   const auto dir = temp_dir();
   write_sample(dir);
   write_bytes(dir / "other.png", md2::encode_png(md2::to_rgba(md2::make_sample().skin)));
-  const Result r = run_md2tool({"convert", (dir / "sample.md2").string(), "--skin", (dir / "other.png").string(), "--skin",
-                        (dir / "skin.pcx").string(), "-o", (dir / "a.glb").string()});
+  const Result r = run_md2tool({"convert", (dir / "sample.md2").string(), "--skin", (dir / "other.png").string(),
+                                "--skin", (dir / "skin.pcx").string(), "-o", (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "a.glb"));
   EXPECT_EQ(g.j["materials"][0]["name"], "other");
@@ -161,7 +161,7 @@ TEST(Convert, ClipsFile) {
   write_sample(dir);
   std::ofstream(dir / "clips.txt") << "# name first last [fps] [loop|once]\nidle 0 3 5\nfall 14 18 once\n";
   Result r = run_md2tool({"convert", (dir / "sample.md2").string(), "--clips", (dir / "clips.txt").string(), "-o",
-                  (dir / "a.glb").string()});
+                          (dir / "a.glb").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const Gltf g = Gltf::from_glb(read_bytes(dir / "a.glb"));
   ASSERT_EQ(g.j["animations"].size(), 2u);
@@ -173,12 +173,12 @@ TEST(Convert, ClipsFile) {
 
   std::ofstream(dir / "bad.txt") << "idle 0 3\nwalk 5\n";
   r = run_md2tool({"convert", (dir / "sample.md2").string(), "--clips", (dir / "bad.txt").string(), "-o",
-           (dir / "b.glb").string()});
+                   (dir / "b.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitBadInput);
   EXPECT_NE(r.err.find("bad.txt:@9: error[CLIPS_SYNTAX]: line 2"), std::string::npos) << r.err;
   std::ofstream(dir / "range.txt") << "idle 0 30\n";
   r = run_md2tool({"convert", (dir / "sample.md2").string(), "--clips", (dir / "range.txt").string(), "-o",
-           (dir / "b.glb").string()});
+                   (dir / "b.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitBadInput);
   EXPECT_NE(r.err.find("error[CLIPS_RANGE]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "b.glb"));
@@ -198,7 +198,8 @@ TEST(Convert, BadInputWritesNothing) {
 TEST(Convert, UnwritableOutputExitsFourAndLeavesNothing) {
   const auto dir = temp_dir();
   write_sample(dir);
-  const Result r = run_md2tool({"convert", (dir / "sample.md2").string(), "-o", (dir / "no" / "such" / "x.glb").string()});
+  const Result r =
+      run_md2tool({"convert", (dir / "sample.md2").string(), "-o", (dir / "no" / "such" / "x.glb").string()});
   EXPECT_EQ(r.code, md2tool::kExitCannotWrite);
   EXPECT_NE(r.err.find("error[IO_WRITE]"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "no"));
@@ -213,7 +214,8 @@ TEST(Convert, UsageErrors) {
   EXPECT_EQ(run_md2tool({"convert", in, "--fps", "0", "-o", (dir / "x.glb").string()}).code, md2tool::kExitUsage);
   EXPECT_EQ(run_md2tool({"convert", in, "--interpolation", "cubic"}).code, md2tool::kExitUsage);
   EXPECT_EQ(run_md2tool({"convert", in, "--clips", "nonsense"}).code, md2tool::kExitUsage);
-  EXPECT_EQ(run_md2tool({"convert", in, "--base-frame", "99", "-o", (dir / "x.glb").string()}).code, md2tool::kExitUsage);
+  EXPECT_EQ(run_md2tool({"convert", in, "--base-frame", "99", "-o", (dir / "x.glb").string()}).code,
+            md2tool::kExitUsage);
   EXPECT_FALSE(fs::exists(dir / "x.glb"));
 }
 
