@@ -1,7 +1,7 @@
 # The library in four parts, each its own object library that sees only its own dependencies
 # (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate), glTF (+ tinygltf,
 # nlohmann/json, meshoptimizer, Draco), render (+ EGL through libepoxy, which loads libEGL only
-# when used). tinygltf is compiled into gltf/gltf.cpp alone.
+# when used). tinygltf is compiled into gltf/writer/gltf.cpp alone.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)

@@ -70,7 +70,7 @@ set(MD2_PLAYER_SPECS ${MD2_CLIENT_OUT}/player/robot.glb:3 ${MD2_CLIENT_OUT}/play
 add_test(NAME clients.threejs.player COMMAND node ${MD2_CLIENTS}/three_player_check.mjs ${MD2_NODE_MODULES}
   ${MD2_PLAYER_SPECS} ${MD2_CLIENT_OUT}/player/robot_meshopt.glb:3 ${MD2_CLIENT_OUT}/player/robot_flipbook.glb:3)
 add_test(NAME clients.blender.player
-  COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_player_check.py -- ${MD2_PLAYER_SPECS})
+  COMMAND blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender/blender_player_check.py -- ${MD2_PLAYER_SPECS})
 # Vertex animation textures: the static meshes validate, three.js and Blender import them (no
 # targets, no clips, the skin), and three.js plays their EXR the way docs/vat.md's shader does.
 set(MD2_VAT_SPECS ${MD2_CLIENT_OUT}/vat/sample.glb:0:0:1 ${MD2_CLIENT_OUT}/vat/sample_offset.glb:0:0:1
@@ -90,14 +90,14 @@ add_test(NAME clients.validator.corpus_meshopt COMMAND node ${MD2_CLIENTS}/valid
 add_test(NAME clients.threejs COMMAND node ${MD2_CLIENTS}/three_check.mjs ${MD2_NODE_MODULES} ${MD2_SAMPLE_SPECS} ${MD2_MESHOPT_SPECS}
   ${MD2_VAT_SPECS})
 # Blender's importer decodes Draco through libextern_draco.so, which Debian's Blender lacks:
-# the test builds one on Debian's libdraco (tests/clients/blender_draco) and points Blender at it.
-add_library(extern_draco SHARED clients/blender_draco/extern_draco.cpp)
+# the test builds one on Debian's libdraco (tests/clients/blender/draco) and points Blender at it.
+add_library(extern_draco SHARED clients/blender/draco/extern_draco.cpp)
 target_link_libraries(extern_draco PRIVATE draco::draco)
 set_target_properties(extern_draco PROPERTIES OUTPUT_NAME extern_draco)
 target_compile_options(extern_draco PRIVATE -w)
 add_test(NAME clients.blender
   COMMAND ${CMAKE_COMMAND} -E env BLENDER_EXTERN_DRACO_LIBRARY_PATH=$<TARGET_FILE:extern_draco>
-          blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender_check.py --
+          blender -b --factory-startup --python-exit-code 1 -P ${MD2_CLIENTS}/blender/blender_check.py --
           ${MD2_SAMPLE_SPECS} ${MD2_CLIENT_OUT}/sample/sample_draco.glb:0:0:1 ${MD2_VAT_SPECS})
 set_tests_properties(clients.validator.sample clients.validator.corpus clients.validator.corpus_meshopt clients.threejs
   clients.blender clients.validator.player clients.threejs.player clients.blender.player clients.validator.vat
@@ -107,11 +107,11 @@ set_tests_properties(clients.validator.sample clients.validator.corpus clients.v
 # (silhouette IoU >= 0.98). Self-contained (no fixture); it runs after make_outputs, which
 # empties client-out. Skipped (77) without OpenGL.
 add_test(NAME clients.blender.md2
-  COMMAND bash ${MD2_CLIENTS}/blender_md2_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_md2)
+  COMMAND bash ${MD2_CLIENTS}/blender/blender_md2_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_md2)
 set_tests_properties(clients.blender.md2 PROPERTIES SKIP_RETURN_CODE 77 DEPENDS clients.make_outputs)
 # Fitting to the engines: Blender's skinned column over every limit, its frames against Blender's.
 add_test(NAME clients.blender.fit
-  COMMAND bash ${MD2_CLIENTS}/blender_fit_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_fit)
+  COMMAND bash ${MD2_CLIENTS}/blender/blender_fit_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_fit)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

@@ -43,11 +43,11 @@ include(GNUInstallDirs)
 install(TARGETS md2tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tool)
 
 # Man pages and shell completions generated from the App that run() parses (cli/clidocs.hpp);
-# `make docs` writes them and tests/test_cli_docs.cpp fails when the committed ones are stale.
+# `make docs` writes them and tests/cli/test_cli_docs.cpp fails when the committed ones are stale.
 add_executable(md2-gen-cli-docs gen_cli_docs.cpp)
 target_link_libraries(md2-gen-cli-docs PRIVATE md2cli)
 # The docs' pictures (docs/images/images.txt), drawn by md2tool itself (cli/doc_images.cpp);
-# tests/test_doc_images.cpp fails when the committed ones are stale.
+# tests/render/test_doc_images.cpp fails when the committed ones are stale.
 add_executable(md2-gen-doc-images gen_doc_images.cpp)
 target_link_libraries(md2-gen-doc-images PRIVATE md2cli)
 add_dependencies(md2-gen-doc-images md2tool-oiio)

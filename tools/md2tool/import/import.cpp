@@ -211,7 +211,7 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
   const bool joined = join_parts(o, input, io, src, ctx);
   if (ctx.stats) ctx.stats->bytes_in += src.bytes_in;
   if (!joined) return kExitBadInput;
-  // The one palette resolver the MD2 direction uses (resolve.cpp): --palette, then the game
+  // The one palette resolver the MD2 direction uses (resolve/skin_images.cpp): --palette, then the game
   // folder's colormap.pcx, in its PAKs too.
   const GameDir game = o.game_dir.empty() ? GameDir{} : find_game_dir(input, md2::Model{}, o.game_dir, ctx);
   const std::optional<md2::Palette> palette =

@@ -33,7 +33,7 @@ struct ConvertOptions {
   bool all_frames = false;  // OBJ: every keyframe, unbaked
   std::string palette;      // --palette FILE
   WeaponArgs weapon;        // player folders: --no-weapon, --weapon NAME
-  // The reverse direction: glTF (.glb, .gltf) or OBJ sequence inputs -> MD2 (cmd_import.cpp).
+  // The reverse direction: glTF (.glb, .gltf) or OBJ sequence inputs -> MD2 (import/import.cpp).
   std::string sample = "fps";  // fps: at --fps; keys: at each animation's keyframes
   std::string mesh;            // --mesh NAME: only that mesh (or node)
   std::string skin_format;     // pcx, png, tga; empty: --skin-path's extension, else pcx

@@ -17,7 +17,7 @@ void cell(std::string& s, std::string_view text) {
 }  // namespace
 
 std::string engine_rules_markdown() {
-  std::string s = "<!-- Generated from lib/src/engine_*.cpp by `make docs`; do not edit by hand. -->\n";
+  std::string s = "<!-- Generated from lib/src/core/engines/engine_*.cpp by `make docs`; do not edit by hand. -->\n";
   for (const EngineTableInfo& t : engine_tables()) {
     s += "\n### ";
     s += t.engine;

@@ -3,7 +3,7 @@
 // frame), and the tree (a std::map per object, then its dump) was about a sixth of a convert's
 // instructions. The text is what tinygltf's SerializeGltfAccessor / SerializeGltfBufferView
 // and nlohmann's compact dump would give, key for key and digit for digit (sorted keys,
-// nlohmann's own shortest float digits); tests/test_gltf.cpp compares them byte for byte.
+// nlohmann's own shortest float digits); tests/gltf/test_gltf.cpp compares them byte for byte.
 #include <charconv>
 #include <cmath>
 

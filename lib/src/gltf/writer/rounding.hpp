@@ -1,6 +1,6 @@
 // The glTF writer's rounding to quantised integers: std::lround's results, clamped, inline and
 // without lround's libm call (a fifth of a meshopt convert's instructions went to it).
-// tests/test_gltf.cpp holds them to lround over halves, edges and NaN.
+// tests/gltf/test_gltf.cpp holds them to lround over halves, edges and NaN.
 #pragma once
 
 #include <cstdint>
