@@ -1,7 +1,7 @@
 # md2_check_core_includes(FILE...): fails configuration when a core file includes anything but
 # the standard library, GLM, the core's public headers (md2/core.hpp, md2/content.hpp) or the
 # core's own headers: one of its folder by name, or one of another core folder from lib/src
-# ("core/format/reader.hpp"). Which core folder may include which is the layout check's
+# ("core/common/reader.hpp"). Which core folder may include which is the layout check's
 # (cmake/check_layout.cmake). The core is libmd2-core, which links GLM alone
 # (docs/architecture.md).
 function(md2_check_core_includes)

@@ -1,7 +1,8 @@
-# The library in four parts, each its own object library that sees only its own dependencies
-# (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate), glTF (+ tinygltf,
-# nlohmann/json, meshoptimizer, Draco), render (+ EGL through libepoxy, which loads libEGL only
-# when used). tinygltf is compiled into gltf/writer/gltf.cpp alone.
+# The library in four parts, each of object libraries that see only their own dependencies
+# (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate), glTF in three
+# (common, writer, reader: + tinygltf, nlohmann/json, meshoptimizer, Draco), render (+ EGL through
+# libepoxy, which loads libEGL only when used). tinygltf is compiled into gltf/common/tinygltf.cpp
+# alone.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -9,8 +10,8 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(PNG REQUIRED)
 
 # Each part's folders (docs/architecture.md's layout table). Quoted includes name a header of
-# another folder from src/ ("core/format/reader.hpp"); a header in the same folder by its name.
-file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*/*.cpp)
+# another folder from src/ ("core/common/reader.hpp"); a header in the same folder by its name.
+file(GLOB MD2_CORE_SOURCES CONFIGURE_DEPENDS src/core/*/*.cpp)  # for the include check
 file(GLOB MD2_CORE_HEADERS CONFIGURE_DEPENDS src/core/*/*.hpp)
 file(GLOB MD2_IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.cpp)
 file(GLOB MD2_GLTF_COMMON_SOURCES CONFIGURE_DEPENDS src/gltf/common/*.cpp)
@@ -25,9 +26,30 @@ include(${PROJECT_SOURCE_DIR}/cmake/check_core_includes.cmake)
 md2_check_core_includes(${CMAKE_CURRENT_SOURCE_DIR}/include/md2/core.hpp ${CMAKE_CURRENT_SOURCE_DIR}/include/md2/content.hpp
   ${MD2_CORE_SOURCES} ${MD2_CORE_HEADERS})
 
-add_library(md2_core_objects OBJECT ${MD2_CORE_SOURCES})
-target_include_directories(md2_core_objects PUBLIC include PRIVATE src)
-target_link_libraries(md2_core_objects PUBLIC glm::glm)
+# The core's folders, bottom to top as the layout table orders them, each its own object library.
+# For each folder a shared library of it and the folders below it links with --no-undefined
+# (md2_core_layer_<folder>, built with the rest), so a call from a folder into one above it, which
+# no include check can see (the core's functions are all declared in md2/core.hpp), fails the
+# build.
+set(MD2_CORE_FOLDERS common engines format content frames interchange)
+foreach(source ${MD2_CORE_SOURCES})
+  get_filename_component(dir ${source} DIRECTORY)
+  get_filename_component(folder ${dir} NAME)
+  if(NOT folder IN_LIST MD2_CORE_FOLDERS)
+    message(FATAL_ERROR "${source}: lib/src/core/${folder}/ is not in MD2_CORE_FOLDERS (lib/CMakeLists.txt)")
+  endif()
+endforeach()
+set(MD2_CORE_OBJECTS)
+foreach(folder ${MD2_CORE_FOLDERS})
+  file(GLOB sources CONFIGURE_DEPENDS src/core/${folder}/*.cpp)
+  add_library(md2_core_${folder}_objects OBJECT ${sources})
+  target_include_directories(md2_core_${folder}_objects PUBLIC include PRIVATE src)
+  target_link_libraries(md2_core_${folder}_objects PUBLIC glm::glm)
+  set_target_properties(md2_core_${folder}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  list(APPEND MD2_CORE_OBJECTS $<TARGET_OBJECTS:md2_core_${folder}_objects>)
+  add_library(md2_core_layer_${folder} SHARED ${MD2_CORE_OBJECTS})
+  target_link_options(md2_core_layer_${folder} PRIVATE -Wl,--no-undefined)
+endforeach()
 
 add_library(md2_image_objects OBJECT ${MD2_IMAGE_SOURCES})
 target_include_directories(md2_image_objects PUBLIC include PRIVATE src)
@@ -35,8 +57,7 @@ target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB P
 
 # The glTF part in three folders, each its own object library: common (tinygltf's one
 # configuration and implementation, the GLB container, Draco, the helper threads), the writer,
-# and the reader with the fitting. The writer and the reader never include each other; the
-# writer's gltf.cpp compiles tinygltf for both.
+# and the reader with the fitting. The writer and the reader never include or call each other.
 add_library(md2_gltf_common_objects OBJECT ${MD2_GLTF_COMMON_SOURCES})
 target_link_libraries(md2_gltf_common_objects PRIVATE nlohmann_json::nlohmann_json draco::draco)
 add_library(md2_gltf_writer_objects OBJECT ${MD2_GLTF_WRITER_SOURCES})
@@ -59,9 +80,9 @@ add_library(md2_render_objects OBJECT ${MD2_RENDER_SOURCES})
 target_include_directories(md2_render_objects PUBLIC include PRIVATE src)
 target_link_libraries(md2_render_objects PUBLIC glm::glm PRIVATE PkgConfig::EPOXY)
 
-set(MD2_PARTS md2_core_objects md2_image_objects md2_gltf_common_objects md2_gltf_writer_objects
+set(MD2_PARTS md2_image_objects md2_gltf_common_objects md2_gltf_writer_objects
   md2_gltf_reader_objects md2_render_objects)
-set(MD2_OBJECTS)
+set(MD2_OBJECTS ${MD2_CORE_OBJECTS})
 foreach(part ${MD2_PARTS})
   set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   list(APPEND MD2_OBJECTS $<TARGET_OBJECTS:${part}>)
@@ -75,8 +96,8 @@ include(GNUInstallDirs)
 # md2tool::md2_core_static / md2tool::md2_core) the core alone, linking GLM alone.
 add_library(md2core STATIC ${MD2_OBJECTS})
 add_library(md2_shared SHARED ${MD2_OBJECTS})
-add_library(md2_core_static STATIC $<TARGET_OBJECTS:md2_core_objects>)
-add_library(md2_core_shared SHARED $<TARGET_OBJECTS:md2_core_objects>)
+add_library(md2_core_static STATIC ${MD2_CORE_OBJECTS})
+add_library(md2_core_shared SHARED ${MD2_CORE_OBJECTS})
 foreach(target md2core md2_shared md2_core_static md2_core_shared)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

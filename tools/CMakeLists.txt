@@ -1,6 +1,9 @@
 # The command line: everything that touches files, flags, stdout/stderr and exit codes, in
 # folders by stage (docs/architecture.md's layout table), each its own static library that links
-# only the folders below it, so a call upward does not link. Quoted includes name a header of
+# only the folders below it. The linker reads them once, top to bottom (cli, commands, catalog,
+# preview, import, outputs, resolve, inputs, base), so a call from one into a library before it
+# in that order does not link; siblings (preview and import) are kept apart by the include check
+# alone. Quoted includes name a header of
 # another folder from tools/md2tool ("base/io.hpp"), one of the same folder by its name.
 # md2cli is the whole command line (run()), for md2tool's main(), the tests and the generators.
 find_package(Threads REQUIRED)
@@ -19,7 +22,8 @@ endforeach()
 # options/: plain structs with their defaults, headers only.
 add_library(md2tool_options INTERFACE)
 target_include_directories(md2tool_base PUBLIC md2tool)
-target_link_libraries(md2tool_base PUBLIC md2core md2tool_options PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# nlohmann/json is public: base/verdicts.hpp includes it.
+target_link_libraries(md2tool_base PUBLIC md2core md2tool_options nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 target_link_libraries(md2tool_inputs PUBLIC md2tool_base Threads::Threads PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(md2tool_resolve PUBLIC md2tool_inputs PRIVATE CLI11::CLI11)
 target_link_libraries(md2tool_outputs PUBLIC md2tool_resolve)

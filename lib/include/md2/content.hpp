@@ -3,7 +3,8 @@
 // image is a skin and which a picture, and how a game folder and its PAKs resolve a name. Each is
 // a pure function of names, sizes and parsed archives: the caller lists the folder, opens the
 // files and archives (md2tool does, inside the roots it allows) and asks these which to use.
-// Implemented in lib/src/core/content/ (std only); part of libmd2-core.
+// Implemented in lib/src/core/content/ (the standard library, and md2/core.hpp for PakIndex and
+// unsafe_path_reason); part of libmd2-core.
 #pragma once
 
 #include <array>
@@ -60,7 +61,7 @@ struct PlayerFiles {
   std::vector<uint32_t> skins;          // every skin image but icons and weapon skins; one per stem
   std::vector<uint32_t> icons;          // *_i images
   std::optional<uint32_t> weapon_skin;  // weapon.* (the best by image_rank)
-  std::vector<uint32_t> vwep_skins;     // images named like a VWep (w_railgun.pcx)
+  std::vector<uint32_t> vwep_skins;     // images named like a VWep or attachment (w_railgun.pcx)
   std::vector<uint32_t> left_out;       // other formats (and letter cases) of a skin's stem
 };
 // The player folder a body belongs to, from the names of the regular files directly in its
@@ -130,8 +131,9 @@ bool is_pak_name(std::string_view filename);
 // fall where their bytes put them (q2pro sorts them by number, ignoring case). Indexes `filenames`.
 std::vector<uint32_t> pak_search_order(std::span<const std::string> filenames);
 // A game path in the archives, searched in the order given (pak_search_order's): the first that
-// holds it (ASCII case-insensitively), as {archive, entry index}; nullopt: look on disk below the
-// game folder. Nullopt too for an unsafe path.
+// holds it (ASCII case-insensitively), as {archive, entry index}. Nullopt when none does (a game
+// folder on disk then looks below itself; a model's own archive has nothing more) or the path is
+// unsafe.
 struct PakHit {
   uint32_t archive = 0, entry = 0;
 };

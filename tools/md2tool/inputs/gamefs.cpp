@@ -222,7 +222,7 @@ GameDir find_game_dir(const Input& model, const md2::Model& m, const std::string
     return on_disk(up, "skin names match the model's path, and it holds pics/ or pak*.pak", ctx);
   // A game folder is a few levels up at most (baseq2/models/monsters/tank/tris.md2 is four).
   fs::path up = dir;
-  for (int level = 0; level < 8 && !up.empty(); ++level, up = up.parent_path()) {
+  for (int level = 0; level < md2::kGameFolderSearchLevels && !up.empty(); ++level, up = up.parent_path()) {
     if (holds_game_data(up)) return on_disk(up, "holds pics/ or pak*.pak", ctx);
     if (up == up.parent_path()) break;
   }

@@ -22,7 +22,7 @@ struct PlayerFolder {
   std::vector<FileRef> skins;          // every skin image but icons and weapon skins, by name; one per stem
   std::vector<FileRef> icons;          // *_i images
   std::optional<FileRef> weapon_skin;  // weapon.* (pcx first)
-  std::vector<FileRef> vwep_skins;     // images named like a w_*.md2 (w_railgun.pcx)
+  std::vector<FileRef> vwep_skins;     // images named like a w_*.md2 or a_*.md2 (w_railgun.pcx)
   std::vector<FileRef> left_out;       // other formats (and letter cases) of a skin's stem, not shown
 };
 

@@ -18,7 +18,8 @@ struct BatchOptions {
   std::string relative_to;      // --relative-to DIR: outputs mirror each input's path below DIR
 };
 
-// Player folders: --no-weapon leaves the weapon out; --weapon NAME draws w_NAME.md2 instead.
+// Player folders: --no-weapon leaves the weapon out; --weapon NAME draws that w_*.md2 or a_*.md2
+// (its file name or stem, any case: w_railgun) instead of weapon.md2.
 struct WeaponArgs {
   bool no_weapon = false;
   std::string weapon;

@@ -15,7 +15,7 @@ namespace md2tool {
 struct PlayerFolder;
 
 // Skin images as PNG: --skin files, else the lookup beside the model and in --game-dir.
-// Warnings are printed; false when --strict turned one into an error.
+// Warnings are printed (--strict makes them errors).
 struct SkinArgs {
   const std::vector<std::string>& files;
   const std::string& game_dir;
@@ -37,7 +37,8 @@ std::optional<md2::Palette> engine_palette(const SkinArgs& args, const GameDir& 
 struct SkinLookup;
 int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeResult& decoded, const Context& ctx,
                   std::vector<md2::GltfSkin>& out, SkinLookup* found = nullptr);
-// A player's weapon: the folder's weapon.* image, else the skins its MD2 names.
+// A player's weapon: a VWep's own image (w_railgun.*), else the folder's weapon.* image
+// (md2::player_weapon_skin), else the skins its MD2 names.
 int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::DecodeResult& decoded,
                          const PlayerFolder& player, const Context& ctx, std::vector<md2::GltfSkin>& out);
 

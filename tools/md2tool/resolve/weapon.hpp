@@ -27,7 +27,7 @@ struct Weapon {
   const md2::Model& model() const { return *loaded.result.model; }
 };
 
-// The weapon drawn with a player's body: weapon.md2, or --weapon's w_*.md2. Sets `out` to
+// The weapon drawn with a player's body: weapon.md2, or --weapon's w_*.md2 or a_*.md2. Sets `out` to
 // nothing for a model that is not a player's body, a player without one, or --no-weapon.
 // Returns an exit code after printing why when it cannot be used: kExitUsage for a --weapon
 // the folder lacks, kExitBadInput for an unreadable or invalid weapon. A frame count other

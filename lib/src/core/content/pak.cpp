@@ -4,7 +4,7 @@
 #include <cctype>
 #include <string>
 
-#include "core/format/reader.hpp"
+#include "core/common/reader.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "core/format/reader.hpp"
+#include "core/common/reader.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <unordered_set>
 
-#include "core/format/reader.hpp"
+#include "core/common/reader.hpp"
 #include "engine_rules.hpp"
 
 namespace md2::detail {

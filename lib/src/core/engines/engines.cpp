@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <string>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "engine_rules.hpp"
 
 namespace md2 {

@@ -9,9 +9,9 @@
 
 #include <glm/common.hpp>
 
-#include "internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/core.hpp"
-#include "reader.hpp"
+#include "core/common/reader.hpp"
 
 namespace md2 {
 namespace {

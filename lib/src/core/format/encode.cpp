@@ -7,9 +7,9 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/core.hpp"
-#include "reader.hpp"
+#include "core/common/reader.hpp"
 
 namespace md2 {
 

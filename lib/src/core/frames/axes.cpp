@@ -2,7 +2,7 @@
 // the OBJ writer, the VAT and the renderer. The axes themselves are inline in md2/core.hpp.
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 
 namespace md2 {
 

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {

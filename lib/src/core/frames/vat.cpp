@@ -7,7 +7,7 @@
 
 #include <glm/common.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {

@@ -13,7 +13,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 
 namespace md2 {
 namespace {

@@ -32,7 +32,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/core.hpp"
 
 namespace md2 {

@@ -4,7 +4,7 @@
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "draco.hpp"
 
 namespace md2::detail {

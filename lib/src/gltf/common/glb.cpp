@@ -1,7 +1,7 @@
 // The GLB container's header and chunk headers (glb.hpp).
 #include "glb.hpp"
 
-#include "core/format/reader.hpp"
+#include "core/common/reader.hpp"
 
 namespace md2::glb {
 

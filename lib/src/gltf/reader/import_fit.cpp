@@ -10,7 +10,7 @@
 #include <glm/glm.hpp>
 #include <meshoptimizer.h>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "md2/gltf.hpp"
 
 namespace md2 {

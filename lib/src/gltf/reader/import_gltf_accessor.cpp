@@ -6,7 +6,7 @@
 
 #include <meshoptimizer.h>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "import_gltf_internal.hpp"
 
 namespace md2::gltfin {

@@ -4,7 +4,7 @@
 // the counts must be the accessors' own, the values finite.
 #include <cmath>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "gltf/common/draco.hpp"
 #include "import_gltf_internal.hpp"
 

@@ -9,7 +9,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "import_gltf_internal.hpp"
 
 namespace md2::gltfin {

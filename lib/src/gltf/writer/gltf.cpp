@@ -2,10 +2,8 @@
 // containers. tinygltf builds the JSON tree (as a writer only, its image code compiled out:
 // images arrive here already encoded); the buffer and image objects and the GLB container are
 // our own small step, because tinygltf 2.7 embeds buffers as data URIs when writing to a stream
-// and drops buffer extensions. This is the one file that compiles tinygltf (the
-// reader's too: the writer needs tinygltf's serialisers, which only its implementation's own
-// translation unit can call).
-#define TINYGLTF_IMPLEMENTATION
+// and drops buffer extensions. tinygltf's serialisers are called through gltf/common/tinygltf.cpp,
+// the one file that compiles it.
 #include "gltf/common/tinygltf.hpp"
 
 #include "gltf/common/glb.hpp"
@@ -18,7 +16,7 @@
 
 #include <glm/common.hpp>
 
-#include "core/format/reader.hpp"
+#include "core/common/reader.hpp"
 
 namespace md2 {
 
@@ -105,7 +103,7 @@ void add_mesh_node(tinygltf::Model& g, const EncodedMesh& enc, const MeshInput& 
   node.mesh = static_cast<int>(g.meshes.size() - 1);
   if (!in.extras.empty()) {
     const nlohmann::json extras = nlohmann::json::parse(in.extras, nullptr, false);
-    if (extras.is_object()) tinygltf::ParseJsonAsValue(&node.extras, extras);
+    if (extras.is_object()) json_to_value(extras, &node.extras);
   }
   if (enc.quantised) {  // KHR_mesh_quantization: the dequantisation is the node's transform
     const Grid& q = enc.grid;
@@ -158,11 +156,11 @@ void integer_bounds(nlohmann::json& j) {
 }
 
 // The JSON text in one pass: tinygltf serialises the model into a JSON tree (everything but
-// buffers and images, its SerializeGltfModel, which this file can call because it compiles
-// tinygltf), we add the one buffer, the images (by URI or buffer view, as tinygltf's stream
-// writer would with image writing compiled out) and the meshopt views, and dump it once. A GLB's
-// accessors and buffer views (its bulk) skip the tree: gltf_json.cpp writes their text
-// directly, the same text (a .gltf keeps the tree's indented dump for all of it).
+// buffers and images: its SerializeGltfModel, through serialize_model), we add the one buffer,
+// the images (by URI or buffer view, as tinygltf's stream writer would with image writing
+// compiled out) and the meshopt views, and dump it once. A GLB's accessors and buffer views (its
+// bulk) skip the tree: gltf_json.cpp writes their text directly, the same text (a .gltf keeps
+// the tree's indented dump for all of it).
 std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o, GltfStats& st) {
   const bool direct = o.binary;
   if (!direct) {  // the tree's: tinygltf's own records
@@ -170,7 +168,7 @@ std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o
     for (const BufferView& v : b.buffer_views()) g.bufferViews.push_back(to_tinygltf(v));
   }
   nlohmann::json j;
-  tinygltf::SerializeGltfModel(&g, j);
+  serialize_model(&g, j);
   if (direct) {
     if (!b.accessors().empty()) j["accessors"] = nullptr;  // their places among the sorted keys
     if (!b.buffer_views().empty()) j["bufferViews"] = nullptr;
@@ -180,7 +178,7 @@ std::string json_text(tinygltf::Model& g, const Builder& b, const GltfOptions& o
   j["buffers"] = nlohmann::json::array({buffer});
   for (const tinygltf::Image& img : g.images) {
     nlohmann::json image;
-    tinygltf::SerializeGltfImage(img, img.uri, image);
+    serialize_image(img, img.uri, image);
     j["images"].push_back(std::move(image));
   }
   if (o.compression == GltfCompression::meshopt) {

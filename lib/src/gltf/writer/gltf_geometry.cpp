@@ -8,7 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"  // core: xyz_normals
+#include "core/common/internal.hpp"  // core: xyz_normals
 #include "gltf_internal.hpp"
 
 namespace md2 {

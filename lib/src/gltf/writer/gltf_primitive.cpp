@@ -9,7 +9,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/format/internal.hpp"
+#include "core/common/internal.hpp"
 #include "gltf/common/draco.hpp"
 #include "gltf_encoder.hpp"
 

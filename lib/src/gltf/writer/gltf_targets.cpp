@@ -12,7 +12,7 @@
 #include <cstring>
 #include <map>
 
-#include "core/format/internal.hpp"  // core: xyz_normals
+#include "core/common/internal.hpp"  // core: xyz_normals
 #include "gltf/common/parallel.hpp"
 #include "gltf_targets.hpp"
 

@@ -11,7 +11,7 @@
 // its stats, bounds and whether it is kept are the range's that holds its first vertex.
 #include <array>
 
-#include "core/format/internal.hpp"  // core: xyz_normals
+#include "core/common/internal.hpp"  // core: xyz_normals
 #include "gltf/common/parallel.hpp"
 #include "gltf_targets.hpp"
 #include "meshopt_stream.hpp"

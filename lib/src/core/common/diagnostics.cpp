@@ -206,7 +206,7 @@ std::string message(const Diagnostic& d) {
 std::string diagnostics_markdown() {
   std::string s =
       "# Diagnostics\n\n"
-      "<!-- Generated from lib/src/core/format/diagnostics.cpp by `make docs`; do not edit by hand. -->\n\n"
+      "<!-- Generated from lib/src/core/common/diagnostics.cpp by `make docs`; do not edit by hand. -->\n\n"
       "Every finding of `md2tool` is one of these codes, with a severity, one byte offset in the\n"
       "file it is about (the MD2, a skin image or a clips file) and arguments. The CLI prints it\n"
       "as `file:@OFFSET: severity[CODE]: message`.\n"
