@@ -66,7 +66,7 @@ bool id_reaches_sections(const H& h) {
 bool id_reads_outside(const H& h) {
   return h.ends_past(h.ofs_st, h.num_st, 4) || h.ends_past(h.ofs_tris, h.num_tris, 12) ||
          (h.num_glcmds > 0 && h.ends_past(h.ofs_glcmds, h.num_glcmds, 4)) || h.num_skins < 0 ||
-         h.ends_past(h.ofs_skins, h.num_skins, 64) ||
+         (h.num_skins > 0 && h.ends_past(h.ofs_skins, h.num_skins, 64)) ||  // no skins: a memcpy of nothing
          (h.framesize >= 0 &&
           h.ends_past(h.ofs_frames, 1, int64_t{h.num_frames - 1} * h.framesize + 40 + 4 * h.num_xyz));
 }

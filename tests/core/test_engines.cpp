@@ -379,4 +379,19 @@ TEST(Engines, EveryRuleOfEveryTableHasACase) {
             << e << " " << t.renderer << ": " << r.id << " has no case";
 }
 
+// No skins at an offset past the end: id's and Yamagi's memcpy copies no bytes, so nothing is
+// read outside the file and the model loads; q2pro checks the offset with no skins too.
+TEST(EngineRules, AnEmptySkinsSectionPastTheEndReadsNothing) {
+  Bytes b = md2::encode(tiny_with([](md2::Model& m) { m.skins.clear(); }));
+  set(b, F::ofs_skins, size32(b) + 4);
+  ASSERT_EQ(at(b, F::num_skins), 0);
+  for (const md2::EngineVerdict& v : md2::judge_engines(b)) {
+    for (const md2::EngineFinding& f : v.findings) EXPECT_NE(f.rule, "skins_copy") << v.engine << " " << v.renderer;
+    if (v.engine == "q2pro")
+      EXPECT_EQ(v.outcome, EngineOutcome::refuses) << v.reason;
+    else
+      EXPECT_TRUE(v.loads) << v.engine << " " << v.renderer << ": " << v.reason;
+  }
+}
+
 }  // namespace

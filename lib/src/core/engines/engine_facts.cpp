@@ -154,6 +154,9 @@ std::string shown(const Extent& e) {
 int64_t hunk_block(const Header& h) { return (int64_t{h.ofs_end} + 31) / 32 * 32; }
 
 std::optional<std::string> copy_outside(const EngineFacts& f, const Extent& e, const char* what) {
+  // An empty section (num_skins 0 at an ofs_skins past the end) is a memcpy of no bytes: nothing
+  // is read or written wherever its offset points, and the loaders, compiled as they are, go on.
+  if (e.begin == e.end) return std::nullopt;
   if (!within(e, static_cast<int64_t>(f.size)))
     return std::string("reads its ") + what + " " + shown(e) + " outside the " + num(static_cast<int64_t>(f.size)) +
            "-byte file";
