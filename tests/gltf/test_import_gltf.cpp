@@ -470,6 +470,27 @@ TEST(ImportCli, GlbToMd2WritesTheModelAndItsSkinThatEveryEngineLoads) {
   EXPECT_EQ(skin.image->pixels, want.pixels);
 }
 
+// -o names a game path: a folder that is not there yet is made for the MD2 and its skin; one
+// that cannot be made (a file in its place) is an IO_WRITE error that leaves nothing behind.
+TEST(ImportCli, TheOutputsMissingFoldersAreMade) {
+  const fs::path dir = md2test::temp_dir();
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  const fs::path out = dir / "new" / "baseq2" / "models" / "robot" / "tris.md2";
+  ASSERT_FALSE(fs::exists(out.parent_path()));
+  const md2test::CliResult r = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(md2::decode(md2test::read_bytes(out)).ok());
+  EXPECT_TRUE(fs::is_regular_file(out.parent_path() / "tris.pcx"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(out.parent_path()), fs::directory_iterator()), 2);
+  md2test::write_bytes(dir / "blocked", Bytes{});
+  const fs::path stuck = dir / "blocked" / "models" / "tris.md2";
+  const md2test::CliResult f = md2test::run_cli({"convert", (dir / "s.glb").string(), "-o", stuck.string()});
+  EXPECT_EQ(f.code, 4) << f.err;
+  EXPECT_NE(f.err.find("error[IO_WRITE]"), std::string::npos) << f.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "blocked"));
+}
+
 TEST(ImportCli, SkinFormatsSizesAndPaths) {
   const fs::path dir = md2test::temp_dir();
   md2test::write_sample(dir);

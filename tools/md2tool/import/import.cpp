@@ -235,6 +235,8 @@ int convert_to_md2(const ConvertOptions& o, const Input& input, const fs::path& 
         << "the skin " << skin.file.string() << " would overwrite the MD2\n";
     return kExitUsage;
   }
+  // -o names a game path (models/x/tris.md2, its skin beside it): its folders are made.
+  if (!make_parent_folder(out, ctx)) return kExitCannotWrite;
   OutputSet set(ctx);
   if (!skin.bytes.empty() && !set.put(skin.file, skin.bytes)) return kExitCannotWrite;
   if (!set.put(out, bytes)) return kExitCannotWrite;

@@ -17,16 +17,20 @@ bool one_output(const std::string& output, std::size_t inputs, const Context& ct
   return false;
 }
 
+bool make_parent_folder(const fs::path& file, const Context& ctx) {
+  std::error_code ec;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  if (ec) {
+    report_code(ctx.err, file.parent_path().string(), CliCode::IO_WRITE)
+        << "cannot create folder: " << ec.message() << '\n';
+    return false;
+  }
+  return true;
+}
+
 fs::path output_base(const std::string& out_dir, const Input& in, const Context& ctx) {
   const fs::path base = fs::path(out_dir.empty() ? "." : out_dir) / in.rel;
-  std::error_code ec;
-  if (base.has_parent_path()) fs::create_directories(base.parent_path(), ec);
-  if (ec) {
-    report_code(ctx.err, base.parent_path().string(), CliCode::IO_WRITE)
-        << "cannot create folder: " << ec.message() << '\n';
-    return {};
-  }
-  return base;
+  return make_parent_folder(base, ctx) ? base : fs::path();
 }
 
 bool OutputSet::put(const fs::path& path, std::span<const std::span<const std::byte>> pieces) {

@@ -19,6 +19,8 @@ bool one_output(const std::string& output, std::size_t inputs, const Context& ct
 // Where an input's outputs go: --out-dir (or ".") / its mirrored path, the folders created;
 // "" after printing error[IO_WRITE] when a folder cannot be made.
 std::filesystem::path output_base(const std::string& out_dir, const Input& in, const Context& ctx);
+// The folders above `file` made; false after printing error[IO_WRITE] when one cannot be.
+bool make_parent_folder(const std::filesystem::path& file, const Context& ctx);
 
 // Writes several files all or nothing: each one atomically; when one fails, those already
 // written by this set are removed (an OBJ sequence, a .gltf with its .bin and PNGs).
