@@ -263,3 +263,29 @@ TEST(RenderCatalog, ViewerFilesLandInsideTheSiteOnly) {
   for (const std::string& f : file_tree(dir / "site")) EXPECT_FALSE(f.ends_with(".glb.js")) << f;
   EXPECT_EQ(page_of(dir / "site", "robot").find("<canvas"), std::string::npos);
 }
+
+// Readmes as the 1990s wrote them (issue 39): CRLF line ends, a DOS code page 437 frame, a
+// Windows-1252 apostrophe and accent, DOS's end-of-file byte. The page shows them as text, with
+// no U+FFFD where a line ended or a byte was above ASCII.
+TEST(RenderCatalog, OldReadmesAreShownAsTheirText) {
+  const fs::path dir = temp_dir();
+  const std::pair<const char*, std::string> cases[] = {
+      {"dos", "\xC9\xCD\xCD\xBB\r\n\xBA Tank \xBA\r\n\xC8\xCD\xCD\xBC\r\n\x1A"},
+      {"win", "It\x92s caf\xE9 art\r\nby someone\r\n"},
+  };
+  std::vector<std::string> inputs;
+  for (const auto& [name, text] : cases) {
+    fs::create_directories(dir / name);
+    write_bytes(dir / name / (std::string(name) + ".md2"), sample_bytes());
+    std::ofstream(dir / name / (std::string(name) + ".txt"), std::ios::binary) << text;
+    inputs.push_back((dir / name / (std::string(name) + ".md2")).string());
+  }
+  const CliResult r = catalog(inputs, dir / "site");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string dos = page_of(dir / "site", "dos.md2"), win = page_of(dir / "site", "win.md2");
+  EXPECT_NE(dos.find("<pre>\u2554\u2550\u2550\u2557\n\u2551 Tank \u2551\n\u255a\u2550\u2550\u255d\n</pre>"),
+            std::string::npos)
+      << dos;
+  EXPECT_NE(win.find("<pre>It\u2019s caf\u00e9 art\nby someone\n</pre>"), std::string::npos) << win;
+  for (const std::string* page : {&dos, &win}) EXPECT_EQ(page->find("\uFFFD"), std::string::npos);
+}

@@ -103,6 +103,39 @@ TEST(PlayerFolders, AShippedFolderConvertsAsOneInputWhoseVariantsAreItsSkins) {
   EXPECT_TRUE(quiet.err.empty()) << quiet.err;
 }
 
+// Issue 39's yohko: the skin's stem holds Yohko.pcx (the skin's shape) and yohko.jpg, a 270x350
+// portrait that the ports' order puts first. The picture must not take the skin's place and then
+// be dropped as a picture: the variant is the PCX, and both notes say so.
+TEST(PlayerFolders, APictureNamedLikeASkinDoesNotDisplaceIt) {
+  const fs::path root = temp_dir(), dir = write_shipped_player(root);
+  write_bytes(dir / "yohko.jpg", jpeg(solid(270, 350, {40, 200, 40})));
+  const CliResult r = run_cli({"convert", dir.string(), "-o", (root / "male.glb").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Gltf g = Gltf::from_glb(read_bytes(root / "male.glb"));
+  EXPECT_EQ(variants(g), (std::vector<std::string>{"grunt", "yohko"})) << r.err;
+  const md2::Model body = *md2::decode(read_bytes(dir / "tris.md2")).model;
+  const auto sw = static_cast<uint32_t>(body.skinwidth), sh = static_cast<uint32_t>(body.skinheight);
+  const std::vector<uint8_t> pcx_colour = md2::decode_image(pcx_of(sw, sh, 100)).image->pixels;
+  bool pcx_found = false, jpg_found = false;
+  for (const auto& img : g.j["images"]) {
+    const auto& view = g.j["bufferViews"][img["bufferView"].get<int>()];
+    const std::byte* at = g.view_data(img["bufferView"], 0);
+    const md2::ImageResult d = md2::decode_image({at, view["byteLength"].get<std::size_t>()});
+    ASSERT_TRUE(d.image);
+    pcx_found |=
+        d.image->width == sw && std::equal(pcx_colour.begin(), pcx_colour.begin() + 4, d.image->pixels.begin());
+    jpg_found |= d.image->width == 270;
+  }
+  EXPECT_TRUE(pcx_found) << "the yohko variant is Yohko.pcx";
+  EXPECT_FALSE(jpg_found) << "the picture is no variant";
+  EXPECT_TRUE(has(r.err, "yohko.jpg: note[PLAYER_IMAGE_SKIPPED]: 270x350 is not the shape of the model's " +
+                             std::to_string(sw) + "x" + std::to_string(sh) +
+                             " skin: a picture named like the skin yohko, whose skin is Yohko.pcx"))
+      << r.err;
+  EXPECT_FALSE(has(r.err, "the source ports show yohko.jpg")) << r.err;
+  EXPECT_FALSE(has(r.err, "Yohko.pcx: note")) << "the skin itself gets no note: " << r.err;
+}
+
 TEST(PlayerFolders, EveryCommandTakesTheFolderAsOneInput) {
   const fs::path root = temp_dir(), dir = write_shipped_player(root);
   const CliResult info = run_cli({"info", "--json", dir.string()});

@@ -532,3 +532,62 @@ TEST(Content, SkinNameLevelsAreZeroForAnUnsafeName) {
 }
 
 }  // namespace
+
+namespace {
+
+using Sizes = std::vector<std::array<uint32_t, 2>>;
+
+// Issue 39's yohko: a 270x350 portrait named like the 256x256 skin, first in the ports' order.
+TEST(Content, StemSkinChoiceSkipsAPictureNamedLikeTheSkin) {
+  const Names names = {"yohko.jpg", "Yohko.pcx"};
+  EXPECT_EQ(md2::stem_skin_choice(names, Sizes{{270, 350}, {256, 256}}, {256, 256}), 1u);
+  const Names swapped = {"Yohko.pcx", "yohko.jpg"};
+  EXPECT_EQ(md2::stem_skin_choice(swapped, Sizes{{256, 256}, {270, 350}}, {256, 256}), 0u);
+}
+
+TEST(Content, StemSkinChoiceKeepsThePortsOrderAmongSkins) {
+  const Names names = {"Yohko.pcx", "yohko.tga", "yohko.jpg"};
+  EXPECT_EQ(md2::stem_skin_choice(names, Sizes{{256, 256}, {512, 512}, {1024, 1024}}, {256, 256}), 2u);
+  // None has the skin's shape: the ports' first all the same (pictures_to_drop decides later).
+  EXPECT_EQ(md2::stem_skin_choice(names, Sizes{{10, 20}, {30, 20}, {50, 20}}, {256, 256}), 2u);
+  EXPECT_EQ(md2::stem_skin_choice({}, {}, {256, 256}), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+md2::Bytes bytes_of(std::string_view s) {
+  const auto* p = reinterpret_cast<const std::byte*>(s.data());
+  return md2::Bytes(p, p + s.size());
+}
+
+TEST(Content, ReadmeLineEndsBecomeNewlines) {
+  const md2::Bytes b = bytes_of("Model: Tank\r\nAuthor: id\r\nold\rmac\n");
+  EXPECT_EQ(md2::readme_encoding(b), md2::TextEncoding::utf8);
+  EXPECT_EQ(md2::readme_text(b), "Model: Tank\nAuthor: id\nold\nmac\n");
+}
+
+TEST(Content, ReadmeInCodePage437KeepsItsFrame) {
+  const md2::Bytes b = bytes_of("\xC9\xCD\xBB\r\n\xBA \x82t\x82 \xBA\r\n\xC8\xCD\xBC\r\n");
+  EXPECT_EQ(md2::readme_encoding(b), md2::TextEncoding::cp437);
+  EXPECT_EQ(md2::readme_text(b), "\u2554\u2550\u2557\n\u2551 \u00e9t\u00e9 \u2551\n\u255a\u2550\u255d\n");
+}
+
+TEST(Content, ReadmeInWindows1252KeepsItsQuotesAndAccents) {
+  const md2::Bytes b = bytes_of("It\x92s \x93great\x94 \x96 caf\xE9\x85\r\n");
+  EXPECT_EQ(md2::readme_encoding(b), md2::TextEncoding::windows1252);
+  EXPECT_EQ(md2::readme_text(b), "It\u2019s \u201cgreat\u201d \u2013 caf\u00e9\u2026\n");
+}
+
+TEST(Content, ReadmeInUtf8LosesOnlyItsByteOrderMarkAndWhatFollowsDosEndOfFile) {
+  const md2::Bytes b = bytes_of(
+      "\xEF\xBB\xBF"
+      "caf\xC3\xA9 \xE2\x94\x80\r\nend\r\n\x1A\x1A junk");
+  EXPECT_EQ(md2::readme_encoding(b), md2::TextEncoding::utf8);
+  EXPECT_EQ(md2::readme_text(b), "caf\u00e9 \u2500\nend\n");
+  // An overlong encoding is not UTF-8: read as a code page instead, never as broken UTF-8.
+  EXPECT_NE(md2::readme_encoding(bytes_of("\xC0\xAF")), md2::TextEncoding::utf8);
+}
+
+}  // namespace

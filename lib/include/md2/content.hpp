@@ -116,9 +116,30 @@ std::string unique_variant_name(std::string_view stem, std::span<const std::stri
 // image of another shape is a picture (a screenshot, artwork), not a skin. True when the header's
 // size is not positive (nothing to compare with).
 bool skin_shaped(uint32_t width, uint32_t height, std::array<int32_t, 2> skin_size);
+// Which of one stem's images is the skin once their sizes are known: the first by
+// skin_format_rank (the ports' order) that has the skin's shape, else the first by that order. A
+// picture named like the skin (yohko.jpg, a 270x350 portrait beside the 256x256 Yohko.pcx) never
+// displaces it, though q2pro would load the picture in its place. Indexes `filenames`, whose
+// `sizes` (width, height) are given alike; 0 when the spans are empty.
+uint32_t stem_skin_choice(std::span<const std::string> filenames, std::span<const std::array<uint32_t, 2>> sizes,
+                          std::array<int32_t, 2> skin_size);
 // The pictures to leave out: those not skin-shaped, but only when some image is. When none is,
 // the header's skin size is what is off (the engines stretch any skin over it), and all stay.
 std::vector<bool> pictures_to_drop(const std::vector<bool>& shaped);
+
+// ---------------------------------------------------------------------------------------------
+// Readmes. A model's .txt of the 1990s has DOS (CRLF) line ends and often bytes above ASCII in
+// the code page its editor used: DOS's 437 (box drawing, ASCII-art logos) or Windows-1252 (curly
+// quotes, accented letters); newer ones are UTF-8.
+
+enum class TextEncoding : uint8_t { utf8, cp437, windows1252 };
+// UTF-8 when the bytes are valid UTF-8; else CP437 when box-drawing bytes (0xB0..0xDF)
+// outnumber Windows' punctuation and accented letters (0x85, 0x91..0x97, 0xE0..0xFF); else
+// Windows-1252.
+TextEncoding readme_encoding(std::span<const std::byte> bytes);
+// The text as UTF-8 with '\n' line ends (CRLF and a lone CR become '\n'), without a UTF-8 byte
+// order mark, and cut at DOS's end-of-file byte (0x1A). Other control bytes are kept.
+std::string readme_text(std::span<const std::byte> bytes);
 
 // ---------------------------------------------------------------------------------------------
 // Game folders and their PAKs.

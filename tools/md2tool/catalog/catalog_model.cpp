@@ -43,8 +43,7 @@ void read_readme(const Input& in, CatalogEntry& e) {
   if (!pick) return;
   ReadResult r = read_ref(*pick, kMaxReadme);
   e.readme_name = pick->shown;
-  e.readme = r.error.empty() ? std::string(reinterpret_cast<const char*>(r.bytes.data()), r.bytes.size())
-                             : "(not shown: " + r.error + ")";
+  e.readme = r.error.empty() ? md2::readme_text(r.bytes) : "(not shown: " + r.error + ")";
 }
 
 void take_decode(const Loaded& l, CatalogEntry& e) {

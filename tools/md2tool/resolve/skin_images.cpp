@@ -187,10 +187,10 @@ int report_decode(const Result& r, const std::string& where, const SkinArgs& arg
 
 // One found skin read and decoded: kExitOk with `img` (empty when it is skipped with a
 // warning), or the convert's exit code.
-int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fallback,
+int read_skin(const FileRef& file, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fallback,
               SkinImage& img) {
-  const std::string& where = f.file.shown;
-  ReadResult in = read_ref(f.file, kMaxImageFile);
+  const std::string& where = file.shown;
+  ReadResult in = read_ref(file, kMaxImageFile);
   if (!in.error.empty()) {
     report_code(ctx.err, where, CliCode::SKIN_UNREADABLE, {}, args.strict) << in.error << '\n';
     if (ctx.stats && !args.strict) ++ctx.stats->warnings;
@@ -204,7 +204,7 @@ int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, con
     return kExitOk;
   }
   bool unavailable = false;
-  md2::ImageResult r = decode_skin(in.bytes, f.file, args, game, ctx, fallback, unavailable);
+  md2::ImageResult r = decode_skin(in.bytes, file, args, game, ctx, fallback, unavailable);
   if (unavailable) {
     if (ctx.stats) ctx.stats->unavailable_here = true;
     return kExitUnavailable;
@@ -215,16 +215,47 @@ int read_skin(const FoundSkin& f, const SkinArgs& args, const GameDir& game, con
   return kExitOk;
 }
 
+// A player skin of another shape than the skin, whose stem has other files: the file
+// md2::stem_skin_choice takes becomes `f.file` (and `img`), the picture it replaces `f.picture`,
+// with a note. The others are decoded only here, when the first is not the skin.
+int pick_stem_file(FoundSkin& f, const SkinArgs& args, const GameDir& game, const Context& ctx, Fallback& fallback,
+                   SkinImage& img) {
+  std::vector<std::string> names = {f.file.filename()};
+  std::vector<std::array<uint32_t, 2>> sizes = {img.size()};
+  std::vector<SkinImage> images;
+  std::vector<const FileRef*> files;
+  for (const FileRef& other : f.same_stem) {
+    SkinImage o;
+    if (const int s = read_skin(other, args, game, ctx, fallback, o); s != kExitOk) return s;
+    if (o.empty()) continue;
+    names.push_back(other.filename()), sizes.push_back(o.size());
+    images.push_back(std::move(o)), files.push_back(&other);
+  }
+  const uint32_t k = md2::stem_skin_choice(names, sizes, *f.aspect_of);
+  if (k == 0) return kExitOk;
+  const auto [sw, sh] = *f.aspect_of;
+  if (ctx.verbosity >= 0)
+    report_code(ctx.err, f.file.shown, CliCode::PLAYER_IMAGE_SKIPPED)
+        << sizes[0][0] << "x" << sizes[0][1] << " is not the shape of the model's " << sw << "x" << sh
+        << " skin: a picture named like the skin " << f.name << ", whose skin is " << files[k - 1]->filename()
+        << " (q2pro would load the picture in its place)\n";
+  f.picture = std::exchange(f.file, *files[k - 1]);
+  img = std::move(images[k - 1]);
+  return kExitOk;
+}
+
 }  // namespace
 
-int load_skins(const std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game,
-               const std::string& model_file, const Context& ctx, std::vector<md2::GltfSkin>& skins) {
+int load_skins(std::vector<FoundSkin>& found, const SkinArgs& args, const GameDir& game, const std::string& model_file,
+               const Context& ctx, std::vector<md2::GltfSkin>& skins) {
   Fallback fallback;
   std::vector<SkinPng> loaded;
-  for (const FoundSkin& f : found) {
+  for (FoundSkin& f : found) {
     SkinImage img;
-    if (const int s = read_skin(f, args, game, ctx, fallback, img); s != kExitOk) return s;
+    if (const int s = read_skin(f.file, args, game, ctx, fallback, img); s != kExitOk) return s;
     if (img.empty()) continue;
+    if (f.aspect_of && !f.same_stem.empty() && !md2::skin_shaped(img.size()[0], img.size()[1], *f.aspect_of))
+      if (const int s = pick_stem_file(f, args, game, ctx, fallback, img); s != kExitOk) return s;
     SkinPng& p = loaded.emplace_back();
     p.found = &f;
     const auto [w, h] = img.size();
@@ -260,17 +291,20 @@ int finish_skins(const SkinArgs& args, const std::string& model_file, std::vecto
   return has_error(diags) ? kExitBadInput : kExitOk;
 }
 
-// The other formats of a skin's stem, which the source ports would not show.
-static void note_left_out(const PlayerFolder& p, const Context& ctx) {
+// The other files of a skin's stem, left out: the source ports show the first in their order
+// (png, jpg, tga, then pcx, as q2pro), unless that one was a picture named like the skin.
+static void note_left_out(const PlayerFolder& p, const std::vector<FoundSkin>& found, const Context& ctx) {
   if (ctx.verbosity < 0) return;
   for (const FileRef& f : p.left_out) {
-    const auto kept = std::find_if(p.skins.begin(), p.skins.end(), [&](const FileRef& s) {
-      return md2::ascii_lower(s.stem()) == md2::ascii_lower(f.stem());
+    const auto kept = std::find_if(found.begin(), found.end(), [&](const FoundSkin& s) {
+      return md2::ascii_lower(s.file.stem()) == md2::ascii_lower(f.stem());
     });
+    if (kept != found.end() && kept->file.identity() == f.identity()) continue;  // it is the skin now
+    const bool picked = kept != found.end() && kept->picture;
     report_code(ctx.err, f.shown, CliCode::PLAYER_IMAGE_SKIPPED)
-        << "another file of the skin " << f.stem() << ": the source ports show "
-        << (kept == p.skins.end() ? std::string("another") : kept->filename())
-        << " (png, jpg, tga, then pcx, as q2pro; docs/gltf.md)\n";
+        << "another file of the skin " << f.stem() << ": " << (picked ? "md2tool shows " : "the source ports show ")
+        << (kept == found.end() ? std::string("another") : kept->file.filename())
+        << (picked ? ", the one of the skin's shape\n" : " (png, jpg, tga, then pcx, as q2pro; docs/gltf.md)\n");
   }
 }
 
@@ -279,15 +313,17 @@ int resolve_skins(const SkinArgs& args, const Input& model, const md2::DecodeRes
   const GameDir game = model_game_dir(args, model, *decoded.model, ctx);
   SkinLookup lookup;
   if (!args.files.empty()) {
-    for (const std::string& s : args.files) lookup.skins.push_back({disk_ref(s), fs::path(s).stem().string(), {}});
+    for (const std::string& s : args.files)
+      lookup.skins.push_back({disk_ref(s), fs::path(s).stem().string(), {}, {}, {}});
   } else if (model.player) {
     lookup = player_skins(*decoded.model, *model.player);
-    note_left_out(*model.player, ctx);
   } else {
     lookup = find_skins(*decoded.model, decoded.header, model, model_folder(model), game);
   }
+  const int loaded = load_skins(lookup.skins, args, game, model.name, ctx, skins);
+  if (model.player && args.files.empty() && loaded == kExitOk) note_left_out(*model.player, lookup.skins, ctx);
   if (found) *found = lookup;
-  if (const int s = load_skins(lookup.skins, args, game, model.name, ctx, skins); s != kExitOk) return s;
+  if (loaded != kExitOk) return loaded;
   return finish_skins(args, model.name, std::move(lookup.diagnostics), skins.empty(), ctx);
 }
 
@@ -298,7 +334,7 @@ int resolve_weapon_skins(const SkinArgs& args, const Input& weapon, const md2::D
   // A VWep (w_railgun.md2) wears its own image, weapon.md2 (and a VWep without one) weapon.*.
   const std::string file = fs::path(model_path(weapon)).filename().string();
   if (const auto f = md2::player_weapon_skin(player.files, filenames(player.listing), file))
-    lookup.skins.push_back({player.listing[*f], player.listing[*f].stem(), {}});
+    lookup.skins.push_back({player.listing[*f], player.listing[*f].stem(), {}, {}, {}});
   else
     lookup = find_skins(*decoded.model, decoded.header, weapon, model_folder(weapon), game);
   if (const int s = load_skins(lookup.skins, args, game, weapon.name, ctx, skins); s != kExitOk) return s;

@@ -61,7 +61,7 @@ bool add_skin(std::vector<FoundSkin>& skins, const FileRef& f) {
     if (s.file.identity() == id) return false;
   std::vector<std::string> taken;
   for (const FoundSkin& s : skins) taken.push_back(s.name);
-  skins.push_back({f, md2::unique_variant_name(f.stem(), taken), {}});
+  skins.push_back({f, md2::unique_variant_name(f.stem(), taken), {}, {}, {}});
   return true;
 }
 
@@ -102,7 +102,11 @@ SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in
 SkinLookup player_skins(const md2::Model& m, const PlayerFolder& p) {
   SkinLookup out;
   for (const uint32_t i : md2::player_skin_order(filenames(p.skins), m.skins, p.name)) add_skin(out.skins, p.skins[i]);
-  for (FoundSkin& s : out.skins) s.aspect_of = std::array<int32_t, 2>{m.skinwidth, m.skinheight};
+  for (FoundSkin& s : out.skins) {
+    s.aspect_of = std::array<int32_t, 2>{m.skinwidth, m.skinheight};
+    for (const FileRef& f : p.left_out)
+      if (md2::ascii_lower(f.stem()) == md2::ascii_lower(s.file.stem())) s.same_stem.push_back(f);
+  }
   return out;
 }
 

@@ -21,6 +21,11 @@ struct FoundSkin {
   // Set for an image a player folder holds (it may be a screenshot): the MD2's skin size, whose
   // aspect ratio the image must have to be a skin.
   std::optional<std::array<int32_t, 2>> aspect_of;
+  // A player skin's other files of its stem (PlayerFolder::left_out): tried when `file` turns out
+  // not to have the skin's shape (md2::stem_skin_choice).
+  std::vector<FileRef> same_stem;
+  // The file `file` replaced for that reason (a picture named like the skin), for the notes.
+  std::optional<FileRef> picture;
 };
 
 struct SkinLookup {

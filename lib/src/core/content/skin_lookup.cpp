@@ -61,6 +61,18 @@ bool skin_shaped(uint32_t width, uint32_t height, std::array<int32_t, 2> skin_si
   return std::fabs(have / want - 1.0) <= 0.02;
 }
 
+uint32_t stem_skin_choice(std::span<const std::string> filenames, std::span<const std::array<uint32_t, 2>> sizes,
+                          std::array<int32_t, 2> skin_size) {
+  std::vector<uint32_t> order(std::min(filenames.size(), sizes.size()));
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return skin_format_rank(filenames[a]) < skin_format_rank(filenames[b]);
+  });
+  for (const uint32_t i : order)
+    if (skin_shaped(sizes[i][0], sizes[i][1], skin_size)) return i;
+  return order.empty() ? 0 : order.front();
+}
+
 std::vector<bool> pictures_to_drop(const std::vector<bool>& shaped) {
   const bool any = std::find(shaped.begin(), shaped.end(), true) != shaped.end();
   std::vector<bool> drop(shaped.size());
