@@ -10,13 +10,15 @@ md2tool=$1 corpus=$2 work=$3
 now_ms() { echo $(( ${EPOCHREALTIME/[.,]/} / 1000 )); }
 mapfile -t models < <(find "$corpus" -iname '*.md2' | sort)  # what catalog -r lists (.MD2 too)
 n=${#models[@]}
-row() { awk -v c="$1" -v ms="$2" -v n="$n" 'BEGIN { printf "| %s | %d | %.0f |\n", c, ms, ms / n }'; }
-echo "| $n models (\`-r\` over the corpus) | ms | ms per model |"
-echo "| --- | --- | --- |"
+# The site's bytes over the models: what a model costs on disk (the page, still, GIF, .glb).
+site_mb() { du -sb "$work/site" 2>/dev/null | awk -v n="$n" '{ printf "%.2f", $1 / n / 1048576 }'; }
+row() { awk -v c="$1" -v ms="$2" -v n="$n" -v mb="${3:--}" 'BEGIN { printf "| %s | %d | %.0f | %s |\n", c, ms, ms / n, mb }'; }
+echo "| $n models (\`-r\` over the corpus) | ms | ms per model | MB per model |"
+echo "| --- | --- | --- | --- |"
 for j in 1 2; do
   rm -rf "$work/site"
   s=$(now_ms); "$md2tool" -q catalog -r "$corpus" -o "$work/site" -j "$j" >/dev/null 2>&1 || true; e=$(now_ms)
-  row "\`catalog -j $j\`" $(( e - s ))
+  row "\`catalog -j $j\`" $(( e - s )) "$(site_mb)"
 done
 s=$(now_ms); "$md2tool" -q catalog -r "$corpus" -o "$work/site" -j 2 >/dev/null 2>&1 || true; e=$(now_ms)
 row "\`catalog -j 2\` again, nothing changed" $(( e - s ))

@@ -1,5 +1,5 @@
 # The library in four parts, each of object libraries that see only their own dependencies
-# (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate), glTF in three
+# (docs/architecture.md): core (std + GLM), image (+ stb, libpng, libdeflate, giflib), glTF in three
 # (common, writer, reader: + tinygltf, nlohmann/json, meshoptimizer, Draco), render (+ EGL through
 # libepoxy, which loads libEGL only when used). tinygltf is compiled into gltf/common/tinygltf.cpp
 # alone.
@@ -8,6 +8,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(PNG REQUIRED)
+find_package(GIF REQUIRED)
 
 # Each part's folders (docs/architecture.md's layout table). Quoted includes name a header of
 # another folder from src/ ("core/common/reader.hpp"); a header in the same folder by its name.
@@ -53,7 +54,7 @@ endforeach()
 
 add_library(md2_image_objects OBJECT ${MD2_IMAGE_SOURCES})
 target_include_directories(md2_image_objects PUBLIC include PRIVATE src)
-target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG PkgConfig::DEFLATE)
+target_link_libraries(md2_image_objects PUBLIC glm::glm PRIVATE PkgConfig::STB PNG::PNG PkgConfig::DEFLATE GIF::GIF)
 
 # The glTF part in three folders, each its own object library: common (tinygltf's one
 # configuration and implementation, the GLB container, Draco, the helper threads), the writer,
@@ -87,7 +88,7 @@ foreach(part ${MD2_PARTS})
   set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   list(APPEND MD2_OBJECTS $<TARGET_OBJECTS:${part}>)
 endforeach()
-set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG PkgConfig::DEFLATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+set(MD2_PRIVATE_DEPS PkgConfig::STB PkgConfig::EPOXY PNG::PNG PkgConfig::DEFLATE GIF::GIF nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 
 include(GNUInstallDirs)
 # The static md2core (which the tools, tests, fuzzers and benchmarks link, installed as
@@ -111,7 +112,7 @@ target_link_libraries(md2_shared PRIVATE ${MD2_PRIVATE_DEPS})
 foreach(dep ${MD2_PRIVATE_DEPS})
   target_link_libraries(md2core INTERFACE $<BUILD_INTERFACE:$<LINK_ONLY:${dep}>>)
 endforeach()
-set(MD2_STATIC_LINK_LIBS stb epoxy png deflate meshoptimizer draco)
+set(MD2_STATIC_LINK_LIBS stb epoxy png deflate gif meshoptimizer draco)
 foreach(lib ${MD2_STATIC_LINK_LIBS})
   target_link_libraries(md2core INTERFACE $<INSTALL_INTERFACE:${lib}>)
 endforeach()

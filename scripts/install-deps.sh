@@ -7,7 +7,7 @@ profile="${1:-build}"
 
 build_pkgs=(cmake make g++ pkg-config libglm-dev libcli11-dev nlohmann-json3-dev
             libtinygltf-dev libstb-dev libpng-dev libdeflate-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
-            libmeshoptimizer-dev libdraco-dev libopenimageio-dev)
+            libmeshoptimizer-dev libdraco-dev libopenimageio-dev libgif-dev)
 test_pkgs=(libgtest-dev nodejs npm blender python3-numpy clang libclang-rt-14-dev clang-format groff-base parallel jq
            glslang-tools chromium)
 # make deb: dpkg-shlibdeps computes the packages' dependencies; lintian checks them.

@@ -8,7 +8,7 @@ add_executable(md2_tests
   support/helpers.cpp
   core/test_decode.cpp core/test_content.cpp core/test_diagnostics.cpp core/test_encode.cpp core/test_clips.cpp core/test_engines.cpp core/test_engine_sweeps.cpp core/test_engine_outputs.cpp core/test_import_obj.cpp core/test_corpus.cpp
   gltf/test_gltf.cpp gltf/test_gltf_meshes.cpp gltf/test_gltf_threads.cpp gltf/test_compact.cpp gltf/test_import_gltf.cpp gltf/test_import_fit.cpp gltf/test_import_merge.cpp gltf/test_import_draco.cpp
-  image/test_png.cpp image/test_image_convert.cpp image/test_palette.cpp image/test_imageio.cpp
+  image/test_png.cpp image/test_image_convert.cpp image/test_palette.cpp image/test_imageio.cpp image/test_gif.cpp
   render/test_render.cpp render/test_render_vat.cpp render/test_camera.cpp render/test_vat.cpp render/test_doc_images.cpp
   cli/test_cli.cpp cli/test_cli_codes.cpp cli/test_cli_docs.cpp cli/test_io.cpp cli/test_batch.cpp cli/test_files_from.cpp cli/test_convert.cpp cli/test_bake.cpp cli/test_catalog.cpp cli/test_players.cpp cli/test_player_folders.cpp
 )
@@ -17,7 +17,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(md2_tests PRIVATE md2core md2cli md2gif PkgConfig::OIIO PkgConfig::TEST_STB GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
 # OpenImageIO's headers trip the strict warnings; the tests write and read images with it.
-set_source_files_properties(image/test_imageio.cpp render/test_doc_images.cpp render/test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
+set_source_files_properties(image/test_imageio.cpp image/test_gif.cpp render/test_doc_images.cpp render/test_vat.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-pedantic;-Wno-deprecated-declarations")
 # The library's internal headers some tests reach for name their folder from lib/src.
 target_include_directories(md2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/src)
 md2_unity(md2_tests)

@@ -307,6 +307,10 @@ TEST(ImageIoLoading, InfoAndPngNeverLoadOpenImageIo) {
     const Shell png = sh("LD_DEBUG=files '" MD2TOOL_BINARY "' render-thumbnail " + md2 + " -o " + q(dir / "s.png"));
     ASSERT_EQ(png.code, 0) << png.out;
     EXPECT_FALSE(loads(png));
+    const Shell gif = sh("LD_DEBUG=files '" MD2TOOL_BINARY "' render-thumbnail " + md2 + " --animate --size 32 -o " +
+                         q(dir / "s.gif"));
+    ASSERT_EQ(gif.code, 0) << gif.out;
+    EXPECT_FALSE(loads(gif)) << "an animated GIF is encoded without OpenImageIO";
   }
   write_oiio(dir / "skin.tif", 4, 2, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8, kPattern.data());
   const Shell tif = sh("LD_DEBUG=files '" MD2TOOL_BINARY "' convert " + md2 + " --skin " + q(dir / "skin.tif") +
@@ -329,6 +333,7 @@ TEST(ImageIoLoading, WithoutTheModuleOnlyWhatNeedsItFails) {
   EXPECT_FALSE(fs::exists(dir / "t.glb"));
   if (!have_gl()) return;
   EXPECT_EQ(sh(env + "render-thumbnail " + md2 + " -o " + q(dir / "ok.png")).code, 0);
+  EXPECT_EQ(sh(env + "render-thumbnail " + md2 + " --animate --size 32 -o " + q(dir / "ok.gif")).code, 0);
   const Shell jpg = sh(env + "render-thumbnail " + md2 + " -o " + q(dir / "no.jpg"));
   EXPECT_EQ(jpg.code, 3) << jpg.out;
   EXPECT_FALSE(fs::exists(dir / "no.jpg"));

@@ -1,5 +1,6 @@
 // md2tool library, image part: skins of any format decoded (stb_image), PNG (libpng) and TGA
-// encoded, truecolour quantised to a palette, resized, contact sheets. Builds on the core.
+// encoded, animated GIF (giflib), truecolour quantised to a palette, resized, contact sheets.
+// Builds on the core.
 #pragma once
 
 #include "md2/core.hpp"
@@ -29,6 +30,13 @@ IndexedImage quantize_to_palette(const RgbaImage& image, const Palette& palette,
 RgbaImage resize_image(const RgbaImage& image, uint32_t width, uint32_t height);
 // Uncompressed 32-bit TGA, top row first (stb_image_write); empty for an empty image.
 std::vector<std::byte> encode_tga(const RgbaImage& image);
+
+// An animated GIF (giflib): one palette for all the frames (the median cut of their colours),
+// each frame delays[k] hundredths of a second, looping forever or (loop false) playing once.
+// Pixels with alpha under 128 are transparent. Empty, with `error` set, when there is no frame,
+// a delay is missing, or a frame's size is not the first's.
+std::vector<std::byte> encode_gif(std::span<const RgbaImage> frames, std::span<const uint16_t> delays, bool loop,
+                                  std::string& error);
 
 // Cells laid out in rows of `columns`, each labelled in its top-left corner: a frame's number,
 // a variant's name (the first kMaxLabel characters; outside printable ASCII shown as '?').

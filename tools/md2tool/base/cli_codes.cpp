@@ -47,9 +47,6 @@ constexpr std::array kCodes{
     CliCodeInfo{CliCode::PLAYER_IMAGE_SKIPPED, "PLAYER_IMAGE_SKIPPED", "note", kExitOk,
                 "an image in a player folder is not one of its skins: another format of a skin the source ports "
                 "would not show, or a picture whose aspect ratio is not the skin's (a screenshot)"},
-    CliCodeInfo{CliCode::CATALOG_NO_ANIMATION, "CATALOG_NO_ANIMATION", "warning", kExitOk,
-                "`catalog` writes no animated previews: GIF needs the OpenImageIO module md2tool-oiio.so, which cannot "
-                "be loaded; the stills and pages are written"},
     CliCodeInfo{CliCode::CATALOG_VIEWER_MISSING, "CATALOG_VIEWER_MISSING", "error", kExitUsage,
                 "`catalog --viewer DIR`: DIR is not a copy of the three npm package (a file the 3D view needs, such as "
                 "`build/three.module.js` or `examples/jsm/loaders/GLTFLoader.js`, is missing); nothing is written"},

@@ -7,7 +7,6 @@
 
 #include "base/cli_codes.hpp"
 #include "base/context.hpp"
-#include "base/imageio.hpp"
 #include "base/io.hpp"
 #include "catalog/catalog_assets.hpp"
 #include "catalog/catalog_html.hpp"
@@ -120,9 +119,7 @@ int run_catalog(const CatalogOptions& o, Context& ctx) {
     return kExitCannotWrite;
   }
   set_up(o, run);
-  std::string why;
-  run.animate = !o.no_animation && ImageIo::get(why);
-  if (!o.no_animation && !run.animate) report_code(ctx.err, "md2tool", CliCode::CATALOG_NO_ANIMATION) << why << '\n';
+  run.animate = !o.no_animation;  // GIFs are md2::encode_gif's: no OpenImageIO needed
   const InputList inputs = collect_inputs(o.files, o.batch, o.strict, ctx);
   std::vector<CatalogEntry> entries(inputs.inputs.size());
   int status =

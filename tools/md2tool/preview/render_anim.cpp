@@ -94,22 +94,34 @@ std::vector<uint16_t> frame_delays(const AnimPlan& plan) {
   return d;
 }
 
-int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
-                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input,
-                    Context& job) {
+namespace {
+
+// Frames held for md2::encode_gif's one palette: beyond this the animation is streamed through
+// OpenImageIO's writer (a palette a frame, four frames in memory) instead.
+constexpr std::size_t kGifFrameBudget = std::size_t{512} << 20;
+
+bool one_palette_gif(const PreviewFormat& f, const md2::RenderOptions& ro, const AnimPlan& plan) {
+  return f.ext == "gif" && plan.frames.size() * ro.width * ro.height * 4 <= kGifFrameBudget;
+}
+
+// Every frame drawn, then encoded with one palette.
+std::string gif_bytes(md2::Renderer& r, const Scene& scene, const md2::RgbaImage* skin, const md2::RenderOptions& ro,
+                      const AnimPlan& plan, std::vector<std::byte>& bytes) {
+  std::vector<md2::RgbaImage> frames;
+  frames.reserve(plan.frames.size());
+  for (const AnimFrame& fr : plan.frames) frames.push_back(draw(r, scene, fr.pose, skin, ro));
   std::string why;
-  const ImageIo* io = ImageIo::get(why);
-  if (!io) {
-    report_code(job.err, input.name, CliCode::IMAGEIO_UNAVAILABLE) << "--animate needs " << why << '\n';
-    return kExitUnavailable;
-  }
-  const std::filesystem::path out = preview_path(o, input, f, "", job);
-  if (out.empty()) return kExitCannotWrite;
-  auto anim = io->begin(f.ext, ro.width, ro.height, plan.loop, why);
-  if (!anim) {
-    report_code(job.err, out.string(), CliCode::IO_WRITE) << why << '\n';
-    return kExitCannotWrite;
-  }
+  bytes = md2::encode_gif(frames, frame_delays(plan), plan.loop, why);
+  return why;
+}
+
+// Through OpenImageIO: frames encoded on a second thread as they are drawn.
+std::string imageio_bytes(const ImageIo& io, md2::Renderer& r, const PreviewFormat& f, const md2::RenderOptions& ro,
+                          const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan,
+                          std::vector<std::byte>& bytes) {
+  std::string why;
+  auto anim = io.begin(f.ext, ro.width, ro.height, plan.loop, why);
+  if (!anim) return why;
   const std::vector<uint16_t> delays = frame_delays(plan);
   FrameQueue q;
   std::string encode_error;
@@ -123,10 +135,27 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
   }
   q.finish();
   encoder.join();
-  std::vector<std::byte> bytes;
   if (encode_error.empty()) encode_error = anim->finish(bytes);
-  if (!encode_error.empty()) {
-    report_code(job.err, out.string(), CliCode::IO_WRITE) << encode_error << '\n';
+  return encode_error;
+}
+
+}  // namespace
+
+int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFormat& f, const md2::RenderOptions& ro,
+                    const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input,
+                    Context& job) {
+  std::string why;
+  const ImageIo* io = one_palette_gif(f, ro, plan) ? nullptr : ImageIo::get(why);
+  if (!one_palette_gif(f, ro, plan) && !io) {
+    report_code(job.err, input.name, CliCode::IMAGEIO_UNAVAILABLE) << "--animate needs " << why << '\n';
+    return kExitUnavailable;
+  }
+  const std::filesystem::path out = preview_path(o, input, f, "", job);
+  if (out.empty()) return kExitCannotWrite;
+  std::vector<std::byte> bytes;
+  why = io ? imageio_bytes(*io, r, f, ro, scene, skin, plan, bytes) : gif_bytes(r, scene, skin, ro, plan, bytes);
+  if (!why.empty()) {
+    report_code(job.err, out.string(), CliCode::IO_WRITE) << why << '\n';
     return kExitCannotWrite;
   }
   return put_preview(out, input, bytes,

@@ -1,7 +1,8 @@
 // render-thumbnail --animate: a clip (or every clip in turn) as an animated GIF, sampled at the
 // clip's rate or --rate with the bake rule's in-betweens, the camera fixed for the whole
-// animation. Frames are rendered through the one shared GL context and encoded on a second
-// thread as they come.
+// animation. Frames are rendered through the one shared GL context. A GIF's are then encoded
+// with one palette for all of them (md2::encode_gif, no OpenImageIO); WebP (and a GIF of over
+// 512 MB of frames) is encoded by OpenImageIO on a second thread as the frames come.
 #pragma once
 
 #include <cstdint>
