@@ -133,6 +133,9 @@ std::vector<bool> pictures_to_drop(const std::vector<bool>& shaped);
 // quotes, accented letters); newer ones are UTF-8.
 
 enum class TextEncoding : uint8_t { utf8, cp437, windows1252 };
+// The length (1..4) of the UTF-8 sequence starting at text[i], or 0 when it is not a valid one
+// (a stray continuation byte, a truncated sequence, an overlong two-byte form).
+std::size_t utf8_length(std::string_view text, std::size_t i);
 // UTF-8 when the bytes are valid UTF-8; else CP437 when box-drawing bytes (0xB0..0xDF)
 // outnumber Windows' punctuation and accented letters (0x85, 0x91..0x97, 0xE0..0xFF); else
 // Windows-1252.

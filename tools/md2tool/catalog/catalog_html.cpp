@@ -2,19 +2,10 @@
 
 #include <cstdio>
 
+#include "md2/core.hpp"
+
 namespace md2tool {
 namespace {
-
-// The length of the UTF-8 sequence starting at s[i], or 0 when it is not a valid one.
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  std::size_t n = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return 0;
-  if (n == 2 && b < 0xc2) return 0;  // overlong
-  return n;
-}
 
 const char* entity(char c) {
   switch (c) {
@@ -40,7 +31,7 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size();) {
     const char c = text[i];
-    const std::size_t n = utf8_length(text, i);
+    const std::size_t n = md2::utf8_length(text, i);
     if (n == 0 || (n == 1 && static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
       out += "\xef\xbf\xbd";  // U+FFFD
       ++i;

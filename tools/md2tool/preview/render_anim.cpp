@@ -145,8 +145,9 @@ int write_animation(md2::Renderer& r, const RenderCmdOptions& o, const PreviewFo
                     const Scene& scene, const md2::RgbaImage* skin, const AnimPlan& plan, const Input& input,
                     Context& job) {
   std::string why;
-  const ImageIo* io = one_palette_gif(f, ro, plan) ? nullptr : ImageIo::get(why);
-  if (!one_palette_gif(f, ro, plan) && !io) {
+  const bool own_gif = one_palette_gif(f, ro, plan);
+  const ImageIo* io = own_gif ? nullptr : ImageIo::get(why);
+  if (!own_gif && !io) {
     report_code(job.err, input.name, CliCode::IMAGEIO_UNAVAILABLE) << "--animate needs " << why << '\n';
     return kExitUnavailable;
   }

@@ -11,11 +11,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// An image beside the model with this stem, in the order of preference of image_rank.
-const FileRef* by_stem(const Folder& beside, const std::string& stem) {
-  const std::optional<uint32_t> f = md2::image_by_stem(filenames(beside.files), stem);
-  return f ? &beside.files[*f] : nullptr;
-}
+// The folder beside the model and its file names (listed once for every rule that reads them).
+struct Beside {
+  const Folder& folder;
+  std::vector<std::string> names = filenames(folder.files);
+};
 
 // The name relative to the model's own folder (a PAK entry's folder inside the archive).
 std::optional<FileRef> relative_to_model(const Input& in, const std::string& name, bool& refused) {
@@ -31,7 +31,7 @@ std::optional<FileRef> relative_to_model(const Input& in, const std::string& nam
 }
 
 // The first of the places md2::skin_candidates names that holds the file.
-std::optional<FileRef> resolve_one(const std::string& name, const Input& in, const Folder& beside, const GameDir& game,
+std::optional<FileRef> resolve_one(const std::string& name, const Input& in, const Beside& beside, const GameDir& game,
                                    bool& refused) {
   for (const md2::SkinCandidate& c : md2::skin_candidates(name)) {
     std::optional<FileRef> f;
@@ -43,10 +43,10 @@ std::optional<FileRef> resolve_one(const std::string& name, const Input& in, con
         f = relative_to_model(in, c.path, refused);
         break;
       case md2::SkinPlace::beside_filename:
-        if (const FileRef* b = beside.find(c.path)) f = *b;
+        if (const FileRef* b = beside.folder.find(c.path)) f = *b;
         break;
-      case md2::SkinPlace::beside_stem:
-        if (const FileRef* b = by_stem(beside, c.path)) f = *b;
+      case md2::SkinPlace::beside_stem:  // the best image of that stem, in image_rank's order
+        if (const auto b = md2::image_by_stem(beside.names, c.path)) f = beside.folder.files[*b];
         break;
     }
     if (f) return f;
@@ -70,6 +70,7 @@ bool add_skin(std::vector<FoundSkin>& skins, const FileRef& f) {
 SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in, const Folder& beside,
                       const GameDir& game) {
   SkinLookup out;
+  const Beside files{beside};
   for (std::size_t i = 0; i < m.skins.size(); ++i) {
     const std::string& name = m.skins[i];
     if (name.empty()) continue;  // ignored at decode, with its own warning
@@ -79,7 +80,7 @@ SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in
       continue;
     }
     bool refused = false;
-    const std::optional<FileRef> f = resolve_one(name, in, beside, game, refused);
+    const std::optional<FileRef> f = resolve_one(name, in, files, game, refused);
     if (!f) {
       out.diagnostics.push_back(md2::diagnostic(refused ? md2::Code::SKIN_PATH_REFUSED : md2::Code::SKIN_NOT_FOUND, at,
                                                 {std::to_string(i), name}));
@@ -90,7 +91,7 @@ SkinLookup find_skins(const md2::Model& m, const md2::Header& h, const Input& in
   if (out.skins.empty()) {
     const std::string stem =
         in.pak ? fs::path(md2::game_path(in.entry->name)).stem().string() : in.file.stem().string();
-    if (const std::optional<uint32_t> g = md2::guess_skin(filenames(beside.files), stem)) {
+    if (const std::optional<uint32_t> g = md2::guess_skin(files.names, stem)) {
       const FileRef& f = beside.files[*g];
       out.diagnostics.push_back(md2::diagnostic(md2::Code::SKIN_GUESSED, md2::field::num_skins, {f.filename()}));
       add_skin(out.skins, f);

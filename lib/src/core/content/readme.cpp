@@ -30,14 +30,9 @@ constexpr char16_t kCp1252[32] = {0x20AC, 0x0081, 0x201A, 0x0192, 0x201E, 0x2026
 uint8_t byte_at(std::span<const std::byte> b, std::size_t i) { return std::to_integer<uint8_t>(b[i]); }
 
 bool is_utf8(std::span<const std::byte> b) {
-  for (std::size_t i = 0; i < b.size();) {
-    const uint8_t c = byte_at(b, i);
-    const std::size_t n = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 0;
-    if (n == 0 || i + n > b.size() || (n == 2 && c < 0xC2)) return false;
-    for (std::size_t k = 1; k < n; ++k)
-      if ((byte_at(b, i + k) & 0xC0) != 0x80) return false;
-    i += n;
-  }
+  const std::string_view text(reinterpret_cast<const char*>(b.data()), b.size());
+  for (std::size_t i = 0, n = 0; i < text.size(); i += n)
+    if ((n = utf8_length(text, i)) == 0) return false;
   return true;
 }
 
@@ -53,6 +48,16 @@ void put_utf8(std::string& out, char32_t c) {
 }
 
 }  // namespace
+
+std::size_t utf8_length(std::string_view text, std::size_t i) {
+  const auto b = static_cast<unsigned char>(text[i]);
+  const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(text[i + k]) >> 6) != 2) return 0;
+  if (n == 2 && b < 0xc2) return 0;  // overlong
+  return n;
+}
 
 TextEncoding readme_encoding(std::span<const std::byte> bytes) {
   if (is_utf8(bytes)) return TextEncoding::utf8;
