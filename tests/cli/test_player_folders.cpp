@@ -218,3 +218,32 @@ TEST(RenderPlayerFolders, TheVariantsSheetLabelsEachCellWithItsName) {
   EXPECT_TRUE(label_matches(96, "yohko"));
   EXPECT_FALSE(label_matches(0, "yohko")) << "the labels are the names, not one picture";
 }
+
+// info of a player folder judges the body as the engines draw a player, with a skin of its
+// folder, so no skins of its own is no fault; the same bytes alone draw nothing in the
+// software renderers. The weapon is judged by its own skins.
+TEST(PlayerFolders, InfoJudgesTheBodyAsAPlayerAndTheWeaponByItsOwnSkins) {
+  const fs::path root = temp_dir(), dir = write_shipped_player(root);
+  md2::Model bare = md2::make_sample().model;
+  bare.skins.clear();
+  write_bytes(dir / "tris.md2", md2::encode(bare));
+  write_bytes(dir / "weapon.md2", md2::encode(bare));
+  write_bytes(root / "alone.md2", md2::encode(bare));
+  const auto outcomes = [](const nlohmann::json& engines) {
+    std::vector<std::string> out;
+    for (const auto& e : engines) out.push_back(e["engine"].get<std::string>() + "=" + e["outcome"].get<std::string>());
+    return out;
+  };
+  const CliResult player = run_cli({"info", "--json", dir.string()});
+  ASSERT_EQ(player.code, 0) << player.err;
+  const nlohmann::json j = nlohmann::json::parse(player.out.substr(0, player.out.find('\n')));  // then the summary
+  for (const std::string& o : outcomes(j["engines"])) EXPECT_TRUE(o.ends_with("=loads")) << o;
+  ASSERT_FALSE(j["player"]["parts"].empty()) << j.dump(1);
+  const nlohmann::json& weapon = j["player"]["parts"][0];
+  EXPECT_TRUE(weapon["file"].get<std::string>().ends_with("weapon.md2"));
+  const std::vector<std::string> w = outcomes(weapon["engines"]);
+  EXPECT_EQ(std::count(w.begin(), w.end(), "quake2=draws_nothing"), 1) << ::testing::PrintToString(w);
+  const CliResult alone = run_cli({"info", "--json", (root / "alone.md2").string()});
+  const std::vector<std::string> a = outcomes(nlohmann::json::parse(alone.out)["engines"]);
+  EXPECT_EQ(std::count(a.begin(), a.end(), "quake2=draws_nothing"), 1) << ::testing::PrintToString(a);
+}

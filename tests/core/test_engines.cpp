@@ -1,6 +1,7 @@
 // The engine verdicts, rule by rule: for every rule of every engine's table a file built here
 // sits just inside the rule (it does not apply) and one just outside (it applies and, when it
 // ends loading, decides the verdict). Each case names the engine source line it follows.
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -392,6 +393,29 @@ TEST(EngineRules, AnEmptySkinsSectionPastTheEndReadsNothing) {
     else
       EXPECT_TRUE(v.loads) << v.engine << " " << v.renderer << ": " << v.reason;
   }
+}
+
+// A player's body takes its skin from the entity (the client's info, the folder's skins): with
+// none of its own, the software renderers still draw it when the scene says so, and only then.
+TEST(EngineRules, ABodyWithNoSkinsIsDrawnWhenTheEntityGivesTheSkin) {
+  const Bytes b = md2::encode(tiny_with([](md2::Model& m) { m.skins.clear(); }));
+  const auto soft_outcome = [&](const md2::EngineScene& scene) {
+    std::vector<std::string> out;
+    for (const md2::EngineVerdict& v : md2::judge_engines(b, scene))
+      out.push_back(std::string(v.engine) + " " + std::string(v.renderer) + " " +
+                    std::string(md2::to_string(v.outcome)));
+    return out;
+  };
+  const std::vector<std::string> alone = soft_outcome({});
+  EXPECT_NE(std::find(alone.begin(), alone.end(), "quake2 soft draws_nothing"), alone.end())
+      << ::testing::PrintToString(alone);
+  EXPECT_NE(std::find(alone.begin(), alone.end(), "yamagi soft draws_nothing"), alone.end())
+      << ::testing::PrintToString(alone);
+  const std::vector<std::string> player = soft_outcome({.entity_skin = true});
+  for (const std::string& v : player) EXPECT_TRUE(v.ends_with(" loads")) << v;
+  const md2::DecodeResult d = md2::decode(b, {.scene = {.entity_skin = true}});
+  for (const md2::EngineVerdict& v : d.engines)
+    EXPECT_TRUE(v.draws()) << v.engine << " " << v.renderer << ": " << v.reason;
 }
 
 }  // namespace

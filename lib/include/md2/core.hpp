@@ -299,9 +299,17 @@ struct EngineVerdict {
   bool draws() const { return outcome == EngineOutcome::loads || outcome == EngineOutcome::loads_changed; }
 };
 
+// How the game draws the file, which the bytes alone do not say.
+struct EngineScene {
+  // The entity gives the skin, as a player's body gets its folder's skin from the client's
+  // info: a file with no skins of its own is still drawn (id's and Yamagi's software
+  // renderers draw nothing for one otherwise).
+  bool entity_skin = false;
+};
+
 // Every engine on the raw bytes, whether or not md2tool's decoder accepts them (decode() fills
 // DecodeResult::engines with it; a file too short for a header is judged too).
-std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes);
+std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes, const EngineScene& scene = {});
 
 // The rule tables, for the docs: one per engine renderer, in the order its loader checks.
 struct EngineRuleInfo {
@@ -338,6 +346,7 @@ struct DecodeOptions {
   // notes when md2tool refuses what an engine loads). Off, decode reads only what md2tool
   // needs: a refused header costs nothing past it (a sweep over every prefix of a file).
   bool judge_engines = true;
+  EngineScene scene{};  // what the engines are judged drawing it as
 };
 
 struct DecodeResult {

@@ -144,7 +144,20 @@ void report_text(std::ostream& os, const std::string& file, const md2::DecodeRes
 struct Surroundings {
   GameDir game;
   std::shared_ptr<const PlayerFolder> player;
+  std::vector<PartVerdicts> parts;  // the player's weapon and VWeps, each judged by its own bytes and skins
 };
+
+ordered_json parts_json(const std::vector<PartVerdicts>& parts) {
+  ordered_json a = ordered_json::array();
+  for (const PartVerdicts& p : parts) {
+    ordered_json engines = ordered_json::array();
+    for (const md2::EngineVerdict& e : p.engines) engines.push_back(verdict_json(e));
+    a.push_back({{"file", p.file},
+                 {"error", p.error.empty() ? ordered_json(nullptr) : ordered_json(p.error)},
+                 {"engines", engines}});
+  }
+  return a;
+}
 
 ordered_json names_json(const std::vector<FileRef>& files) {
   ordered_json a = ordered_json::array();
@@ -162,7 +175,8 @@ void add_surroundings(ordered_json& j, const Surroundings& s) {
                  {"weapon_skin", p.weapon_skin ? ordered_json(p.weapon_skin->shown) : ordered_json(nullptr)},
                  {"vweps", names_json(p.vweps)},
                  {"skins", names_json(p.skins)},
-                 {"icons", names_json(p.icons)}};
+                 {"icons", names_json(p.icons)},
+                 {"parts", parts_json(s.parts)}};
 }
 
 void surroundings_text(std::ostream& os, const Surroundings& s) {
@@ -179,6 +193,10 @@ void surroundings_text(std::ostream& os, const Surroundings& s) {
   list("skins", p.skins);
   list("icons", p.icons);
   if (!p.vweps.empty()) list("vweps", p.vweps);
+  for (const PartVerdicts& part : s.parts) {
+    os << "    " << part.file << " engines:" << (part.error.empty() ? "" : " not read: " + part.error) << '\n';
+    for (const md2::EngineVerdict& e : part.engines) os << "      " << verdict_text(e) << '\n';
+  }
 }
 
 }  // namespace
@@ -211,7 +229,8 @@ int run_info(const InfoOptions& o, Context& ctx) {
   return run_batch(inputs, b, {}, ctx, [&](const Input& in, Context& job) {
     const Loaded l = load_md2(in, o.strict, job);
     Surroundings around;
-    if (l.ok()) around = {find_game_dir(in, *l.result.model, "", job), in.player};
+    if (l.ok()) around = {find_game_dir(in, *l.result.model, "", job), in.player, {}};
+    if (l.ok() && in.player) around.parts = judge_player_parts(*in.player);
     if (o.json) {
       ordered_json j = report_json(in.name, l.result, o, l.read_error);
       if (l.ok()) add_surroundings(j, around);

@@ -7,6 +7,7 @@
 #include "base/io.hpp"
 #include "base/report.hpp"
 #include "inputs.hpp"
+#include "player.hpp"
 
 namespace md2tool {
 
@@ -18,7 +19,10 @@ Loaded load_md2(const Input& input, bool strict, const Context& ctx) {
     return l;
   }
   if (ctx.stats) ctx.stats->bytes_in += in.bytes.size();
-  l.result = md2::decode(in.bytes, {.strict = strict});
+  // A player's body is drawn with a skin of its folder, which the client's info names: judge it
+  // as the engines draw it then, not as a model with no skins of its own.
+  const bool entity_skin = input.player && !input.player->skins.empty();
+  l.result = md2::decode(in.bytes, {.strict = strict, .scene = {.entity_skin = entity_skin}});
   return l;
 }
 

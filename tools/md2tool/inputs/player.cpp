@@ -51,4 +51,26 @@ std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder&
   return p;
 }
 
+std::vector<PartVerdicts> judge_player_parts(const PlayerFolder& p) {
+  std::vector<const FileRef*> files;
+  if (p.weapon) files.push_back(&*p.weapon);
+  for (const FileRef& f : p.vweps) files.push_back(&f);
+  std::vector<PartVerdicts> out;
+  for (const FileRef* f : files) {
+    const ReadResult r = read_ref(*f, uint64_t{1} << 30);
+    out.push_back(
+        {f->shown, r.error, r.error.empty() ? md2::judge_engines(r.bytes) : std::vector<md2::EngineVerdict>{}});
+  }
+  return out;
+}
+
+std::vector<FileRef> stray_models(const PlayerFolder& p) {
+  std::vector<FileRef> out;
+  for (const FileRef& f : p.listing) {
+    const std::string name = md2::ascii_lower(f.filename());
+    if (name.ends_with(".md2") && name != "tris.md2" && !md2::is_player_part(name)) out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace md2tool

@@ -29,6 +29,19 @@ struct PlayerFolder {
 // The player folder `body` belongs to: its file is tris.md2 (any case) in a folder that sits in
 // players/, or holds weapon.md2 or a *_i icon. Null for any other model.
 std::shared_ptr<const PlayerFolder> find_player(const Input& body, const Folder& folder);
+// The player's weapon and VWeps as the engines draw them beside the body: each by its own bytes,
+// with its own skins.
+struct PartVerdicts {
+  std::string file;   // as shown
+  std::string error;  // why it could not be read
+  std::vector<md2::EngineVerdict> engines;
+};
+std::vector<PartVerdicts> judge_player_parts(const PlayerFolder& p);
+
+// The models of the folder that are not the player's (a stray "tris (1).md2"): a listing of the
+// folder leaves them out (report_model_skipped).
+std::vector<FileRef> stray_models(const PlayerFolder& p);
+
 // The file names of `files`, for the library's rules.
 std::vector<std::string> filenames(const std::vector<FileRef>& files);
 

@@ -84,7 +84,7 @@ std::optional<std::string> normal_index_soft(const EngineFacts& f) {
 }
 
 std::optional<std::string> no_skins(const EngineFacts& f) {
-  return when(f.h.num_skins == 0,
+  return when(f.h.num_skins == 0 && !f.entity_skin,
               "no skins: NULL skin found, draws nothing (unless the entity names a skin, as players do)");
 }
 

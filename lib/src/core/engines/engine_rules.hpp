@@ -65,6 +65,8 @@ struct EngineFacts {
   bool skins_known = false;
   int64_t first_unterminated_skin = -1;
   bool skin_name_past_block = false;  // its strlen finds no NUL in id's / Yamagi's hunk block
+
+  bool entity_skin = false;  // EngineScene: the entity gives the skin (a player's body)
 };
 
 EngineFacts gather_engine_facts(std::span<const std::byte> bytes);

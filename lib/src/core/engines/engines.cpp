@@ -88,8 +88,9 @@ std::string_view to_string(EngineOutcome o) {
   return "?";
 }
 
-std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes) {
-  const detail::EngineFacts facts = detail::gather_engine_facts(bytes);
+std::vector<EngineVerdict> judge_engines(std::span<const std::byte> bytes, const EngineScene& scene) {
+  detail::EngineFacts facts = detail::gather_engine_facts(bytes);
+  facts.entity_skin = scene.entity_skin;
   std::vector<EngineVerdict> out;
   for (auto tables : detail::kEngines) detail::add_engine(out, tables(), facts);
   return out;

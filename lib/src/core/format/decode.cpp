@@ -67,7 +67,7 @@ class Decoder {
   DecodeResult finish(std::optional<Model> m) {
     if (m && res_.count(Severity::error) == 0) res_.model = std::move(m);
     if (!opt_.judge_engines) return std::move(res_);
-    res_.engines = judge_engines(r_.bytes());
+    res_.engines = judge_engines(r_.bytes(), opt_.scene);
     if (!res_.model) note_engines_that_load();
     return std::move(res_);
   }
