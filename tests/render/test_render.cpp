@@ -139,6 +139,31 @@ TEST(Render, IsDeterministicAndFollowsTheFrame) {
   EXPECT_NE(a, dead);  // the last death frame lies on the ground
 }
 
+// The renderer remembers the cameras it fitted (an animation fits each frame to the same
+// points): a fit to other points, or to the same points in another view, is fitted anew, and
+// the first fit asked again draws what it drew.
+TEST(Render, ARememberedCameraIsOnlyTheSameFit) {
+  NEED_GL();
+  Scene sc;
+  md2::RenderOptions o;
+  o.width = o.height = 64;
+  const md2::Bounds near = sc.fit;
+  const md2::Bounds far{near.min * 3.0f, near.max * 3.0f};  // the figure a third as large
+  const auto drawn = [](const md2::RgbaImage& img) {
+    int n = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = 0; x < img.width; ++x) n += at(img, x, y) != at(img, 0, 0);
+    return n;
+  };
+  const md2::RgbaImage first = renderer()->render(sc.s.model, sc.frame, near, &sc.skin, o);
+  const md2::RgbaImage small = renderer()->render(sc.s.model, sc.frame, far, &sc.skin, o);
+  EXPECT_LT(drawn(small) * 4, drawn(first)) << drawn(small) << " " << drawn(first);
+  md2::RenderOptions side = o;
+  side.yaw = 90.0f;
+  EXPECT_NE(renderer()->render(sc.s.model, sc.frame, near, &sc.skin, side), first);
+  EXPECT_EQ(renderer()->render(sc.s.model, sc.frame, near, &sc.skin, o), first);
+}
+
 TEST(Render, ContactSheetLaysOutCellsWithNumbers) {
   md2::RgbaImage cell;
   cell.width = cell.height = 20;

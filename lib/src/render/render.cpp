@@ -238,7 +238,7 @@ RgbaImage Renderer::render(std::span<const Mesh> meshes, std::span<const glm::ve
     assert(mesh.model && mesh.frame);  // the caller's contract: a skin may be null, a model not
     data.push_back(mesh_data(*mesh.model, *mesh.frame, mesh.skin));
   }
-  const gl::Camera cam = gl::fit_camera(fit, o);
+  const gl::Camera cam = gl::fit_camera(*s_, fit, o);
   const gl::Current current(*s_);  // the mesh work above runs in parallel on a batch's threads
   gl::Target target = gl::make_target(static_cast<GLsizei>(o.width), static_cast<GLsizei>(o.height));
   gl::begin_frame(target, s_->program, cam, o);

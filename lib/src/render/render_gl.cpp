@@ -2,6 +2,7 @@
 #include "render_gl.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -72,6 +73,49 @@ Camera fit_camera(std::span<const glm::vec3> fit_quake, const RenderOptions& o) 
   std::transform(fit_quake.begin(), fit_quake.end(), fit.begin(), gltf_direction);
   const detail::CameraFit c = detail::fit_camera(fit, o);
   return {c.proj * c.view, c.light};
+}
+
+namespace {
+
+constexpr std::size_t kCameraMemos = 16;  // a batch's jobs interleave on one renderer
+
+// 64-bit mixing over the points' bytes and the options the fit reads: a change detector for
+// the memo (equal keys and counts are taken as equal fits).
+uint64_t camera_key(std::span<const glm::vec3> points, const RenderOptions& o) {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  const auto mix = [&h](uint64_t v) {
+    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  };
+  const auto bits = [](float f) {
+    uint32_t u = 0;
+    std::memcpy(&u, &f, 4);
+    return u;
+  };
+  for (const glm::vec3& p : points) mix((uint64_t{bits(p.x)} << 32 | bits(p.y)) ^ (uint64_t{bits(p.z)} << 17));
+  mix(uint64_t{o.width} << 32 | o.height);
+  mix(uint64_t{bits(o.yaw)} << 32 | bits(o.pitch));
+  mix(uint64_t{bits(o.margin)} << 1 | (o.ortho ? 1u : 0u));
+  return h;
+}
+
+}  // namespace
+
+Camera fit_camera(Renderer::State& s, std::span<const glm::vec3> fit_quake, const RenderOptions& o) {
+  const uint64_t key = camera_key(fit_quake, o);
+  {
+    const std::lock_guard<std::mutex> lock(s.memo_mu);
+    for (const CameraMemo& m : s.memo)
+      if (m.key == key && m.points == fit_quake.size()) return {m.mvp, m.light};
+  }
+  const Camera cam = fit_camera(fit_quake, o);  // outside the lock: other jobs go on
+  const std::lock_guard<std::mutex> lock(s.memo_mu);
+  const CameraMemo m{key, fit_quake.size(), cam.mvp, cam.light};
+  if (s.memo.size() < kCameraMemos)
+    s.memo.push_back(m);
+  else
+    s.memo[s.memo_next++ % kCameraMemos] = m;
+  return cam;
 }
 
 Target make_target(GLsizei w, GLsizei h) {

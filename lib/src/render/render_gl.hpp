@@ -7,9 +7,11 @@
 #include <epoxy/gl.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <mutex>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -19,8 +21,20 @@
 
 namespace md2 {
 
+// The last cameras fitted, by a hash of their points and options: an animation fits every
+// frame to the same points (all of its frames'), which costs more than drawing them.
+struct CameraMemo {
+  uint64_t key = 0;
+  std::size_t points = 0;
+  glm::mat4 mvp{1.0f};
+  glm::vec3 light{0.0f};
+};
+
 struct Renderer::State {
   std::mutex mu;  // one thread draws at a time; the context is current only while it does
+  std::mutex memo_mu;
+  std::vector<CameraMemo> memo;  // at most kCameraMemos, the oldest replaced first
+  std::size_t memo_next = 0;
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   GLuint program = 0;      // meshes (render.cpp)
@@ -57,6 +71,8 @@ struct Camera {
 };
 // fit: points in Quake units (gltf_direction is applied here).
 Camera fit_camera(std::span<const glm::vec3> fit_quake, const RenderOptions& o);
+// The same, remembered in `s` for the next draw that fits the same points the same way.
+Camera fit_camera(Renderer::State& s, std::span<const glm::vec3> fit_quake, const RenderOptions& o);
 
 // A 4x multisampled colour + depth framebuffer (fbo[0]) resolved into a plain one (fbo[1]).
 struct Target {

@@ -165,7 +165,7 @@ RgbaImage Renderer::render_vat(const VatMesh& m, std::span<const glm::vec3> fit,
   if (!well_formed(m)) return {};
   const std::vector<float> vb = interleave(m);
   const float sign = normal_sign(m);
-  const gl::Camera cam = gl::fit_camera(fit, o);
+  const gl::Camera cam = gl::fit_camera(*s_, fit, o);
   const gl::Current current(*s_);
   GLint max_side = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_side);

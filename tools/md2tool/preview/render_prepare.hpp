@@ -2,6 +2,7 @@
 // draw) and its one shared GL context, for the commands that draw as it does (catalog).
 #pragma once
 
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,6 +33,11 @@ struct SharedRenderer {
     if (failed) return nullptr;
     if (!renderer) {
       std::string why;
+      // Mesa's llvmpipe draws in the calling thread: md2tool's pictures are small and many
+      // (a 160 px GIF frame in 3.4 ms against 5.7 ms with its 2 helper threads, whose
+      // hand-offs cost more than they draw), and a batch's jobs already fill the cores. Set,
+      // LP_NUM_THREADS is the user's. A GPU driver ignores it.
+      setenv("LP_NUM_THREADS", "0", 0);
       renderer = md2::Renderer::create(why);
       if (!renderer) {
         failed = true;
