@@ -147,7 +147,7 @@ complete -c md2tool -n '__fish_seen_subcommand_from catalog' -s o -l output -r -
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l size -x -d 'Side of the still preview in pixels'
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l anim-size -x -d 'Side of the animated preview in pixels'
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l no-animation -d 'Stills only: no animated GIF per model'
-complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l compress -x -a 'none meshopt' -d 'The .glb downloads: none, or meshopt (EXT_meshopt_compression)'
+complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l compress -x -a 'none meshopt' -d 'The .glb (the download and the 3D view): meshopt (EXT_meshopt_compression), or none (float)'
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l clips -r -F -a 'auto stem q2player none' -d 'How frames are grouped into clips (as for convert)'
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l game-dir -x -a '(__fish_complete_directories)' -d 'A baseq2-style folder that skin names are relative to'
 complete -c md2tool -n '__fish_seen_subcommand_from catalog' -l palette -x -a '(__fish_complete_suffix .pcx; __fish_complete_suffix .PCX; __fish_complete_suffix .pal; __fish_complete_suffix .PAL; __fish_complete_suffix .lmp; __fish_complete_suffix .LMP)' -d 'Palette for PCX skins that carry none (as for convert)'

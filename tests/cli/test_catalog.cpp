@@ -175,7 +175,7 @@ TEST(RenderCatalog, RerunRewritesOnlyWhatChanged) {
   // A source that is gone takes its files with it.
   const CliResult fewer = catalog({inputs[0], inputs[1], inputs[2]}, dir / "site");
   ASSERT_EQ(fewer.code, 0) << fewer.err;
-  const std::string gone = md2tool::site_name(inputs[3] + ":models/<i>x'/tris.md2");
+  const std::string gone = md2tool::site_name("mod.pak:models/<i>x'/tris.md2", inputs[3] + ":models/<i>x'/tris.md2");
   std::size_t had = 0;
   for (const auto& [f, t] : now) had += f.find(gone) != std::string::npos;
   EXPECT_EQ(had, 4u);  // its page, still, animation and .glb
@@ -200,7 +200,8 @@ namespace {
 // whose text must reach the site escaped (quotes, a closing script tag, a byte that is not UTF-8).
 fs::path fake_three(const fs::path& dir) {
   for (const char* f : {"build/three.core.js", "build/three.module.js", "examples/jsm/utils/BufferGeometryUtils.js",
-                        "examples/jsm/utils/SkeletonUtils.js", "examples/jsm/loaders/GLTFLoader.js"}) {
+                        "examples/jsm/utils/SkeletonUtils.js", "examples/jsm/loaders/GLTFLoader.js",
+                        "examples/jsm/libs/meshopt_decoder.module.js"}) {
     fs::create_directories((dir / f).parent_path());
     std::ofstream(dir / f) << "export const s = \"</script>'\\n\xff\";\n";
   }
@@ -244,7 +245,7 @@ TEST(RenderCatalog, ViewerFilesLandInsideTheSiteOnly) {
       EXPECT_TRUE(md2tool::model_file_name(f.substr(5))) << f;
     }
   }
-  EXPECT_EQ(viewer, 6u);  // five files of three, viewer.js
+  EXPECT_EQ(viewer, 7u);  // six files of three, viewer.js
   EXPECT_EQ(glb_js, 3u);  // the models that convert: not the broken one
   const std::string core = read_text(dir / "site" / "viewer" / "three.core.js.js");
   EXPECT_NE(core.find("md2Sources[\"build/three.core.js\"] = \"export const s = \\\"</script>'\\\\n\\ufffd\\\";\\n\";"),
@@ -288,4 +289,69 @@ TEST(RenderCatalog, OldReadmesAreShownAsTheirText) {
       << dos;
   EXPECT_NE(win.find("<pre>It\u2019s caf\u00e9 art\nby someone\n</pre>"), std::string::npos) << win;
   for (const std::string* page : {&dos, &win}) EXPECT_EQ(page->find("\uFFFD"), std::string::npos);
+}
+
+// Names are the inputs' below the folder of the argument they came from, whatever the machine's
+// path: a player by its folder. Nothing the site holds names the folder the run was given.
+TEST(RenderCatalog, NamesAreRelativeToTheArguments) {
+  const fs::path dir = temp_dir();
+  const CliResult r = catalog(make_inputs(dir), dir / "site");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string index = read_text(dir / "site" / "index.html");
+  for (const char* name :
+       {">sample.md2</a>", ">robot</a>", ">broken.md2</a>", ">mod.pak:models/&lt;i&gt;x&#39;/tris.md2</a>"})
+    EXPECT_NE(index.find(name), std::string::npos) << name << "\n" << index;
+  for (const std::string& f : file_tree(dir / "site")) {
+    EXPECT_EQ(f.find(dir.filename().string()), std::string::npos) << f;
+    if (f.ends_with(".html") || f == "catalog.json") {
+      const std::string text = read_text(dir / "site" / f);
+      if (f == "catalog.json") continue;  // its "input" keeps the path the run was given, for tools
+      EXPECT_EQ(text.find(dir.string()), std::string::npos) << f;
+    }
+  }
+  EXPECT_NE(page_of(dir / "site", "robot").find("<h1>robot</h1>"), std::string::npos);
+}
+
+// A player is judged as the engines draw it: the body with its folder's skins (none of its own
+// is no fault), the weapon with its own. Every part's notes are on its page, and the index has
+// one column per engine saying in words which part and renderer differs.
+TEST(RenderCatalog, APlayersPartsAreJudgedAndNotedOnItsPage) {
+  const fs::path dir = temp_dir();
+  ASSERT_EQ(run_cli({"make-sample", "--player", "-q", "-o", (dir / "p").string()}).code, 0);
+  const fs::path robot = dir / "p" / "players" / "robot";
+  for (const char* part : {"tris.md2", "weapon.md2"}) {
+    Bytes b = read_bytes(robot / part);
+    put_i32(b, 20, 0);  // num_skins: the skin names' section is read as empty
+    write_bytes(robot / part, b);
+  }
+  fs::copy_file(robot / "tris.md2", robot / "tris (1).md2");
+  const CliResult r = catalog({robot.string()}, dir / "site");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string index = read_text(dir / "site" / "index.html");
+  std::vector<std::string> columns;
+  for (std::size_t at = index.find("class=\"engine\">"); at != std::string::npos;
+       at = index.find("class=\"engine\">", at + 1))
+    columns.push_back(index.substr(at + 15, index.find('<', at) - at - 15));
+  EXPECT_EQ(columns, (std::vector<std::string>{"quake2", "yamagi", "q2pro"}));
+  EXPECT_NE(index.find("o-draws_nothing\" data-engine=\"0\" data-loads=\"1\"><span class=\"o-draws_nothing\">draws "
+                       "nothing: <span class=\"where\">weapon soft</span>; </span><span class=\"o-loads\">loads: <span "
+                       "class=\"where\">body, weapon gl</span></span>"),
+            std::string::npos)
+      << index;
+  EXPECT_NE(index.find(">1 note</td>"), std::string::npos);
+  EXPECT_EQ(index.find("draws_nothing</td>"), std::string::npos);  // words, not identifiers
+  const std::string page = page_of(dir / "site", "robot");
+  EXPECT_NE(page.find("<code>robot/tris (1).md2</code></td><td>note</td><td><code>PLAYER_MODEL_SKIPPED"),
+            std::string::npos)
+      << page;
+  // The body draws everywhere; the weapon draws nothing in the software renderers.
+  std::size_t body_nothing = 0, weapon_nothing = 0;
+  const std::string row = "<tr data-outcome=\"draws_nothing\"><td>";
+  for (std::size_t at = page.find(row); at != std::string::npos; at = page.find(row, at + 1)) {
+    const std::string part = page.substr(at + row.size(), page.find(' ', at + row.size()) - at - row.size());
+    body_nothing += part == "robot/tris.md2";
+    weapon_nothing += part == "robot/weapon.md2";
+  }
+  EXPECT_EQ(body_nothing, 0u);
+  EXPECT_EQ(weapon_nothing, 2u) << page;  // id's ref_soft and Yamagi's soft
 }

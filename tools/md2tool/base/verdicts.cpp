@@ -2,7 +2,6 @@
 #include "verdicts.hpp"
 
 namespace md2tool {
-namespace {
 
 std::string_view outcome_words(md2::EngineOutcome o) {
   switch (o) {
@@ -19,8 +18,6 @@ std::string_view outcome_words(md2::EngineOutcome o) {
   }
   return "?";
 }
-
-}  // namespace
 
 std::string verdict_engine(const md2::EngineVerdict& e) {
   std::string s(e.engine);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,8 @@
 
 namespace md2tool {
 
+// An outcome as md2tool says it: "loads", "loads, changed", "draws nothing", "refuses", ...
+std::string_view outcome_words(md2::EngineOutcome o);
 // "q2pro: refuses: Too many tris [src/refresh/models.c MOD_ValidateMD2]"
 std::string verdict_text(const md2::EngineVerdict& e);
 // The engine and renderer as one name: "quake2" or "quake2 (soft)".

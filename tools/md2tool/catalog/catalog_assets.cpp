@@ -15,10 +15,21 @@ th, td { border: 1px solid #d8dbe0; padding: 0.25em 0.5em; text-align: left; ver
 #models th[aria-sort="ascending"]::after { content: " \25b2"; }
 #models th[aria-sort="descending"]::after { content: " \25bc"; }
 td.n { text-align: right; }
-td.loads, tr.loads td:nth-child(2) { color: #17692f; }
-td.fails, tr.fails td:nth-child(2) { color: #a3201d; }
-.sev.error, tr.error td:first-child, .error { color: #a3201d; }
-.sev.warning, tr.warning td:first-child { color: #8a5a00; }
+/* An engine's outcome by how bad it is: loads, loads changed, draws nothing, refuses, undefined. */
+.o-loads { color: #17692f; }
+.o-loads_changed { color: #7a6400; }
+.o-draws_nothing { color: #b34700; font-weight: 600; }
+.o-refuses { color: #a3201d; font-weight: 600; }
+.o-undefined { color: #fff; background: #a3201d; font-weight: 600; padding: 0 0.2em; }
+td.verdict { min-width: 7em; }
+td.verdict > span { display: block; }
+td.verdict .where { font-weight: normal; font-size: 0.9em; }
+#models td.name, #models td.folder { overflow-wrap: anywhere; max-width: 20em; }
+#models td.name { min-width: 8em; }
+#models td.name .error { font-size: 0.85em; }
+.sev.error, .error { color: #a3201d; }
+.sev.warning, tr.warning td:nth-child(2) { color: #8a5a00; }
+tr.error td:nth-child(2) { color: #a3201d; }
 img.thumb { display: block; background: #3b4049; }
 .previews { display: flex; flex-wrap: wrap; gap: 1em; }
 .previews figure { margin: 0; }

@@ -61,13 +61,15 @@ std::string Hash64::hex() const {
   return buf;
 }
 
-std::string site_name(std::string_view name) {
+std::string site_name(std::string_view name) { return site_name(name, name); }
+
+std::string site_name(std::string_view name, std::string_view key) {
   // The end of a path tells models apart (players/male/tris.md2): a long name keeps its tail.
   const std::string_view tail = name.size() > 60 ? name.substr(name.size() - 60) : name;
   std::string out;
   for (const char c : tail) out += site_char(c) ? c : '_';
   if (out.empty() || out[0] == '.') out.insert(out.begin(), '_');
-  return out + "-" + Hash64().add(name).hex().substr(0, 8);
+  return out + "-" + Hash64().add(key).hex().substr(0, 8);
 }
 
 std::string url_path(std::string_view relative) {

@@ -37,6 +37,9 @@ constexpr bool site_char(char c) {
 // no leading '.', the last 60 characters of a longer name, then '-' and 8 hex digits of the name's hash, so two
 // names that sanitise alike stay apart. Never empty, never holds '/', never "." or "..".
 std::string site_name(std::string_view name);
+// The same with the hash of `key`: the name shown (players/male) and the input it stands for
+// (/q2/players/male/tris.md2), so two inputs shown alike stay apart.
+std::string site_name(std::string_view name, std::string_view key);
 
 // A path relative to the site as a URL in an attribute: each segment percent-encoded
 // (site_name's output needs none, but it keeps any path safe).

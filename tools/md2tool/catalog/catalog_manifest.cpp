@@ -38,6 +38,7 @@ std::string manifest_text(const std::vector<CatalogEntry>& entries) {
     const std::vector<std::string> outputs(e.files.begin() + (e.files.empty() ? 0 : 1), e.files.end());
     models.push_back({{"id", e.id},
                       {"name", e.name},
+                      {"input", e.input},
                       {"key", e.key},
                       {"severity", e.severity()},
                       {"page", e.files.empty() ? "" : e.files.front()},

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "base/context.hpp"
+#include "base/report.hpp"
 #include "inputs/inputs.hpp"
 #include "options/catalog.hpp"
 #include "options/convert.hpp"
@@ -26,10 +27,19 @@ struct CatalogSkin {
   bool loaded = false;
 };
 
+// A model the entry draws: its body, a player's weapon or a VWep, as the engines judge it.
+struct CatalogPart {
+  std::string name;   // as the site shows it (below the argument)
+  std::string role;   // "model", "player body", "weapon" or "vwep"
+  std::string error;  // why it could not be read
+  std::vector<md2::EngineVerdict> engines;
+};
+
 struct CatalogEntry {
-  std::string name;    // the input as messages name it (path, archive:entry, player folder)
+  std::string input;   // the input as messages name it (path, archive:entry)
+  std::string name;    // as the site shows it: below the argument's folder; a player by its folder
   std::string folder;  // the folder it sits in, for the index
-  std::string id;      // site_name(name): the stem of its files in site/m/
+  std::string id;      // site_name(name, input): the stem of its files in site/m/
   bool decoded = false;
   std::string error;  // why it is not drawn: a read error or its first error diagnostic
   bool header_read = false;
@@ -39,16 +49,17 @@ struct CatalogEntry {
   std::vector<std::string> skin_names, frame_names;  // as the MD2 stores them
   std::vector<CatalogSkin> skins;
   bool weapon = false;
-  std::vector<md2::EngineVerdict> engines;
-  std::vector<md2::Diagnostic> diagnostics;
-  std::string messages;  // the lines md2tool printed about it (skins, palettes, the weapon)
+  std::vector<CatalogPart> parts;            // the body first, then a player's weapon and VWeps
+  std::vector<md2::Diagnostic> diagnostics;  // the body's, as decoded
+  std::string messages;                      // the lines md2tool printed about it (skins, palettes, the weapon)
+  std::vector<PrintedLine> notes;            // every diagnostic line of `messages`, of every part, names shown
   std::string readme_name, readme;
   // Site-relative files (m/<id>.png, ...); empty when not made.
   std::string thumb, anim, variants, glb;
   std::string glb_js;              // m/<id>.glb.js: the .glb for the 3D view (--viewer)
   std::string key;                 // hash of what the outputs are made from; empty when nothing was rendered
   std::vector<std::string> files;  // every file of this model in the site, the page first
-  std::string severity() const;    // "error", "warning", "note" or "clean"
+  std::string severity() const;    // "error", "warning", "note" or "clean": the worst of every part
 };
 
 // What a model's previous run left (the manifest, catalog.json).

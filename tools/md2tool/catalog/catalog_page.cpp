@@ -69,31 +69,39 @@ void skins_table(const CatalogEntry& e, std::ostream& h) {
   h << "</table></section>\n";
 }
 
+// Every part's verdicts: the body's, then a player's weapon and VWeps, each renderer apart
+// where they differ.
 void engines_table(const CatalogEntry& e, std::ostream& h) {
-  if (e.engines.empty()) return;
-  h << "<section><h2>Engines</h2>\n<table id=\"engines\"><tr><th>engine</th><th>outcome</th><th>why</th>"
+  if (e.parts.empty() || e.parts.front().engines.empty()) return;
+  h << "<section><h2>Engines</h2>\n<table id=\"engines\"><tr><th>part</th><th>engine</th><th>outcome</th><th>why</th>"
        "<th>rule in the loader</th></tr>\n";
-  for (const md2::EngineVerdict& v : e.engines)
-    h << "<tr class=\"" << (v.loads ? "loads" : "fails") << "\"><td>" << esc(verdict_engine(v)) << "</td><td>"
-      << esc(md2::to_string(v.outcome)) << "</td><td>" << esc(v.reason) << "</td><td><code>" << esc(v.source)
-      << "</code></td></tr>\n";
+  for (const CatalogPart& part : e.parts) {
+    if (!part.error.empty())
+      h << "<tr data-outcome=\"\"><td>" << esc(part.name)
+        << "</td><td colspan=\"4\" class=\"error\">not read: " << esc(part.error) << "</td></tr>\n";
+    for (const md2::EngineVerdict& v : part.engines)
+      h << "<tr data-outcome=\"" << md2::to_string(v.outcome) << "\"><td>" << esc(part.name) << " <small>"
+        << esc(part.role) << "</small></td><td>" << esc(verdict_engine(v)) << "</td><td><span class=\"o-"
+        << md2::to_string(v.outcome) << "\">" << outcome_words(v.outcome) << "</span></td><td>" << esc(v.reason)
+        << "</td><td><code>" << esc(v.source) << "</code></td></tr>\n";
+  }
   h << "</table></section>\n";
 }
 
+// Every line md2tool printed with a code, of every part (the body's decode, its skins, the
+// weapon, the files of the folder it left out), with what md2tool does about it.
 void diagnostics_table(const CatalogEntry& e, std::ostream& h) {
   h << "<section><h2>Diagnostics</h2>\n";
-  if (e.diagnostics.empty()) {
+  if (e.notes.empty()) {
     h << "<p>None.</p></section>\n";
     return;
   }
-  h << "<table id=\"diagnostics\"><tr><th>severity</th><th>code</th><th>offset</th><th>message</th>"
-       "<th>what md2tool does</th></tr>\n";
-  for (const md2::Diagnostic& d : e.diagnostics) {
-    const md2::CodeInfo& c = md2::code_info(d.code);
-    h << "<tr class=\"" << md2::to_string(d.severity) << "\"><td>" << md2::to_string(d.severity) << "</td><td><code>"
-      << c.name << "</code></td><td>@" << d.offset << "</td><td>" << esc(md2::message(d)) << "</td><td>"
-      << esc(c.repair) << "</td></tr>\n";
-  }
+  h << "<table id=\"diagnostics\"><tr><th>part</th><th>severity</th><th>code</th><th>offset</th><th>message</th>"
+       "<th>what it means</th></tr>\n";
+  for (const PrintedLine& l : e.notes)
+    h << "<tr class=\"" << esc(l.severity) << "\"><td><code>" << esc(l.file) << "</code></td><td>" << esc(l.severity)
+      << "</td><td><code>" << esc(l.code) << "</code></td><td>" << (l.offset ? "@" + std::to_string(*l.offset) : "")
+      << "</td><td>" << esc(l.message) << "</td><td>" << esc(code_meaning(l.code)) << "</td></tr>\n";
   h << "</table></section>\n";
 }
 
@@ -102,7 +110,8 @@ void text_sections(const CatalogEntry& e, std::ostream& h) {
     h << "<section id=\"readme\"><h2>Readme</h2>\n<p><code>" << esc(e.readme_name) << "</code></p>\n<pre>"
       << esc(e.readme) << "</pre></section>\n";
   if (!e.messages.empty())
-    h << "<section><h2>Messages</h2>\n<pre id=\"messages\">" << esc(e.messages) << "</pre></section>\n";
+    h << "<section><h2>Messages</h2>\n<details><summary>what md2tool printed</summary><pre id=\"messages\">"
+      << esc(e.messages) << "</pre></details></section>\n";
 }
 
 }  // namespace
@@ -110,15 +119,13 @@ void text_sections(const CatalogEntry& e, std::ostream& h) {
 std::string model_page(const CatalogRun& run, const CatalogEntry& e) {
   std::ostringstream h;
   h << page_head(e.name, "../", "model");
-  h << "<h1>" << esc(e.name) << "</h1>\n<p class=\"source\">Source: <code>" << esc(e.name) << "</code> in <code>"
-    << esc(e.folder) << "</code>" << (e.weapon ? ", with its weapon" : "") << "</p>\n";
+  h << "<h1>" << esc(e.name) << "</h1>\n<p class=\"source\">Source: <code>"
+    << esc(e.parts.empty() ? e.name : e.parts.front().name) << "</code>" << (e.weapon ? ", with its weapon" : "")
+    << "</p>\n";
   if (!e.error.empty()) h << "<p class=\"error\" id=\"error\">" << esc(e.error) << "</p>\n";
   h << viewer_section(e);
   previews(run, e, h);
-  if (!e.glb.empty())
-    h << "<section><h2>Download</h2>\n<p><a href=\"" << local(e.glb) << "\" download>" << esc(local(e.glb))
-      << "</a>: glTF 2.0 binary (morph targets, one animation per clip, every skin a KHR_materials_variants "
-         "variant)</p></section>\n";
+  h << download_section(run, e);
   engines_table(e, h);
   diagnostics_table(e, h);
   text_sections(e, h);

@@ -15,7 +15,7 @@ std::string page_tail(const std::string& root);
 
 std::string model_page(const CatalogRun& run, const CatalogEntry& e);
 
-// The engine columns (verdict_engine names), in the order the entries first give them.
+// The engine columns: each engine any part of any entry has a verdict of, in md2::engine_names' order.
 std::vector<std::string> engine_columns(const std::vector<CatalogEntry>& entries);
 std::string index_page(const CatalogRun& run, const std::vector<CatalogEntry>& entries);
 

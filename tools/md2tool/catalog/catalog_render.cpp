@@ -75,26 +75,47 @@ void list_files(CatalogEntry& e) {
     if (!f->empty()) e.files.push_back(*f);
 }
 
-// The files this model's outputs will be: m/<id>.png, .gif, _variants.png, .glb.
+// The files this model's outputs will be: m/<id>.png, .gif, _variants.png, and .glb, or with
+// --viewer .glb.js in its place (the 3D view's copy, which the page's download link reads too).
 void plan_files(const CatalogRun& run, const Prepared& p, CatalogEntry& e) {
   const std::string base = "m/" + e.id;
   e.thumb = base + ".png";
   if (run.animate && p.loaded.result.model->frames.size() > 1) e.anim = base + ".gif";
   if (p.scene.skins.size() > 1) e.variants = base + "_variants.png";
-  e.glb = base + ".glb";
-  if (!run.o.viewer.empty()) e.glb_js = base + ".glb.js";
+  if (run.o.viewer.empty())
+    e.glb = base + ".glb";
+  else
+    e.glb_js = base + ".glb.js";
   list_files(e);
 }
 
-// The .glb convert just wrote, as the classic script the 3D view reads (catalog_viewer.hpp).
-bool write_glb_script(CatalogRun& run, const CatalogEntry& e, Context& job) {
-  if (e.glb_js.empty()) return true;
-  const ReadResult glb = read_file(run.site / e.glb);
-  if (!glb.error.empty()) {
-    report_code(job.err, (run.site / e.glb).string(), CliCode::IO_READ) << glb.error << '\n';
+// The .glb convert wrote at `glb`, as the classic script the 3D view reads (catalog_viewer.hpp);
+// the .glb itself goes, so the site holds its bytes once.
+bool write_glb_script(CatalogRun& run, const CatalogEntry& e, const fs::path& glb, Context& job) {
+  const ReadResult r = read_file(glb);
+  std::error_code ec;
+  fs::remove(glb, ec);
+  if (!r.error.empty()) {
+    report_code(job.err, glb.string(), CliCode::IO_READ) << r.error << '\n';
     return false;
   }
-  return put_if_changed(run, e.glb_js, glb_script(glb.bytes), job);
+  return put_if_changed(run, e.glb_js, glb_script(r.bytes), job);
+}
+
+// The model as convert writes it: m/<id>.glb, which with --viewer lasts only until it is copied
+// into m/<id>.glb.js (and is not counted as an output of the job).
+int write_glb(CatalogRun& run, const Input& input, const Prepared& p, const CatalogEntry& e, Context& job) {
+  const fs::path glb = run.site / "m" / (e.id + ".glb");
+  Context passing = job;
+  if (!e.glb_js.empty()) passing.stats = nullptr;
+  const md2::Model& m = *p.loaded.result.model;
+  if (const int s = convert_gltf(run.convert, input, m, p.clips, p.skins, p.weapon, glb, passing); s != kExitOk)
+    return s;
+  if (e.glb_js.empty()) {
+    ++run.written;
+    return kExitOk;
+  }
+  return write_glb_script(run, e, glb, job) ? kExitOk : kExitCannotWrite;
 }
 
 }  // namespace
@@ -122,12 +143,7 @@ int make_outputs(CatalogRun& run, const Input& input, Prepared& p, CatalogEntry&
     return kExitOk;
   }
   ++run.rendered;
-  const md2::Model& m = *p.loaded.result.model;
-  if (const int s = convert_gltf(run.convert, input, m, p.clips, p.skins, p.weapon, run.site / e.glb, job);
-      s != kExitOk)
-    return s;
-  ++run.written;
-  if (!write_glb_script(run, e, job)) return kExitCannotWrite;
+  if (const int s = write_glb(run, input, p, e, job); s != kExitOk) return s;
   md2::Renderer* r = run.renderer.get(job);
   if (!r) {  // no OpenGL: the pages go without pictures, and the next run tries again
     e.thumb.clear(), e.anim.clear(), e.variants.clear();

@@ -14,7 +14,8 @@ namespace {
 
 // What three 0.187's GLTFLoader imports, as read in the package: three.module.js imports
 // ./three.core.js; GLTFLoader.js imports 'three', ../utils/BufferGeometryUtils.js and
-// ../utils/SkeletonUtils.js, which import 'three'. `key` is the path in the package, the name
+// ../utils/SkeletonUtils.js, which import 'three'. The meshopt decoder (the catalog's .glb is
+// EXT_meshopt_compression by default) imports nothing. `key` is the path in the package, the name
 // viewer.js resolves imports against; `site` the file in SITE/viewer/, in loading order.
 struct ViewerFile {
   const char* key;
@@ -26,10 +27,9 @@ constexpr ViewerFile kFiles[] = {
     {"examples/jsm/utils/BufferGeometryUtils.js", "BufferGeometryUtils.js.js"},
     {"examples/jsm/utils/SkeletonUtils.js", "SkeletonUtils.js.js"},
     {"examples/jsm/loaders/GLTFLoader.js", "GLTFLoader.js.js"},
+    {"examples/jsm/libs/meshopt_decoder.module.js", "meshopt_decoder.module.js.js"},
 };
 constexpr uint64_t kMaxSource = uint64_t{32} << 20;  // three.core.js is 1.5 MB
-
-std::string_view viewer_js();
 
 void remove_viewer(const fs::path& site) {
   std::error_code ec;
@@ -89,7 +89,7 @@ bool write_viewer(CatalogRun& run, Context& ctx) {
     const std::string_view text(reinterpret_cast<const char*>(r.bytes.data()), r.bytes.size());
     if (!put_if_changed(run, std::string("viewer/") + f.site, wrap_source(f.key, text), ctx)) return false;
   }
-  return put_if_changed(run, "viewer/viewer.js", viewer_js(), ctx);
+  return put_if_changed(run, "viewer/viewer.js", viewer_script(), ctx);
 }
 
 std::string viewer_section(const CatalogEntry& e) {
@@ -104,125 +104,23 @@ std::string viewer_section(const CatalogEntry& e) {
   return h + "<script src=\"../viewer/viewer.js\"></script>\n";
 }
 
-namespace {
-
-// Written for the page, like catalog.js. data-state on #viewer says where it is (loading,
-// ready, error) for a person and for the browser test.
-std::string_view viewer_js() {
-  return R"js('use strict';
-(function () {
-  const box = document.getElementById('viewer');
-  if (!box) return;
-  const status = document.getElementById('viewer-status');
-  const sources = window.md2Sources || {};
-  const urls = {};
-  function fail(e) {
-    box.dataset.state = 'error';
-    status.textContent = 'no 3D view: ' + (e && e.message ? e.message : e);
-    console.error('md2tool viewer:', e);
+std::string download_section(const CatalogRun& run, const CatalogEntry& e) {
+  const std::string what =
+      ": glTF 2.0 binary (morph targets, one animation per clip, every skin a KHR_materials_variants variant" +
+      std::string(run.o.compress == "meshopt" ? "; EXT_meshopt_compression" : "") + ")";
+  std::string link;
+  if (!e.glb.empty()) {
+    const std::string file = e.glb.substr(e.glb.find('/') + 1);
+    link = "<a href=\"" + url_path(file) + "\" download>" + esc(file) + "</a>";
+  } else if (!e.glb_js.empty()) {
+    // viewer.js gives it the Blob URL and download="<id>.glb" as it is about to be used (pressed,
+    // focused); until then, and with no script, it points at its own section.
+    const std::string file = esc(e.id + ".glb");
+    link = "<a id=\"glb-download\" href=\"#download\" data-file=\"" + file + "\">" + file + "</a>";
+  } else {
+    return {};
   }
-  // A source as a Blob-URL module whose imports ('three', './x.js', '../utils/y.js') are the
-  // Blob URLs of the sources they name; an import of a file not in viewer/ is left, and fails.
-  function moduleUrl(key) {
-    if (urls[key]) return urls[key];
-    if (!(key in sources)) throw new Error(key + ' is not in viewer/');
-    const text = sources[key].replace(/(\bfrom\s*|\bimport\s*)(['"])([^'"\n]+)\2/g, function (all, kw, q, spec) {
-      const dep = spec === 'three' ? 'build/three.module.js'
-                : spec.startsWith('.') ? new URL(spec, 'http://three/' + key).pathname.slice(1) : null;
-      return dep && dep in sources ? kw + q + moduleUrl(dep) + q : all;
-    });
-    return (urls[key] = URL.createObjectURL(new Blob([text], { type: 'text/javascript' })));
-  }
-  function glb() {
-    const s = atob(window.md2Glb);
-    const b = new Uint8Array(s.length);
-    for (let i = 0; i < s.length; ++i) b[i] = s.charCodeAt(i);
-    return b.buffer;
-  }
-  // The camera frames the bounds of the first pose, from the front and a little above.
-  function stage(THREE, gltf, canvas) {
-    const scene = new THREE.Scene();
-    scene.background = new THREE.Color(0x3b4049);
-    scene.add(new THREE.HemisphereLight(0xffffff, 0x707070, 2.5));
-    const sun = new THREE.DirectionalLight(0xffffff, 1.5);
-    sun.position.set(1, 2, 3);
-    scene.add(sun, gltf.scene);
-    const bounds = new THREE.Box3().setFromObject(gltf.scene);
-    const centre = bounds.getCenter(new THREE.Vector3());
-    const r = bounds.getSize(new THREE.Vector3()).length() / 2 || 1;
-    const camera = new THREE.PerspectiveCamera(40, canvas.width / canvas.height, r / 100, r * 100);
-    camera.position.copy(centre).add(new THREE.Vector3(r * 1.2, r * 0.6, r * 2.2));
-    camera.lookAt(centre);
-    return { scene: scene, camera: camera };
-  }
-  // KHR_materials_variants: three's GLTFLoader has no plugin for it, so the mappings are read
-  // from the glTF itself and each variant's material loaded through the parser.
-  function variants(gltf, select) {
-    const json = gltf.parser.json;
-    const ext = json.extensions && json.extensions.KHR_materials_variants;
-    (ext ? ext.variants : []).forEach(function (v, i) { select.add(new Option(v.name || 'skin ' + i, String(i))); });
-    const meshes = [];
-    gltf.scene.traverse(function (o) {
-      const a = o.isMesh && gltf.parser.associations.get(o);
-      if (a && a.meshes !== undefined)
-        meshes.push({ mesh: o, own: o.material, prim: json.meshes[a.meshes].primitives[a.primitives] });
-    });
-    return function pick() {
-      const v = Number(select.value);
-      return Promise.all(meshes.map(function (m) {
-        const x = m.prim.extensions && m.prim.extensions.KHR_materials_variants;
-        const hit = x && x.mappings.find(function (map) { return map.variants.includes(v); });
-        if (!hit) return (m.mesh.material = m.own);
-        return gltf.parser.getDependency('material', hit.material).then(function (mat) { m.mesh.material = mat; });
-      }));
-    };
-  }
-  function show(THREE, gltf) {
-    const canvas = box.querySelector('canvas');
-    const renderer = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, preserveDrawingBuffer: true });
-    renderer.setSize(canvas.width, canvas.height, false);
-    const view = stage(THREE, gltf, canvas);
-    const mixer = new THREE.AnimationMixer(gltf.scene);
-    const clip = document.getElementById('clip'), skin = document.getElementById('variant');
-    const play = document.getElementById('play');
-    gltf.animations.forEach(function (a, i) { clip.add(new Option(a.name || 'clip ' + i, String(i))); });
-    function start() {
-      mixer.stopAllAction();
-      if (gltf.animations.length) mixer.clipAction(gltf.animations[Number(clip.value)]).play();
-    }
-    clip.addEventListener('change', start);
-    const pick = variants(gltf, skin);
-    skin.addEventListener('change', function () {
-      box.dataset.state = 'loading';
-      pick().then(function () { box.dataset.state = 'ready'; }, fail);
-    });
-    let last = performance.now();
-    function frame(now) {
-      if (play.checked) mixer.update((now - last) / 1000);
-      last = now;
-      renderer.render(view.scene, view.camera);
-      requestAnimationFrame(frame);
-    }
-    start();
-    pick().then(function () {
-      status.textContent = gltf.animations.length + ' clips, ' + skin.options.length + ' skins';
-      box.dataset.state = 'ready';
-      requestAnimationFrame(frame);
-    }, fail);
-  }
-  try {
-    Promise.all([import(moduleUrl('build/three.module.js')), import(moduleUrl('examples/jsm/loaders/GLTFLoader.js'))])
-      .then(function (m) {
-        new m[1].GLTFLoader().parse(glb(), '', function (gltf) {
-          try { show(m[0], gltf); } catch (e) { fail(e); }
-        }, fail);
-      }, fail);
-  } catch (e) {
-    fail(e);
-  }
-})();
-)js";
+  return "<section id=\"download\"><h2>Download</h2>\n<p>" + link + what + "</p></section>\n";
 }
 
-}  // namespace
 }  // namespace md2tool

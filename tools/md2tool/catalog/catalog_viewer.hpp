@@ -3,12 +3,16 @@
 // and no fetch() from a file:// page, so every file goes in as a classic script: three's modules
 // as their source text in a global (viewer/<name>.js), the .glb as base64 (m/<id>.glb.js), and
 // viewer/viewer.js turns the sources into Blob-URL modules with their imports pointed at each
-// other, then plays the clips (AnimationMixer) and switches the KHR_materials_variants skins.
+// other, decodes EXT_meshopt_compression with three's MeshoptDecoder, frames the bounds of every
+// frame as the thumbnails do, then plays the clips (AnimationMixer) and switches the
+// KHR_materials_variants skins. m/<id>.glb.js is the site's only copy of the .glb: a file://
+// page can read no file's bytes, so the download link is a Blob URL viewer.js makes of them.
 #pragma once
 
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "base/context.hpp"
@@ -30,5 +34,11 @@ std::string glb_script(std::span<const std::byte> glb);
 
 // The model page's 3D view: the canvas, the clip and skin selects, and its scripts.
 std::string viewer_section(const CatalogEntry& e);
+// The model page's download: a link to m/<id>.glb, or with --viewer the link viewer.js gives
+// m/<id>.glb.js's bytes; "" when the model has no .glb.
+std::string download_section(const CatalogRun& run, const CatalogEntry& e);
+
+// viewer/viewer.js (catalog_viewer_js.cpp).
+std::string_view viewer_script();
 
 }  // namespace md2tool

@@ -90,7 +90,8 @@ CLI::App* register_catalog(CLI::App& app, CatalogOptions& o) {
       ->check(CLI::Range(16u, 1024u))
       ->capture_default_str();
   c->add_flag("--no-animation", o.no_animation, "Stills only: no animated GIF per model");
-  c->add_option("--compress", o.compress, "The .glb downloads: none, or meshopt (EXT_meshopt_compression)")
+  c->add_option("--compress", o.compress,
+                "The .glb (the download and the 3D view): meshopt (EXT_meshopt_compression), or none (float)")
       ->check(CLI::IsMember({"none", "meshopt"}))
       ->capture_default_str();
   c->add_option("--clips", o.clips, "How frames are grouped into clips (as for convert)")->capture_default_str();

@@ -143,7 +143,7 @@ ReadResult read_ref(const FileRef& f, uint64_t max_bytes) {
 }
 
 Input input_of(const FileRef& f, const fs::path& rel) {
-  return {f.shown, f.path, f.pak, f.entry, rel, false, nullptr, {}};
+  return {f.shown, f.path, f.pak, f.entry, rel, false, nullptr, {}, {}};
 }
 
 FileRef disk_ref(const fs::path& p) { return {p.string(), p, nullptr, nullptr}; }

@@ -42,6 +42,14 @@ std::string entry_magic(const PakArchive& pak, const md2::PakEntry& e) {
   return r.error.empty() ? std::string(reinterpret_cast<const char*>(r.bytes.data()), 4) : std::string();
 }
 
+// The folder an argument names its inputs below, as typed: "/q2/players/" -> "/q2/", "x.md2" -> "".
+// An ARCHIVE:ENTRY argument's folder is its archive's.
+std::string argument_folder(std::string arg) {
+  while (arg.size() > 1 && arg.back() == '/') arg.pop_back();
+  const std::size_t slash = arg.rfind('/');
+  return slash == std::string::npos ? std::string() : arg.substr(0, slash + 1);
+}
+
 struct Collector {
   const Context& ctx;
   bool strict;
@@ -85,7 +93,7 @@ struct Collector {
     for (const md2::PakEntry& e : pak->index.entries) {
       if (!ends_with(e.name, ".md2") && entry_magic(*pak, e) != "IDP2") continue;
       list.inputs.push_back(
-          {shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr, {}});
+          {shown + ":" + e.name, path, pak, &e, prefix / fs::path(e.name).replace_extension(), true, nullptr, {}, {}});
     }
   }
 
@@ -105,6 +113,7 @@ struct Collector {
                                prefix / fs::path(e.name).replace_extension(),
                                true,
                                nullptr,
+                               {},
                                {}});
     list.batch = list.batch || list.inputs.size() > before + 1;
     return list.inputs.size() > before;
@@ -141,12 +150,24 @@ struct Collector {
       if (m == "PACK" || (m.empty() && ends_with(name, ".pak"))) {
         add_pak(p, p.string(), rel.parent_path());
       } else if (m == "IDP2" || ends_with(name, ".md2")) {
-        list.inputs.push_back({p.string(), p, nullptr, nullptr, fs::path(rel).replace_extension(), true, nullptr, {}});
+        list.inputs.push_back(
+            {p.string(), p, nullptr, nullptr, fs::path(rel).replace_extension(), true, nullptr, {}, {}});
       }
     }
   }
 
   void add(const std::string& arg, bool recursive) {
+    const std::size_t before = list.inputs.size();
+    add_one(arg, recursive);
+    for (std::size_t i = before; i < list.inputs.size(); ++i) {
+      Input& in = list.inputs[i];
+      // ARCHIVE:ENTRY names its archive, whose folder is the argument's.
+      const std::string folder = argument_folder(in.pak && arg.starts_with(in.pak->shown) ? in.pak->shown : arg);
+      if (in.name.starts_with(folder)) in.arg_folder = folder;
+    }
+  }
+
+  void add_one(const std::string& arg, bool recursive) {
     std::error_code ec;
     if (fs::is_directory(arg, ec)) return add_folder(arg, arg, recursive);
     if (fs::exists(arg, ec)) {
@@ -155,7 +176,7 @@ struct Collector {
         return;
       }
       if (const std::optional<fs::path> rel = file_rel(arg, arg))
-        list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}});
+        list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}, {}});
       return;
     }
     // ARCHIVE:ENTRY: the longest prefix before a ':' that is an existing file.
@@ -181,16 +202,23 @@ struct Collector {
                              *prefix / fs::path(e->name).replace_extension(),
                              false,
                              nullptr,
+                             {},
                              {}});
       return;
     }
     // Not there at all: kept, so the command reports error[IO_READ] for it in its place.
     if (const std::optional<fs::path> rel = file_rel(arg, arg))
-      list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}});
+      list.inputs.push_back({arg, arg, nullptr, nullptr, *rel, false, nullptr, {}, {}});
   }
 };
 
 }  // namespace
+
+std::string name_below_argument(const Input& in, std::string_view name) {
+  if (!in.arg_folder.empty() && name.starts_with(in.arg_folder) && name.size() > in.arg_folder.size())
+    name.remove_prefix(in.arg_folder.size());
+  return std::string(name);
+}
 
 std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& shown, bool strict, const Context& ctx) {
   std::error_code ec;
@@ -229,6 +257,12 @@ std::shared_ptr<PakArchive> open_pak(const fs::path& path, const std::string& sh
   return pak;
 }
 
+void report_model_skipped(std::ostream& os, const std::string& name) {
+  report_code(os, name, CliCode::PLAYER_MODEL_SKIPPED)
+      << "not one of the player's models (tris.md2, weapon.md2, w_*.md2, a_*.md2), so not converted with the "
+         "folder; name it to convert it\n";
+}
+
 // Player bodies get their folder; the other models those folders list are dropped: the
 // weapon, VWeps and attachments go with the body, and any other model (a stray copy such as
 // "tris (1).md2") is not the player's, so it is noted and converted only when named.
@@ -244,10 +278,7 @@ static void group_players(std::vector<Input>& inputs, const Context& ctx) {
     if (!in.listed || in.player ||
         std::find(player_dirs.begin(), player_dirs.end(), folder_key(in)) == player_dirs.end())
       return false;
-    if (!md2::is_player_part(file_of(in)) && ctx.verbosity >= 0)
-      report_code(ctx.err, in.name, CliCode::PLAYER_MODEL_SKIPPED)
-          << "not one of the player's models (tris.md2, weapon.md2, w_*.md2, a_*.md2), so not converted with the "
-             "folder; name it to convert it\n";
+    if (!md2::is_player_part(file_of(in)) && ctx.verbosity >= 0) report_model_skipped(ctx.err, in.name);
     return true;
   });
 }

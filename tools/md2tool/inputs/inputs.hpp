@@ -46,7 +46,17 @@ struct Input {
   // convert -o X.md2 of several glTF/OBJ files: the inputs after this one, whose animations
   // follow its own in one MD2 (md2::merge_imports).
   std::vector<Input> joined;
+  // The folder of the argument it came from, as given, with its '/' ("" for an argument in
+  // the current folder, or a name that does not start with it): a catalog leaves it off.
+  std::string arg_folder;
 };
+
+// note[PLAYER_MODEL_SKIPPED] for a model in a player's folder that is not one of its parts.
+void report_model_skipped(std::ostream& os, const std::string& name);
+
+// `name` (the input's, or a file beside it) without the argument's folder: players/male/tris.md2
+// for an argument /home/q2/players/, male/tris.md2 for /home/q2/players/male.
+std::string name_below_argument(const Input& in, std::string_view name);
 
 struct InputList {
   std::vector<Input> inputs;

@@ -16,7 +16,7 @@ struct CatalogOptions {
   uint32_t size = 256;       // the still's side in pixels (the index shows it at 64)
   uint32_t anim_size = 160;  // the animated preview's side
   bool no_animation = false;
-  std::string compress = "none";  // the .glb: none or meshopt
+  std::string compress = "meshopt";  // the .glb: meshopt or none (float buffers)
   std::string clips = "auto";
   std::string game_dir;
   std::string palette;
