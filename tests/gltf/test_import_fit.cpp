@@ -78,7 +78,155 @@ double reported_error(const std::string& err) {
   return at == std::string::npos ? -1.0 : std::stod(err.substr(at + key.size()));
 }
 
+// A character of many parts that share no position (garments, plates): kStrips strips of
+// 2 x kStripLen vertices around a cylinder, each its own UV island, so every vertex is on an
+// open border and the border-locked simplifier can remove none; the strips sway over the frames.
+constexpr int kStrips = 120, kStripLen = 14, kSwayFrames = 6;
+
+glm::vec3 strip_point(int strip, int k, int side, int f) {
+  const float a = 2.0f * 3.14159265f * (static_cast<float>(strip) + 0.6f * static_cast<float>(side)) / kStrips;
+  const float z = 4.0f * static_cast<float>(k);
+  const float sway = 6.0f * std::sin(static_cast<float>(f)) * (z / 52.0f) * (z / 52.0f);
+  return {20.0f * std::cos(a) + sway, 20.0f * std::sin(a), z};
+}
+
+md2::ImportedMesh strips_mesh() {
+  md2::ImportedMesh m;
+  m.frames.resize(kSwayFrames);
+  for (int strip = 0; strip < kStrips; ++strip) {
+    const auto first = static_cast<uint32_t>(m.texcoords.size());
+    for (int k = 0; k < kStripLen; ++k)
+      for (int side = 0; side < 2; ++side) {
+        m.texcoords.push_back({(static_cast<float>(strip) + 0.8f * static_cast<float>(side)) / kStrips,
+                               static_cast<float>(k) / kStripLen});
+        for (int f = 0; f < kSwayFrames; ++f) {
+          const glm::vec3 p = strip_point(strip, k, side, f);
+          m.frames[f].positions.push_back(p);
+          m.frames[f].normals.push_back(glm::normalize(glm::vec3(p.x, p.y, 0.0f)));  // outward
+        }
+      }
+    for (uint32_t k = 0; k + 1 < kStripLen; ++k) {
+      const uint32_t v = first + 2 * k;
+      m.indices.insert(m.indices.end(), {v, v + 1, v + 2, v + 1, v + 3, v + 2});
+    }
+  }
+  for (int f = 0; f < kSwayFrames; ++f) m.frames[f].name = "sway" + std::to_string(f + 1);
+  return m;
+}
+
+// The mesh as glTF, by md2tool's own writer (an MD2-shaped model with float frames).
+Bytes strips_glb() {
+  const md2::ImportedMesh src = strips_mesh();
+  md2::Model m;
+  m.skinwidth = m.skinheight = 256;
+  m.num_xyz = static_cast<uint32_t>(src.texcoords.size());
+  for (const glm::vec2& uv : src.texcoords)
+    m.st.push_back({static_cast<int16_t>(std::lround(uv.x * 256)), static_cast<int16_t>(std::lround(uv.y * 256))});
+  for (std::size_t t = 0; t < src.indices.size(); t += 3) {
+    const auto i = [&](std::size_t k) { return static_cast<uint16_t>(src.indices[t + k]); };
+    m.tris.push_back({{i(0), i(2), i(1)}, {i(0), i(2), i(1)}});  // MD2 winding is clockwise
+  }
+  md2::RgbaImage skin{256, 256, std::vector<uint8_t>(256 * 256 * 4, 180)};
+  const std::vector<md2::Clip> clips = {{"sway", 0, kSwayFrames - 1, 10.0f, true}};
+  const std::vector<md2::GltfSkin> skins = {{"strips", md2::encode_png(skin)}};
+  return md2::write_gltf_frames(m, src.frames, clips, skins, {}).glb();
+}
+
+// The distance from p to triangle abc, computed plainly: the plane when p projects inside,
+// else the nearest of the three edges.
+float point_triangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  const auto segment = [&](glm::vec3 u, glm::vec3 v) {
+    const float t = glm::clamp(glm::dot(p - u, v - u) / std::max(glm::dot(v - u, v - u), 1e-12f), 0.0f, 1.0f);
+    return glm::distance(p, u + t * (v - u));
+  };
+  const glm::vec3 n = glm::cross(b - a, c - a);
+  const float len = glm::length(n);
+  if (len > 1e-9f) {
+    const glm::vec3 q = p - glm::dot(p - a, n / len) * (n / len);
+    const bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+                        glm::dot(glm::cross(a - c, q - c), n) >= 0;
+    if (inside) return glm::distance(p, q);
+  }
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
 }  // namespace
+
+// Parts that share no position leave every vertex on a border: fitting frees the borders, and
+// the reported error bounds how far every source vertex lies from the MD2's surface in every
+// frame; every engine draws the result.
+TEST(ImportFit, ACharacterOfManyPartsIsFittedWithItsBordersFree) {
+  const fs::path dir = temp_dir();
+  write_bytes(dir / "strips.glb", strips_glb());
+  const CliResult r = run_cli({"convert", (dir / "strips.glb").string(), "-o", (dir / "tris.md2").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("(borders locked stopped at "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("; fitted with borders free)"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(0, r.out.find('\n')));
+  EXPECT_EQ(j["fit"]["fit_steps"], 2);
+  EXPECT_GT(j["fit"]["borders_locked_vertices"].get<double>(), 2002);
+  const md2::DecodeResult d = md2::decode(read_bytes(dir / "tris.md2"));
+  ASSERT_TRUE(d.ok());
+  const md2::EngineVerdict* bad = not_drawn(d);
+  EXPECT_EQ(bad, nullptr) << (bad ? std::string(bad->engine) + ": " + bad->reason : "");
+  const double error = reported_error(r.err);
+  ASSERT_GT(error, 0.0) << r.err;
+  const md2::Model& m = *d.model;
+  ASSERT_EQ(m.frames.size(), static_cast<std::size_t>(kSwayFrames));
+  for (int f = 0; f < kSwayFrames; ++f) {
+    const md2::Frame& fr = m.frames[static_cast<std::size_t>(f)];
+    const float step = std::max({fr.scale[0], fr.scale[1], fr.scale[2]});  // the MD2's own rounding
+    struct Tri {
+      glm::vec3 a, b, c, lo, hi;
+    };
+    std::vector<Tri> tris;
+    for (const md2::Triangle& t : m.tris) {
+      const glm::vec3 a = md2::position(fr, t.xyz[0]), b = md2::position(fr, t.xyz[1]), c = md2::position(fr, t.xyz[2]);
+      tris.push_back({a, b, c, glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))});
+    }
+    double worst = 0;
+    for (int strip = 0; strip < kStrips; strip += 5)  // a sample of the strips, every vertex of each
+      for (int k = 0; k < kStripLen; ++k)
+        for (int side = 0; side < 2; ++side) {
+          const glm::vec3 p = strip_point(strip, k, side, f);
+          float nearest = INFINITY;
+          for (const Tri& t : tris)  // a triangle whose box is farther than the nearest cannot be nearer
+            if (glm::distance(p, glm::clamp(p, t.lo, t.hi)) < nearest)
+              nearest = std::min(nearest, point_triangle(p, t.a, t.b, t.c));
+          worst = std::max<double>(worst, nearest);
+        }
+    EXPECT_LE(worst, error + step) << "frame " << f;
+  }
+}
+
+// The steps in turn: a target only the sloppy simplifier reaches is reached by it; one nothing
+// reaches is refused with every step's figures.
+TEST(ImportFit, EachStepIsTriedOnlyWhenTheOneBeforeCannotFit) {
+  const std::vector<std::string> all = {"quake2", "yamagi", "q2pro"};
+  md2::EngineLimits l = md2::engine_limits(all);
+  md2::ImportedMesh mesh = strips_mesh();
+  l.max_xyz = 2;  // not one triangle: every step is tried, and how far each gets is kept
+  bool fits = true;
+  md2::MeshFit f = md2::fit_mesh(mesh, l, fits);
+  EXPECT_FALSE(fits);
+  ASSERT_EQ(f.steps.size(), 3u);
+  for (const md2::FitStep& s : f.steps) EXPECT_FALSE(s.fitted) << md2::to_string(s.kind);
+  const uint32_t locked = f.steps[0].counts.xyz, free = f.steps[1].counts.xyz, sloppy = f.steps[2].counts.xyz;
+  EXPECT_EQ(locked, static_cast<uint32_t>(kStrips * kStripLen * 2)) << "every vertex is on a border";
+  ASSERT_LT(free, locked);
+  ASSERT_GT(sloppy, 0u);
+  ASSERT_LT(sloppy, free);
+  // A target between the sloppy floor and the free one: only the last step reaches it.
+  mesh = strips_mesh();
+  l.max_xyz = sloppy;
+  f = md2::fit_mesh(mesh, l, fits);
+  ASSERT_TRUE(fits);
+  ASSERT_EQ(f.steps.size(), 3u);
+  EXPECT_EQ(f.steps.back().kind, md2::FitStepKind::sloppy);
+  EXPECT_TRUE(f.steps.back().fitted);
+  EXPECT_LE(f.after.xyz, l.max_xyz);
+  EXPECT_EQ(f.max_error, f.steps.back().max_error);
+}
 
 TEST(ImportFit, AModelOverEveryLimitIsFittedForEveryEngine) {
   const fs::path dir = temp_dir();
@@ -88,6 +236,7 @@ TEST(ImportFit, AModelOverEveryLimitIsFittedForEveryEngine) {
   EXPECT_NE(r.err.find("warning[IMPORT_FIT_MESH]: the mesh is simplified from 6136 triangles and 3120 vertices"),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("in any frame (fitted with borders locked)"), std::string::npos) << r.err;  // the first step
   EXPECT_NE(r.err.find("warning[IMPORT_FIT_SKIN]: the skin is scaled from 1024x1024 to 480x480"), std::string::npos)
       << r.err;
   const md2::DecodeResult d = md2::decode(read_bytes(dir / "tris.md2"));

@@ -123,7 +123,8 @@ struct GltfMesh {
 // GltfOptions::name names the scene; image_uris (.gltf) run over every mesh's skins in order.
 GltfOutput write_gltf_meshes(std::span<const GltfMesh> meshes, std::span<const Clip> clips, const GltfOptions& options);
 // The same over float frames (baked in-betweens): the model gives st, triangles and skin size;
-// clips index into frames.
+// clips index into frames. Each frame holds num_xyz positions and as many normals (the caller's
+// contract, as decode_frame and bake make them).
 GltfOutput write_gltf_frames(const Model& model, std::span<const FloatFrame> frames, std::span<const Clip> clips,
                              std::span<const GltfSkin> skins, const GltfOptions& options);
 
@@ -146,17 +147,33 @@ struct MeshCounts {
   uint32_t tris = 0, xyz = 0, corners = 0;  // as build_model lays them out: welded positions, (xyz, uv)
 };
 MeshCounts mesh_counts(const ImportedMesh& mesh);
+// The steps fitting takes, in order, each only when the one before cannot reach the limits.
+enum class FitStepKind : uint8_t {
+  borders_locked,  // meshoptimizer's simplifier, every part's open border kept
+  borders_free,    // the same with the borders free to collapse (parts that do not share positions)
+  sloppy,          // meshoptimizer's sloppy simplifier: a vertex grid, reaches any count
+};
+std::string_view to_string(FitStepKind k);  // "borders locked", "borders free", "sloppy"
+struct FitStep {
+  FitStepKind kind{};
+  bool fitted = false;
+  float max_error = 0.0f;  // Quake units over the animation, when it fitted
+  MeshCounts counts;       // what it fitted to; when it did not, how far it got (its smallest result)
+};
 struct MeshFit {
   bool changed = false;
   MeshCounts before, after;
-  float max_error = 0.0f;   // Quake units: the farthest any removed vertex moved off the fitted surface, any frame
-  float model_size = 0.0f;  // the diagonal of the bounds over every frame, Quake units
+  std::vector<FitStep> steps;  // each step tried, the last the one used when it fitted
+  float max_error = 0.0f;      // Quake units: the farthest any removed vertex moved off the fitted surface, any frame
+  float model_size = 0.0f;     // the diagonal of the bounds over every frame, Quake units
 };
 // Simplifies `mesh` with one index buffer for every frame until mesh_counts fits `limits`
-// (max_tris, max_xyz, max_corners). Open borders are locked and UV seams kept (meshoptimizer
-// keeps vertices that share a position on a seam); the simplification is tried against the
-// rest frame and the frames farthest from it, and the one whose worst error over the whole
-// animation is least is kept. Vertices no triangle uses are dropped. Unchanged when it fits;
+// (max_tris, max_xyz, max_corners). Corners that share a position and texcoord are welded
+// first (parts of one character meet at shared positions, which then join them), UV seams are
+// kept (meshoptimizer keeps vertices that share a position on a seam), and the FitStepKind steps
+// are tried in turn until one reaches the limits. Each is tried against the rest frame and the
+// frames farthest from it, and the one whose worst error over the whole animation is least is
+// kept. Vertices no triangle uses are dropped. Unchanged when it fits;
 // `fits` false when no simplification reaches the limits.
 MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits);
 

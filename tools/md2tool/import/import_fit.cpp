@@ -49,29 +49,76 @@ std::optional<md2::Diagnostic> check_frames(const md2::ImportedMesh& mesh, const
                                                joined(plan.engines) + " take (q2pro's MD2_MAX_FRAMES)"});
 }
 
+namespace {
+
+std::string counts_text(const md2::MeshCounts& c) {
+  return std::to_string(c.tris) + " triangles, " + std::to_string(c.xyz) + " vertices, " + std::to_string(c.corners) +
+         " corners";
+}
+
+// How fitting got there: "borders locked stopped at 5120 triangles, ...; fitted with borders free".
+std::string steps_text(const std::vector<md2::FitStep>& steps) {
+  std::string out;
+  for (const md2::FitStep& s : steps) {
+    if (!out.empty()) out += "; ";
+    out += s.fitted ? "fitted with " + std::string(md2::to_string(s.kind))
+                    : std::string(md2::to_string(s.kind)) + " stopped at " + counts_text(s.counts);
+  }
+  return out;
+}
+
+// The engines whose own limits take what the last step reached: what --engines would fit.
+std::string engines_that_take(const md2::MeshCounts& c) {
+  std::string out;
+  for (const std::string_view e : md2::engine_names()) {
+    const md2::EngineLimits l = md2::engine_limits(std::vector<std::string>{std::string(e)});
+    if (c.tris <= l.max_tris && c.xyz <= l.max_xyz && c.corners <= l.max_corners)
+      out += (out.empty() ? "" : ", ") + std::string(e);
+  }
+  return out.empty() ? "no engine takes that many" : "--engines " + out + " would take it";
+}
+
+void step_stats(const std::vector<md2::FitStep>& steps, JobStats& stats) {
+  for (const md2::FitStep& s : steps) {
+    std::string key(md2::to_string(s.kind));
+    std::replace(key.begin(), key.end(), ' ', '_');
+    stats.fit.insert(stats.fit.end(), {{key + "_triangles", s.counts.tris}, {key + "_vertices", s.counts.xyz}});
+    if (s.fitted) stats.fit.push_back({key + "_max_error", s.max_error});
+  }
+  stats.fit.push_back({"fit_steps", static_cast<double>(steps.size())});
+}
+
+}  // namespace
+
 std::vector<md2::Diagnostic> fit_mesh(md2::ImportedMesh& mesh, const FitPlan& plan, JobStats* stats) {
   if (!plan.on) return {};
   bool fits = false;
   const md2::MeshFit f = md2::fit_mesh(mesh, plan.limits, fits);
   const md2::EngineLimits& l = plan.limits;
-  if (!fits)
+  if (!fits) {
+    const md2::MeshCounts reached = f.steps.empty() ? f.before : f.steps.back().counts;
     return {md2::diagnostic(
         md2::Code::IMPORT_OVER_LIMIT, 0,
-        {"the mesh's triangles, vertices and corners (no simplification fits)",
+        {"the mesh's triangles, vertices and corners (no simplification fits: " + steps_text(f.steps) + "; " +
+             engines_that_take(reached) + ")",
          std::to_string(f.before.tris) + ", " + std::to_string(f.before.xyz) + ", " + std::to_string(f.before.corners),
          std::to_string(l.max_tris) + ", " + std::to_string(l.max_xyz) + ", " + std::to_string(l.max_corners)})};
+  }
   if (!f.changed) return {};
   const double share = f.model_size > 0 ? 100.0 * f.max_error / f.model_size : 0.0;
-  if (stats)
+  if (stats) {
     stats->fit.insert(stats->fit.end(), {{"triangles_before", f.before.tris},
                                          {"triangles_after", f.after.tris},
                                          {"vertices_before", f.before.xyz},
                                          {"vertices_after", f.after.xyz},
                                          {"max_error", f.max_error},
                                          {"max_error_share", share / 100.0}});
+    step_stats(f.steps, *stats);
+  }
   return {md2::diagnostic(md2::Code::IMPORT_FIT_MESH, 0,
                           {std::to_string(f.before.tris), std::to_string(f.before.xyz), std::to_string(f.after.tris),
-                           std::to_string(f.after.xyz), joined(plan.engines), fixed(f.max_error, 2), fixed(share, 2)})};
+                           std::to_string(f.after.xyz), joined(plan.engines), fixed(f.max_error, 2), fixed(share, 2),
+                           steps_text(f.steps)})};
 }
 
 std::optional<md2::Diagnostic> fit_skin_size(int32_t& w, int32_t& h, const FitPlan& plan, JobStats* stats) {

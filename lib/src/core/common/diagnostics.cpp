@@ -144,9 +144,9 @@ constexpr CodeInfo kTable[] = {
      "written fitted; --strict refuses it, --no-fit keeps the size (and the engines' refusal)"},
     {Code::IMPORT_FIT_MESH, "IMPORT_FIT_MESH", warning,
      "the mesh is simplified from {0} triangles and {1} vertices to {2} and {3} to fit {4}; the surface moved at "
-     "most {5} units ({6}% of the model's size) in any frame",
-     "written fitted (UV seams and open borders kept); --strict refuses it, --no-fit keeps the mesh, "
-     "--max-triangles and --max-vertices fit tighter"},
+     "most {5} units ({6}% of the model's size) in any frame ({7})",
+     "written fitted (UV seams kept; open borders too unless that cannot fit, then the sloppy simplifier as the "
+     "last step); --strict refuses it, --no-fit keeps the mesh, --max-triangles and --max-vertices fit tighter"},
     {Code::IMPORT_FIT_FRAMES, "IMPORT_FIT_FRAMES", error, "{0} frames are over {1}",
      "refused (no frame is dropped): sample fewer with --fps, or choose the ranges with a clips file"},
     {Code::IMPORT_RIG_MISMATCH, "IMPORT_RIG_MISMATCH", error, "{0}: {1} differs from {2}'s",

@@ -175,25 +175,39 @@ std::vector<std::size_t> candidate_frames(const ImportedMesh& m) {
   return out;
 }
 
-std::vector<uint32_t> simplify(const ImportedMesh& m, std::size_t frame, std::size_t target_tris) {
+// The steps of fitting, each tried only when the one before cannot reach the limits: the
+// simplifier with open borders locked (each part's outline kept), then with them free (the
+// parts' outlines collapse too), then meshoptimizer's sloppy simplifier (a vertex grid: it
+// reaches any count, but welds what it likes).
+constexpr FitStepKind kSteps[] = {FitStepKind::borders_locked, FitStepKind::borders_free, FitStepKind::sloppy};
+
+std::vector<uint32_t> simplify(const ImportedMesh& m, std::size_t frame, std::size_t target_tris, FitStepKind how) {
   std::vector<uint32_t> out(m.indices.size());
-  const std::size_t n = meshopt_simplify(out.data(), m.indices.data(), m.indices.size(),
-                                         &m.frames[frame].positions[0].x, m.texcoords.size(), sizeof(glm::vec3),
-                                         3 * target_tris, 1.0f, meshopt_SimplifyLockBorder, nullptr);
+  const float* pos = &m.frames[frame].positions[0].x;
+  const std::size_t n =
+      how == FitStepKind::sloppy
+          ? meshopt_simplifySloppy(out.data(), m.indices.data(), m.indices.size(), pos, m.texcoords.size(),
+                                   sizeof(glm::vec3), 3 * target_tris, 1.0f, nullptr)
+          : meshopt_simplify(out.data(), m.indices.data(), m.indices.size(), pos, m.texcoords.size(), sizeof(glm::vec3),
+                             3 * target_tris, 1.0f,
+                             how == FitStepKind::borders_locked ? meshopt_SimplifyLockBorder : 0u, nullptr);
   out.resize(n);
   return out;
 }
 
 // The simplification of `frame`'s positions that keeps the most triangles and fits: a binary
 // search over the target count (the simplifier's result is near the target, not on it).
+// `fewest` gets the smallest result it met that is not empty: how far the step gets.
 std::vector<uint32_t> largest_fitting(const ImportedMesh& m, std::size_t frame, const EngineLimits& limits,
-                                      uint32_t tris) {
+                                      uint32_t tris, FitStepKind how, MeshCounts& fewest) {
   std::vector<uint32_t> found;
   std::size_t lo = 1, hi = std::min<std::size_t>(tris, limits.max_tris);
   for (int step = 0; step < 24 && lo <= hi; ++step) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    std::vector<uint32_t> idx = simplify(m, frame, mid);
-    if (!idx.empty() && within(counts_of(m, idx), limits)) {
+    std::vector<uint32_t> idx = simplify(m, frame, mid, how);
+    const MeshCounts c = idx.empty() ? MeshCounts{} : counts_of(m, idx);
+    if (!idx.empty() && (fewest.tris == 0 || c.tris < fewest.tris)) fewest = c;
+    if (!idx.empty() && within(c, limits)) {
       found = std::move(idx);
       lo = mid + 1;
     } else {
@@ -201,6 +215,23 @@ std::vector<uint32_t> largest_fitting(const ImportedMesh& m, std::size_t frame, 
     }
   }
   return found;
+}
+
+// One step over the candidate frames: the fitting index buffer whose error over the animation
+// is least, or, when none fits, how far the step gets.
+FitStep try_step(const ImportedMesh& m, const EngineLimits& limits, uint32_t tris, FitStepKind how,
+                 std::vector<uint32_t>& best) {
+  FitStep step{how, false, INFINITY, {}};
+  MeshCounts fewest;
+  for (const std::size_t f : candidate_frames(m)) {
+    std::vector<uint32_t> idx = largest_fitting(m, f, limits, tris, how, fewest);
+    if (idx.empty()) continue;
+    const float e = animation_error(m, idx);
+    if (e < step.max_error) step.max_error = e, step.fitted = true, best = std::move(idx);
+  }
+  step.counts = step.fitted ? counts_of(m, best) : fewest;
+  if (!step.fitted) step.max_error = 0.0f;
+  return step;
 }
 
 // Drops the vertices no triangle uses (texcoords, every frame's positions and normals).
@@ -255,6 +286,18 @@ float size_of(const ImportedMesh& m) {
 
 MeshCounts mesh_counts(const ImportedMesh& mesh) { return counts_of(mesh, mesh.indices); }
 
+std::string_view to_string(FitStepKind k) {
+  switch (k) {
+    case FitStepKind::borders_locked:
+      return "borders locked";
+    case FitStepKind::borders_free:
+      return "borders free";
+    case FitStepKind::sloppy:
+      return "sloppy";
+  }
+  return "?";
+}
+
 MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits) {
   MeshFit fit;
   fit.before = fit.after = mesh_counts(mesh);
@@ -264,14 +307,12 @@ MeshFit fit_mesh(ImportedMesh& mesh, const EngineLimits& limits, bool& fits) {
   weld_corners(mesh);
   compact(mesh);  // the simplifier locks a position that unused copies share too
   std::vector<uint32_t> best;
-  float best_error = INFINITY;
-  for (const std::size_t f : candidate_frames(mesh)) {
-    std::vector<uint32_t> idx = largest_fitting(mesh, f, limits, fit.before.tris);
-    if (idx.empty()) continue;
-    const float e = animation_error(mesh, idx);
-    if (e < best_error) best_error = e, best = std::move(idx), fit.max_error = e;
+  for (const FitStepKind how : kSteps) {
+    fit.steps.push_back(try_step(mesh, limits, fit.before.tris, how, best));
+    if (fit.steps.back().fitted) break;
   }
-  if (best.empty()) return fit;
+  if (!fit.steps.back().fitted) return fit;
+  fit.max_error = fit.steps.back().max_error;
   mesh.indices = std::move(best);
   compact(mesh);
   fit.after = mesh_counts(mesh);
