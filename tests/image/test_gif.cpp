@@ -96,3 +96,26 @@ TEST(Gif, FramesOfAnotherSizeOrAMissingDelayAreRefused) {
 }
 
 }  // namespace
+// A model moving over a still background: the frames after the first hold only the rectangle
+// that changed, its other pixels left as the frame before drew them, and a decoder that
+// composites (OpenImageIO's) gets every frame back exactly.
+TEST(Gif, OpaqueFramesAfterTheFirstHoldOnlyWhatChanged) {
+  std::vector<md2::RgbaImage> frames;
+  for (uint32_t k = 0; k < 6; ++k) {
+    md2::RgbaImage f = gif_frame(64, 64, {40, 60, 80}, false);
+    for (uint32_t y = 20; y < 28; ++y)
+      for (uint32_t x = 4 + 8 * k; x < 12 + 8 * k; ++x) {
+        uint8_t* p = f.pixels.data() + (std::size_t{y} * 64 + x) * 4;
+        p[0] = 250, p[1] = 200, p[2] = 10;
+      }
+    frames.push_back(std::move(f));
+  }
+  std::string error;
+  const Bytes gif = md2::encode_gif(frames, std::vector<uint16_t>(6, 4), true, error);
+  ASSERT_TRUE(error.empty()) << error;
+  const Frames f = written(gif);
+  ASSERT_EQ(f.images.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(f.images[k].pixels, frames[k].pixels) << "frame " << k;
+  const Bytes one = md2::encode_gif(std::span(frames.data(), 1), std::vector<uint16_t>{4}, true, error);
+  EXPECT_LT(gif.size(), one.size() * 3) << "five more frames cost less than two whole ones";
+}
