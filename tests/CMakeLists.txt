@@ -7,7 +7,7 @@ set_source_files_properties(gltf/test_compact.cpp PROPERTIES COMPILE_OPTIONS "-W
 add_executable(md2_tests
   support/helpers.cpp
   core/test_decode.cpp core/test_content.cpp core/test_diagnostics.cpp core/test_encode.cpp core/test_clips.cpp core/test_engines.cpp core/test_engine_sweeps.cpp core/test_engine_outputs.cpp core/test_import_obj.cpp core/test_corpus.cpp
-  gltf/test_gltf.cpp gltf/test_gltf_meshes.cpp gltf/test_gltf_threads.cpp gltf/test_compact.cpp gltf/test_import_gltf.cpp gltf/test_import_fit.cpp gltf/test_import_merge.cpp gltf/test_import_draco.cpp
+  gltf/test_gltf.cpp gltf/test_gltf_meshes.cpp gltf/test_gltf_threads.cpp gltf/test_compact.cpp gltf/test_import_gltf.cpp gltf/test_import_fit.cpp gltf/test_import_atlas.cpp gltf/test_import_merge.cpp gltf/test_import_draco.cpp
   image/test_png.cpp image/test_image_convert.cpp image/test_palette.cpp image/test_imageio.cpp image/test_gif.cpp
   render/test_render.cpp render/test_render_vat.cpp render/test_camera.cpp render/test_vat.cpp render/test_doc_images.cpp
   cli/test_cli.cpp cli/test_cli_codes.cpp cli/test_cli_docs.cpp cli/test_io.cpp cli/test_batch.cpp cli/test_files_from.cpp cli/test_convert.cpp cli/test_bake.cpp cli/test_catalog.cpp cli/test_players.cpp cli/test_player_folders.cpp

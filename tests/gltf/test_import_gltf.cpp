@@ -12,12 +12,15 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/glb_build.hpp"
 #include "support/helpers.hpp"
 #include "support/import_check.hpp"
 
 namespace {
 
+using md2test::append;
 using md2test::Bytes;
+using md2test::glb;
 using nlohmann::json;
 
 md2::ImportResult import_bytes(const Bytes& b, const md2::ImportOptions& o = {}) {
@@ -137,32 +140,7 @@ TEST(ImportGltf, AHigherRateInterpolatesLikeTheEngine) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// A glTF built here: a GLB from JSON and a binary chunk.
-Bytes glb(const json& j, const std::vector<uint8_t>& bin) {
-  std::string text = j.dump();
-  while (text.size() % 4) text += ' ';
-  std::vector<uint8_t> b = bin;
-  while (b.size() % 4) b.push_back(0);
-  Bytes out(12 + 8 + text.size() + (b.empty() ? 0 : 8 + b.size()));
-  auto put = [&](std::size_t at, uint32_t v) { std::memcpy(out.data() + at, &v, 4); };
-  put(0, 0x46546C67u), put(4, 2), put(8, static_cast<uint32_t>(out.size())),
-      put(12, static_cast<uint32_t>(text.size())), put(16, 0x4E4F534Au);
-  std::memcpy(out.data() + 20, text.data(), text.size());
-  if (!b.empty()) {
-    put(20 + text.size(), static_cast<uint32_t>(b.size())), put(24 + text.size(), 0x004E4942u);
-    std::memcpy(out.data() + 28 + text.size(), b.data(), b.size());
-  }
-  return out;
-}
-
-template <class T>
-std::size_t append(std::vector<uint8_t>& bin, const std::vector<T>& v) {
-  while (bin.size() % 4) bin.push_back(0);
-  const std::size_t at = bin.size();
-  bin.resize(at + v.size() * sizeof(T));
-  std::memcpy(bin.data() + at, v.data(), v.size() * sizeof(T));
-  return at;
-}
+// A glTF built here: support/glb_build.hpp's glb() and append().
 
 // Two joints: a root at the origin and a child at y = 1 that turns 90 degrees about Z in one
 // second. Six vertices in a column: y = 0 on the root, y = 2 on the child, y = 1 half each.
@@ -261,6 +239,36 @@ TEST(ImportGltf, SkinnedMeshFollowsLinearBlendSkinning) {
   EXPECT_EQ(b.model->frames[0].name, "bend1");
   EXPECT_EQ(b.model->num_xyz, 6u);
   EXPECT_EQ(b.model->tris.size(), 4u);
+}
+
+// Rigid node animation (issue 40): the same column, unskinned, parented to the arm node that
+// turns: every vertex follows the node's animated world transform, as a skinned mesh follows
+// its joint, in the same frames.
+TEST(ImportGltf, AMeshOnAnAnimatedNodeFollowsItRigidly) {
+  SkinnedScene s;
+  s.j["nodes"][1]["children"] = {2};
+  s.j["nodes"][2].erase("skin");
+  s.j["scenes"][0]["nodes"] = {0};
+  s.j.erase("skins");
+  s.j["meshes"][0]["primitives"][0]["attributes"] = {{"POSITION", 0}};
+  md2::ImportOptions io;
+  io.scale = 1.0f;
+  io.fps = 4.0f;
+  const md2::ImportResult r = import_bytes(glb(s.j, s.bin), io);
+  ASSERT_TRUE(r.mesh) << (r.diagnostics.empty() ? "" : md2::message(r.diagnostics[0]));
+  ASSERT_EQ(r.mesh->frames.size(), 5u);
+  for (std::size_t f = 0; f < 5; ++f) {
+    const float t = static_cast<float>(f) / 4.0f;
+    const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)) *
+                            glm::mat4_cast(glm::angleAxis(glm::radians(90.0f * t), glm::vec3(0, 0, 1))) *
+                            glm::translate(glm::mat4(1.0f), glm::vec3(50, 50, 50));
+    for (std::size_t v = 0; v < s.positions.size(); ++v) {
+      const glm::vec3 g = glm::vec3(world * glm::vec4(s.positions[v], 1.0f));
+      const glm::vec3 quake(g.z, g.x, g.y);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(r.mesh->frames[f].positions[v][k], quake[k], 1e-4f) << "frame " << f << " vertex " << v;
+    }
+  }
 }
 
 // --merge-animations over the skinned scene and two more animations: "Root|bend.001" moves the
@@ -676,11 +684,11 @@ TEST(ImportCli, ABadPaletteIsAnErrorAndStrictRefusesABrokenColormap) {
 // Each warning of a glTF -> MD2 conversion is counted once in --json (it was counted twice).
 TEST(ImportCli, JsonCountsEachWarningOnce) {
   const fs::path dir = md2test::temp_dir();
-  const md2::Model tiny = md2test::tiny_model();
-  md2test::write_bytes(dir / "plain.glb",
-                       md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
-  const md2test::CliResult r =
-      md2test::run_cli({"convert", "--json", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
+  md2test::write_sample(dir);
+  ASSERT_EQ(md2test::run_cli({"convert", (dir / "sample.md2").string(), "-o", (dir / "s.glb").string()}).code, 0);
+  // A skin taller than id's and Yamagi's loaders take, kept by --no-fit: a warning for each.
+  const md2test::CliResult r = md2test::run_cli({"convert", "--json", (dir / "s.glb").string(), "-o",
+                                                 (dir / "tall.md2").string(), "--skin-size", "256x512", "--no-fit"});
   ASSERT_EQ(r.code, 0) << r.err;
   std::size_t printed = 0;
   for (std::size_t at = r.err.find("warning["); at != std::string::npos; at = r.err.find("warning[", at + 1)) ++printed;

@@ -23,6 +23,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace md2 {
 
@@ -165,6 +166,7 @@ enum class Code : uint16_t {
   IMPORT_FIT_FRAMES,
   IMPORT_RIG_MISMATCH,
   IMPORT_ANIMATIONS_MERGED,
+  IMPORT_ATLAS,
 };
 
 struct CodeInfo {
@@ -610,6 +612,16 @@ std::vector<uint16_t> vat_quantize(std::span<const float> texels, glm::vec3 min,
 // Import: glTF 2.0 and OBJ sequences back to MD2 (docs/import.md). A reader gives an
 // ImportedMesh, the neutral form of an animated triangle mesh in Quake axes and units;
 // build_model welds, quantises and lays it out as an MD2.
+// A material of an imported mesh, as its base colour: a texture (the file's bytes) times a
+// factor, or the factor alone.
+struct ImportMaterial {
+  std::string name;
+  std::array<float, 4> factor{1.0f, 1.0f, 1.0f, 1.0f};  // baseColorFactor, linear RGBA
+  std::vector<std::byte> image;                         // the base colour texture's file bytes; empty: none
+  std::string image_name;                               // its URI or name
+  int image_index = -1;                                 // the source's image: materials sharing it share the texture
+};
+
 struct ImportedMesh {
   std::vector<glm::vec2> texcoords;  // per vertex, (0, 0) the image's top-left as glTF's
   std::vector<uint32_t> indices;     // three per triangle, in the source's (glTF) winding
@@ -620,6 +632,13 @@ struct ImportedMesh {
   std::vector<std::byte> image;   // the base colour texture's file bytes; empty: none
   std::string image_name;         // its URI or name (messages, the default skin name)
   std::vector<Diagnostic> notes;  // warnings on the way (e.g. IMPORT_MATERIALS_MERGED)
+  // Every material the triangles use (glTF; empty for an OBJ sequence), each vertex's (an index
+  // into materials; empty with materials) and COLOR_0 per vertex (linear RGBA; empty when no
+  // part has it). image above is the first textured material's: atlas_materials
+  // (md2/image.hpp) packs them all into one.
+  std::vector<ImportMaterial> materials;
+  std::vector<uint32_t> vertex_material;
+  std::vector<glm::vec4> colours;
 };
 struct ImportResult {
   std::optional<ImportedMesh> mesh;  // set when no error was found

@@ -38,6 +38,25 @@ std::vector<std::byte> encode_tga(const RgbaImage& image);
 std::vector<std::byte> encode_gif(std::span<const RgbaImage> frames, std::span<const uint16_t> delays, bool loop,
                                   std::string& error);
 
+// One skin from every material of an imported mesh (glTF's, ImportedMesh::materials): each
+// textured material's used region of its texture (repeated where its texcoords tile past 0..1)
+// times its baseColorFactor (in linear light), each flat colour a swatch of `swatch` texels,
+// COLOR_0 baked in (rasterised over a texture; a triangle of an untextured part gets the mean
+// of its corners as its swatch, its vertices split where their triangles differ). Each island
+// gets texels in proportion to its material's share of the surface (never more than its
+// texture has), `gutter` texels of its repeated edge around it, and stb_rect_pack places them in
+// a power-of-two square of at most max_side (its height cut to what is used). The texcoords are
+// remapped, mesh.image becomes the atlas (PNG) and the materials are cleared. Nothing changes,
+// and nothing is returned, for one texture with a white factor and no vertex colours (it is the
+// skin as it is); else IMPORT_ATLAS, a note: how many materials, the size, the density.
+struct AtlasOptions {
+  uint32_t max_side = 2048;
+  uint32_t gutter = 4;
+  uint32_t swatch = 4;
+  uint32_t max_region = 4096;  // a texture region's largest side in source texels (tiling stops there)
+};
+std::vector<Diagnostic> atlas_materials(ImportedMesh& mesh, const AtlasOptions& options = {});
+
 // Cells laid out in rows of `columns`, each labelled in its top-left corner: a frame's number,
 // a variant's name (the first kMaxLabel characters; outside printable ASCII shown as '?').
 RgbaImage contact_sheet(std::span<const RgbaImage> cells, uint32_t columns, std::span<const std::string> labels,

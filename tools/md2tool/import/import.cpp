@@ -119,7 +119,9 @@ std::optional<md2::Model> fitted_model(const ConvertOptions& o, ImportSource& sr
                                        std::vector<md2::Diagnostic>& diags) {
   if (!src.result.mesh) return std::nullopt;
   md2::ImportedMesh& mesh = *src.result.mesh;
+  const std::vector<md2::Diagnostic> atlas = md2::atlas_materials(mesh);  // every material into one skin
   diags.insert(diags.end(), mesh.notes.begin(), mesh.notes.end());
+  diags.insert(diags.end(), atlas.begin(), atlas.end());
   if (auto d = check_frames(mesh, plan)) {
     diags.push_back(*d);
     return std::nullopt;

@@ -154,9 +154,12 @@ constexpr CodeInfo kTable[] = {
      "only their animations may differ"},
     {Code::IMPORT_ANIMATIONS_MERGED, "IMPORT_ANIMATIONS_MERGED", note, "{0} animations play together as clip {1}: {2}",
      "--merge-animations: their channels are sampled at the same times, from the first key of any to the last"},
+    {Code::IMPORT_ATLAS, "IMPORT_ATLAS", note, "{0} packed into one {1} skin, {2} ({3} flat colours{4})",
+     "each material's texture region times its base colour factor, flat colours as swatches and vertex colours "
+     "baked in, sized by its share of the surface with gutters; its texcoords remapped; --skin replaces it"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ANIMATIONS_MERGED) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ATLAS) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

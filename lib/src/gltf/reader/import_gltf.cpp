@@ -4,8 +4,10 @@
 // fallback buffers (no data, by design) are given an empty stand-in, since tinygltf would
 // otherwise read them from the BIN chunk. tinygltf reads external files only through the
 // caller's ResourceReader; images are never decoded here (the caller decodes the skin).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include "gltf/common/glb.hpp"
 #include "import_gltf_internal.hpp"
@@ -270,29 +272,59 @@ bool check_extensions(const tinygltf::Model& m, Failure& fail) {
   return true;
 }
 
-// The base colour texture's bytes: embedded (a buffer view, a data URI) or a file beside.
-bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, const Reading& r, ImportedMesh& out,
-                 Failure& fail) {
+// A base colour texture's bytes: embedded (a buffer view, a data URI) or a file beside.
+bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, const Reading& r,
+                 std::vector<std::byte>& bytes, std::string& name, Failure& fail) {
   const tinygltf::Image& img = m.images[static_cast<std::size_t>(index)];
-  out.image_name = img.uri.empty() || img.uri.starts_with("data:")
-                       ? (img.name.empty() ? "image" + std::to_string(index) : img.name)
-                       : img.uri;
+  name = img.uri.empty() || img.uri.starts_with("data:")
+             ? (img.name.empty() ? "image" + std::to_string(index) : img.name)
+             : img.uri;
   if (img.bufferView >= 0) {
     const auto v = acc.view(img.bufferView, fail);
     if (!v) return false;
-    out.image.resize(v->size());
-    if (!v->empty()) std::memcpy(out.image.data(), v->data(), v->size());
+    bytes.resize(v->size());
+    if (!v->empty()) std::memcpy(bytes.data(), v->data(), v->size());
     return true;
   }
   if (!img.image.empty() || img.uri.starts_with("data:")) {
-    out.image.resize(img.image.size());
-    if (!img.image.empty()) std::memcpy(out.image.data(), img.image.data(), img.image.size());
+    bytes.resize(img.image.size());
+    if (!img.image.empty()) std::memcpy(bytes.data(), img.image.data(), img.image.size());
     return true;
   }
   std::string error = "no file can be read here";
   const std::string path = percent_decode(img.uri);
-  if (!r.read || !r.read(r.user, path, out.image, error))
+  if (!r.read || !r.read(r.user, path, bytes, error))
     return fail = {Code::IMPORT_RESOURCE_MISSING, 0, {"image " + std::to_string(index), img.uri, error}}, false;
+  return true;
+}
+
+// Every material the primitives use, as its base colour: the factor and the texture's bytes
+// (each image read once, however many materials share it).
+bool read_materials(const tinygltf::Model& m, const Accessors& acc, const Scene& s, const Reading& r, ImportedMesh& out,
+                    Failure& fail) {
+  std::map<int, std::size_t> first;  // image -> the material that read it
+  for (const int index : s.materials) {
+    ImportMaterial mat;
+    if (index >= 0) {
+      const tinygltf::Material& g = m.materials[static_cast<std::size_t>(index)];
+      mat.name = g.name.empty() ? "material" + std::to_string(index) : g.name;
+      const std::vector<double>& f = g.pbrMetallicRoughness.baseColorFactor;
+      for (std::size_t k = 0; k < 4 && f.size() == 4; ++k)
+        mat.factor[k] = std::clamp(static_cast<float>(f[k]), 0.0f, 1.0f);
+      int set = 0;
+      mat.image_index = base_color_image(m, index, set);
+    }
+    if (const auto it = first.find(mat.image_index); it != first.end()) {
+      mat.image = out.materials[it->second].image, mat.image_name = out.materials[it->second].image_name;
+    } else if (mat.image_index >= 0) {
+      if (!image_bytes(m, acc, mat.image_index, r, mat.image, mat.image_name, fail)) return false;
+      first[mat.image_index] = out.materials.size();
+    }
+    out.materials.push_back(std::move(mat));
+  }
+  out.vertex_material = s.vertex_material;
+  out.colours = s.colours;
+  if (!out.colours.empty()) out.colours.resize(out.texcoords.size(), glm::vec4(1.0f));
   return true;
 }
 
@@ -349,7 +381,8 @@ bool import(std::span<const std::byte> bytes, Reading& reading, const ImportOpti
   if (!build_scene(m, acc, o, s, fail)) return false;
   out.texcoords = s.texcoords;
   out.indices = s.indices;
-  if (s.image >= 0 && !image_bytes(m, acc, s.image, reading, out, fail)) return false;
+  if (s.image >= 0 && !image_bytes(m, acc, s.image, reading, out.image, out.image_name, fail)) return false;
+  if (!read_materials(m, acc, s, reading, out, fail)) return false;
   if (s.materials_with_textures > 1)
     out.notes.push_back(
         to_diagnostic({Code::IMPORT_MATERIALS_MERGED, 0, {std::to_string(s.materials_with_textures), out.image_name}}));

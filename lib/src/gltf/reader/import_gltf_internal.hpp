@@ -104,11 +104,16 @@ struct Scene {
   std::vector<Primitive> prims;
   std::vector<Skin> skins;
   std::vector<glm::vec2> texcoords;
-  std::vector<uint32_t> indices;  // merged, counter-clockwise after the node's mirroring
-  int image = -1;                 // the base colour texture's image
+  std::vector<uint32_t> indices;          // merged, counter-clockwise after the node's mirroring
+  int image = -1;                         // the base colour texture's image
+  std::vector<int> materials;             // the primitives' glTF materials in order of first use (-1: none)
+  std::vector<uint32_t> vertex_material;  // per merged vertex: an index into materials
+  std::vector<glm::vec4> colours;         // COLOR_0 per merged vertex, white where a part has none; empty: none has
   uint32_t materials_with_textures = 0;
   bool has_normals = true;
 };
+// The base colour texture's image of a material, -1 when it has none; its texcoord set.
+int base_color_image(const tinygltf::Model& m, int material, int& texcoord);
 bool build_scene(const tinygltf::Model& m, const Accessors& acc, const ImportOptions& o, Scene& scene, Failure& fail);
 // The rest pose: every node's own TRS (or matrix), no animated weights.
 Pose rest_pose(const tinygltf::Model& m);

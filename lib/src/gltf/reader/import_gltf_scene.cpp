@@ -134,18 +134,6 @@ bool triangles(const Accessors& acc, const tinygltf::Primitive& p, std::size_t v
   return true;
 }
 
-// The base colour texture's image of a material, -1 when it has none; its texcoord set.
-int base_color_image(const Model& m, int material, int& texcoord) {
-  texcoord = 0;
-  if (material < 0 || static_cast<std::size_t>(material) >= m.materials.size()) return -1;
-  const tinygltf::TextureInfo& t =
-      m.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorTexture;
-  texcoord = std::max(0, t.texCoord);
-  if (t.index < 0 || static_cast<std::size_t>(t.index) >= m.textures.size()) return -1;
-  const int src = m.textures[static_cast<std::size_t>(t.index)].source;
-  return src >= 0 && static_cast<std::size_t>(src) < m.images.size() ? src : -1;
-}
-
 bool read_skin(const Model& m, const Accessors& acc, int index, Skin& out, Failure& fail) {
   const tinygltf::Skin& s = m.skins[static_cast<std::size_t>(index)];
   for (const int j : s.joints)
@@ -256,8 +244,36 @@ struct Gather {
 
   bool primitive(int node, const tinygltf::Primitive& p, const tinygltf::Mesh& mesh);
   bool skin_of(int node, const tinygltf::Primitive& p, Primitive& out);
+  bool material_and_colours(const tinygltf::Primitive& p, std::size_t vertices);
   bool node(int n);
 };
+
+// The primitive's material for each of its vertices, and its COLOR_0 (RGB or RGBA, normalised
+// integers or floats), white for the parts before that had none.
+bool Gather::material_and_colours(const tinygltf::Primitive& p, std::size_t vertices) {
+  const int material = p.material >= 0 && static_cast<std::size_t>(p.material) < m.materials.size() ? p.material : -1;
+  auto slot = std::find(s.materials.begin(), s.materials.end(), material);
+  if (slot == s.materials.end()) slot = s.materials.insert(slot, material);
+  s.vertex_material.insert(s.vertex_material.end(), vertices, static_cast<uint32_t>(slot - s.materials.begin()));
+  const auto it = p.attributes.find("COLOR_0");
+  if (it == p.attributes.end()) {
+    if (!s.colours.empty()) s.colours.resize(s.texcoords.size() + vertices, glm::vec4(1.0f));
+    return true;
+  }
+  const tinygltf::Accessor* a = acc.get(it->second);
+  const std::size_t width = a && a->type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+  std::vector<float> c;
+  if (!acc.floats(it->second, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, c, fail)) return false;
+  if (c.size() != vertices * width)
+    return fail = {Code::IMPORT_ACCESSOR_BAD,
+                   0,
+                   {std::to_string(it->second), "COLOR_0", "its count differs from POSITION's"}},
+           false;
+  s.colours.resize(s.texcoords.size(), glm::vec4(1.0f));
+  for (std::size_t v = 0; v < vertices; ++v)
+    s.colours.emplace_back(c[v * width], c[v * width + 1], c[v * width + 2], width == 4 ? c[v * width + 3] : 1.0f);
+  return true;
+}
 
 // The node's skin (read once), and the primitive's influences on it.
 bool Gather::skin_of(int node_index, const tinygltf::Primitive& p, Primitive& out) {
@@ -309,6 +325,7 @@ bool Gather::primitive(int node_index, const tinygltf::Primitive& p, const tinyg
   std::vector<uint32_t> tris;
   if (!triangles(acc, p, out.positions.size(), tris, fail)) return false;
   out.first_vertex = static_cast<uint32_t>(s.texcoords.size());
+  if (!material_and_colours(p, out.positions.size())) return false;
   for (std::size_t i = 0; i < uv.size(); i += 2) s.texcoords.emplace_back(uv[i], uv[i + 1]);
   const bool mirrored = out.skin < 0 ? glm::determinant(rest[static_cast<std::size_t>(node_index)]) < 0.0f
                                      : skin_mirrored(out, s.skins[static_cast<std::size_t>(out.skin)], rest);
@@ -341,6 +358,18 @@ bool Gather::node(int n) {
 }
 
 }  // namespace
+
+// The base colour texture's image of a material, -1 when it has none; its texcoord set.
+int base_color_image(const tinygltf::Model& m, int material, int& texcoord) {
+  texcoord = 0;
+  if (material < 0 || static_cast<std::size_t>(material) >= m.materials.size()) return -1;
+  const tinygltf::TextureInfo& t =
+      m.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorTexture;
+  texcoord = std::max(0, t.texCoord);
+  if (t.index < 0 || static_cast<std::size_t>(t.index) >= m.textures.size()) return -1;
+  const int src = m.textures[static_cast<std::size_t>(t.index)].source;
+  return src >= 0 && static_cast<std::size_t>(src) < m.images.size() ? src : -1;
+}
 
 glm::mat4 Trs::local() const {
   if (matrix) return *matrix;

@@ -1,0 +1,48 @@
+// The skin atlas's plan (atlas_plan.cpp), private to atlas*.cpp: what each material becomes (an
+// island of its texture's used region, or a swatch of one colour) and which island each corner
+// samples.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "md2/image.hpp"
+
+namespace md2::detail::atlas {
+
+struct Island {
+  RgbaImage pixels;            // at its size in the atlas
+  bool texture = false;        // a region of a texture; else a swatch (its texcoords its centre)
+  glm::dvec2 texture_size{0};  // the source texture's size: texcoord * size = texel
+  glm::dvec2 origin{0};        // the region's first texel in the texture (negative where it tiles)
+  glm::dvec2 scale{1.0};       // atlas texels per source texel
+  uint32_t x = 0, y = 0;       // where it lands (pack)
+};
+
+struct Plan {
+  std::vector<Island> islands;
+  std::vector<uint32_t> corner_island;  // per index: the island that corner samples
+  std::vector<uint32_t> island_of;      // per vertex, after split_for
+  double texels_per_unit = 0.0;         // the density aimed at (texels per Quake unit)
+  uint32_t swatches = 0;                // flat colours
+  std::string unreadable;               // "" or "; IMAGE does not decode: its factor alone"
+};
+
+// Whether the mesh needs one: more than one look (textures, factors, flat colours) or vertex
+// colours. One texture with a white factor and no colours is used as it is, and materials that
+// are all glTF's default (white, no texture) give the plain skin they gave before.
+bool needed(const ImportedMesh& m);
+// Each textured material's texture, decoded once (by image_index); `unreadable` names one that
+// does not decode (its material is then its factor alone).
+std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, std::string& unreadable);
+// The islands for about `budget` texels of texture over the whole surface.
+Plan plan(const ImportedMesh& m, const std::map<int, RgbaImage>& textures, const AtlasOptions& o, double budget);
+// A vertex whose corners sample different islands (vertex colours baked per triangle) is split
+// into one copy per island (every frame's position and normal copied); fills island_of.
+void split_for(ImportedMesh& m, Plan& plan);
+
+}  // namespace md2::detail::atlas

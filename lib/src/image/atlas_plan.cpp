@@ -1,0 +1,246 @@
+// The skin atlas's plan: each material's surface and texcoord range, its island (the used region
+// of its texture times its factor, vertex colours rasterised over it) sized by its share of the
+// surface, or swatches of flat colour; and the vertex splits that per-triangle colours need.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "atlas_internal.hpp"
+
+namespace md2::detail::atlas {
+namespace {
+
+// A material's triangles at rest: their surface (Quake units squared) and texcoord bounds.
+struct Usage {
+  double area = 0.0;
+  glm::dvec2 lo{INFINITY}, hi{-INFINITY};
+  std::vector<std::size_t> tris;  // the first index of each
+};
+
+std::vector<Usage> usage(const ImportedMesh& m) {
+  std::vector<Usage> u(m.materials.size());
+  const std::vector<glm::vec3>& p = m.frames.front().positions;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    Usage& mu = u[m.vertex_material[m.indices[t]]];
+    const glm::vec3 a = p[m.indices[t]], b = p[m.indices[t + 1]], c = p[m.indices[t + 2]];
+    mu.area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec2 uv(m.texcoords[m.indices[t + static_cast<std::size_t>(k)]]);
+      mu.lo = glm::min(mu.lo, uv), mu.hi = glm::max(mu.hi, uv);
+    }
+    mu.tris.push_back(t);
+  }
+  return u;
+}
+
+// sRGB <-> linear light (IEC 61966-2-1), for the factor and the vertex colours, which glTF
+// gives in linear light, over the texture's sRGB texels.
+float linear(uint8_t c) {
+  const float s = static_cast<float>(c) / 255.0f;
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+uint8_t srgb(float l) {
+  l = std::clamp(l, 0.0f, 1.0f);
+  const float s = l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+  return static_cast<uint8_t>(std::lround(s * 255.0f));
+}
+const std::array<float, 256>& to_linear() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = linear(static_cast<uint8_t>(i));
+    return t;
+  }();
+  return table;
+}
+
+void multiply(uint8_t* px, glm::vec4 by) {
+  const std::array<float, 256>& lin = to_linear();
+  for (int k = 0; k < 3; ++k) px[k] = srgb(lin[px[k]] * by[k]);
+  px[3] = static_cast<uint8_t>(std::lround(static_cast<float>(px[3]) * std::clamp(by[3], 0.0f, 1.0f)));
+}
+
+glm::vec4 factor_of(const ImportMaterial& mat) { return {mat.factor[0], mat.factor[1], mat.factor[2], mat.factor[3]}; }
+
+// The texels the texcoords cover, a texel of margin around, repeated where they tile; at most
+// max_region a side.
+Island region(const RgbaImage& tex, const Usage& u, glm::vec4 factor, uint32_t max_region) {
+  Island is;
+  is.texture = true;
+  is.texture_size = glm::dvec2(tex.width, tex.height);
+  const glm::dvec2 lo = glm::floor(u.lo * is.texture_size) - 1.0, hi = glm::ceil(u.hi * is.texture_size) + 1.0;
+  is.origin = lo;
+  const glm::dvec2 size = glm::clamp(hi - lo, glm::dvec2(1.0), glm::dvec2(max_region));
+  is.pixels = {static_cast<uint32_t>(size.x), static_cast<uint32_t>(size.y), {}};
+  is.pixels.pixels.resize(std::size_t{is.pixels.width} * is.pixels.height * 4);
+  const auto wrap = [](int64_t v, uint32_t n) { return static_cast<uint32_t>(((v % n) + n) % n); };
+  for (uint32_t y = 0; y < is.pixels.height; ++y)
+    for (uint32_t x = 0; x < is.pixels.width; ++x) {
+      const uint32_t sx = wrap(static_cast<int64_t>(lo.x) + x, tex.width),
+                     sy = wrap(static_cast<int64_t>(lo.y) + y, tex.height);
+      uint8_t* to = &is.pixels.pixels[(std::size_t{y} * is.pixels.width + x) * 4];
+      std::copy_n(&tex.pixels[(std::size_t{sy} * tex.width + sx) * 4], 4, to);
+      multiply(to, factor);
+    }
+  return is;
+}
+
+// Vertex colours over a textured island: each triangle rasterised in the region's texels, its
+// corners' colours interpolated; a texel two triangles cover takes the first's.
+void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
+  std::vector<bool> done(std::size_t{is.pixels.width} * is.pixels.height, false);
+  for (const std::size_t t : u.tris) {
+    glm::dvec2 p[3];
+    glm::vec4 c[3];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = m.indices[t + static_cast<std::size_t>(k)];
+      p[k] = glm::dvec2(m.texcoords[v]) * is.texture_size - is.origin, c[k] = m.colours[v];
+    }
+    const double area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
+    if (std::abs(area) < 1e-12) continue;
+    const glm::dvec2 lo = glm::max(glm::floor(glm::min(p[0], glm::min(p[1], p[2]))), glm::dvec2(0.0));
+    const glm::dvec2 hi = glm::min(glm::ceil(glm::max(p[0], glm::max(p[1], p[2]))),
+                                   glm::dvec2(is.pixels.width - 1, is.pixels.height - 1));
+    for (double y = lo.y; y <= hi.y; ++y)
+      for (double x = lo.x; x <= hi.x; ++x) {
+        const glm::dvec2 q(x + 0.5, y + 0.5);
+        const double b1 = ((q.x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (q.y - p[0].y)) / area;
+        const double b2 = ((p[1].x - p[0].x) * (q.y - p[0].y) - (q.x - p[0].x) * (p[1].y - p[0].y)) / area;
+        const double b0 = 1.0 - b1 - b2, e = -0.5 / std::max({std::abs(area), 1.0});
+        const std::size_t i = static_cast<std::size_t>(y) * is.pixels.width + static_cast<std::size_t>(x);
+        if (b0 < e || b1 < e || b2 < e || done[i]) continue;
+        done[i] = true;
+        multiply(&is.pixels.pixels[i * 4],
+                 static_cast<float>(b0) * c[0] + static_cast<float>(b1) * c[1] + static_cast<float>(b2) * c[2]);
+      }
+  }
+}
+
+Island swatch(glm::vec4 linear_colour, uint32_t side) {
+  Island is;
+  is.pixels = {side, side, {}};
+  const std::array<uint8_t, 4> px = {srgb(linear_colour.r), srgb(linear_colour.g), srgb(linear_colour.b),
+                                     static_cast<uint8_t>(std::lround(std::clamp(linear_colour.a, 0.0f, 1.0f) * 255))};
+  for (uint32_t i = 0; i < side * side; ++i) is.pixels.pixels.insert(is.pixels.pixels.end(), px.begin(), px.end());
+  return is;
+}
+
+// The swatch of a colour (one per distinct 8-bit colour over the whole atlas).
+struct Swatches {
+  Plan& plan;
+  uint32_t side;
+  std::map<std::array<uint8_t, 4>, uint32_t> index;
+  uint32_t of(glm::vec4 linear_colour) {
+    Island is = swatch(linear_colour, side);
+    std::array<uint8_t, 4> key;
+    std::copy_n(is.pixels.pixels.begin(), 4, key.begin());
+    const auto [it, fresh] = index.try_emplace(key, static_cast<uint32_t>(plan.islands.size()));
+    if (fresh) plan.islands.push_back(std::move(is)), ++plan.swatches;
+    return it->second;
+  }
+};
+
+// An untextured material: one swatch of its factor, or with vertex colours one per triangle
+// (its corners' mean).
+void flat(const ImportedMesh& m, const ImportMaterial& mat, const Usage& u, Swatches& sw, Plan& plan) {
+  for (const std::size_t t : u.tris) {
+    glm::vec4 c = factor_of(mat);
+    if (!m.colours.empty())
+      c *= (m.colours[m.indices[t]] + m.colours[m.indices[t + 1]] + m.colours[m.indices[t + 2]]) / 3.0f;
+    const uint32_t island = sw.of(c);
+    for (std::size_t k = 0; k < 3; ++k) plan.corner_island[t + k] = island;
+  }
+}
+
+// A textured material's island at its share of `budget` texels (never above its own texels).
+void textured(const ImportedMesh& m, const ImportMaterial& mat, const Usage& u, const RgbaImage& tex, double share,
+              const AtlasOptions& o, double budget, Plan& plan) {
+  Island is = region(tex, u, factor_of(mat), o.max_region);
+  if (!m.colours.empty()) bake_colours(m, u, is);
+  const double native = static_cast<double>(is.pixels.width) * is.pixels.height;
+  const double k = std::min(1.0, std::sqrt(std::max(share * budget, 1.0) / native));
+  const auto w = static_cast<uint32_t>(std::max(1.0, std::round(is.pixels.width * k)));
+  const auto h = static_cast<uint32_t>(std::max(1.0, std::round(is.pixels.height * k)));
+  is.scale = glm::dvec2(static_cast<double>(w) / is.pixels.width, static_cast<double>(h) / is.pixels.height);
+  is.pixels = resize_image(is.pixels, w, h);
+  const auto island = static_cast<uint32_t>(plan.islands.size());
+  plan.islands.push_back(std::move(is));
+  for (const std::size_t t : u.tris)
+    for (std::size_t k2 = 0; k2 < 3; ++k2) plan.corner_island[t + k2] = island;
+}
+
+}  // namespace
+
+bool needed(const ImportedMesh& m) {
+  if (m.materials.empty() || m.vertex_material.size() != m.texcoords.size() || m.frames.empty()) return false;
+  if (!m.colours.empty()) return true;
+  const auto plain = [](const ImportMaterial& mat) {  // glTF's default: white, nothing to paint
+    return mat.image_index < 0 && mat.factor == std::array{1.0f, 1.0f, 1.0f, 1.0f};
+  };
+  if (std::all_of(m.materials.begin(), m.materials.end(), plain)) return false;  // IMPORT_SKIN_PLAIN, as before
+  const ImportMaterial& first = m.materials.front();
+  for (const ImportMaterial& mat : m.materials)
+    if (mat.image_index < 0 || mat.image_index != first.image_index || mat.factor != std::array{1.0f, 1.0f, 1.0f, 1.0f})
+      return true;
+  return false;
+}
+
+std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, std::string& unreadable) {
+  std::map<int, RgbaImage> out;
+  for (const ImportMaterial& mat : m.materials) {
+    if (mat.image_index < 0 || out.count(mat.image_index)) continue;
+    ImageResult r = decode_image(mat.image);
+    if (r.image && r.image->width > 0 && r.image->height > 0)
+      out[mat.image_index] = std::move(*r.image);
+    else if (unreadable.empty())
+      unreadable = "; " + mat.image_name + " does not decode: its factor alone";
+  }
+  return out;
+}
+
+Plan plan(const ImportedMesh& m, const std::map<int, RgbaImage>& textures, const AtlasOptions& o, double budget) {
+  Plan p;
+  p.corner_island.assign(m.indices.size(), 0);
+  const std::vector<Usage> u = usage(m);
+  double total = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (textures.count(m.materials[i].image_index)) total += u[i].area;
+  p.texels_per_unit = total > 0.0 ? std::sqrt(budget / total) : 0.0;
+  Swatches sw{p, o.swatch, {}};
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (u[i].tris.empty()) continue;
+    const auto tex = textures.find(m.materials[i].image_index);
+    if (tex == textures.end())
+      flat(m, m.materials[i], u[i], sw, p);
+    else
+      textured(m, m.materials[i], u[i], tex->second, total > 0.0 ? u[i].area / total : 1.0, o, budget, p);
+  }
+  return p;
+}
+
+void split_for(ImportedMesh& m, Plan& plan) {
+  constexpr uint32_t kUnset = UINT32_MAX;
+  plan.island_of.assign(m.texcoords.size(), kUnset);
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> copies;  // (vertex, island) -> its copy
+  for (std::size_t c = 0; c < m.indices.size(); ++c) {
+    const uint32_t v = m.indices[c], island = plan.corner_island[c];
+    if (plan.island_of[v] == kUnset) plan.island_of[v] = island;
+    if (plan.island_of[v] == island) continue;
+    const auto [it, fresh] = copies.try_emplace({v, island}, static_cast<uint32_t>(m.texcoords.size()));
+    if (fresh) {
+      m.texcoords.push_back(m.texcoords[v]);
+      for (FloatFrame& f : m.frames) {
+        f.positions.push_back(f.positions[v]);
+        if (f.normals.size() + 1 == f.positions.size()) f.normals.push_back(f.normals[v]);
+      }
+      plan.island_of.push_back(island);
+    }
+    m.indices[c] = it->second;
+  }
+  for (uint32_t& i : plan.island_of)
+    if (i == kUnset) i = 0;  // a vertex no triangle uses
+}
+
+}  // namespace md2::detail::atlas
