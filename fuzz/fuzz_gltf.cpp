@@ -5,7 +5,8 @@
 // simplifier and the error over every frame: what convert's fitting runs) and must then build
 // into a model that encodes and decodes again. The last byte also picks --merge-animations
 // (none, stem, all); what reads cleanly is joined with itself as a second file of one rig
-// (merge_imports), which must succeed with twice the frames.
+// (merge_imports), which must succeed with twice the frames. Its materials are packed into one
+// atlas, whose texcoords must all lie in it.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -57,6 +58,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (joined.mesh && joined.mesh->frames.size() != 2 * r.mesh->frames.size()) __builtin_trap();
   if (!joined.mesh && (joined.diagnostics.empty() || joined.diagnostics[0].code != md2::Code::IMPORT_OVER_LIMIT))
     __builtin_trap();
+  md2::ImportedMesh packed = *r.mesh;  // every material into one atlas: in bounds, every vertex mapped
+  md2::AtlasOptions ao;
+  ao.max_side = 256, ao.max_region = 256, ao.max_texels = 1u << 18;
+  if (!md2::atlas_materials(packed, ao).empty()) {
+    if (!packed.materials.empty() || packed.image.empty()) __builtin_trap();
+    for (const glm::vec2& uv : packed.texcoords)
+      if (!(uv.x >= 0.0f && uv.x <= 1.0f && uv.y >= 0.0f && uv.y <= 1.0f)) __builtin_trap();
+    for (const uint32_t i : packed.indices)
+      if (i >= packed.texcoords.size()) __builtin_trap();
+    for (const md2::FloatFrame& f : packed.frames)
+      if (f.positions.size() != packed.texcoords.size()) __builtin_trap();
+  }
   md2::ImportedMesh mesh = *r.mesh;
   md2::EngineLimits half;
   half.max_tris = std::max<uint32_t>(1, static_cast<uint32_t>(mesh.indices.size() / 6));

@@ -53,7 +53,8 @@ struct AtlasOptions {
   uint32_t max_side = 2048;
   uint32_t gutter = 4;
   uint32_t swatch = 4;
-  uint32_t max_region = 4096;  // a texture region's largest side in source texels (tiling stops there)
+  uint32_t max_region = 4096;               // a texture region's largest side in source texels (tiling stops there)
+  uint64_t max_texels = uint64_t{1} << 26;  // the textures decoded, in all (256 MB of RGBA); one past it is left out
 };
 std::vector<Diagnostic> atlas_materials(ImportedMesh& mesh, const AtlasOptions& options = {});
 

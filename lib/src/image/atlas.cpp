@@ -71,7 +71,7 @@ void remap(ImportedMesh& m, const std::vector<Island>& islands, const std::vecto
     const Island& is = islands[island_of[v]];
     glm::dvec2 at(0.5 * is.pixels.width, 0.5 * is.pixels.height);
     if (is.texture) {
-      const glm::dvec2 uv(m.texcoords[v]);
+      const glm::dvec2 uv = detail::atlas::finite_uv(m.texcoords[v]);
       at = (uv * glm::dvec2(is.texture_size) - glm::dvec2(is.origin)) * is.scale;
     }
     at = glm::clamp(at, glm::dvec2(0.0), glm::dvec2(is.pixels.width, is.pixels.height));
@@ -95,7 +95,7 @@ Diagnostic note(const ImportedMesh& m, const detail::atlas::Plan& plan, uint32_t
 std::vector<Diagnostic> atlas_materials(ImportedMesh& mesh, const AtlasOptions& o) {
   if (!detail::atlas::needed(mesh)) return {};
   std::string unreadable;
-  const std::map<int, RgbaImage> textures = detail::atlas::decode_textures(mesh, unreadable);
+  const std::map<int, RgbaImage> textures = detail::atlas::decode_textures(mesh, o.max_texels, unreadable);
   detail::atlas::Plan plan;
   uint32_t width = 0, height = 0;
   for (double budget = 0.5 * o.max_side * o.max_side; budget >= 64.0; budget *= 0.6) {

@@ -32,13 +32,17 @@ struct Plan {
   std::string unreadable;               // "" or "; IMAGE does not decode: its factor alone"
 };
 
+// A texcoord as the atlas reads it: finite, within +-65536 (a hostile file's NaN is 0).
+glm::dvec2 finite_uv(glm::vec2 uv);
+
 // Whether the mesh needs one: more than one look (textures, factors, flat colours) or vertex
 // colours. One texture with a white factor and no colours is used as it is, and materials that
 // are all glTF's default (white, no texture) give the plain skin they gave before.
 bool needed(const ImportedMesh& m);
-// Each textured material's texture, decoded once (by image_index); `unreadable` names one that
-// does not decode (its material is then its factor alone).
-std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, std::string& unreadable);
+// Each textured material's texture, decoded once (by image_index), at most max_texels in all
+// (a header is read before its image is decoded); `unreadable` names one that does not decode
+// or does not fit (its material is then its factor alone).
+std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_texels, std::string& unreadable);
 // The islands for about `budget` texels of texture over the whole surface.
 Plan plan(const ImportedMesh& m, const std::map<int, RgbaImage>& textures, const AtlasOptions& o, double budget);
 // A vertex whose corners sample different islands (vertex colours baked per triangle) is split

@@ -8,6 +8,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include <stb_image.h>
+
 #include "atlas_internal.hpp"
 
 namespace md2::detail::atlas {
@@ -20,15 +22,27 @@ struct Usage {
   std::vector<std::size_t> tris;  // the first index of each
 };
 
+}  // namespace
+
+glm::dvec2 finite_uv(glm::vec2 uv) {
+  const auto one = [](float x) {
+    return std::isfinite(x) ? std::clamp(static_cast<double>(x), -65536.0, 65536.0) : 0.0;
+  };
+  return {one(uv.x), one(uv.y)};
+}
+
+namespace {
+
 std::vector<Usage> usage(const ImportedMesh& m) {
   std::vector<Usage> u(m.materials.size());
   const std::vector<glm::vec3>& p = m.frames.front().positions;
   for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     Usage& mu = u[m.vertex_material[m.indices[t]]];
     const glm::vec3 a = p[m.indices[t]], b = p[m.indices[t + 1]], c = p[m.indices[t + 2]];
-    mu.area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+    if (std::isfinite(area)) mu.area += area;
     for (int k = 0; k < 3; ++k) {
-      const glm::dvec2 uv(m.texcoords[m.indices[t + static_cast<std::size_t>(k)]]);
+      const glm::dvec2 uv = finite_uv(m.texcoords[m.indices[t + static_cast<std::size_t>(k)]]);
       mu.lo = glm::min(mu.lo, uv), mu.hi = glm::max(mu.hi, uv);
     }
     mu.tris.push_back(t);
@@ -42,8 +56,9 @@ float linear(uint8_t c) {
   const float s = static_cast<float>(c) / 255.0f;
   return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
 }
+float unit(float x) { return std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 0.0f; }
 uint8_t srgb(float l) {
-  l = std::clamp(l, 0.0f, 1.0f);
+  l = unit(l);
   const float s = l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
   return static_cast<uint8_t>(std::lround(s * 255.0f));
 }
@@ -59,7 +74,7 @@ const std::array<float, 256>& to_linear() {
 void multiply(uint8_t* px, glm::vec4 by) {
   const std::array<float, 256>& lin = to_linear();
   for (int k = 0; k < 3; ++k) px[k] = srgb(lin[px[k]] * by[k]);
-  px[3] = static_cast<uint8_t>(std::lround(static_cast<float>(px[3]) * std::clamp(by[3], 0.0f, 1.0f)));
+  px[3] = static_cast<uint8_t>(std::lround(static_cast<float>(px[3]) * unit(by[3])));
 }
 
 glm::vec4 factor_of(const ImportMaterial& mat) { return {mat.factor[0], mat.factor[1], mat.factor[2], mat.factor[3]}; }
@@ -96,7 +111,7 @@ void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
     glm::vec4 c[3];
     for (int k = 0; k < 3; ++k) {
       const uint32_t v = m.indices[t + static_cast<std::size_t>(k)];
-      p[k] = glm::dvec2(m.texcoords[v]) * is.texture_size - is.origin, c[k] = m.colours[v];
+      p[k] = finite_uv(m.texcoords[v]) * is.texture_size - is.origin, c[k] = m.colours[v];
     }
     const double area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
     if (std::abs(area) < 1e-12) continue;
@@ -122,7 +137,7 @@ Island swatch(glm::vec4 linear_colour, uint32_t side) {
   Island is;
   is.pixels = {side, side, {}};
   const std::array<uint8_t, 4> px = {srgb(linear_colour.r), srgb(linear_colour.g), srgb(linear_colour.b),
-                                     static_cast<uint8_t>(std::lround(std::clamp(linear_colour.a, 0.0f, 1.0f) * 255))};
+                                     static_cast<uint8_t>(std::lround(unit(linear_colour.a) * 255))};
   for (uint32_t i = 0; i < side * side; ++i) is.pixels.pixels.insert(is.pixels.pixels.end(), px.begin(), px.end());
   return is;
 }
@@ -187,15 +202,32 @@ bool needed(const ImportedMesh& m) {
   return false;
 }
 
-std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, std::string& unreadable) {
+// A texture's size from its header (0 when stb cannot say, as for PCX, which decode_image
+// bounds by kMaxImageSize alone).
+uint64_t texels_of(const std::vector<std::byte>& bytes) {
+  int w = 0, h = 0, channels = 0;
+  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT32_MAX)) return 0;
+  if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w, &h,
+                             &channels))
+    return 0;
+  return static_cast<uint64_t>(std::max(w, 0)) * static_cast<uint64_t>(std::max(h, 0));
+}
+
+std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_texels, std::string& unreadable) {
   std::map<int, RgbaImage> out;
+  uint64_t spent = 0;
   for (const ImportMaterial& mat : m.materials) {
     if (mat.image_index < 0 || out.count(mat.image_index)) continue;
-    ImageResult r = decode_image(mat.image);
-    if (r.image && r.image->width > 0 && r.image->height > 0)
+    const uint64_t texels = texels_of(mat.image);
+    ImageResult r = texels > max_texels - std::min(spent, max_texels) ? ImageResult{} : decode_image(mat.image);
+    if (r.image && r.image->width > 0 && r.image->height > 0 &&
+        spent + uint64_t{r.image->width} * r.image->height <= max_texels) {
+      spent += uint64_t{r.image->width} * r.image->height;
       out[mat.image_index] = std::move(*r.image);
-    else if (unreadable.empty())
-      unreadable = "; " + mat.image_name + " does not decode: its factor alone";
+    } else if (unreadable.empty()) {
+      unreadable = "; " + mat.image_name +
+                   (r.image || texels > 0 ? " is past the atlas's texels" : " does not decode") + ": its factor alone";
+    }
   }
   return out;
 }
