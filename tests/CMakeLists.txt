@@ -112,6 +112,11 @@ set_tests_properties(clients.blender.md2 PROPERTIES SKIP_RETURN_CODE 77 DEPENDS 
 # Fitting to the engines: Blender's skinned column over every limit, its frames against Blender's.
 add_test(NAME clients.blender.fit
   COMMAND bash ${MD2_CLIENTS}/blender/blender_fit_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_fit)
+# One skin from every material: Blender's column in a texture and two flat colours; each
+# triangle's skin colour and the drawing's against Blender's materials. Skipped (77) without OpenGL.
+add_test(NAME clients.blender.atlas
+  COMMAND bash ${MD2_CLIENTS}/blender/blender_atlas_check.sh $<TARGET_FILE:md2tool> ${CMAKE_BINARY_DIR}/client-out/blender_atlas)
+set_tests_properties(clients.blender.atlas PROPERTIES SKIP_RETURN_CODE 77 DEPENDS clients.make_outputs)
 # Without ../shared/corpus the corpus folders are empty: skip rather than fail.
 set_tests_properties(clients.validator.corpus clients.validator.corpus_meshopt PROPERTIES SKIP_REGULAR_EXPRESSION "no glTF files in")
 

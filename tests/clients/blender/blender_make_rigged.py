@@ -5,7 +5,10 @@
 #                  a 1024 x 1024 texture: over every engine's limits, for the fitting test;
 #        --split   also rigged_split.glb, exported with one glTF animation per action ("bend"
 #                  for the bone, "bulge" for the shape key), as Blender does by default;
-#        --obj-seq also Blender's own OBJ animation export of frames 1..12 (seq/rs_000001.obj, ...).
+#        --obj-seq also Blender's own OBJ animation export of frames 1..12 (seq/rs_000001.obj, ...);
+#        --materials the column in three materials by height: the texture below z = 2/3, flat
+#                  magenta (MATERIAL_COLOURS["paint"], no texture) above 4/3, flat cyan between,
+#                  so the exporter writes three primitives (for the skin atlas test).
 #
 # From an empty scene: a 0.5 x 0.5 x 2 m column (a subdivided box, with a UV map and an image
 # texture made here), a "bulge" shape key and a two-bone armature ("lower", "upper"; the rig
@@ -43,8 +46,8 @@ import bpy  # noqa: E402
 argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 flags = {a for a in argv if a.startswith("--")}
 args = [a for a in argv if not a.startswith("--")]
-if not args or flags - {"--big", "--split", "--obj-seq"}:
-    sys.exit("usage: blender ... -P blender_make_rigged.py -- OUT_DIR [FRAME] [--big] [--split] [--obj-seq]")
+if not args or flags - {"--big", "--split", "--obj-seq", "--materials"}:
+    sys.exit("usage: blender ... -P blender_make_rigged.py -- OUT_DIR [FRAME] [--big] [--split] [--obj-seq] [--materials]")
 out_dir = os.path.abspath(args[0])
 frame_f = int(args[1]) if len(args) > 1 else 6
 BIG = "--big" in flags
@@ -95,6 +98,19 @@ tex = nodes.new("ShaderNodeTexImage")
 tex.image = image
 material.node_tree.links.new(tex.outputs["Color"], bsdf.inputs["Base Color"])
 mesh.materials.append(material)
+
+# --- --materials: two flat base colours (linear, as Blender and glTF hold them), each face by
+# its centre's height.
+MATERIAL_COLOURS = {"dye": (0.05, 0.7, 0.8), "paint": (0.8, 0.05, 0.7)}
+if "--materials" in flags:
+    for name in ("dye", "paint"):
+        flat = bpy.data.materials.new(name)
+        flat.use_nodes = True
+        flat.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (*MATERIAL_COLOURS[name], 1.0)
+        mesh.materials.append(flat)
+    for poly in mesh.polygons:
+        z = poly.center.z
+        poly.material_index = 0 if z < 2.0 / 3.0 else (1 if z < 4.0 / 3.0 else 2)
 
 # --- The shape key: "bulge" pushes the sides out, most at mid-height.
 column.shape_key_add(name="Basis", from_mix=False)
