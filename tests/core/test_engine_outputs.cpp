@@ -39,18 +39,25 @@ TEST(EngineOutputs, ConvertFromTexturedAndUntexturedGltf) {
   ASSERT_EQ(r.code, 0) << r.err;
   expect_every_engine_draws(dir / "textured.md2");
 
-  // No material and no texture coordinates' image: every corner shares one st pair, and there
-  // is no skin to name. md2tool pads st to three pairs and writes a plain skin.
+  // No texture and no texture coordinates: every corner shares one st pair. The material's flat
+  // base colour (md2tool's writer gives an untextured model 0.8 grey) is the skin, one swatch of
+  // it, and st is padded to three pairs.
   const md2::Model tiny = md2test::tiny_model();
   md2test::write_bytes(dir / "plain.glb",
                        md2::write_gltf(tiny, md2::make_clips(tiny, md2::ClipMode::automatic), {}, {}).glb());
   r = run_cli({"convert", (dir / "plain.glb").string(), "-o", (dir / "plain.md2").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning[IMPORT_SKIN_PLAIN]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("note[IMPORT_ATLAS]: 1 material is packed into one "), std::string::npos) << r.err;
   expect_every_engine_draws(dir / "plain.md2");
   const md2::ImageResult skin = md2::decode_image(md2test::read_bytes(dir / "plain.pcx"));
   ASSERT_TRUE(skin.image);
-  EXPECT_EQ(skin.image->width, 64u);
+  const md2::RgbaImage grey{1, 1, {231, 231, 231, 255}};  // 0.8 in linear light, as sRGB
+  const md2::RgbaImage want = md2::to_rgba(md2::quantize_to_palette(grey, md2::quake2_palette(), false));
+  const md2::Model m = *md2::decode(md2test::read_bytes(dir / "plain.md2")).model;
+  const md2::St st = m.st[m.tris[0].st[0]];
+  const std::size_t at = (static_cast<std::size_t>(st.t) * skin.image->width + static_cast<std::size_t>(st.s)) * 4;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(skin.image->pixels[at + static_cast<std::size_t>(k)], want.pixels[static_cast<std::size_t>(k)]);
 }
 
 TEST(EngineOutputs, ConvertFromAnObjSequenceAndBakeFramesMd2) {
