@@ -94,17 +94,16 @@ Diagnostic note(const ImportedMesh& m, const detail::atlas::Plan& plan, uint32_t
 
 std::vector<Diagnostic> atlas_materials(ImportedMesh& mesh, const AtlasOptions& o) {
   if (!detail::atlas::needed(mesh)) return {};
-  std::string unreadable;
-  const std::map<int, RgbaImage> textures = detail::atlas::decode_textures(mesh, o.max_texels, unreadable);
+  const detail::atlas::Sources src = detail::atlas::sources(mesh, o);
   detail::atlas::Plan plan;
   uint32_t width = 0, height = 0;
   for (double budget = 0.5 * o.max_side * o.max_side; budget >= 64.0; budget *= 0.6) {
-    plan = detail::atlas::plan(mesh, textures, o, budget);
-    plan.unreadable = unreadable;
+    plan = detail::atlas::plan(mesh, src, o, budget);
     if (pack(plan.islands, o.gutter, o.max_side, width, height)) break;
     width = 0;
   }
-  if (width == 0) return {};  // not even the smallest islands fit: the first texture, as before
+  // No triangle to paint, or not even the smallest islands fit: the first texture, as before.
+  if (width == 0 || plan.islands.empty()) return {};
   RgbaImage atlas{width, height, std::vector<uint8_t>(std::size_t{width} * height * 4, 0)};
   for (const Island& is : plan.islands) blit(atlas, is, o.gutter);
   detail::atlas::split_for(mesh, plan);

@@ -3,6 +3,7 @@
 // samples.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -23,6 +24,22 @@ struct Island {
   uint32_t x = 0, y = 0;       // where it lands (pack)
 };
 
+// A material's triangles at rest: their surface (Quake units squared) and texcoord bounds.
+struct Usage {
+  double area = 0.0;
+  glm::dvec2 lo{INFINITY}, hi{-INFINITY};
+  std::vector<std::size_t> tris;  // the first index of each
+};
+
+// What the islands are made from, once for every budget tried: each material's usage, and each
+// textured one's region of its texture at full size (its factor and vertex colours applied).
+struct Sources {
+  std::vector<Usage> usage;              // per material
+  std::map<std::size_t, Island> native;  // by material
+  double area = 0.0;                     // the textured materials' surface
+  std::string unreadable;                // as Plan's
+};
+
 struct Plan {
   std::vector<Island> islands;
   std::vector<uint32_t> corner_island;  // per index: the island that corner samples
@@ -39,12 +56,12 @@ glm::dvec2 finite_uv(glm::vec2 uv);
 // colours. One texture with a white factor and no colours is used as it is, and materials that
 // are all glTF's default (white, no texture) give the plain skin they gave before.
 bool needed(const ImportedMesh& m);
-// Each textured material's texture, decoded once (by image_index), at most max_texels in all
-// (a header is read before its image is decoded); `unreadable` names one that does not decode
-// or does not fit (its material is then its factor alone).
-std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_texels, std::string& unreadable);
+// Each textured material's texture decoded once (by image_index) and its region, at most
+// max_texels of each in all (a header is read before its image is decoded); `unreadable` names
+// one that does not decode or does not fit (its material is then its factor alone).
+Sources sources(const ImportedMesh& m, const AtlasOptions& o);
 // The islands for about `budget` texels of texture over the whole surface.
-Plan plan(const ImportedMesh& m, const std::map<int, RgbaImage>& textures, const AtlasOptions& o, double budget);
+Plan plan(const ImportedMesh& m, const Sources& src, const AtlasOptions& o, double budget);
 // A vertex whose corners sample different islands (vertex colours baked per triangle) is split
 // into one copy per island (every frame's position and normal copied); fills island_of.
 void split_for(ImportedMesh& m, Plan& plan);

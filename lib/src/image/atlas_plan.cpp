@@ -13,16 +13,6 @@
 #include "atlas_internal.hpp"
 
 namespace md2::detail::atlas {
-namespace {
-
-// A material's triangles at rest: their surface (Quake units squared) and texcoord bounds.
-struct Usage {
-  double area = 0.0;
-  glm::dvec2 lo{INFINITY}, hi{-INFINITY};
-  std::vector<std::size_t> tris;  // the first index of each
-};
-
-}  // namespace
 
 glm::dvec2 finite_uv(glm::vec2 uv) {
   const auto one = [](float x) {
@@ -106,6 +96,9 @@ Island region(const RgbaImage& tex, const Usage& u, glm::vec4 factor, uint32_t m
 // corners' colours interpolated; a texel two triangles cover takes the first's.
 void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
   std::vector<bool> done(std::size_t{is.pixels.width} * is.pixels.height, false);
+  // The texels visited, over every triangle, at most 8 times the island's: a file of many
+  // triangles each over the whole region costs no more than a few passes over it.
+  uint64_t budget = uint64_t{8} * done.size();
   for (const std::size_t t : u.tris) {
     glm::dvec2 p[3];
     glm::vec4 c[3];
@@ -118,6 +111,9 @@ void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
     const glm::dvec2 lo = glm::max(glm::floor(glm::min(p[0], glm::min(p[1], p[2]))), glm::dvec2(0.0));
     const glm::dvec2 hi = glm::min(glm::ceil(glm::max(p[0], glm::max(p[1], p[2]))),
                                    glm::dvec2(is.pixels.width - 1, is.pixels.height - 1));
+    const double visits = std::max(0.0, hi.x - lo.x + 1) * std::max(0.0, hi.y - lo.y + 1);
+    if (visits > static_cast<double>(budget)) break;
+    budget -= static_cast<uint64_t>(visits);
     for (double y = lo.y; y <= hi.y; ++y)
       for (double x = lo.x; x <= hi.x; ++x) {
         const glm::dvec2 q(x + 0.5, y + 0.5);
@@ -134,6 +130,7 @@ void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
 }
 
 Island swatch(glm::vec4 linear_colour, uint32_t side) {
+  side = std::max(side, 1u);
   Island is;
   is.pixels = {side, side, {}};
   const std::array<uint8_t, 4> px = {srgb(linear_colour.r), srgb(linear_colour.g), srgb(linear_colour.b),
@@ -170,12 +167,10 @@ void flat(const ImportedMesh& m, const ImportMaterial& mat, const Usage& u, Swat
 }
 
 // A textured material's island at its share of `budget` texels (never above its own texels).
-void textured(const ImportedMesh& m, const ImportMaterial& mat, const Usage& u, const RgbaImage& tex, double share,
-              const AtlasOptions& o, double budget, Plan& plan) {
-  Island is = region(tex, u, factor_of(mat), o.max_region);
-  if (!m.colours.empty()) bake_colours(m, u, is);
-  const double native = static_cast<double>(is.pixels.width) * is.pixels.height;
-  const double k = std::min(1.0, std::sqrt(std::max(share * budget, 1.0) / native));
+void textured(const Island& native, const Usage& u, double share, double budget, Plan& plan) {
+  Island is = native;
+  const double texels = static_cast<double>(is.pixels.width) * is.pixels.height;
+  const double k = std::min(1.0, std::sqrt(std::max(share * budget, 1.0) / texels));
   const auto w = static_cast<uint32_t>(std::max(1.0, std::round(is.pixels.width * k)));
   const auto h = static_cast<uint32_t>(std::max(1.0, std::round(is.pixels.height * k)));
   is.scale = glm::dvec2(static_cast<double>(w) / is.pixels.width, static_cast<double>(h) / is.pixels.height);
@@ -232,22 +227,41 @@ std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_tex
   return out;
 }
 
-Plan plan(const ImportedMesh& m, const std::map<int, RgbaImage>& textures, const AtlasOptions& o, double budget) {
+Sources sources(const ImportedMesh& m, const AtlasOptions& o) {
+  Sources src;
+  src.usage = usage(m);
+  const std::map<int, RgbaImage> textures = decode_textures(m, o.max_texels, src.unreadable);
+  uint64_t spent = 0;  // the regions' texels: tiling makes them larger than their textures
+  for (std::size_t i = 0; i < src.usage.size(); ++i) {
+    const auto tex = textures.find(m.materials[i].image_index);
+    if (src.usage[i].tris.empty() || tex == textures.end()) continue;
+    Island is = region(tex->second, src.usage[i], factor_of(m.materials[i]), o.max_region);
+    spent += uint64_t{is.pixels.width} * is.pixels.height;
+    if (spent > o.max_texels) {
+      if (src.unreadable.empty())
+        src.unreadable = "; " + m.materials[i].image_name + "'s region is past the atlas's texels";
+      continue;
+    }
+    if (!m.colours.empty()) bake_colours(m, src.usage[i], is);
+    src.area += src.usage[i].area;
+    src.native.emplace(i, std::move(is));
+  }
+  return src;
+}
+
+Plan plan(const ImportedMesh& m, const Sources& src, const AtlasOptions& o, double budget) {
   Plan p;
   p.corner_island.assign(m.indices.size(), 0);
-  const std::vector<Usage> u = usage(m);
-  double total = 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i)
-    if (textures.count(m.materials[i].image_index)) total += u[i].area;
-  p.texels_per_unit = total > 0.0 ? std::sqrt(budget / total) : 0.0;
+  p.texels_per_unit = src.area > 0.0 ? std::sqrt(budget / src.area) : 0.0;
+  p.unreadable = src.unreadable;
   Swatches sw{p, o.swatch, {}};
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    if (u[i].tris.empty()) continue;
-    const auto tex = textures.find(m.materials[i].image_index);
-    if (tex == textures.end())
-      flat(m, m.materials[i], u[i], sw, p);
+  for (std::size_t i = 0; i < src.usage.size(); ++i) {
+    if (src.usage[i].tris.empty()) continue;
+    const auto native = src.native.find(i);
+    if (native == src.native.end())
+      flat(m, m.materials[i], src.usage[i], sw, p);
     else
-      textured(m, m.materials[i], u[i], tex->second, total > 0.0 ? u[i].area / total : 1.0, o, budget, p);
+      textured(native->second, src.usage[i], src.area > 0.0 ? src.usage[i].area / src.area : 1.0, budget, p);
   }
   return p;
 }
