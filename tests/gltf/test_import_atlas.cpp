@@ -231,3 +231,40 @@ TEST(ImportAtlas, EachTriangleOfTheMd2SamplesItsMaterialsColour) {
     EXPECT_LE(distance(at_uv(*skin.image, uv), want[quad]), 12) << "quad " << quad;
   }
 }
+
+// More flat colours than one skin holds (a colour a triangle, from COLOR_0) are not packed: a
+// warning says why, and the mesh keeps its texcoords and materials.
+TEST(ImportAtlas, MoreFlatColoursThanASkinHoldsAreAWarning) {
+  md2::ImportedMesh m;
+  m.materials = {{"dyed", {1, 1, 1, 1}, {}, "", -1}};
+  for (int q = 0; q < 40; ++q) add_quad(m, 0, 20.0f * static_cast<float>(q), 1.0f);
+  for (std::size_t v = 0; v < m.texcoords.size(); ++v)
+    m.colours.push_back({static_cast<float>(v % 7) / 7.0f, static_cast<float>(v / 7 % 7) / 7.0f, 0.5f, 1.0f});
+  const std::vector<glm::vec2> before = m.texcoords;
+  md2::AtlasOptions o;
+  o.max_side = 64;  // 16 swatches of 12x12 texels with their gutters at most
+  const std::vector<md2::Diagnostic> d = md2::atlas_materials(m, o);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].code, md2::Code::IMPORT_ATLAS_SKIPPED);
+  EXPECT_EQ(d[0].severity, md2::Severity::warning);
+  EXPECT_EQ(m.texcoords, before);
+  EXPECT_EQ(m.materials.size(), 1u);
+}
+
+// Joined files of one rig (merge_imports) keep the first's materials, so they get the atlas a
+// single file gets.
+TEST(ImportAtlas, JoinedPartsKeepTheirMaterials) {
+  md2::ImportedMesh m;
+  m.materials = {textured(solid_image(8, 8, {0, 200, 0}), 0), {"red", {0.8f, 0.05f, 0.05f, 1.0f}, {}, "", -1}};
+  add_quad(m, 0, 0.0f, 1.0f);
+  add_quad(m, 1, 20.0f, 1.0f);
+  m.clips = {{"a", 0, 0, 10.0f, true}};
+  std::vector<md2::ImportPart> parts = {{m, "a.glb", "a"}, {m, "b.glb", "b"}};
+  md2::ImportResult joined = md2::merge_imports(std::move(parts));
+  ASSERT_TRUE(joined.mesh);
+  EXPECT_EQ(joined.mesh->materials.size(), 2u);
+  EXPECT_EQ(joined.mesh->frames.size(), 2u);
+  const std::vector<md2::Diagnostic> d = md2::atlas_materials(*joined.mesh);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].code, md2::Code::IMPORT_ATLAS);
+}

@@ -167,6 +167,7 @@ enum class Code : uint16_t {
   IMPORT_RIG_MISMATCH,
   IMPORT_ANIMATIONS_MERGED,
   IMPORT_ATLAS,
+  IMPORT_ATLAS_SKIPPED,
 };
 
 struct CodeInfo {

@@ -83,12 +83,22 @@ Diagnostic note(const ImportedMesh& m, const detail::atlas::Plan& plan, uint32_t
   char density[64] = "flat colours only";
   if (plan.texels_per_unit > 0.0)
     std::snprintf(density, sizeof density, "about %.1f texels per unit of surface", plan.texels_per_unit);
-  const std::size_t n = m.materials.size();
+  std::vector<bool> used(m.materials.size(), false);  // the materials a triangle uses
+  for (const uint32_t i : m.indices) used[m.vertex_material[i]] = true;
+  const auto n = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
   return diagnostic(
       Code::IMPORT_ATLAS, 0,
       {std::to_string(n) + (n == 1 ? " material is" : " materials are"),
        std::to_string(width) + "x" + std::to_string(height), density, std::to_string(plan.swatches), plan.unreadable});
 }
+
+// Swatches do not shrink with the texel budget: more than fill the largest atlas end the plan.
+bool swatches_fit(const detail::atlas::Plan& plan, const AtlasOptions& o) {
+  const uint64_t cell = uint64_t{std::max(o.swatch, 1u) + 2 * o.gutter};
+  return uint64_t{plan.swatches} * cell * cell <= uint64_t{o.max_side} * o.max_side;
+}
+
+Diagnostic skipped(const std::string& why) { return diagnostic(Code::IMPORT_ATLAS_SKIPPED, 0, {why}); }
 
 }  // namespace
 
@@ -99,16 +109,22 @@ std::vector<Diagnostic> atlas_materials(ImportedMesh& mesh, const AtlasOptions& 
   uint32_t width = 0, height = 0;
   for (double budget = 0.5 * o.max_side * o.max_side; budget >= 64.0; budget *= 0.6) {
     plan = detail::atlas::plan(mesh, src, o, budget);
+    if (!swatches_fit(plan, o))
+      return {skipped(std::to_string(plan.swatches) + " flat colours are more than one skin holds")};
     if (pack(plan.islands, o.gutter, o.max_side, width, height)) break;
     width = 0;
   }
-  // No triangle to paint, or not even the smallest islands fit: the first texture, as before.
-  if (width == 0 || plan.islands.empty()) return {};
+  if (plan.islands.empty()) return {};  // no triangle to paint
+  if (width == 0) return {skipped("the islands do not fit a " + std::to_string(o.max_side) + " square")};
+  const uint64_t vertices = mesh.texcoords.size() + detail::atlas::splits(mesh, plan);
+  if (vertices * mesh.frames.size() > kMaxImportVertexFrames)
+    return {skipped("splitting the vertices its colours need makes " + std::to_string(vertices) + " vertices x " +
+                    std::to_string(mesh.frames.size()) + " frames")};
+  std::vector<Diagnostic> out = {note(mesh, plan, width, height)};  // before the split: its materials
   RgbaImage atlas{width, height, std::vector<uint8_t>(std::size_t{width} * height * 4, 0)};
   for (const Island& is : plan.islands) blit(atlas, is, o.gutter);
   detail::atlas::split_for(mesh, plan);
   remap(mesh, plan.islands, plan.island_of, width, height);
-  std::vector<Diagnostic> out = {note(mesh, plan, width, height)};
   mesh.image = encode_png(atlas);
   mesh.image_name = "atlas.png";
   mesh.materials.clear(), mesh.vertex_material.clear(), mesh.colours.clear();

@@ -62,6 +62,8 @@ bool needed(const ImportedMesh& m);
 Sources sources(const ImportedMesh& m, const AtlasOptions& o);
 // The islands for about `budget` texels of texture over the whole surface.
 Plan plan(const ImportedMesh& m, const Sources& src, const AtlasOptions& o, double budget);
+// How many vertex copies split_for would add.
+uint64_t splits(const ImportedMesh& m, const Plan& plan);
 // A vertex whose corners sample different islands (vertex colours baked per triangle) is split
 // into one copy per island (every frame's position and normal copied); fills island_of.
 void split_for(ImportedMesh& m, Plan& plan);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <set>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -70,14 +71,19 @@ void multiply(uint8_t* px, glm::vec4 by) {
 glm::vec4 factor_of(const ImportMaterial& mat) { return {mat.factor[0], mat.factor[1], mat.factor[2], mat.factor[3]}; }
 
 // The texels the texcoords cover, a texel of margin around, repeated where they tile; at most
-// max_region a side.
+// max_region a side: its first texel and its size.
+std::pair<glm::dvec2, glm::dvec2> region_box(const RgbaImage& tex, const Usage& u, uint32_t max_region) {
+  const glm::dvec2 size(tex.width, tex.height);
+  const glm::dvec2 lo = glm::floor(u.lo * size) - 1.0, hi = glm::ceil(u.hi * size) + 1.0;
+  return {lo, glm::clamp(hi - lo, glm::dvec2(1.0), glm::dvec2(max_region))};
+}
+
 Island region(const RgbaImage& tex, const Usage& u, glm::vec4 factor, uint32_t max_region) {
   Island is;
   is.texture = true;
   is.texture_size = glm::dvec2(tex.width, tex.height);
-  const glm::dvec2 lo = glm::floor(u.lo * is.texture_size) - 1.0, hi = glm::ceil(u.hi * is.texture_size) + 1.0;
+  const auto [lo, size] = region_box(tex, u, max_region);
   is.origin = lo;
-  const glm::dvec2 size = glm::clamp(hi - lo, glm::dvec2(1.0), glm::dvec2(max_region));
   is.pixels = {static_cast<uint32_t>(size.x), static_cast<uint32_t>(size.y), {}};
   is.pixels.pixels.resize(std::size_t{is.pixels.width} * is.pixels.height * 4);
   const auto wrap = [](int64_t v, uint32_t n) { return static_cast<uint32_t>(((v % n) + n) % n); };
@@ -185,43 +191,60 @@ void textured(const Island& native, const Usage& u, double share, double budget,
 
 bool needed(const ImportedMesh& m) {
   if (m.materials.empty() || m.vertex_material.size() != m.texcoords.size() || m.frames.empty()) return false;
-  if (!m.colours.empty()) return true;
-  const auto plain = [](const ImportMaterial& mat) {  // glTF's default: white, nothing to paint
-    return mat.image_index < 0 && mat.factor == std::array{1.0f, 1.0f, 1.0f, 1.0f};
-  };
-  if (std::all_of(m.materials.begin(), m.materials.end(), plain)) return false;  // IMPORT_SKIN_PLAIN, as before
-  const ImportMaterial& first = m.materials.front();
-  for (const ImportMaterial& mat : m.materials)
-    if (mat.image_index < 0 || mat.image_index != first.image_index || mat.factor != std::array{1.0f, 1.0f, 1.0f, 1.0f})
-      return true;
+  for (const uint32_t i : m.indices)
+    if (i >= m.texcoords.size() || m.vertex_material[i] >= m.materials.size()) return false;
+  for (const FloatFrame& f : m.frames)
+    if (f.positions.size() != m.texcoords.size()) return false;
+  if (!m.colours.empty()) return m.colours.size() == m.texcoords.size();
+  std::vector<const ImportMaterial*> used;  // the materials a triangle uses
+  std::vector<bool> seen(m.materials.size(), false);
+  for (const uint32_t i : m.indices)
+    if (!seen[m.vertex_material[i]])
+      seen[m.vertex_material[i]] = true, used.push_back(&m.materials[m.vertex_material[i]]);
+  const auto white = [](const ImportMaterial* mat) { return mat->factor == std::array{1.0f, 1.0f, 1.0f, 1.0f}; };
+  const auto plain = [&](const ImportMaterial* mat) { return mat->image_index < 0 && white(mat); };  // glTF's default
+  if (used.empty() || std::all_of(used.begin(), used.end(), plain)) return false;  // IMPORT_SKIN_PLAIN, as before
+  for (const ImportMaterial* mat : used)
+    if (mat->image_index < 0 || mat->image_index != used.front()->image_index || !white(mat)) return true;
   return false;
 }
 
-// A texture's size from its header (0 when stb cannot say, as for PCX, which decode_image
-// bounds by kMaxImageSize alone).
+// A texture's size from its header, before anything is decoded: stb's for the formats it reads,
+// a PCX's own window (decode_image reads PCX itself); 0 when neither can say.
 uint64_t texels_of(const std::vector<std::byte>& bytes) {
+  const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
+  if (bytes.size() >= 128 && b[0] == 10) {
+    const auto word = [&](std::size_t at) { return uint32_t{b[at]} | uint32_t{b[at + 1]} << 8; };
+    const uint32_t w = word(8) >= word(4) ? word(8) - word(4) + 1 : 0,
+                   h = word(10) >= word(6) ? word(10) - word(6) + 1 : 0;
+    return uint64_t{w} * h;
+  }
   int w = 0, h = 0, channels = 0;
   if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT32_MAX)) return 0;
-  if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w, &h,
-                             &channels))
-    return 0;
+  if (!stbi_info_from_memory(b, static_cast<int>(bytes.size()), &w, &h, &channels)) return 0;
   return static_cast<uint64_t>(std::max(w, 0)) * static_cast<uint64_t>(std::max(h, 0));
 }
 
+// Each image once (by image_index), the first material that holds its bytes decoding it; one
+// that does not decode, or would pass max_texels, is tried once and left out.
 std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_texels, std::string& unreadable) {
   std::map<int, RgbaImage> out;
+  std::map<int, bool> tried;
   uint64_t spent = 0;
   for (const ImportMaterial& mat : m.materials) {
-    if (mat.image_index < 0 || out.count(mat.image_index)) continue;
+    if (mat.image_index < 0 || tried.count(mat.image_index)) continue;
+    tried[mat.image_index] = true;
     const uint64_t texels = texels_of(mat.image);
-    ImageResult r = texels > max_texels - std::min(spent, max_texels) ? ImageResult{} : decode_image(mat.image);
-    if (r.image && r.image->width > 0 && r.image->height > 0 &&
-        spent + uint64_t{r.image->width} * r.image->height <= max_texels) {
-      spent += uint64_t{r.image->width} * r.image->height;
+    const bool fits = texels <= max_texels - std::min(spent, max_texels);
+    ImageResult r = fits && !mat.image.empty() ? decode_image(mat.image, &quake2_palette()) : ImageResult{};
+    const uint64_t got = r.image ? uint64_t{r.image->width} * r.image->height : 0;
+    if (got > 0 && spent + got <= max_texels) {
+      spent += got;
       out[mat.image_index] = std::move(*r.image);
     } else if (unreadable.empty()) {
-      unreadable = "; " + mat.image_name +
-                   (r.image || texels > 0 ? " is past the atlas's texels" : " does not decode") + ": its factor alone";
+      unreadable = "; " + (mat.image_name.empty() ? "image " + std::to_string(mat.image_index) : mat.image_name) +
+                   (!fits || got > 0 ? " is past the atlas's texels" : " is missing or does not decode") +
+                   ": its factor alone";
     }
   }
   return out;
@@ -235,13 +258,14 @@ Sources sources(const ImportedMesh& m, const AtlasOptions& o) {
   for (std::size_t i = 0; i < src.usage.size(); ++i) {
     const auto tex = textures.find(m.materials[i].image_index);
     if (src.usage[i].tris.empty() || tex == textures.end()) continue;
-    Island is = region(tex->second, src.usage[i], factor_of(m.materials[i]), o.max_region);
-    spent += uint64_t{is.pixels.width} * is.pixels.height;
+    const glm::dvec2 size = region_box(tex->second, src.usage[i], o.max_region).second;
+    spent += static_cast<uint64_t>(size.x) * static_cast<uint64_t>(size.y);  // before it is filled
     if (spent > o.max_texels) {
       if (src.unreadable.empty())
         src.unreadable = "; " + m.materials[i].image_name + "'s region is past the atlas's texels";
       continue;
     }
+    Island is = region(tex->second, src.usage[i], factor_of(m.materials[i]), o.max_region);
     if (!m.colours.empty()) bake_colours(m, src.usage[i], is);
     src.area += src.usage[i].area;
     src.native.emplace(i, std::move(is));
@@ -264,6 +288,17 @@ Plan plan(const ImportedMesh& m, const Sources& src, const AtlasOptions& o, doub
       textured(native->second, src.usage[i], src.area > 0.0 ? src.usage[i].area / src.area : 1.0, budget, p);
   }
   return p;
+}
+
+uint64_t splits(const ImportedMesh& m, const Plan& plan) {
+  std::vector<uint32_t> first(m.texcoords.size(), UINT32_MAX);
+  std::set<std::pair<uint32_t, uint32_t>> copies;
+  for (std::size_t c = 0; c < m.indices.size(); ++c) {
+    const uint32_t v = m.indices[c], island = plan.corner_island[c];
+    if (first[v] == UINT32_MAX) first[v] = island;
+    if (first[v] != island) copies.insert({v, island});
+  }
+  return copies.size();
 }
 
 void split_for(ImportedMesh& m, Plan& plan) {

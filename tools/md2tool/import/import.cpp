@@ -112,6 +112,15 @@ std::vector<md2::Diagnostic> make_skin(const ConvertOptions& o, const md2::Impor
   return diags;
 }
 
+// The atlas at about the size the skin will have: the largest power of two within the engines'
+// skin limits (512 for 640x480), so its gutters and swatches survive the fitting's resampling.
+md2::AtlasOptions atlas_options(const FitPlan& plan) {
+  md2::AtlasOptions a;
+  const int32_t side = plan.on ? std::max(plan.limits.max_skin_width, plan.limits.max_skin_height) : 2048;
+  while (a.max_side > 64 && static_cast<int64_t>(a.max_side) > side) a.max_side /= 2;
+  return a;
+}
+
 // The import fitted to the engines (frames checked, mesh simplified, skin sized) and laid out
 // as an MD2; nullopt with the reason in `diags`.
 std::optional<md2::Model> fitted_model(const ConvertOptions& o, ImportSource& src, const fs::path& out,
@@ -119,7 +128,7 @@ std::optional<md2::Model> fitted_model(const ConvertOptions& o, ImportSource& sr
                                        std::vector<md2::Diagnostic>& diags) {
   if (!src.result.mesh) return std::nullopt;
   md2::ImportedMesh& mesh = *src.result.mesh;
-  const std::vector<md2::Diagnostic> atlas = md2::atlas_materials(mesh);  // every material into one skin
+  const std::vector<md2::Diagnostic> atlas = md2::atlas_materials(mesh, atlas_options(plan));  // one skin
   diags.insert(diags.end(), mesh.notes.begin(), mesh.notes.end());
   diags.insert(diags.end(), atlas.begin(), atlas.end());
   if (auto d = check_frames(mesh, plan)) {

@@ -61,8 +61,10 @@ std::string steps_text(const std::vector<md2::FitStep>& steps) {
   std::string out;
   for (const md2::FitStep& s : steps) {
     if (!out.empty()) out += "; ";
-    out += s.fitted ? "fitted with " + std::string(md2::to_string(s.kind))
-                    : std::string(md2::to_string(s.kind)) + " stopped at " + counts_text(s.counts);
+    const std::string name(md2::to_string(s.kind));
+    out += s.fitted             ? "fitted with " + name
+           : s.counts.tris == 0 ? name + " left no triangle"
+                                : name + " stopped at " + counts_text(s.counts);
   }
   return out;
 }
@@ -96,7 +98,8 @@ std::vector<md2::Diagnostic> fit_mesh(md2::ImportedMesh& mesh, const FitPlan& pl
   const md2::MeshFit f = md2::fit_mesh(mesh, plan.limits, fits);
   const md2::EngineLimits& l = plan.limits;
   if (!fits) {
-    const md2::MeshCounts reached = f.steps.empty() ? f.before : f.steps.back().counts;
+    const md2::MeshCounts reached =
+        f.steps.empty() || f.steps.back().counts.tris == 0 ? f.before : f.steps.back().counts;
     return {md2::diagnostic(
         md2::Code::IMPORT_OVER_LIMIT, 0,
         {"the mesh's triangles, vertices and corners (no simplification fits: " + steps_text(f.steps) + "; " +

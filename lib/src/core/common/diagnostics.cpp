@@ -156,10 +156,12 @@ constexpr CodeInfo kTable[] = {
      "--merge-animations: their channels are sampled at the same times, from the first key of any to the last"},
     {Code::IMPORT_ATLAS, "IMPORT_ATLAS", note, "{0} packed into one {1} skin, {2} ({3} flat colours{4})",
      "each material's texture region times its base colour factor, flat colours as swatches and vertex colours "
-     "baked in, sized by its share of the surface with gutters; its texcoords remapped; --skin replaces it"},
+     "baked in, sized by its share of the surface with gutters; its texcoords remapped"},
+    {Code::IMPORT_ATLAS_SKIPPED, "IMPORT_ATLAS_SKIPPED", warning, "the materials are not packed into one skin: {0}",
+     "the first textured material's texture is the skin, as for one texture (the others sample it)"},
 };
 
-static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ATLAS) + 1,
+static_assert(std::size(kTable) == static_cast<std::size_t>(Code::IMPORT_ATLAS_SKIPPED) + 1,
               "every Code has one row, in enum order");
 
 constexpr bool table_in_enum_order() {

@@ -55,6 +55,10 @@ ImportResult merge_imports(std::vector<ImportPart> parts) {
   out.indices = parts[0].mesh.indices;
   out.image = std::move(parts[0].mesh.image);
   out.image_name = parts[0].mesh.image_name;
+  // The materials are the first part's, as its texture is (the parts share texcoords).
+  out.materials = std::move(parts[0].mesh.materials);
+  out.vertex_material = std::move(parts[0].mesh.vertex_material);
+  out.colours = std::move(parts[0].mesh.colours);
   uint64_t vertex_frames = 0;
   for (ImportPart& part : parts) {
     vertex_frames += uint64_t{part.mesh.frames.size()} * out.texcoords.size();

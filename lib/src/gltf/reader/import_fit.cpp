@@ -83,7 +83,8 @@ class TriangleGrid {
   TriangleGrid(const FloatFrame& f, const std::vector<uint32_t>& tris) : f_(f), tris_(tris) {
     lo_ = glm::vec3(INFINITY), hi_ = glm::vec3(-INFINITY);
     for (const uint32_t i : tris) lo_ = glm::min(lo_, f.positions[i]), hi_ = glm::max(hi_, f.positions[i]);
-    const float extent = std::max({hi_.x - lo_.x, hi_.y - lo_.y, hi_.z - lo_.z, 1e-6f});
+    float extent = std::max({hi_.x - lo_.x, hi_.y - lo_.y, hi_.z - lo_.z, 1e-6f});
+    if (!std::isfinite(extent)) extent = 1.0f, lo_ = glm::vec3(0.0f);
     n_ = std::clamp(static_cast<int>(std::cbrt(static_cast<double>(tris.size() / 3))), 1, 64);
     cell_ = extent / static_cast<float>(n_);
     cells_.resize(static_cast<std::size_t>(n_) * n_ * n_);
@@ -123,7 +124,9 @@ class TriangleGrid {
 
  private:
   glm::ivec3 cell_of(glm::vec3 p) const {
-    const glm::vec3 c = glm::clamp((p - lo_) / cell_, glm::vec3(0), glm::vec3(static_cast<float>(n_ - 1)));
+    glm::vec3 c = (p - lo_) / cell_;
+    for (int k = 0; k < 3; ++k)  // a non-finite position (a hostile file's) is cell 0, never UB
+      c[k] = std::isfinite(c[k]) ? std::clamp(c[k], 0.0f, static_cast<float>(n_ - 1)) : 0.0f;
     return glm::ivec3(c);
   }
   std::size_t index(int x, int y, int z) const {
@@ -227,7 +230,7 @@ FitStep try_step(const ImportedMesh& m, const EngineLimits& limits, uint32_t tri
     std::vector<uint32_t> idx = largest_fitting(m, f, limits, tris, how, fewest);
     if (idx.empty()) continue;
     const float e = animation_error(m, idx);
-    if (e < step.max_error) step.max_error = e, step.fitted = true, best = std::move(idx);
+    if (!step.fitted || e < step.max_error) step.max_error = e, step.fitted = true, best = std::move(idx);
   }
   step.counts = step.fitted ? counts_of(m, best) : fewest;
   if (!step.fitted) step.max_error = 0.0f;

@@ -298,11 +298,13 @@ bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, cons
   return true;
 }
 
-// Every material the primitives use, as its base colour: the factor and the texture's bytes
-// (each image read once, however many materials share it).
+// Every material the primitives use, as its base colour: the factor and the texture's bytes,
+// held by the first material that uses the image (the others name it by image_index: one copy
+// of each, however many materials share it). A texture that cannot be read leaves its material
+// its factor alone (atlas_materials says so), as the first texture alone is needed to convert.
 bool read_materials(const tinygltf::Model& m, const Accessors& acc, const Scene& s, const Reading& r, ImportedMesh& out,
                     Failure& fail) {
-  std::map<int, std::size_t> first;  // image -> the material that read it
+  std::map<int, bool> seen;
   for (const int index : s.materials) {
     ImportMaterial mat;
     if (index >= 0) {
@@ -310,15 +312,19 @@ bool read_materials(const tinygltf::Model& m, const Accessors& acc, const Scene&
       mat.name = g.name.empty() ? "material" + std::to_string(index) : g.name;
       const std::vector<double>& f = g.pbrMetallicRoughness.baseColorFactor;
       for (std::size_t k = 0; k < 4 && f.size() == 4; ++k)
-        mat.factor[k] = std::clamp(static_cast<float>(f[k]), 0.0f, 1.0f);
+        mat.factor[k] = std::isfinite(f[k]) ? std::clamp(static_cast<float>(f[k]), 0.0f, 1.0f) : 1.0f;
       int set = 0;
       mat.image_index = base_color_image(m, index, set);
     }
-    if (const auto it = first.find(mat.image_index); it != first.end()) {
-      mat.image = out.materials[it->second].image, mat.image_name = out.materials[it->second].image_name;
-    } else if (mat.image_index >= 0) {
-      if (!image_bytes(m, acc, mat.image_index, r, mat.image, mat.image_name, fail)) return false;
-      first[mat.image_index] = out.materials.size();
+    if (mat.image_index >= 0 && !seen.count(mat.image_index)) {
+      seen[mat.image_index] = true;
+      Failure missing;
+      if (mat.image_index == s.image) {
+        mat.image = out.image, mat.image_name = out.image_name;
+      } else if (!image_bytes(m, acc, mat.image_index, r, mat.image, mat.image_name, missing)) {
+        if (missing.code != Code::IMPORT_RESOURCE_MISSING) return fail = missing, false;
+        mat.image.clear();
+      }
     }
     out.materials.push_back(std::move(mat));
   }
