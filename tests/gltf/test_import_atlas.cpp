@@ -268,3 +268,29 @@ TEST(ImportAtlas, JoinedPartsKeepTheirMaterials) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].code, md2::Code::IMPORT_ATLAS);
 }
+
+// The texture's sampler decides what lies past 0..1: a black-then-white texture over u in 0..2
+// repeats, stretches its edge (clamp) or mirrors.
+TEST(ImportAtlas, TheSamplersWrapModeDecidesWhatTiles) {
+  md2::RgbaImage halves{2, 1, {0, 0, 0, 255, 255, 255, 255, 255}};
+  md2::ImportedMesh m;
+  using W = md2::ImportMaterial::Wrap;
+  for (const W w : {W::repeat, W::clamp, W::mirror}) {
+    md2::ImportMaterial mat = textured(halves, static_cast<int>(m.materials.size()));
+    mat.wrap = {w, w};
+    m.materials.push_back(std::move(mat));
+    add_quad(m, static_cast<uint32_t>(m.materials.size() - 1), 20.0f * static_cast<float>(m.materials.size()), 2.0f);
+  }
+  ASSERT_EQ(md2::atlas_materials(m).size(), 1u);
+  const md2::ImageResult atlas = md2::decode_image(m.image);
+  ASSERT_TRUE(atlas.image);
+  // u = 1.25 and 1.75 (s = 0.625, 0.875 over the quad): repeat black, white; clamp white, white;
+  // mirror white, black.
+  const std::array<std::array<uint8_t, 2>, 3> want = {{{0, 255}, {255, 255}, {255, 0}}};
+  for (std::size_t q = 0; q < 3; ++q)
+    for (std::size_t k = 0; k < 2; ++k) {
+      const uint8_t c = want[q][k];
+      EXPECT_LE(distance(at_uv(*atlas.image, inside_quad(m, q, k == 0 ? 0.625f : 0.875f, 0.25f)), {c, c, c}), 6)
+          << "quad " << q << " at u " << (k == 0 ? 1.25 : 1.75);
+    }
+}

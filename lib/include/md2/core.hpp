@@ -621,6 +621,9 @@ struct ImportMaterial {
   std::vector<std::byte> image;                         // the base colour texture's file bytes; empty: none
   std::string image_name;                               // its URI or name
   int image_index = -1;                                 // the source's image: materials sharing it share the texture
+  // How the texture's sampler wraps texcoords past 0..1, on s and on t (glTF's wrapS, wrapT).
+  enum class Wrap : uint8_t { repeat, clamp, mirror };
+  std::array<Wrap, 2> wrap{Wrap::repeat, Wrap::repeat};
 };
 
 struct ImportedMesh {

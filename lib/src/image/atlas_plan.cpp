@@ -78,7 +78,17 @@ std::pair<glm::dvec2, glm::dvec2> region_box(const RgbaImage& tex, const Usage& 
   return {lo, glm::clamp(hi - lo, glm::dvec2(1.0), glm::dvec2(max_region))};
 }
 
-Island region(const RgbaImage& tex, const Usage& u, glm::vec4 factor, uint32_t max_region) {
+// Texel v of a texture n texels wide, as its sampler wraps it.
+uint32_t wrapped(int64_t v, uint32_t n, ImportMaterial::Wrap how) {
+  const auto size = static_cast<int64_t>(n);
+  if (how == ImportMaterial::Wrap::clamp) return static_cast<uint32_t>(std::clamp<int64_t>(v, 0, size - 1));
+  const int64_t period = how == ImportMaterial::Wrap::mirror ? 2 * size : size;
+  const int64_t r = ((v % period) + period) % period;
+  return static_cast<uint32_t>(r < size ? r : period - 1 - r);
+}
+
+Island region(const RgbaImage& tex, const Usage& u, const ImportMaterial& mat, uint32_t max_region) {
+  const glm::vec4 factor = factor_of(mat);
   Island is;
   is.texture = true;
   is.texture_size = glm::dvec2(tex.width, tex.height);
@@ -86,11 +96,10 @@ Island region(const RgbaImage& tex, const Usage& u, glm::vec4 factor, uint32_t m
   is.origin = lo;
   is.pixels = {static_cast<uint32_t>(size.x), static_cast<uint32_t>(size.y), {}};
   is.pixels.pixels.resize(std::size_t{is.pixels.width} * is.pixels.height * 4);
-  const auto wrap = [](int64_t v, uint32_t n) { return static_cast<uint32_t>(((v % n) + n) % n); };
   for (uint32_t y = 0; y < is.pixels.height; ++y)
     for (uint32_t x = 0; x < is.pixels.width; ++x) {
-      const uint32_t sx = wrap(static_cast<int64_t>(lo.x) + x, tex.width),
-                     sy = wrap(static_cast<int64_t>(lo.y) + y, tex.height);
+      const uint32_t sx = wrapped(static_cast<int64_t>(lo.x) + x, tex.width, mat.wrap[0]),
+                     sy = wrapped(static_cast<int64_t>(lo.y) + y, tex.height, mat.wrap[1]);
       uint8_t* to = &is.pixels.pixels[(std::size_t{y} * is.pixels.width + x) * 4];
       std::copy_n(&tex.pixels[(std::size_t{sy} * tex.width + sx) * 4], 4, to);
       multiply(to, factor);
@@ -265,7 +274,7 @@ Sources sources(const ImportedMesh& m, const AtlasOptions& o) {
         src.unreadable = "; " + m.materials[i].image_name + "'s region is past the atlas's texels";
       continue;
     }
-    Island is = region(tex->second, src.usage[i], factor_of(m.materials[i]), o.max_region);
+    Island is = region(tex->second, src.usage[i], m.materials[i], o.max_region);
     if (!m.colours.empty()) bake_colours(m, src.usage[i], is);
     src.area += src.usage[i].area;
     src.native.emplace(i, std::move(is));

@@ -298,6 +298,21 @@ bool image_bytes(const tinygltf::Model& m, const Accessors& acc, int index, cons
   return true;
 }
 
+// A texture's sampler's wrapS and wrapT (REPEAT when it has none, as glTF defines).
+std::array<ImportMaterial::Wrap, 2> sampler_wrap(const tinygltf::Model& m, int texture) {
+  std::array<ImportMaterial::Wrap, 2> out{ImportMaterial::Wrap::repeat, ImportMaterial::Wrap::repeat};
+  if (texture < 0 || static_cast<std::size_t>(texture) >= m.textures.size()) return out;
+  const int s = m.textures[static_cast<std::size_t>(texture)].sampler;
+  if (s < 0 || static_cast<std::size_t>(s) >= m.samplers.size()) return out;
+  const auto one = [](int mode) {
+    return mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? ImportMaterial::Wrap::clamp
+           : mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? ImportMaterial::Wrap::mirror
+                                                           : ImportMaterial::Wrap::repeat;
+  };
+  const tinygltf::Sampler& sm = m.samplers[static_cast<std::size_t>(s)];
+  return {one(sm.wrapS), one(sm.wrapT)};
+}
+
 // Every material the primitives use, as its base colour: the factor and the texture's bytes,
 // held by the first material that uses the image (the others name it by image_index: one copy
 // of each, however many materials share it). A texture that cannot be read leaves its material
@@ -315,6 +330,7 @@ bool read_materials(const tinygltf::Model& m, const Accessors& acc, const Scene&
         mat.factor[k] = std::isfinite(f[k]) ? std::clamp(static_cast<float>(f[k]), 0.0f, 1.0f) : 1.0f;
       int set = 0;
       mat.image_index = base_color_image(m, index, set);
+      mat.wrap = sampler_wrap(m, g.pbrMetallicRoughness.baseColorTexture.index);
     }
     if (mat.image_index >= 0 && !seen.count(mat.image_index)) {
       seen[mat.image_index] = true;
