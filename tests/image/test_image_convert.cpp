@@ -228,3 +228,23 @@ TEST(ImageConvert, TgaIsUncompressed32Bit) {
   EXPECT_EQ(at(17), 8);
   EXPECT_EQ((std::array<int, 4>{at(18), at(19), at(20), at(21)}), (std::array<int, 4>{3, 2, 1, 4}));
 }
+
+// A header's size, before decoding: what decode_image gives, for PNG and PCX; nothing for a
+// header that cannot say (cut short, or a PCX window decode_pcx refuses).
+TEST(ImageSize, TheHeaderSaysWhatTheDecoderGives) {
+  const md2::RgbaImage rgba{7, 3, std::vector<uint8_t>(7 * 3 * 4, 200)};
+  const std::vector<std::byte> png = md2::encode_png(rgba);
+  const md2::IndexedImage indexed{5, 9, std::vector<uint8_t>(45, 3), md2::quake2_palette()};
+  std::vector<std::byte> pcx = md2::encode_pcx(indexed);
+  for (const std::vector<std::byte>* b : std::array<const std::vector<std::byte>*, 2>{&png, &pcx}) {
+    const auto size = md2::image_size(*b);
+    const md2::ImageResult img = md2::decode_image(*b);
+    ASSERT_TRUE(size && img.image);
+    EXPECT_EQ((*size)[0], img.image->width);
+    EXPECT_EQ((*size)[1], img.image->height);
+  }
+  EXPECT_FALSE(md2::image_size(std::span(png.data(), 12)).has_value());
+  pcx[8] = std::byte{0}, pcx[9] = std::byte{0}, pcx[4] = std::byte{2};  // xmax below xmin
+  EXPECT_FALSE(md2::image_size(pcx).has_value());
+  EXPECT_FALSE(md2::pcx_size(pcx).has_value());
+}

@@ -551,6 +551,9 @@ struct IndexedResult {
   bool used_fallback_palette = false;
 };
 IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
+// A PCX's width and height from its header, checked as decode_pcx checks it, before any pixel
+// is read; nothing for a header decode_pcx refuses.
+std::optional<std::array<uint32_t, 2>> pcx_size(std::span<const std::byte> bytes);
 // Whether bytes are a PCX as decode_image tells one (its first byte, the manufacturer 0x0A).
 inline bool is_pcx(std::span<const std::byte> bytes) { return !bytes.empty() && bytes[0] == std::byte{0x0A}; }
 

@@ -11,6 +11,9 @@ namespace md2 {
 // Images (stb_image, libpng): decoding skins of any format, PNG/TGA encoding, palettes, resizing.
 // PCX by its header, else PNG, TGA, JPEG, BMP (stb_image).
 ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback = nullptr);
+// Its width and height from its header alone (pcx_size, or stb's), nothing decoded: what
+// decode_image would allocate. Nothing when the header cannot say.
+std::optional<std::array<uint32_t, 2>> image_size(std::span<const std::byte> bytes);
 // PNG (libpng), exact. smallest: the smallest layout that holds the pixels, an 8-bit palette for
 // at most 256 distinct RGBA colours (every PCX skin), else RGB when opaque, else RGBA (for
 // pictures). rgba: always 8-bit RGBA (for data, such as a VAT, that loaders must not re-lay).

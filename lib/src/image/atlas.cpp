@@ -83,8 +83,7 @@ Diagnostic note(const ImportedMesh& m, const detail::atlas::Plan& plan, uint32_t
   char density[64] = "flat colours only";
   if (plan.texels_per_unit > 0.0)
     std::snprintf(density, sizeof density, "about %.1f texels per unit of surface", plan.texels_per_unit);
-  std::vector<bool> used(m.materials.size(), false);  // the materials a triangle uses
-  for (const uint32_t i : m.indices) used[m.vertex_material[i]] = true;
+  const std::vector<bool> used = detail::atlas::used_materials(m);
   const auto n = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
   return diagnostic(
       Code::IMPORT_ATLAS, 0,

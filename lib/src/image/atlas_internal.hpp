@@ -52,6 +52,8 @@ struct Plan {
 // A texcoord as the atlas reads it: finite, within +-65536 (a hostile file's NaN is 0).
 glm::dvec2 finite_uv(glm::vec2 uv);
 
+// Which materials a triangle uses (by the vertex_material of each index; the caller's checked).
+std::vector<bool> used_materials(const ImportedMesh& m);
 // Whether the mesh needs one: more than one look (textures, factors, flat colours) or vertex
 // colours. One texture with a white factor and no colours is used as it is, and materials that
 // are all glTF's default (white, no texture) give the plain skin they gave before.

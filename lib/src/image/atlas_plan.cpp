@@ -9,8 +9,6 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include <stb_image.h>
-
 #include "atlas_internal.hpp"
 
 namespace md2::detail::atlas {
@@ -144,12 +142,16 @@ void bake_colours(const ImportedMesh& m, const Usage& u, Island& is) {
   }
 }
 
-Island swatch(glm::vec4 linear_colour, uint32_t side) {
+// A flat colour's texel, as the swatch holds it.
+std::array<uint8_t, 4> texel(glm::vec4 linear_colour) {
+  return {srgb(linear_colour.r), srgb(linear_colour.g), srgb(linear_colour.b),
+          static_cast<uint8_t>(std::lround(unit(linear_colour.a) * 255))};
+}
+
+Island swatch(std::array<uint8_t, 4> px, uint32_t side) {
   side = std::max(side, 1u);
   Island is;
   is.pixels = {side, side, {}};
-  const std::array<uint8_t, 4> px = {srgb(linear_colour.r), srgb(linear_colour.g), srgb(linear_colour.b),
-                                     static_cast<uint8_t>(std::lround(unit(linear_colour.a) * 255))};
   for (uint32_t i = 0; i < side * side; ++i) is.pixels.pixels.insert(is.pixels.pixels.end(), px.begin(), px.end());
   return is;
 }
@@ -160,11 +162,9 @@ struct Swatches {
   uint32_t side;
   std::map<std::array<uint8_t, 4>, uint32_t> index;
   uint32_t of(glm::vec4 linear_colour) {
-    Island is = swatch(linear_colour, side);
-    std::array<uint8_t, 4> key;
-    std::copy_n(is.pixels.pixels.begin(), 4, key.begin());
-    const auto [it, fresh] = index.try_emplace(key, static_cast<uint32_t>(plan.islands.size()));
-    if (fresh) plan.islands.push_back(std::move(is)), ++plan.swatches;
+    const std::array<uint8_t, 4> px = texel(linear_colour);
+    const auto [it, fresh] = index.try_emplace(px, static_cast<uint32_t>(plan.islands.size()));
+    if (fresh) plan.islands.push_back(swatch(px, side)), ++plan.swatches;
     return it->second;
   }
 };
@@ -198,6 +198,12 @@ void textured(const Island& native, const Usage& u, double share, double budget,
 
 }  // namespace
 
+std::vector<bool> used_materials(const ImportedMesh& m) {
+  std::vector<bool> used(m.materials.size(), false);
+  for (const uint32_t i : m.indices) used[m.vertex_material[i]] = true;
+  return used;
+}
+
 bool needed(const ImportedMesh& m) {
   if (m.materials.empty() || m.vertex_material.size() != m.texcoords.size() || m.frames.empty()) return false;
   for (const uint32_t i : m.indices)
@@ -205,33 +211,16 @@ bool needed(const ImportedMesh& m) {
   for (const FloatFrame& f : m.frames)
     if (f.positions.size() != m.texcoords.size()) return false;
   if (!m.colours.empty()) return m.colours.size() == m.texcoords.size();
-  std::vector<const ImportMaterial*> used;  // the materials a triangle uses
-  std::vector<bool> seen(m.materials.size(), false);
-  for (const uint32_t i : m.indices)
-    if (!seen[m.vertex_material[i]])
-      seen[m.vertex_material[i]] = true, used.push_back(&m.materials[m.vertex_material[i]]);
+  std::vector<const ImportMaterial*> used;  // the materials a triangle uses, in material order
+  const std::vector<bool> uses = used_materials(m);
+  for (std::size_t i = 0; i < uses.size(); ++i)
+    if (uses[i]) used.push_back(&m.materials[i]);
   const auto white = [](const ImportMaterial* mat) { return mat->factor == std::array{1.0f, 1.0f, 1.0f, 1.0f}; };
   const auto plain = [&](const ImportMaterial* mat) { return mat->image_index < 0 && white(mat); };  // glTF's default
   if (used.empty() || std::all_of(used.begin(), used.end(), plain)) return false;  // IMPORT_SKIN_PLAIN, as before
   for (const ImportMaterial* mat : used)
     if (mat->image_index < 0 || mat->image_index != used.front()->image_index || !white(mat)) return true;
   return false;
-}
-
-// A texture's size from its header, before anything is decoded: stb's for the formats it reads,
-// a PCX's own window (decode_image reads PCX itself); 0 when neither can say.
-uint64_t texels_of(const std::vector<std::byte>& bytes) {
-  const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
-  if (bytes.size() >= 128 && b[0] == 10) {
-    const auto word = [&](std::size_t at) { return uint32_t{b[at]} | uint32_t{b[at + 1]} << 8; };
-    const uint32_t w = word(8) >= word(4) ? word(8) - word(4) + 1 : 0,
-                   h = word(10) >= word(6) ? word(10) - word(6) + 1 : 0;
-    return uint64_t{w} * h;
-  }
-  int w = 0, h = 0, channels = 0;
-  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT32_MAX)) return 0;
-  if (!stbi_info_from_memory(b, static_cast<int>(bytes.size()), &w, &h, &channels)) return 0;
-  return static_cast<uint64_t>(std::max(w, 0)) * static_cast<uint64_t>(std::max(h, 0));
 }
 
 // Each image once (by image_index), the first material that holds its bytes decoding it; one
@@ -243,7 +232,8 @@ std::map<int, RgbaImage> decode_textures(const ImportedMesh& m, uint64_t max_tex
   for (const ImportMaterial& mat : m.materials) {
     if (mat.image_index < 0 || tried.count(mat.image_index)) continue;
     tried[mat.image_index] = true;
-    const uint64_t texels = texels_of(mat.image);
+    const auto size = image_size(mat.image);  // its header, before anything is decoded
+    const uint64_t texels = size ? uint64_t{(*size)[0]} * (*size)[1] : 0;
     const bool fits = texels <= max_texels - std::min(spent, max_texels);
     ImageResult r = fits && !mat.image.empty() ? decode_image(mat.image, &quake2_palette()) : ImageResult{};
     const uint64_t got = r.image ? uint64_t{r.image->width} * r.image->height : 0;

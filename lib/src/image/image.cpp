@@ -10,6 +10,17 @@
 
 namespace md2 {
 
+std::optional<std::array<uint32_t, 2>> image_size(std::span<const std::byte> bytes) {
+  if (is_pcx(bytes)) return pcx_size(bytes);
+  int w = 0, h = 0, channels = 0;
+  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT32_MAX) ||
+      !stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w, &h,
+                             &channels) ||
+      w <= 0 || h <= 0)
+    return std::nullopt;
+  return std::array{static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
+}
+
 ImageResult decode_image(std::span<const std::byte> bytes, const Palette* fallback) {
   if (is_pcx(bytes)) return decode_pcx(bytes, fallback);
   ImageResult res;

@@ -139,6 +139,12 @@ void read_palette(const detail::Reader& r, uint64_t from, Palette& out) {
 // file's last 768 bytes as the palette and never looks for the 0x0C marker before them; some
 // tools write no marker (the netpipe/dirtyquake2 skins end image data, then 768 bytes). So the
 // palette is the last 768 bytes whenever that many follow the image data.
+std::optional<std::array<uint32_t, 2>> pcx_size(std::span<const std::byte> bytes) {
+  PcxHeader h;
+  if (check_header(detail::Reader(bytes), h)) return std::nullopt;
+  return std::array{h.width, h.height};
+}
+
 IndexedResult decode_pcx_indexed(std::span<const std::byte> bytes, const Palette* fallback) {
   const detail::Reader r(bytes);
   PcxHeader h;
